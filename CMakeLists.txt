@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.20)
+# C is enabled because Debian's exported VTK::mpi target needs MPI::MPI_C (DESIGN.md, "Facts measured").
+project(ghostlab VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(GHOSTLAB_WITH_UI "Build the VTK/ImGui viewer and offscreen renderer" ON)
+option(GHOSTLAB_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(GHOSTLAB_BUILD_BENCH "Build the Google Benchmark suite behind `ghostlab bench`" ON)
+
+add_compile_options(-Wall -Wextra)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Where the built binary finds assets/ at run time (overridable with GHOSTLAB_ASSETS).
+set(GHOSTLAB_SOURCE_ASSETS "${CMAKE_CURRENT_SOURCE_DIR}/assets")
+
+add_subdirectory(core)
+add_subdirectory(io)
+if(GHOSTLAB_WITH_UI)
+  add_subdirectory(ui)
+endif()
+add_subdirectory(app)
+
+if(GHOSTLAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

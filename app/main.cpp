@@ -1,0 +1,45 @@
+// ghostlab: the GUI when run with no subcommand, headless subcommands otherwise.
+#include <algorithm>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "app/CommandRegistry.h"
+
+namespace ghostlab::app {
+std::vector<CommandEntry>& commandRegistry() {
+  static std::vector<CommandEntry> entries;
+  return entries;
+}
+int runDefault(const std::string& path, int argc, char** argv);  // app/gui_main.cpp
+}  // namespace ghostlab::app
+
+int main(int argc, char** argv) {
+  using namespace ghostlab::app;
+  CLI::App cli{"GhostLab: find, label and filter mutual views (ghosts) in point clouds fused from robot teams"};
+  cli.set_version_flag("--version", "ghostlab 0.1.0");
+  cli.require_subcommand(0, 1);
+  auto entries = commandRegistry();
+  std::sort(entries.begin(), entries.end(),
+            [](const CommandEntry& a, const CommandEntry& b) { return a.order < b.order; });
+  std::vector<std::pair<CLI::App*, std::function<int()>>> runs;
+  for (auto& e : entries) {
+    auto run = e.setup(cli);
+    runs.emplace_back(cli.get_subcommand(e.name), std::move(run));
+  }
+  std::string openPath;
+  cli.add_option("path", openPath, "Session, benchmark folder, PCD or PLY to open in the GUI (default: the built-in demo team)");
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e);
+  }
+  try {
+    for (auto& [sub, run] : runs)
+      if (sub && sub->parsed()) return run();
+    return runDefault(openPath, argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ghostlab: %s\n", e.what());
+    return kFailure;
+  }
+}

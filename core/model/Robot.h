@@ -1,0 +1,55 @@
+#pragma once
+// A robot of the team: its body, its one sensor and how that sensor is mounted.
+#include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
+#include <string>
+
+namespace ghostlab {
+
+enum class SensorKind : std::uint8_t {
+  DownLaser,    // SICK LMS-200-like, scan plane tilted down ahead of the robot
+  UpLaser,      // same, tilted up
+  Stereo,       // Bumblebee-2-like RGB-D
+  MirrorLaser,  // rotating-mirror 3-D scanner (seed 2)
+  Unknown,      // imported data with no sensor description
+};
+
+const char* toString(SensorKind k);
+/// Parses the names toString gives; returns false on an unknown name.
+bool parseSensorKind(const std::string& name, SensorKind& out);
+
+struct Rgb8 {
+  std::uint8_t r = 0, g = 0, b = 0;
+  bool operator==(const Rgb8&) const = default;
+};
+
+/// Pioneer 3-AT sized body in the robot frame (x forward, z up, origin on the floor
+/// under the body centre), a sensor mast, and a retro-reflective beacon cylinder.
+struct RobotBody {
+  Eigen::Vector3f size{0.5f, 0.5f, 0.3f};  // body box length, width, height (m)
+  float wheelClearance = 0.0f;             // box starts this far above the floor (m)
+  Eigen::Vector3f mastSize{0.12f, 0.12f, 0.35f};  // mast box on top of the body
+  float beaconRadius = 0.05f;
+  float beaconHeight = 0.10f;  // the cylinder sits on top of the mast
+  // Side colours: front, back, left, right, top.
+  std::array<Rgb8, 5> colours{};
+
+  float topOfBody() const { return wheelClearance + size.z(); }
+  float topOfMast() const { return topOfBody() + mastSize.z(); }
+  float beaconCentreHeight() const { return topOfMast() + 0.5f * beaconHeight; }
+  /// Radius of the smallest vertical cylinder about the robot centre containing the body.
+  float footprintRadius() const { return 0.5f * std::hypot(size.x(), size.y()); }
+};
+
+struct Robot {
+  int id = 0;
+  std::string name;
+  SensorKind sensor = SensorKind::Unknown;
+  RobotBody body;
+  Rgb8 displayColour{200, 200, 200};
+  /// Sensor frame in the robot body frame.
+  Eigen::Isometry3d mount = Eigen::Isometry3d::Identity();
+};
+
+}  // namespace ghostlab

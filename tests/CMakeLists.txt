@@ -1,0 +1,37 @@
+# One GoogleTest executable per layer; ctest runs every case (gtest_discover_tests).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(GHOSTLAB_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR})
+
+function(ghostlab_test_suite name)
+  cmake_parse_arguments(S "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${S_SOURCES})
+  target_link_libraries(${name} PRIVATE ${S_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${name} PRIVATE
+    GHOSTLAB_TEST_DATA="${GHOSTLAB_TEST_DATA}"
+    GHOSTLAB_BINARY="$<TARGET_FILE:ghostlab>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+endfunction()
+
+file(GLOB CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+ghostlab_test_suite(core_tests SOURCES ${CORE_TEST_SOURCES} LIBS ghostlab_core)
+
+file(GLOB IO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
+if(IO_TEST_SOURCES)
+  ghostlab_test_suite(io_tests SOURCES ${IO_TEST_SOURCES} LIBS ghostlab_io)
+endif()
+
+file(GLOB APP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
+if(APP_TEST_SOURCES)
+  ghostlab_test_suite(app_tests SOURCES ${APP_TEST_SOURCES} LIBS ghostlab_io)
+  add_dependencies(app_tests ghostlab)
+endif()
+
+if(GHOSTLAB_WITH_UI)
+  file(GLOB UI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp)
+  if(UI_TEST_SOURCES)
+    ghostlab_test_suite(ui_tests SOURCES ${UI_TEST_SOURCES} LIBS ghostlab_ui)
+    add_dependencies(ui_tests ghostlab)
+  endif()
+endif()
