@@ -20,6 +20,12 @@ ghostlab_test_suite(core_tests SOURCES ${CORE_TEST_SOURCES} LIBS ghostlab_core)
 file(GLOB IO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp)
 if(IO_TEST_SOURCES)
   ghostlab_test_suite(io_tests SOURCES ${IO_TEST_SOURCES} LIBS ghostlab_io)
+  # io tests write their fixture clouds with PCL itself (binary_compressed, PLY), so the
+  # readers are checked against files they did not write.
+  find_package(PCL 1.13 REQUIRED COMPONENTS common io)
+  target_include_directories(io_tests SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+  target_compile_definitions(io_tests PRIVATE ${PCL_DEFINITIONS})
+  target_link_libraries(io_tests PRIVATE ${PCL_LIBRARIES})
 endif()
 
 file(GLOB APP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
