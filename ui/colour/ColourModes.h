@@ -1,0 +1,95 @@
+#pragma once
+// Colour modes of the fused cloud: pure functions (no GL) from a session (and a filter
+// mask) to one RGB triple per fused point, plus the legend that explains the colours.
+// Every mode is a table look-up per point (by frame, by label code, by height bin) run in
+// parallel with TBB, so recolouring millions of points costs milliseconds.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/model/Labels.h"
+#include "core/model/Robot.h"
+#include "core/model/Session.h"
+
+namespace ghostlab::ui {
+
+enum class ColourMode {
+  Robot,          // "robot":   the colour of the robot that scanned the point
+  Sensor,         // "sensor":  one colour per sensor kind
+  Height,         // "height":  z from floor to ceiling through a perceptual ramp
+  Rgb,            // "rgb":     the sensor's own colour (grey for lasers)
+  TruthGhosts,    // "truth":   ground-truth ghosts vivid in the colour of the robot they
+                  //            show, static points muted, unknown darker
+  HandLabels,     // "labels":  hand labels, same scheme as truth (unknown = unlabelled)
+  FilterOutcome,  // "outcome": a filter's mask against the truth: true/false pos./neg.
+};
+
+/// Every mode, in menu order.
+const std::vector<ColourMode>& allColourModes();
+/// The command-line name of a mode ("robot", "sensor", ...).
+const char* toString(ColourMode mode);
+/// Parses toString's names; throws std::invalid_argument naming the bad value and the
+/// valid ones.
+ColourMode parseColourMode(std::string_view name);
+
+struct LegendEntry {
+  Rgb8 colour;
+  std::string label;
+  std::size_t count = 0;  // points with this colour
+  bool operator==(const LegendEntry&) const = default;
+};
+
+struct Legend {
+  std::string title;
+  std::vector<LegendEntry> entries;  // entries with count 0 are left out
+};
+
+struct Colouring {
+  std::vector<std::uint8_t> rgb;  // 3 per fused point, fused-cloud order
+  Legend legend;
+};
+
+/// Fixed colours the modes use (exposed so tests and the GUI agree on them).
+namespace palette {
+inline constexpr Rgb8 kStaticMuted{150, 150, 150};
+inline constexpr Rgb8 kUnknownMuted{90, 90, 96};
+inline constexpr Rgb8 kTruePositive{40, 200, 60};    // ghost removed
+inline constexpr Rgb8 kFalsePositive{230, 60, 40};   // static removed
+inline constexpr Rgb8 kFalseNegative{250, 200, 30};  // ghost kept
+inline constexpr Rgb8 kTrueNegative{150, 150, 150};  // static kept
+inline constexpr Rgb8 kNoTruth{90, 90, 96};          // truth unknown
+/// Colour of a sensor kind in the Sensor mode.
+Rgb8 sensorColour(SensorKind kind);
+/// The height ramp at t in [0, 1] (clamped).
+Rgb8 heightRamp(float t);
+}  // namespace palette
+
+/// Inputs some modes need beyond the session.
+struct ColourOptions {
+  /// FilterOutcome: the filter's keep mask (1 keep, 0 remove), one per fused point.
+  const Mask* keep = nullptr;
+  /// FilterOutcome: the truth to judge against (default: the session's truth layer).
+  const LabelLayer* truth = nullptr;
+  /// Height: z range mapped to the ramp; zMin >= zMax means the room's floor to ceiling
+  /// (or the cloud's z extent when the room is unknown).
+  float zMin = 0, zMax = 0;
+};
+
+Colouring colourByRobot(const Session& s);
+Colouring colourBySensor(const Session& s);
+Colouring colourByHeight(const Session& s, float zMin, float zMax);
+Colouring colourByRgb(const Session& s);
+/// Throws std::invalid_argument when the session has no truth layer.
+Colouring colourByTruthGhosts(const Session& s);
+/// All "unlabelled" when the session has no hand labels.
+Colouring colourByHandLabels(const Session& s);
+/// Throws std::invalid_argument when the mask or the truth does not have one entry per point.
+Colouring colourByFilterOutcome(const Session& s, const Mask& keep, const LabelLayer& truth);
+
+/// Dispatches on `mode`. Throws std::invalid_argument when the mode needs an input that is
+/// missing (FilterOutcome without a mask, TruthGhosts on a session without truth).
+Colouring colourBy(const Session& s, ColourMode mode, const ColourOptions& options = {});
+
+}  // namespace ghostlab::ui
