@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <Eigen/Geometry>  // AlignedBox3f
 
 namespace ghostlab {
