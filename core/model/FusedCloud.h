@@ -6,7 +6,6 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <Eigen/Geometry>
 #include <Eigen/Geometry>  // AlignedBox3f
 
 namespace ghostlab {
