@@ -30,3 +30,7 @@ target_link_libraries(ghostlab_ui
           ${VTK_LIBRARIES}
           ${GHOSTLAB_IMGUI_STATIC_LIBS} PkgConfig::GLFW3 OpenGL::GL ${CMAKE_DL_LIBS})
 vtk_module_autoinit(TARGETS ghostlab_ui MODULES ${VTK_LIBRARIES})
+# The executable must export these two so VTK's GLEW (a shared library) calls ours.
+target_link_options(ghostlab_ui INTERFACE
+  "LINKER:--export-dynamic-symbol=glXGetProcAddress"
+  "LINKER:--export-dynamic-symbol=glXGetProcAddressARB")

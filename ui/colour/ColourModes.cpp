@@ -1,0 +1,308 @@
+#include "ui/colour/ColourModes.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/combinable.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+namespace ghostlab::ui {
+namespace {
+
+constexpr std::size_t kGrain = 1 << 15;
+
+struct ModeName {
+  ColourMode mode;
+  const char* name;
+};
+constexpr std::array<ModeName, 7> kModeNames{{{ColourMode::Robot, "robot"},
+                                              {ColourMode::Sensor, "sensor"},
+                                              {ColourMode::Height, "height"},
+                                              {ColourMode::Rgb, "rgb"},
+                                              {ColourMode::TruthGhosts, "truth"},
+                                              {ColourMode::HandLabels, "labels"},
+                                              {ColourMode::FilterOutcome, "outcome"}}};
+
+/// rgb[i] = table[key(i)] for every point, in parallel; key(i) < table.size().
+template <class Key>
+void paintByTable(std::size_t n, const std::vector<Rgb8>& table, Key key, std::vector<std::uint8_t>& rgb) {
+  rgb.resize(3 * n);
+  std::uint8_t* out = rgb.data();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      const Rgb8 c = table[key(i)];
+      out[3 * i] = c.r;
+      out[3 * i + 1] = c.g;
+      out[3 * i + 2] = c.b;
+    }
+  });
+}
+
+/// Histogram of a byte-valued key over all points, in parallel.
+template <class Key>
+std::array<std::size_t, 256> histogram(std::size_t n, Key key) {
+  tbb::combinable<std::array<std::size_t, 256>> local([] { return std::array<std::size_t, 256>{}; });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
+    auto& h = local.local();
+    for (std::size_t i = r.begin(); i != r.end(); ++i) ++h[key(i)];
+  });
+  std::array<std::size_t, 256> total{};
+  local.combine_each([&](const std::array<std::size_t, 256>& h) {
+    for (std::size_t k = 0; k < 256; ++k) total[k] += h[k];
+  });
+  return total;
+}
+
+void addEntry(Legend& legend, Rgb8 colour, std::string label, std::size_t count) {
+  if (count > 0) legend.entries.push_back({colour, std::move(label), count});
+}
+
+/// Robot of each frame.
+std::vector<int> frameRobots(const Session& s) {
+  std::vector<int> r(s.frames().size());
+  for (std::size_t f = 0; f < r.size(); ++f) r[f] = s.frames()[f].meta.robot;
+  return r;
+}
+
+std::string robotName(const Session& s, int r) {
+  if (r >= 0 && std::size_t(r) < s.robots.size() && !s.robots[std::size_t(r)].name.empty())
+    return s.robots[std::size_t(r)].name;
+  return "robot " + std::to_string(r);
+}
+
+Rgb8 robotColour(const Session& s, int r) {
+  if (r >= 0 && std::size_t(r) < s.robots.size()) return s.robots[std::size_t(r)].displayColour;
+  return palette::kUnknownMuted;
+}
+
+/// Label-code colour table shared by the truth and hand-label modes: ghosts of robot r in
+/// r's colour, static muted, unknown darker.
+std::vector<Rgb8> labelTable(const Session& s) {
+  std::vector<Rgb8> t(256, palette::kUnknownMuted);
+  t[label::kStatic] = palette::kStaticMuted;
+  for (int code = label::kGhostBase; code < 256; ++code) t[std::size_t(code)] = robotColour(s, label::ghostRobot(LabelCode(code)));
+  return t;
+}
+
+Colouring colourByLabels(const Session& s, const LabelLayer& layer, const char* title, const char* unknownName) {
+  Colouring c;
+  c.legend.title = title;
+  const auto table = labelTable(s);
+  const LabelCode* codes = layer.codes.data();
+  const std::size_t n = s.pointCount();
+  paintByTable(n, table, [codes](std::size_t i) { return codes[i]; }, c.rgb);
+  const auto h = histogram(n, [codes](std::size_t i) { return codes[i]; });
+  for (int code = label::kGhostBase; code < 256; ++code)
+    addEntry(c.legend, table[std::size_t(code)], "ghost of " + robotName(s, label::ghostRobot(LabelCode(code))),
+             h[std::size_t(code)]);
+  addEntry(c.legend, palette::kStaticMuted, "static", h[label::kStatic]);
+  addEntry(c.legend, palette::kUnknownMuted, unknownName, h[label::kUnknown]);
+  return c;
+}
+
+}  // namespace
+
+const std::vector<ColourMode>& allColourModes() {
+  static const std::vector<ColourMode> modes = [] {
+    std::vector<ColourMode> m;
+    for (const auto& e : kModeNames) m.push_back(e.mode);
+    return m;
+  }();
+  return modes;
+}
+
+const char* toString(ColourMode mode) {
+  for (const auto& e : kModeNames)
+    if (e.mode == mode) return e.name;
+  return "?";
+}
+
+ColourMode parseColourMode(std::string_view name) {
+  for (const auto& e : kModeNames)
+    if (name == e.name) return e.mode;
+  std::string valid;
+  for (const auto& e : kModeNames) valid += std::string(valid.empty() ? "" : ", ") + e.name;
+  throw std::invalid_argument("unknown colour mode '" + std::string(name) + "' (expected one of: " + valid + ")");
+}
+
+namespace palette {
+Rgb8 sensorColour(SensorKind kind) {
+  switch (kind) {
+    case SensorKind::DownLaser: return {31, 119, 180};
+    case SensorKind::UpLaser: return {255, 127, 14};
+    case SensorKind::Stereo: return {44, 160, 44};
+    case SensorKind::MirrorLaser: return {148, 103, 189};
+    case SensorKind::Unknown: break;
+  }
+  return {140, 140, 140};
+}
+
+Rgb8 heightRamp(float t) {
+  // Viridis, sampled at 9 stops and interpolated linearly.
+  static constexpr std::array<Rgb8, 9> stops{{{68, 1, 84}, {71, 44, 122}, {59, 81, 139}, {44, 113, 142},
+                                              {33, 144, 141}, {39, 173, 129}, {92, 200, 99}, {170, 220, 50},
+                                              {253, 231, 37}}};
+  if (!(t > 0)) t = 0;  // also NaN
+  if (t > 1) t = 1;
+  const float x = t * float(stops.size() - 1);
+  const std::size_t k = std::min<std::size_t>(std::size_t(x), stops.size() - 2);
+  const float f = x - float(k);
+  auto mix = [f](std::uint8_t a, std::uint8_t b) { return std::uint8_t(std::lround(a + (b - a) * f)); };
+  return {mix(stops[k].r, stops[k + 1].r), mix(stops[k].g, stops[k + 1].g), mix(stops[k].b, stops[k + 1].b)};
+}
+}  // namespace palette
+
+Colouring colourByRobot(const Session& s) {
+  Colouring c;
+  c.legend.title = "Robot";
+  const auto robots = frameRobots(s);
+  std::vector<Rgb8> table(robots.size());
+  for (std::size_t f = 0; f < robots.size(); ++f) table[f] = robotColour(s, robots[f]);
+  const std::uint32_t* frame = s.cloud().frame.data();
+  paintByTable(s.pointCount(), table, [frame](std::size_t i) { return frame[i]; }, c.rgb);
+  std::vector<std::size_t> counts(s.robots.size(), 0);
+  for (const Frame& f : s.frames())
+    if (f.meta.robot >= 0 && std::size_t(f.meta.robot) < counts.size()) counts[std::size_t(f.meta.robot)] += f.count;
+  for (std::size_t r = 0; r < counts.size(); ++r) addEntry(c.legend, robotColour(s, int(r)), robotName(s, int(r)), counts[r]);
+  return c;
+}
+
+Colouring colourBySensor(const Session& s) {
+  Colouring c;
+  c.legend.title = "Sensor";
+  const auto robots = frameRobots(s);
+  auto kindOf = [&](int r) {
+    return r >= 0 && std::size_t(r) < s.robots.size() ? s.robots[std::size_t(r)].sensor : SensorKind::Unknown;
+  };
+  std::vector<Rgb8> table(robots.size());
+  for (std::size_t f = 0; f < robots.size(); ++f) table[f] = palette::sensorColour(kindOf(robots[f]));
+  const std::uint32_t* frame = s.cloud().frame.data();
+  paintByTable(s.pointCount(), table, [frame](std::size_t i) { return frame[i]; }, c.rgb);
+  constexpr std::array<SensorKind, 5> kinds{SensorKind::DownLaser, SensorKind::UpLaser, SensorKind::Stereo,
+                                            SensorKind::MirrorLaser, SensorKind::Unknown};
+  std::array<std::size_t, 5> counts{};
+  for (const Frame& f : s.frames()) counts[std::size_t(kindOf(f.meta.robot))] += f.count;
+  for (SensorKind k : kinds) addEntry(c.legend, palette::sensorColour(k), toString(k), counts[std::size_t(k)]);
+  return c;
+}
+
+Colouring colourByHeight(const Session& s, float zMin, float zMax) {
+  if (!(zMin < zMax)) {
+    if (s.room) {
+      zMin = 0;
+      zMax = s.room->size.z();
+    } else if (!s.cloud().empty()) {
+      const auto b = s.cloud().bounds();
+      zMin = b.min().z();
+      zMax = b.max().z();
+    }
+    if (!(zMin < zMax)) zMax = zMin + 1;
+  }
+  Colouring c;
+  c.legend.title = "Height (m)";
+  constexpr int kBins = 256;
+  std::vector<Rgb8> table(kBins);
+  for (int k = 0; k < kBins; ++k) table[std::size_t(k)] = palette::heightRamp(float(k) / (kBins - 1));
+  const float* xyz = s.cloud().xyz.data();
+  const float scale = float(kBins - 1) / (zMax - zMin);
+  auto bin = [xyz, zMin, scale](std::size_t i) {
+    const float b = (xyz[3 * i + 2] - zMin) * scale + 0.5f;
+    return b > 0 ? (b < kBins - 1 ? std::size_t(b) : std::size_t(kBins - 1)) : std::size_t(0);  // NaN -> 0
+  };
+  paintByTable(s.pointCount(), table, bin, c.rgb);
+  const auto h = histogram(s.pointCount(), bin);
+  // Five legend bands over the ramp.
+  constexpr int kBands = 5;
+  for (int band = 0; band < kBands; ++band) {
+    const int lo = band * kBins / kBands, hi = (band + 1) * kBins / kBands;
+    std::size_t count = 0;
+    for (int k = lo; k < hi; ++k) count += h[std::size_t(k)];
+    const float z0 = zMin + (zMax - zMin) * float(band) / kBands, z1 = zMin + (zMax - zMin) * float(band + 1) / kBands;
+    char label[64];
+    std::snprintf(label, sizeof label, "%.2f - %.2f", z0, z1);
+    addEntry(c.legend, table[std::size_t((lo + hi) / 2)], label, count);
+  }
+  return c;
+}
+
+Colouring colourByRgb(const Session& s) {
+  Colouring c;
+  c.legend.title = "Sensor colour";
+  const auto& src = s.cloud().rgb;
+  const std::size_t n = s.pointCount();
+  if (src.size() == 3 * n) {
+    c.rgb = src;
+  } else {  // no colour stored: the grey the model uses for colourless sensors
+    c.rgb.assign(3 * n, 128);
+  }
+  addEntry(c.legend, Rgb8{128, 128, 128}, "as scanned", n);
+  return c;
+}
+
+Colouring colourByTruthGhosts(const Session& s) {
+  if (!s.hasTruth() || s.truth().size() != s.pointCount())
+    throw std::invalid_argument("colour mode 'truth': the session '" + s.name + "' has no ground-truth labels");
+  return colourByLabels(s, s.truth(), "Ground truth", "unknown");
+}
+
+Colouring colourByHandLabels(const Session& s) {
+  if (s.hasHandLabels() && s.handLabels().size() == s.pointCount())
+    return colourByLabels(s, s.handLabels(), "Hand labels", "unlabelled");
+  LabelLayer none;
+  none.codes.assign(s.pointCount(), label::kUnknown);
+  return colourByLabels(s, none, "Hand labels", "unlabelled");
+}
+
+Colouring colourByFilterOutcome(const Session& s, const Mask& keep, const LabelLayer& truth) {
+  const std::size_t n = s.pointCount();
+  if (keep.size() != n)
+    throw std::invalid_argument("colour mode 'outcome': the mask has " + std::to_string(keep.size()) +
+                                " entries for " + std::to_string(n) + " points");
+  if (truth.size() != n)
+    throw std::invalid_argument("colour mode 'outcome': the truth has " + std::to_string(truth.size()) +
+                                " labels for " + std::to_string(n) + " points");
+  // Key = removed * 3 + class (0 unknown, 1 static, 2 ghost): positive = removed.
+  enum : std::uint8_t { kKeptUnknown, kKeptStatic, kKeptGhost, kRemovedUnknown, kRemovedStatic, kRemovedGhost };
+  std::vector<Rgb8> table{palette::kNoTruth,       palette::kTrueNegative,  palette::kFalseNegative,
+                          palette::kNoTruth,       palette::kFalsePositive, palette::kTruePositive};
+  const std::uint8_t* k = keep.data();
+  const LabelCode* t = truth.codes.data();
+  auto key = [k, t](std::size_t i) {
+    const std::uint8_t cls = label::isGhost(t[i]) ? 2 : (label::isStatic(t[i]) ? 1 : 0);
+    return std::uint8_t((k[i] ? 0 : 3) + cls);
+  };
+  Colouring c;
+  c.legend.title = "Filter outcome";
+  paintByTable(n, table, key, c.rgb);
+  const auto h = histogram(n, key);
+  addEntry(c.legend, palette::kTruePositive, "ghost removed (TP)", h[kRemovedGhost]);
+  addEntry(c.legend, palette::kFalsePositive, "static removed (FP)", h[kRemovedStatic]);
+  addEntry(c.legend, palette::kFalseNegative, "ghost kept (FN)", h[kKeptGhost]);
+  addEntry(c.legend, palette::kTrueNegative, "static kept (TN)", h[kKeptStatic]);
+  addEntry(c.legend, palette::kNoTruth, "no truth", h[kKeptUnknown] + h[kRemovedUnknown]);
+  return c;
+}
+
+Colouring colourBy(const Session& s, ColourMode mode, const ColourOptions& o) {
+  switch (mode) {
+    case ColourMode::Robot: return colourByRobot(s);
+    case ColourMode::Sensor: return colourBySensor(s);
+    case ColourMode::Height: return colourByHeight(s, o.zMin, o.zMax);
+    case ColourMode::Rgb: return colourByRgb(s);
+    case ColourMode::TruthGhosts: return colourByTruthGhosts(s);
+    case ColourMode::HandLabels: return colourByHandLabels(s);
+    case ColourMode::FilterOutcome: {
+      if (!o.keep) throw std::invalid_argument("colour mode 'outcome' needs a filter result (--filter NAME)");
+      if (o.truth) return colourByFilterOutcome(s, *o.keep, *o.truth);
+      if (!s.hasTruth())
+        throw std::invalid_argument("colour mode 'outcome': the session '" + s.name + "' has no ground truth to judge against");
+      return colourByFilterOutcome(s, *o.keep, s.truth());
+    }
+  }
+  throw std::invalid_argument("unknown colour mode");
+}
+
+}  // namespace ghostlab::ui
