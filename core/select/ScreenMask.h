@@ -1,0 +1,55 @@
+#pragma once
+// A shape drawn on screen (rectangle, lasso polygon, brush disc), rasterised once into a
+// mask of the pixels whose centre lies inside it, over the shape's bounding box clipped to
+// the viewport. Looking a projected point's pixel up in the mask is the whole per-point
+// test, whatever the shape. A point is inside a shape when the centre of the pixel it
+// projects into is inside.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/select/Camera.h"
+
+namespace ghostlab::select {
+
+using ScreenPolygon = std::vector<Eigen::Vector2f>;
+
+/// Even-odd (crossing-number) test of a point against a closed polygon, in pixels.
+/// Exact for the float inputs; the rasteriser below uses the same arithmetic.
+bool polygonContains(const ScreenPolygon& polygon, const Eigen::Vector2f& p);
+
+class ScreenMask {
+ public:
+  ScreenMask() = default;
+  /// Axis-aligned rectangle with corners a and b (any two opposite corners), edges included.
+  static ScreenMask rectangle(const Eigen::Vector2f& a, const Eigen::Vector2f& b, Viewport viewport);
+  /// Closed polygon (the last vertex joins the first), even-odd rule. Fewer than 3
+  /// vertices give an empty mask.
+  static ScreenMask polygon(const ScreenPolygon& vertices, Viewport viewport);
+  /// Disc of the given radius about centre, boundary included.
+  static ScreenMask disc(const Eigen::Vector2f& centre, float radius, Viewport viewport);
+
+  bool empty() const { return width_ <= 0 || height_ <= 0; }
+  int x0() const { return x0_; }
+  int y0() const { return y0_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  /// Pixel (px, py) in viewport pixels is inside.
+  bool contains(int px, int py) const {
+    const int x = px - x0_, y = py - y0_;
+    return x >= 0 && y >= 0 && x < width_ && y < height_ && bits_[std::size_t(y) * std::size_t(width_) + std::size_t(x)];
+  }
+  /// Row-major bytes of the bounding box (1 = inside).
+  const std::uint8_t* data() const { return bits_.data(); }
+  /// Number of pixels inside.
+  std::size_t area() const;
+
+ private:
+  void allocate(int x0, int y0, int x1, int y1);  // inclusive pixel range, may be empty
+  int x0_ = 0, y0_ = 0, width_ = 0, height_ = 0;
+  std::vector<std::uint8_t> bits_;
+};
+
+}  // namespace ghostlab::select
