@@ -1,0 +1,44 @@
+#pragma once
+// Typed access to the members of a parsed JSON document (a manifest) that names the file
+// and the key path in every error: "<file>: key 'frames[3].stamp' is missing".
+#include <cstdint>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace ghostlab::io {
+
+class JsonReader {
+ public:
+  using json = nlohmann::json;
+  explicit JsonReader(std::filesystem::path file) : file_(std::move(file)) {}
+
+  /// Parses the file; throws "<file>: not valid JSON: ..." or "<file>: no such file".
+  json parseFile() const;
+
+  [[noreturn]] void fail(const std::string& keyPath, const std::string& problem) const;
+  static std::string join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+  static std::string index(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
+
+  bool has(const json& obj, const char* key) const { return obj.is_object() && obj.contains(key) && !obj[key].is_null(); }
+  const json& member(const json& obj, const std::string& path, const char* key) const;
+  const json& object(const json& obj, const std::string& path, const char* key) const;
+  /// An array member; `size` > 0 requires exactly that many elements.
+  const json& array(const json& obj, const std::string& path, const char* key, std::size_t size = 0) const;
+  double number(const json& obj, const std::string& path, const char* key) const;
+  std::int64_t integer(const json& obj, const std::string& path, const char* key, std::int64_t min,
+                       std::int64_t max) const;
+  std::string string(const json& obj, const std::string& path, const char* key) const;
+  /// An array of exactly `size` numbers.
+  std::vector<double> numbers(const json& obj, const std::string& path, const char* key, std::size_t size) const;
+
+  const std::filesystem::path& file() const { return file_; }
+
+ private:
+  std::filesystem::path file_;
+};
+
+}  // namespace ghostlab::io

@@ -1,0 +1,241 @@
+#include "io/PcdHeader.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace ghostlab::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr std::size_t kMaxHeaderBytes = 1 << 20;
+
+std::vector<std::string> splitWords(const std::string& line) {
+  std::vector<std::string> w;
+  std::istringstream s(line);
+  std::string t;
+  while (s >> t) w.push_back(t);
+  return w;
+}
+
+bool parseUnsigned(const std::string& s, std::size_t& out) {
+  const char* end = s.data() + s.size();
+  auto r = std::from_chars(s.data(), end, out);
+  return r.ec == std::errc() && r.ptr == end;
+}
+
+bool parseDouble(const std::string& s, double& out) {
+  const char* end = s.data() + s.size();
+  auto r = std::from_chars(s.data(), end, out);
+  return r.ec == std::errc() && r.ptr == end;
+}
+
+FieldType fieldType(char type, std::size_t size, bool& ok) {
+  ok = true;
+  if (type == 'F') {
+    if (size == 4) return FieldType::Float32;
+    if (size == 8) return FieldType::Float64;
+  } else if (type == 'I' || type == 'U') {
+    const bool u = type == 'U';
+    if (size == 1) return u ? FieldType::UInt8 : FieldType::Int8;
+    if (size == 2) return u ? FieldType::UInt16 : FieldType::Int16;
+    if (size == 4) return u ? FieldType::UInt32 : FieldType::Int32;
+  }
+  ok = false;
+  return FieldType::Float32;
+}
+
+char typeLetter(FieldType t) {
+  switch (t) {
+    case FieldType::Float32: case FieldType::Float64: return 'F';
+    case FieldType::Int8: case FieldType::Int16: case FieldType::Int32: return 'I';
+    default: return 'U';
+  }
+}
+
+}  // namespace
+
+PcdHeader readPcdHeader(const fs::path& file) {
+  const std::string name = file.string();
+  auto fail = [&](const std::string& what) -> std::runtime_error {
+    return std::runtime_error(name + ": " + what);
+  };
+  std::error_code ec;
+  if (!fs::exists(file, ec)) throw fail("no such file");
+  if (!fs::is_regular_file(file, ec)) throw fail("is not a regular file");
+  const std::size_t fileSize = fs::file_size(file, ec);
+  if (ec) throw fail("cannot read its size: " + ec.message());
+  if (fileSize == 0) throw fail("is empty (not a PCD file)");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw fail("cannot open for reading");
+
+  PcdHeader h;
+  std::vector<std::string> names, sizes, types, counts;
+  bool haveWidth = false, haveHeight = false, havePoints = false, haveData = false, haveVersion = false;
+  std::size_t offset = 0;
+  int lineNo = 0;
+  std::string line;
+  while (!haveData && std::getline(in, line)) {
+    ++lineNo;
+    offset += line.size() + 1;
+    if (offset > kMaxHeaderBytes) throw fail("no DATA line in the first 1 MB (not a PCD file?)");
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const auto hash = line.find('#');
+    const std::string content = hash == std::string::npos ? line : line.substr(0, hash);
+    std::vector<std::string> w = splitWords(content);
+    if (w.empty()) continue;
+    const std::string key = w[0];
+    w.erase(w.begin());
+    const std::string where = "header line " + std::to_string(lineNo) + " (" + key + ")";
+    if (key == "VERSION") {
+      haveVersion = true;
+    } else if (key == "FIELDS" || key == "COLUMNS") {
+      names = w;
+    } else if (key == "SIZE") {
+      sizes = w;
+    } else if (key == "TYPE") {
+      types = w;
+    } else if (key == "COUNT") {
+      counts = w;
+    } else if (key == "WIDTH" || key == "HEIGHT" || key == "POINTS") {
+      std::size_t v = 0;
+      if (w.size() != 1 || !parseUnsigned(w[0], v)) throw fail(where + ": expected one whole number");
+      if (key == "WIDTH") {
+        if (v > 0xFFFFFFFFu) throw fail(where + ": too large");
+        h.width = std::uint32_t(v), haveWidth = true;
+      } else if (key == "HEIGHT") {
+        if (v > 0xFFFFFFFFu) throw fail(where + ": too large");
+        h.height = std::uint32_t(v), haveHeight = true;
+      } else {
+        h.points = v, havePoints = true;
+      }
+    } else if (key == "VIEWPOINT") {
+      double v[7];
+      if (w.size() != 7) throw fail(where + ": expected 7 numbers (tx ty tz qw qx qy qz)");
+      for (int i = 0; i < 7; ++i)
+        if (!parseDouble(w[std::size_t(i)], v[i]) || !std::isfinite(v[i])) throw fail(where + ": '" + w[std::size_t(i)] + "' is not a number");
+      Eigen::Quaterniond q(v[3], v[4], v[5], v[6]);
+      if (q.norm() < 1e-12) throw fail(where + ": the orientation quaternion is zero");
+      h.viewpoint = Eigen::Isometry3d::Identity();
+      h.viewpoint.linear() = q.normalized().toRotationMatrix();
+      h.viewpoint.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
+    } else if (key == "DATA") {
+      if (w.size() != 1) throw fail(where + ": expected ascii, binary or binary_compressed");
+      if (w[0] == "ascii") h.encoding = PcdEncoding::Ascii;
+      else if (w[0] == "binary") h.encoding = PcdEncoding::Binary;
+      else if (w[0] == "binary_compressed") h.encoding = PcdEncoding::BinaryCompressed;
+      else throw fail(where + ": unknown encoding '" + w[0] + "'");
+      haveData = true;
+    } else {
+      throw fail(lineNo == 1 ? "does not start with a PCD header (found '" + key.substr(0, 32) + "')"
+                             : where + ": unknown header keyword");
+    }
+  }
+  if (!haveData) throw fail(haveVersion || !names.empty() ? "header ends without a DATA line (truncated?)"
+                                                          : "is not a PCD file (no header)");
+  if (names.empty()) throw fail("header has no FIELDS");
+  if (sizes.size() != names.size())
+    throw fail("header lists " + std::to_string(names.size()) + " FIELDS but " + std::to_string(sizes.size()) + " SIZE values");
+  if (types.size() != names.size())
+    throw fail("header lists " + std::to_string(names.size()) + " FIELDS but " + std::to_string(types.size()) + " TYPE values");
+  if (!counts.empty() && counts.size() != names.size())
+    throw fail("header lists " + std::to_string(names.size()) + " FIELDS but " + std::to_string(counts.size()) + " COUNT values");
+  if (!haveWidth) throw fail("header has no WIDTH");
+  if (!havePoints) {
+    if (!haveHeight) h.height = 1;
+    h.points = std::size_t(h.width) * h.height;
+  }
+  if (!haveHeight) h.height = h.width > 0 ? std::uint32_t(h.points / h.width) : 1;
+  if (std::size_t(h.width) * h.height != h.points)
+    throw fail("header says WIDTH " + std::to_string(h.width) + " x HEIGHT " + std::to_string(h.height) +
+               " but POINTS " + std::to_string(h.points));
+
+  std::uint32_t step = 0;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    std::size_t size = 0, count = 1;
+    if (!parseUnsigned(sizes[i], size)) throw fail("SIZE of field '" + names[i] + "' is '" + sizes[i] + "', not a number");
+    if (!counts.empty() && (!parseUnsigned(counts[i], count) || count == 0))
+      throw fail("COUNT of field '" + names[i] + "' is '" + counts[i] + "', not a positive number");
+    if (types[i].size() != 1) throw fail("TYPE of field '" + names[i] + "' is '" + types[i] + "' (expected F, I or U)");
+    bool ok = false;
+    const FieldType t = fieldType(types[i][0], size, ok);
+    if (!ok) throw fail("field '" + names[i] + "' has unsupported TYPE " + types[i] + " SIZE " + sizes[i]);
+    h.fields.push_back({names[i], step, t, std::uint32_t(count)});
+    step += std::uint32_t(size * count);
+  }
+  h.pointStep = step;
+  h.dataOffset = offset;
+
+  const std::size_t body = fileSize >= offset ? fileSize - offset : 0;
+  const std::size_t need = h.points * h.pointStep;
+  if (h.encoding == PcdEncoding::Binary) {
+    if (body < need)
+      throw fail("truncated: the header promises " + std::to_string(h.points) + " points (" + std::to_string(need) +
+                 " bytes) but the file holds " + std::to_string(body) + " bytes of data");
+  } else if (h.encoding == PcdEncoding::BinaryCompressed) {
+    if (h.points > 0) {
+      unsigned char sz[8];
+      if (body < 8 || !in.read(reinterpret_cast<char*>(sz), 8)) throw fail("truncated: binary_compressed data has no size words");
+      auto u32 = [](const unsigned char* b) {
+        return std::uint32_t(b[0]) | std::uint32_t(b[1]) << 8 | std::uint32_t(b[2]) << 16 | std::uint32_t(b[3]) << 24;
+      };
+      const std::size_t compressed = u32(sz), uncompressed = u32(sz + 4);
+      if (uncompressed != need)
+        throw fail("binary_compressed data unpacks to " + std::to_string(uncompressed) + " bytes but the header needs " +
+                   std::to_string(need));
+      if (body - 8 < compressed)
+        throw fail("truncated: binary_compressed block of " + std::to_string(compressed) + " bytes but the file holds " +
+                   std::to_string(body - 8));
+    }
+  } else {
+    const std::size_t valuesPerLine = [&] {
+      std::size_t n = 0;
+      for (const PointField& f : h.fields) n += f.count;
+      return n;
+    }();
+    std::size_t lines = 0;
+    while (lines < h.points && std::getline(in, line)) {
+      const auto w = splitWords(line);
+      if (w.empty()) continue;
+      if (w.size() != valuesPerLine)
+        throw fail("ascii data line " + std::to_string(lines + 1) + " has " + std::to_string(w.size()) + " values, expected " +
+                   std::to_string(valuesPerLine));
+      ++lines;
+    }
+    if (lines < h.points)
+      throw fail("truncated: the header promises " + std::to_string(h.points) + " points but the file has " +
+                 std::to_string(lines) + " data lines");
+  }
+  return h;
+}
+
+std::string formatPcdHeader(const PointTable& t, PcdEncoding encoding) {
+  std::string s = "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS";
+  for (const PointField& f : t.fields) (s += ' ') += f.name;
+  s += "\nSIZE";
+  for (const PointField& f : t.fields) (s += ' ') += std::to_string(sizeOf(f.type));
+  s += "\nTYPE";
+  for (const PointField& f : t.fields) s += std::string(" ") + typeLetter(f.type);
+  s += "\nCOUNT";
+  for (const PointField& f : t.fields) (s += ' ') += std::to_string(f.count);
+  s += "\nWIDTH " + std::to_string(t.width) + "\nHEIGHT " + std::to_string(t.height) + "\nVIEWPOINT";
+  const Eigen::Vector3d p = t.viewpoint.translation();
+  const Eigen::Quaterniond q(t.viewpoint.linear());
+  for (double v : {p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()}) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, " %.17g", v);
+    s += buf;
+  }
+  s += "\nPOINTS " + std::to_string(t.size()) + "\nDATA ";
+  s += encoding == PcdEncoding::Ascii ? "ascii" : encoding == PcdEncoding::Binary ? "binary" : "binary_compressed";
+  s += "\n";
+  return s;
+}
+
+}  // namespace ghostlab::io
