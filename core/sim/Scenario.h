@@ -89,6 +89,7 @@ struct SensorSpec {
   SensorKind kind = SensorKind::DownLaser;
   Eigen::Vector3d position{0.2, 0.0, 0.4};  // sensor origin in the body frame (m)
   double pitchDeg = -12.0;  // positive tilts the sensor's x axis up
+  double yawDeg = 0.0;      // positive turns the sensor's x axis to the robot's left
   LaserSpec laser;
   StereoSpec stereo;
   MirrorSpec mirror;
@@ -106,6 +107,12 @@ struct RobotSpec {
   /// Waypoint track: this robot's waypoints (x, y) in the room.
   std::vector<Eigen::Vector2d> waypoints;
 };
+
+/// Robot `index` of a team with the standard palette (red, blue, green, yellow, ...), a
+/// Pioneer 3-AT body, and the sensor `kind` mounted as GhostLab's scenarios mount it:
+/// lasers at the front, 0.45 m up, down-laser pitched -12 deg, up-laser +20 deg; stereo
+/// 0.5 m up, pitched -8 deg; the mirror scanner 0.3 m up, level.
+RobotSpec teamRobot(int index, SensorKind kind);
 
 enum class TrackKind : std::uint8_t {
   Oval,       // ellipse about `centre` with semi-axes `radii`, counter-clockwise
