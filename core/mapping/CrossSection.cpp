@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/mapping/OccupancyList.h"
+
 namespace ghostlab {
 
 CrossSectionGrid::CrossSectionGrid(int originX, int originY, int width, int height, double resolution)
@@ -62,6 +64,29 @@ std::vector<Eigen::Vector2i> crossSectionCells(const float* xyz, std::size_t cou
   };
   std::sort(out.begin(), out.end(), less);
   out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+namespace {
+void sortUnique(std::vector<Eigen::Vector2i>& cells) {
+  auto less = [](const Eigen::Vector2i& a, const Eigen::Vector2i& b) {
+    return a.y() < b.y() || (a.y() == b.y() && a.x() < b.x());
+  };
+  std::sort(cells.begin(), cells.end(), less);
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+}
+}  // namespace
+
+std::vector<Eigen::Vector2i> crossSectionCells(const OccupancyList& list, const HeightBand& band) {
+  std::vector<Eigen::Vector2i> out;
+  const double r = list.resolution();
+  const float above = list.update().occupiedAbove;
+  for (const auto& [key, logOdds] : list.cells()) {
+    if (!(logOdds > above)) continue;
+    if (!band.contains((key.z + 0.5) * r)) continue;
+    out.emplace_back(key.x, key.y);
+  }
+  sortUnique(out);
   return out;
 }
 

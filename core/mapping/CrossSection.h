@@ -64,6 +64,12 @@ inline int cellIndex(double v, double r) { return int(std::floor(v / r)); }
 std::vector<Eigen::Vector2i> crossSectionCells(const float* xyz, std::size_t count,
                                                const Eigen::Isometry3d& toWorld,
                                                const HeightBand& band, double resolution);
+class OccupancyList;
+/// The cross-section of a 3-D occupancy list (seed 2: iterate the occupied voxels, insert
+/// the 2-D cell of each whose centre height lies in the band): distinct cells, sorted,
+/// at the list's resolution.
+std::vector<Eigen::Vector2i> crossSectionCells(const OccupancyList& list, const HeightBand& band);
+
 /// Centres of global cells.
 std::vector<Eigen::Vector2d> cellCentres(const std::vector<Eigen::Vector2i>& cells, double resolution);
 

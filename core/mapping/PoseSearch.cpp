@@ -113,6 +113,21 @@ int scorePose(const CrossSectionGrid& map, const std::vector<Eigen::Vector2d>& s
   return score;
 }
 
+int scoreAtPose(const CrossSectionGrid& map, const std::vector<Eigen::Vector2d>& scan, const Pose2& pose) {
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  std::vector<Eigen::Vector2i> cells;
+  cells.reserve(scan.size());
+  for (const Eigen::Vector2d& p : scan) {
+    const Eigen::Vector2i cell = rotatedCell(map, p, c, s, pose.x, pose.y);
+    if (map.occupied(cell.x(), cell.y())) cells.push_back(cell);
+  }
+  auto less = [](const Eigen::Vector2i& a, const Eigen::Vector2i& b) {
+    return a.y() < b.y() || (a.y() == b.y() && a.x() < b.x());
+  };
+  std::sort(cells.begin(), cells.end(), less);
+  return int(std::unique(cells.begin(), cells.end()) - cells.begin());
+}
+
 SearchResult searchDistribution(const CrossSectionGrid& map, const std::vector<Eigen::Vector2d>& scan,
                                 const SearchWindow& w, bool keepVolume) {
   SearchResult r = emptyResult(w, keepVolume);

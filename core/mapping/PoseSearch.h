@@ -94,6 +94,10 @@ SearchResult searchDistribution(const CrossSectionGrid& map, const std::vector<E
 int scorePose(const CrossSectionGrid& map, const std::vector<Eigen::Vector2d>& scan,
               const SearchWindow& window, int k, int di, int dj);
 
+/// Match metric at any pose (off the grid too): distinct occupied map cells under the scan
+/// points moved by `pose`.
+int scoreAtPose(const CrossSectionGrid& map, const std::vector<Eigen::Vector2d>& scan, const Pose2& pose);
+
 /// Whether a is preferred to b (higher score, then the smaller tie-break key).
 bool preferred(const SearchWindow& w, const PoseScore& a, const PoseScore& b);
 

@@ -1,0 +1,329 @@
+#include "core/mapping/CooperativeLocalizer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include "core/mapping/FastPoseSearch.h"
+#include "core/mapping/PoseLocus.h"
+#include "core/mapping/PoseSearch.h"
+#include "core/model/Session.h"
+
+namespace ghostlab {
+
+const char* toString(LocalizationMode m) { return m == LocalizationMode::Single ? "single" : "cooperative"; }
+
+bool parseLocalizationMode(const std::string& s, LocalizationMode& out) {
+  if (s == "single") out = LocalizationMode::Single;
+  else if (s == "cooperative") out = LocalizationMode::Cooperative;
+  else return false;
+  return true;
+}
+
+const char* toString(PoseFix f) {
+  switch (f) {
+    case PoseFix::Anchor: return "anchor";
+    case PoseFix::Search: return "search";
+    case PoseFix::Odometry: return "odometry";
+    case PoseFix::SeenBy: return "seen_by";
+    case PoseFix::Seeing: return "seeing";
+    case PoseFix::Mutual: return "mutual";
+  }
+  return "?";
+}
+
+namespace {
+
+/// x-y (body frame) of the frame's returns whose height lies in the band.
+std::vector<Eigen::Vector2d> sectionPoints(const Session& s, std::size_t frame, const HeightBand& band) {
+  const Frame& f = s.frames()[frame];
+  const Eigen::Isometry3d& mount = s.robotOfFrame(frame).mount;
+  std::vector<Eigen::Vector2d> out;
+  for (std::size_t i = 0; i < f.count; ++i) {
+    const Eigen::Vector3d q = mount * Eigen::Vector3d(f.localXyz[3 * i], f.localXyz[3 * i + 1], f.localXyz[3 * i + 2]);
+    if (band.contains(q.z())) out.emplace_back(q.x(), q.y());
+  }
+  return out;
+}
+
+void insertFrame(OccupancyList& list, const Session& s, std::size_t frame, const Eigen::Isometry3d& sensorPose) {
+  const Frame& f = s.frames()[frame];
+  const Eigen::Isometry3f sensor = sensorPose.cast<float>();
+  std::vector<float> world(f.localXyz.size());
+  for (std::size_t i = 0; i < f.count; ++i) {
+    const Eigen::Vector3f w = sensor * Eigen::Map<const Eigen::Vector3f>(f.localXyz.data() + 3 * i);
+    world[3 * i] = w.x();
+    world[3 * i + 1] = w.y();
+    world[3 * i + 2] = w.z();
+  }
+  list.insertScan(sensor.translation(), world.data(), f.count);
+}
+
+struct Placement {
+  Pose2 pose;
+  PoseFix fix;
+  int score;
+  int partner = -1;
+};
+
+class Localizer {
+ public:
+  explicit Localizer(const LocalizationParams& p) : p_(p) {}
+
+  /// Exhaustive search about the prediction; the prediction when the match is weak.
+  Placement search(const CrossSectionGrid& grid, const std::vector<Eigen::Vector2d>& scan, const Pose2& pred) const {
+    if (grid.width() == 0 || scan.empty()) return {pred, PoseFix::Odometry, 0};
+    const SearchWindow w = SearchWindow::around(pred, p_.searchHalfMetres, p_.searchHalfAngle, p_.resolution, p_.angleStep);
+    const SearchResult r = searchFast(grid, scan, w);
+    if (r.best.score < p_.minScore) return {pred, PoseFix::Odometry, r.best.score};
+    return {r.best.pose, PoseFix::Search, r.best.score};
+  }
+
+  /// Best-scoring pose of the locus within the search window about the prediction.
+  std::optional<Placement> alongLocus(const CrossSectionGrid& grid, const std::vector<Eigen::Vector2d>& scan,
+                                      const Pose2& pred, const PoseLocus& locus, PoseFix fix, int partner) const {
+    std::optional<Placement> best;
+    double bestDist = 0;
+    for (const Pose2& q : locus.sample(p_.angleStep)) {
+      if (std::abs(Pose2::wrapAngle(q.theta - pred.theta)) > p_.searchHalfAngle + 1e-9) continue;
+      if (q.distanceTo(pred) > 2 * p_.searchHalfMetres) continue;
+      const int score = grid.width() ? scoreAtPose(grid, scan, q) : 0;
+      const double d = q.distanceTo(pred);
+      if (!best || score > best->score || (score == best->score && d < bestDist)) {
+        best = Placement{q, fix, score, partner};
+        bestDist = d;
+      }
+    }
+    // A fixed relative pose needs no map support; a swept locus does.
+    if (best && fix != PoseFix::Mutual && best->score < p_.minScore) return std::nullopt;
+    return best;
+  }
+
+ private:
+  const LocalizationParams& p_;
+};
+
+}  // namespace
+
+LocalizationReport localize(const Session& s, const LocalizationParams& p, Progress* progress) {
+  const std::size_t nRobots = s.robots.size();
+  if (p.observer < 0 || std::size_t(p.observer) >= std::max<std::size_t>(nRobots, 1))
+    throw std::invalid_argument("observer robot " + std::to_string(p.observer) + " is not in the session (" +
+                                std::to_string(nRobots) + " robots)");
+  if (!(p.resolution > 0)) throw std::invalid_argument("localization resolution must be > 0");
+
+  LocalizationReport rep;
+  rep.mode = p.mode;
+  const auto& frames = s.frames();
+  rep.scans.resize(frames.size());
+
+  // Frames by time, then robot; instants group the frames taken together.
+  std::vector<std::size_t> order(frames.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    const auto& ma = frames[a].meta;
+    const auto& mb = frames[b].meta;
+    return ma.stamp < mb.stamp || (ma.stamp == mb.stamp && ma.robot < mb.robot);
+  });
+  std::vector<std::vector<std::size_t>> instants;
+  for (std::size_t fi : order) {
+    if (instants.empty() || frames[fi].meta.stamp - frames[instants.back().front()].meta.stamp > 0.5)
+      instants.emplace_back();
+    instants.back().push_back(fi);
+  }
+
+  const bool coop = p.mode == LocalizationMode::Cooperative;
+  std::vector<OccupancyList> maps(coop ? 1 : std::max<std::size_t>(nRobots, 1), OccupancyList(p.resolution, p.occupancy));
+  std::vector<std::optional<Pose2>> last(nRobots), lastOdom(nRobots), dead(nRobots);
+  Localizer loc(p);
+
+  for (std::size_t ii = 0; ii < instants.size(); ++ii) {
+    const auto& group = instants[ii];
+    // Predictions (or anchors) of every robot scanning now.
+    std::vector<std::optional<Pose2>> pred(nRobots), placedPose(nRobots);
+    std::vector<std::size_t> frameOf(nRobots, frames.size());
+    for (std::size_t fi : group) {
+      const FrameMeta& m = frames[fi].meta;
+      const std::size_t r = std::size_t(m.robot);
+      frameOf[r] = fi;
+      ScanLocalization& sc = rep.scans[fi];
+      sc.frame = fi;
+      sc.robot = m.robot;
+      sc.stamp = m.stamp;
+      sc.truth = m.truth;
+      if (!last[r]) {
+        const Pose2 anchor = m.truth ? *m.truth : m.estimate;
+        sc.pose = sc.odometry = anchor;
+        sc.fix = PoseFix::Anchor;
+        placedPose[r] = anchor;
+        pred[r] = anchor;
+        dead[r] = anchor;
+      } else {
+        const Pose2 step = lastOdom[r]->between(m.odometry);
+        pred[r] = last[r]->compose(step);
+        dead[r] = dead[r]->compose(step);
+        sc.odometry = *dead[r];
+      }
+    }
+    auto place = [&](std::size_t r, const Placement& pl) {
+      ScanLocalization& sc = rep.scans[frameOf[r]];
+      sc.pose = pl.pose;
+      sc.fix = pl.fix;
+      sc.score = pl.score;
+      sc.partner = pl.partner;
+      placedPose[r] = pl.pose;
+    };
+
+    if (!coop) {
+      for (std::size_t fi : group) {
+        const std::size_t r = std::size_t(frames[fi].meta.robot);
+        if (placedPose[r]) continue;
+        const CrossSectionGrid grid = CrossSectionGrid::fromCells(crossSectionCells(maps[r], p.band), p.resolution);
+        place(r, loc.search(grid, sectionPoints(s, fi, p.band), *pred[r]));
+      }
+    } else {
+      const CrossSectionGrid grid = CrossSectionGrid::fromCells(crossSectionCells(maps[0], p.band), p.resolution);
+      // Sightings of this instant, named by the predicted poses.
+      std::vector<Pose2> believed(nRobots);
+      for (std::size_t r = 0; r < nRobots; ++r) believed[r] = pred[r] ? *pred[r] : (last[r] ? *last[r] : Pose2{});
+      std::vector<Sighting> sightings;
+      for (std::size_t fi : group) {
+        auto found = detectBeacons(s, fi, p.beacons);
+        const int r = frames[fi].meta.robot;
+        associateTargets(found, believed[std::size_t(r)], believed, p.associationGate);
+        for (const Sighting& x : found) {
+          ++rep.sightings;
+          if (x.target >= 0 && frameOf[std::size_t(x.target)] < frames.size()) {
+            ++rep.associated;
+            sightings.push_back(x);
+          }
+        }
+      }
+      const auto mutual = findMutualDetections(sightings, p.mutual);
+      rep.mutualDetections += mutual.size();
+      std::vector<std::vector<Eigen::Vector2d>> scan(nRobots);
+      for (std::size_t fi : group) scan[std::size_t(frames[fi].meta.robot)] = sectionPoints(s, fi, p.band);
+
+      const std::size_t obs = std::size_t(p.observer);
+      if (frameOf[obs] < frames.size() && !placedPose[obs]) place(obs, loc.search(grid, scan[obs], *pred[obs]));
+
+      // Place the others by their strongest sighting of a robot already placed.
+      for (;;) {
+        int bestRobot = -1, bestRank = 0;
+        for (std::size_t fi : group) {
+          const std::size_t r = std::size_t(frames[fi].meta.robot);
+          if (placedPose[r]) continue;
+          int rank = 0;
+          for (const auto& m : mutual) {
+            const Sighting &a = sightings[m.first], &b = sightings[m.second];
+            if ((a.target == int(r) && placedPose[std::size_t(a.observer)]) ||
+                (b.target == int(r) && placedPose[std::size_t(b.observer)]))
+              rank = 3;
+          }
+          for (const Sighting& x : sightings) {
+            if (x.target == int(r) && placedPose[std::size_t(x.observer)]) rank = std::max(rank, 2);
+            if (x.observer == int(r) && placedPose[std::size_t(x.target)]) rank = std::max(rank, 1);
+          }
+          if (rank > bestRank) {
+            bestRank = rank;
+            bestRobot = int(r);
+          }
+        }
+        if (bestRobot < 0) break;
+        const std::size_t r = std::size_t(bestRobot);
+        std::optional<Placement> got;
+        // Try the constraints strongest first; the first one with support places r.
+        for (const auto& m : mutual) {
+          if (got) break;
+          const Sighting &a = sightings[m.first], &b = sightings[m.second];
+          const Sighting* sSeesR = a.target == int(r) ? &a : (b.target == int(r) ? &b : nullptr);
+          if (!sSeesR || !placedPose[std::size_t(sSeesR->observer)]) continue;
+          const Sighting* rSeesS = sSeesR == &a ? &b : &a;
+          got = loc.alongLocus(grid, scan[r], *pred[r],
+                               locusFromMutual(*placedPose[std::size_t(sSeesR->observer)], *sSeesR, *rSeesS),
+                               PoseFix::Mutual, sSeesR->observer);
+        }
+        for (const Sighting& x : sightings) {
+          if (got) break;
+          if (x.target == int(r) && placedPose[std::size_t(x.observer)])
+            got = loc.alongLocus(grid, scan[r], *pred[r], locusFromSeenBy(*placedPose[std::size_t(x.observer)], x),
+                                 PoseFix::SeenBy, x.observer);
+        }
+        for (const Sighting& x : sightings) {
+          if (got) break;
+          if (x.observer == int(r) && placedPose[std::size_t(x.target)])
+            got = loc.alongLocus(grid, scan[r], *pred[r], locusFromSeeing(*placedPose[std::size_t(x.target)], x),
+                                 PoseFix::Seeing, x.target);
+        }
+        place(r, got ? *got : loc.search(grid, scan[r], *pred[r]));
+      }
+      for (std::size_t fi : group) {
+        const std::size_t r = std::size_t(frames[fi].meta.robot);
+        if (!placedPose[r]) place(r, loc.search(grid, scan[r], *pred[r]));
+      }
+    }
+
+    // The instant's scans join the map(s) at their new poses.
+    for (std::size_t fi : group) {
+      const FrameMeta& m = frames[fi].meta;
+      const std::size_t r = std::size_t(m.robot);
+      insertFrame(maps[coop ? 0 : r], s, fi, placedPose[r]->toIsometry() * s.robots[r].mount);
+      last[r] = placedPose[r];
+      lastOdom[r] = m.odometry;
+    }
+    reportProgress(progress, double(ii + 1) / double(instants.size()));
+  }
+
+  // Errors against the truth.
+  std::vector<double> errs;
+  double headSum = 0, odoSum = 0;
+  for (ScanLocalization& sc : rep.scans) {
+    if (!sc.truth) continue;
+    rep.hasTruth = true;
+    sc.positionError = sc.pose.distanceTo(*sc.truth);
+    sc.headingError = std::abs(Pose2::wrapAngle(sc.pose.theta - sc.truth->theta));
+    sc.odometryPositionError = sc.odometry.distanceTo(*sc.truth);
+    if (sc.fix == PoseFix::Anchor) continue;
+    errs.push_back(sc.positionError);
+    headSum += sc.headingError;
+    odoSum += sc.odometryPositionError;
+  }
+  rep.evaluated = errs.size();
+  rep.histogram.assign(21, 0);
+  if (!errs.empty()) {
+    rep.meanPositionError = std::accumulate(errs.begin(), errs.end(), 0.0) / double(errs.size());
+    rep.meanHeadingError = headSum / double(errs.size());
+    rep.meanOdometryError = odoSum / double(errs.size());
+    rep.maxPositionError = *std::max_element(errs.begin(), errs.end());
+    std::vector<double> sorted = errs;
+    std::sort(sorted.begin(), sorted.end());
+    const std::size_t n = sorted.size();
+    rep.medianPositionError = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+    for (double e : errs)
+      ++rep.histogram[std::min(rep.histogram.size() - 1, std::size_t(e / rep.binWidth))];
+  }
+  return rep;
+}
+
+void applyLocalization(Session& s, const LocalizationReport& rep) {
+  for (const ScanLocalization& sc : rep.scans) {
+    if (sc.frame >= s.frames().size()) continue;
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    cov(0, 0) = cov(1, 1) = 0.05 * 0.05;  // one cell's worth
+    cov(2, 2) = std::pow(0.5 * M_PI / 180.0, 2);
+    s.setFramePose(sc.frame, sc.pose, cov);
+  }
+}
+
+OccupancyList buildOccupancyList(const Session& s, float resolution, const OccupancyUpdate& update, Progress* progress) {
+  OccupancyList list(resolution, update);
+  const std::size_t n = s.frames().size();
+  for (std::size_t fi = 0; fi < n; ++fi) {
+    insertFrame(list, s, fi, s.frames()[fi].meta.sensorPose);
+    reportProgress(progress, double(fi + 1) / double(n));
+  }
+  return list;
+}
+
+}  // namespace ghostlab
