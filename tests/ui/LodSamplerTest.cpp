@@ -1,0 +1,89 @@
+#include <gtest/gtest.h>
+
+#include <numeric>
+#include <set>
+
+#include "ui/lod/LodSampler.h"
+
+using namespace ghostlab::ui;
+
+namespace {
+std::vector<std::uint32_t> iota(std::size_t n, std::uint32_t first = 0) {
+  std::vector<std::uint32_t> v(n);
+  std::iota(v.begin(), v.end(), first);
+  return v;
+}
+}  // namespace
+
+TEST(LodSampler, FitsWhenBudgetCoversAll) {
+  const auto v = iota(1000);
+  EXPECT_EQ(stratifiedSample(v, 1000), v);
+  EXPECT_EQ(stratifiedSample(v, 5000), v);
+  EXPECT_TRUE(stratifiedSample(v, 0).empty());
+}
+
+TEST(LodSampler, OnePointFromEachStratumInOrder) {
+  // 1000 drawn indices (every 3rd point), budget 100: strata of exactly 10.
+  std::vector<std::uint32_t> drawn;
+  for (std::uint32_t i = 0; i < 3000; i += 3) drawn.push_back(i);
+  const auto s = stratifiedSample(drawn, 100);
+  ASSERT_EQ(s.size(), 100u);
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    // The pick of stratum k is one of drawn[10k .. 10k+9].
+    EXPECT_GE(s[k], drawn[10 * k]);
+    EXPECT_LE(s[k], drawn[10 * k + 9]);
+    EXPECT_EQ(s[k] % 3, 0u);  // only drawn points are chosen
+  }
+  EXPECT_TRUE(std::is_sorted(s.begin(), s.end()));
+}
+
+TEST(LodSampler, UnevenStrataStillCoverTheList) {
+  const auto drawn = iota(1001);
+  const auto s = stratifiedSample(drawn, 7);
+  ASSERT_EQ(s.size(), 7u);
+  // Stratum k = [k*1001/7, (k+1)*1001/7) = [143k, 143(k+1)).
+  for (std::size_t k = 0; k < 7; ++k) {
+    EXPECT_GE(s[k], 143 * k);
+    EXPECT_LT(s[k], 143 * (k + 1));
+  }
+}
+
+TEST(LodSampler, DeterministicAndNotARegularStride) {
+  const auto drawn = iota(100000);
+  const auto a = stratifiedSample(drawn, 1000);
+  EXPECT_EQ(a, stratifiedSample(drawn, 1000));
+  // A stride sampler would pick the same offset in every stratum; the hash spreads them.
+  std::set<std::uint32_t> offsets;
+  for (std::size_t k = 0; k < a.size(); ++k) offsets.insert(a[k] - std::uint32_t(100 * k));
+  EXPECT_GT(offsets.size(), 60u);  // 100 possible offsets, 1000 draws: nearly all appear
+}
+
+TEST(FrameCostModel, BudgetFromTheMeasuredModel) {
+  const FrameCostModel m;  // 30 ms + 0.37 us a point
+  // 10 frames/s = 100 ms: (100 - 30) ms / 0.37 us = 189189 points.
+  EXPECT_EQ(m.budget(100.0), 189189u);
+  EXPECT_NEAR(m.predictMs(2300000), 30 + 851, 1e-9);
+  EXPECT_EQ(m.budget(20.0, 5000), 5000u);  // target below the base cost: the floor
+}
+
+TEST(FrameCostModel, ObservationMovesPerPointCost) {
+  FrameCostModel m(30, 0.37);
+  m.observe(30 + 100000 * 0.74e-3, 100000);  // a machine twice as slow per point
+  EXPECT_NEAR(m.usPerPoint(), 0.7 * 0.37 + 0.3 * 0.74, 1e-12);
+  const double before = m.usPerPoint();
+  m.observe(500, 1000);  // too few points to say anything
+  EXPECT_EQ(m.usPerPoint(), before);
+}
+
+TEST(LodSwitch, CoarseWhileMovingFullAtRest) {
+  LodSwitch s(2);
+  EXPECT_FALSE(s.coarse());  // at rest at start
+  s.frame(true);
+  EXPECT_TRUE(s.coarse());
+  s.frame(false);
+  EXPECT_TRUE(s.coarse());  // one still frame is not yet rest
+  s.frame(false);
+  EXPECT_FALSE(s.coarse());
+  s.frame(true);
+  EXPECT_TRUE(s.coarse());
+}

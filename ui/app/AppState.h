@@ -1,0 +1,75 @@
+#pragma once
+// What the user has set up in the window, as plain data: which panels are open, the colour
+// mode, point size, what is shown, the time on the timeline, the camera, the selection.
+// The window edits it; `ghostlab render --ui --ui-state FILE` and recordings start from it
+// (JSON via toJson/fromJson), so a UI render is reproducible from a file.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "core/model/Robot.h"
+#include "ui/scene/CameraPose.h"
+
+namespace ghostlab::ui {
+
+enum class RightTab : std::uint8_t { Filters, Metrics, Spotlights, ColourBlocks, Map };
+const char* toString(RightTab t);
+bool parseRightTab(const std::string& s, RightTab& out);
+
+struct PanelsOpen {
+  bool data = true;
+  bool right = true;
+  bool timeline = true;
+  bool log = true;       // the log under the timeline (collapsed = header only)
+  bool logExpanded = false;
+  bool statusBar = true;
+  bool legend = true;
+  bool toolStrip = true;
+  bool help = false;
+  bool fileBrowser = false;
+};
+
+/// Label classes the Data panel can hide.
+struct LabelClassesShown {
+  bool unknown = true, staticPts = true, ghosts = true;
+};
+
+struct AppState {
+  PanelsOpen panels;
+  RightTab rightTab = RightTab::Filters;
+  std::string colourMode = "truth";  // a name from ui/colour/ColourModes
+  float pointSize = 2.0f;
+  std::vector<std::uint8_t> robotShown;  // one per robot (empty = all shown)
+  std::array<bool, 5> sensorShown{true, true, true, true, true};  // by SensorKind
+  LabelClassesShown labelsShown;
+  bool labelsFromHand = false;  // label-class visibility uses hand labels (else truth)
+  bool showTrajectories = true, showBodies = true, showFloorPlane = false;
+  double time = 1e30;          // timeline cut (s); clamped to the session's span
+  double playSpeed = 1.0;
+  bool playing = false;
+  std::string view = "iso";    // preset: top, front, side, iso, robot:ID@T (ui/scene/CameraPose.h)
+  std::optional<CameraPose> camera;  // explicit camera (overrides `view`)
+  /// Selection: explicit point indices, or the points inside a box (both may be given).
+  std::vector<std::uint32_t> selectedPoints;
+  std::optional<Eigen::AlignedBox3f> selectedBox;
+  std::string filterName;       // the filter picked in the Filters panel
+  std::string filterParamsJson;  // its parameters as JSON text ("" = defaults)
+
+  bool robotVisible(int r) const {
+    return robotShown.empty() || (r >= 0 && std::size_t(r) < robotShown.size() && robotShown[std::size_t(r)]);
+  }
+  bool sensorVisible(SensorKind k) const { return sensorShown[std::size_t(k)]; }
+};
+
+/// JSON text of the state.
+std::string toJson(const AppState& s);
+/// Parses a state; keys left out keep their defaults. Throws std::invalid_argument naming
+/// `source` and the key for a bad value or an unknown key.
+AppState appStateFromJson(const std::string& json, const std::string& source);
+AppState readAppState(const std::string& path);
+
+}  // namespace ghostlab::ui

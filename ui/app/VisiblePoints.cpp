@@ -1,0 +1,61 @@
+#include "ui/app/VisiblePoints.h"
+
+namespace ghostlab::ui {
+
+std::vector<std::uint32_t> visiblePoints(const Session& session, const AppState& state, const TimelineCut& cut) {
+  const auto& frames = session.frames();
+  const LabelLayer* labels = nullptr;
+  if (state.labelsFromHand ? session.hasHandLabels() : session.hasTruth())
+    labels = state.labelsFromHand ? &session.handLabels() : &session.truth();
+  const auto& ls = state.labelsShown;
+  const bool allClasses = ls.unknown && ls.staticPts && ls.ghosts;
+  // Without a label layer every point is "unknown".
+  if (!labels && !ls.unknown) return {};
+
+  std::size_t total = 0;
+  std::vector<std::uint8_t> frameShown(frames.size(), 0);
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    const Frame& fr = frames[f];
+    const int r = fr.meta.robot;
+    const bool shown = state.robotVisible(r) && state.sensorVisible(session.robots[std::size_t(r)].sensor) &&
+                       cut.includes(f, state.time);
+    frameShown[f] = shown;
+    if (shown) total += fr.count;
+  }
+  std::vector<std::uint32_t> out;
+  out.reserve(allClasses ? total : total / 2);
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    if (!frameShown[f]) continue;
+    const std::size_t b = frames[f].offset, e = b + frames[f].count;
+    if (allClasses || !labels) {
+      for (std::size_t i = b; i < e; ++i) out.push_back(std::uint32_t(i));
+      continue;
+    }
+    const LabelCode* c = labels->codes.data();
+    for (std::size_t i = b; i < e; ++i) {
+      const LabelCode l = c[i];
+      const bool keep = label::isGhost(l) ? ls.ghosts : (label::isStatic(l) ? ls.staticPts : ls.unknown);
+      if (keep) out.push_back(std::uint32_t(i));
+    }
+  }
+  return out;
+}
+
+LabelCounts countLabels(const std::vector<LabelCode>& codes, std::size_t robots) {
+  LabelCounts c;
+  c.ghostsOfRobot.assign(robots, 0);
+  for (LabelCode l : codes) {
+    if (label::isGhost(l)) {
+      ++c.ghosts;
+      const int r = label::ghostRobot(l);
+      if (std::size_t(r) < robots) ++c.ghostsOfRobot[std::size_t(r)];
+    } else if (label::isStatic(l)) {
+      ++c.staticPts;
+    } else {
+      ++c.unknown;
+    }
+  }
+  return c;
+}
+
+}  // namespace ghostlab::ui

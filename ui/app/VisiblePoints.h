@@ -1,0 +1,24 @@
+#pragma once
+// Which fused points the view draws: those of shown robots and sensors, fused up to the
+// timeline's time, in a shown label class. Whole frames are taken or left at once; labels
+// are only looked at when a class is hidden.
+#include <cstdint>
+#include <vector>
+
+#include "core/model/Session.h"
+#include "ui/app/AppState.h"
+#include "ui/timeline/TimelineCut.h"
+
+namespace ghostlab::ui {
+
+/// Point indices in fused order.
+std::vector<std::uint32_t> visiblePoints(const Session& session, const AppState& state, const TimelineCut& cut);
+
+/// Per label class counts of a layer: unknown, static, ghosts, and ghosts per robot.
+struct LabelCounts {
+  std::size_t unknown = 0, staticPts = 0, ghosts = 0;
+  std::vector<std::size_t> ghostsOfRobot;
+};
+LabelCounts countLabels(const std::vector<LabelCode>& codes, std::size_t robots);
+
+}  // namespace ghostlab::ui

@@ -1,0 +1,44 @@
+#include "ui/lod/LodSampler.h"
+
+#include <algorithm>
+
+namespace ghostlab::ui {
+
+std::size_t FrameCostModel::budget(double targetMs, std::size_t minPoints) const {
+  const double spare = targetMs - baseMs_;
+  if (spare <= 0 || usPerPoint_ <= 0) return minPoints;
+  return std::max(minPoints, std::size_t(spare * 1000.0 / usPerPoint_));
+}
+
+void FrameCostModel::observe(double frameMs, std::size_t points) {
+  if (points < 50000 || frameMs <= baseMs_) return;
+  const double measured = (frameMs - baseMs_) * 1000.0 / double(points);
+  usPerPoint_ = 0.7 * usPerPoint_ + 0.3 * measured;
+}
+
+namespace {
+// splitmix64 finaliser: a well-mixed hash of the stratum index.
+std::uint64_t mix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+}  // namespace
+
+std::vector<std::uint32_t> stratifiedSample(const std::vector<std::uint32_t>& drawn, std::size_t budget) {
+  const std::size_t n = drawn.size();
+  if (budget >= n) return drawn;
+  std::vector<std::uint32_t> out;
+  if (budget == 0) return out;
+  out.resize(budget);
+  // Stratum k covers [k*n/budget, (k+1)*n/budget): sizes differ by at most one.
+  for (std::size_t k = 0; k < budget; ++k) {
+    const std::size_t lo = k * n / budget;
+    const std::size_t hi = (k + 1) * n / budget;
+    out[k] = drawn[lo + std::size_t(mix(k) % (hi - lo))];
+  }
+  return out;
+}
+
+}  // namespace ghostlab::ui
