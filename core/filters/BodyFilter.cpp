@@ -1,0 +1,62 @@
+#include "core/filters/BodyFilter.h"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/filters/RobotFrameLoop.h"
+
+namespace ghostlab {
+
+Mask BodyFilter::runOn(const Session& session, const Mask* active, Progress* progress) const {
+  if (!(params.k >= 0.0f)) throw std::invalid_argument("body: k must be >= 0");
+  if (!(params.margin >= 0.0f)) throw std::invalid_argument("body: margin must be >= 0");
+  if (!(params.floorGap >= 0.0f)) throw std::invalid_argument("body: floor_gap must be >= 0");
+  struct Mate {
+    float x, y, c, s;            // position and heading (cos, sin)
+    float hx, hy, z0, z1;        // body half sizes (inflated) and height range
+    float mhx, mhy, mz1;         // mast half sizes (inflated) and top (it starts at z1)
+  };
+  Mask keep = runPerFrame(session, active, [&](std::size_t, const FrameTeam& team) {
+    std::vector<Mate> mates;
+    for (const TeamMatePose& m : team.mates) {
+      const RobotBody& b = session.robots[std::size_t(m.robot)].body;
+      const Eigen::Matrix2d cxy = m.covariance.topLeftCorner<2, 2>();
+      const double lmax = std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cxy,
+                                        Eigen::EigenvaluesOnly).eigenvalues().maxCoeff());
+      const double sth = std::sqrt(std::max(0.0, m.covariance(2, 2)));
+      const float e = float(params.k * (std::sqrt(lmax) + sth * b.footprintRadius())) + params.margin;
+      Mate mt;
+      mt.x = float(m.pose.x);
+      mt.y = float(m.pose.y);
+      mt.c = float(std::cos(m.pose.theta));
+      mt.s = float(std::sin(m.pose.theta));
+      mt.hx = 0.5f * b.size.x() + e;
+      mt.hy = 0.5f * b.size.y() + e;
+      mt.z0 = std::max(b.wheelClearance, params.floorGap);
+      mt.z1 = b.topOfBody() + params.margin;
+      const float mastHalf = std::max(0.5f * b.mastSize.x(), b.beaconRadius);
+      const float mastHalfY = std::max(0.5f * b.mastSize.y(), b.beaconRadius);
+      mt.mhx = mastHalf + e;
+      mt.mhy = mastHalfY + e;
+      mt.mz1 = b.topOfMast() + b.beaconHeight + params.margin;
+      mates.push_back(mt);
+    }
+    return [mates = std::move(mates)](const float* p) {
+      bool keepIt = true;
+      for (const Mate& m : mates) {
+        const float dx = p[0] - m.x, dy = p[1] - m.y;
+        const float lx = std::abs(m.c * dx + m.s * dy), ly = std::abs(-m.s * dx + m.c * dy);
+        const float z = p[2];
+        const bool inBody = (lx <= m.hx) & (ly <= m.hy) & (z >= m.z0) & (z <= m.z1);
+        const bool inMast = (lx <= m.mhx) & (ly <= m.mhy) & (z >= m.z0) & (z <= m.mz1);
+        keepIt &= !(inBody | inMast);
+      }
+      return keepIt;
+    };
+  });
+  reportProgress(progress, 1.0);
+  return keep;
+}
+
+}  // namespace ghostlab

@@ -1,0 +1,50 @@
+#include "core/filters/DirectionFilter.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "core/filters/RobotFrameLoop.h"
+
+namespace ghostlab {
+
+Mask DirectionFilter::runOn(const Session& session, const Mask* active, Progress* progress) const {
+  if (!(params.halfAngleDeg > 0.0f && params.halfAngleDeg < 90.0f))
+    throw std::invalid_argument("direction: half_angle_deg must be in (0, 90)");
+  const float tanHa = std::tan(params.halfAngleDeg * float(M_PI) / 180.0f);
+  const float tan2 = tanHa * tanHa;
+  struct Cone {
+    float ax, ay, az;  // apex (R1's sensor)
+    float ux, uy, uz;  // unit direction to R2
+    float reach;       // max projection along L
+  };
+  Mask keep = runPerFrame(session, active, [&](std::size_t, const FrameTeam& team) {
+    std::vector<Cone> cones;
+    const Eigen::Vector3f a = team.sensorOrigin;
+    for (const TeamMatePose& m : team.mates) {
+      const RobotBody& b = session.robots[std::size_t(m.robot)].body;
+      const Eigen::Vector3f c(float(m.pose.x), float(m.pose.y), 0.5f * (b.topOfMast() + b.beaconHeight));
+      const Eigen::Vector3f d = c - a;
+      const float len = d.norm();
+      if (!(len > 1e-6f)) continue;
+      const Eigen::Vector3f u = d / len;
+      const float reach = params.beyond < 0 ? std::numeric_limits<float>::infinity() : len + params.beyond;
+      cones.push_back({a.x(), a.y(), a.z(), u.x(), u.y(), u.z(), reach});
+    }
+    return [cones = std::move(cones), tan2](const float* p) {
+      bool keepIt = true;
+      for (const Cone& c : cones) {
+        const float vx = p[0] - c.ax, vy = p[1] - c.ay, vz = p[2] - c.az;
+        const float s = vx * c.ux + vy * c.uy + vz * c.uz;           // d_r(p_L)
+        const float d2 = vx * vx + vy * vy + vz * vz - s * s;        // d(p, L)^2
+        const bool inside = (s > 0.0f) & (s <= c.reach) & (d2 <= s * s * tan2);
+        keepIt &= !inside;
+      }
+      return keepIt;
+    };
+  });
+  reportProgress(progress, 1.0);
+  return keep;
+}
+
+}  // namespace ghostlab

@@ -1,0 +1,159 @@
+#include "core/filters/SpotlightBuilder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/filters/DenseGrid.h"
+
+namespace ghostlab {
+
+void validate(const SpotlightParams& p) {
+  if (p.slices < 1) throw std::invalid_argument("spotlights: slices must be >= 1");
+  if (!(p.sliceAngleDeg > 0.0f && p.sliceAngleDeg <= 180.0f))
+    throw std::invalid_argument("spotlights: slice_angle_deg must be in (0, 180]");
+  if (!(p.thickness > 0.0f)) throw std::invalid_argument("spotlights: thickness must be > 0");
+  if (!(p.distantFraction > 0.0f && p.distantFraction <= 1.0f))
+    throw std::invalid_argument("spotlights: distant_fraction must be in (0, 1]");
+  if (!(p.padding >= 0.0f)) throw std::invalid_argument("spotlights: padding must be >= 0");
+  if (p.posesPerRobot < 1) throw std::invalid_argument("spotlights: poses_per_robot must be >= 1");
+  if (p.maxSamples < 100) throw std::invalid_argument("spotlights: max_samples must be >= 100");
+}
+
+namespace {
+
+struct Candidate {
+  float dist;
+  Eigen::Vector3f p;
+};
+
+float percentile(std::vector<float>& v, double q) {
+  const std::size_t k = std::min(v.size() - 1, std::size_t(q * double(v.size() - 1) + 0.5));
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
+  return v[k];
+}
+
+struct AxisBox {
+  int axis;
+  float lo, hi;
+};
+
+/// The d % most distant candidates bound one box on `axis` (or the thinner of x, y when
+/// axis < 0). Needs a few points to say anything.
+bool boxFromSlice(std::vector<Candidate>& c, const SpotlightParams& p, int axis, AxisBox& out) {
+  constexpr std::size_t kMinPoints = 8;
+  if (c.size() < kMinPoints) return false;
+  const std::size_t keep = std::max<std::size_t>(kMinPoints, std::size_t(std::ceil(double(p.distantFraction) * double(c.size()))));
+  if (keep < c.size())
+    std::nth_element(c.begin(), c.begin() + std::ptrdiff_t(c.size() - keep), c.end(),
+                     [](const Candidate& a, const Candidate& b) { return a.dist < b.dist; });
+  const auto first = c.end() - std::ptrdiff_t(std::min(keep, c.size()));
+  auto rangeOf = [&](int a, float& lo, float& hi) {
+    std::vector<float> v;
+    v.reserve(std::size_t(c.end() - first));
+    for (auto it = first; it != c.end(); ++it) v.push_back(it->p[a]);
+    lo = percentile(v, 0.05);
+    hi = percentile(v, 0.95);
+  };
+  float lo, hi;
+  if (axis >= 0) {
+    rangeOf(axis, lo, hi);
+  } else {
+    float lx, hx, ly, hy;
+    rangeOf(0, lx, hx);
+    rangeOf(1, ly, hy);
+    if (hx - lx <= hy - ly) {
+      axis = 0, lo = lx, hi = hx;
+    } else {
+      axis = 1, lo = ly, hi = hy;
+    }
+  }
+  out = {axis, lo - p.padding, hi + p.padding};
+  return true;
+}
+
+}  // namespace
+
+std::vector<Eigen::AlignedBox3f> buildSpotlights(const Session& session, const SpotlightParams& params,
+                                                 const Mask* active) {
+  validate(params);
+  const FusedCloud& cloud = session.cloud();
+  const Eigen::AlignedBox3f bounds = activeBounds(cloud, active);
+  if (bounds.isEmpty()) return {};
+  const std::size_t n = cloud.size();
+  const std::size_t total = activeCount(active, n);
+  const std::size_t stride = std::max<std::size_t>(1, total / std::size_t(params.maxSamples));
+  std::vector<Eigen::Vector3f> sample;
+  sample.reserve(total / stride + 1);
+  for (std::size_t i = 0, seen = 0; i < n; ++i) {
+    if (active && !(*active)[i]) continue;
+    if (seen++ % stride == 0) sample.push_back(cloud.point(i));
+  }
+
+  const float h = 0.5f * params.sliceAngleDeg * float(M_PI) / 180.0f;
+  const float cosH = std::cos(h);
+  const float halfW = 0.5f * params.thickness;
+  std::vector<AxisBox> boxes;
+  std::vector<Candidate> down, up, wedge;
+  for (const Robot& robot : session.robots) {
+    std::vector<std::size_t> mine;
+    for (std::size_t f = 0; f < session.frames().size(); ++f)
+      if (session.frames()[f].meta.robot == robot.id) mine.push_back(f);
+    if (mine.empty()) continue;
+    const std::size_t poses = std::min<std::size_t>(std::size_t(params.posesPerRobot), mine.size());
+    for (std::size_t k = 0; k < poses; ++k) {
+      const std::size_t f = mine[(k * mine.size()) / poses];
+      const Eigen::Vector3f c = session.frames()[f].meta.sensorPose.translation().cast<float>();
+      for (int i = 0; i < params.slices; ++i) {
+        // Horizontal slice: wedge at azimuth 2 pi i / n, thickness w about the sensor height.
+        const float az = 2.0f * float(M_PI) * float(i) / float(params.slices);
+        const Eigen::Vector2f u(std::cos(az), std::sin(az));
+        wedge.clear();
+        for (const Eigen::Vector3f& p : sample) {
+          const Eigen::Vector3f v = p - c;
+          const float rxy = v.head<2>().norm();
+          if (std::abs(v.z()) <= halfW && v.head<2>().dot(u) >= rxy * cosH) wedge.push_back({rxy, p});
+        }
+        AxisBox b;
+        if (boxFromSlice(wedge, params, -1, b)) boxes.push_back(b);
+        // Vertical slice: slab through the robot at azimuth pi i / n, its downward and upward wedges.
+        const float vaz = float(M_PI) * float(i) / float(params.slices);
+        const Eigen::Vector2f m(-std::sin(vaz), std::cos(vaz));
+        down.clear();
+        up.clear();
+        for (const Eigen::Vector3f& p : sample) {
+          const Eigen::Vector3f v = p - c;
+          if (std::abs(v.head<2>().dot(m)) > halfW) continue;
+          const float r = v.norm();
+          if (-v.z() >= r * cosH) down.push_back({r, p});
+          else if (v.z() >= r * cosH) up.push_back({r, p});
+        }
+        if (boxFromSlice(down, params, 2, b)) boxes.push_back(b);
+        if (boxFromSlice(up, params, 2, b)) boxes.push_back(b);
+      }
+    }
+  }
+
+  // Merge boxes on the same axis whose thin ranges overlap.
+  std::sort(boxes.begin(), boxes.end(), [](const AxisBox& a, const AxisBox& b) {
+    return a.axis != b.axis ? a.axis < b.axis : a.lo < b.lo;
+  });
+  std::vector<AxisBox> merged;
+  for (const AxisBox& b : boxes) {
+    if (!merged.empty() && merged.back().axis == b.axis && b.lo <= merged.back().hi)
+      merged.back().hi = std::max(merged.back().hi, b.hi);
+    else
+      merged.push_back(b);
+  }
+  std::vector<Eigen::AlignedBox3f> out;
+  const Eigen::Vector3f pad = Eigen::Vector3f::Constant(params.padding);
+  for (const AxisBox& b : merged) {
+    Eigen::Vector3f lo = bounds.min() - pad, hi = bounds.max() + pad;
+    lo[b.axis] = b.lo;
+    hi[b.axis] = b.hi;
+    out.emplace_back(lo, hi);
+  }
+  return out;
+}
+
+}  // namespace ghostlab
