@@ -96,12 +96,14 @@ EglBackend::EglBackend(int width, int height) : impl_(std::make_unique<Impl>()) 
   Impl& m = *impl_;
   m.display = surfacelessDisplay();
   if (!eglBindAPI(EGL_OPENGL_API)) throw eglError("desktop OpenGL is not available");
-  const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8,
-                                  EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8, EGL_DEPTH_SIZE, 24, EGL_NONE};
+  // The surfaceless platform has no window configs (eglChooseConfig's default); frames go
+  // to the backend's own framebuffer object, so the config only has to render desktop GL.
+  const EGLint configAttribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
+                                  EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_NONE};
   EGLConfig config = nullptr;
   EGLint found = 0;
   if (!eglChooseConfig(m.display, configAttribs, &config, 1, &found) || found == 0)
-    throw eglError("no RGBA8 + depth24 OpenGL config");
+    throw eglError("no RGB8 desktop-OpenGL config on the surfaceless display");
   const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 2,
                                    EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                    EGL_NONE};
