@@ -1,0 +1,69 @@
+// Cooperative mutual localization on the mirror-team scenario (four rotating-mirror
+// scanners with beacons, stop-and-scan, 20 scans each, drifting odometry), fixed seed:
+// sharing the map and the sightings localizes better than each robot alone, and both beat
+// dead reckoning.
+#include <gtest/gtest.h>
+
+#include "core/mapping/CooperativeLocalizer.h"
+#include "core/sim/TeamSimulator.h"
+#include "io/ScenarioReader.h"
+
+using namespace ghostlab;
+
+namespace {
+const Session& mirrorTeam() {
+  static const Session s = sim::simulate(io::loadScenario("mirror-team"), 1);
+  return s;
+}
+LocalizationReport run(LocalizationMode m) {
+  LocalizationParams p;
+  p.mode = m;
+  return localize(mirrorTeam(), p);
+}
+}  // namespace
+
+TEST(LocalizationMirrorTeam, CooperativeErrorIsBelowSingleRobotError) {
+  const Session& s = mirrorTeam();
+  ASSERT_EQ(s.robots.size(), 4u);
+  ASSERT_EQ(s.frames().size(), 80u);
+  const LocalizationReport single = run(LocalizationMode::Single);
+  const LocalizationReport coop = run(LocalizationMode::Cooperative);
+  ASSERT_TRUE(single.hasTruth);
+  // Every scan but the four anchors is evaluated.
+  EXPECT_EQ(single.evaluated, 76u);
+  EXPECT_EQ(coop.evaluated, 76u);
+  EXPECT_LT(coop.meanPositionError, single.meanPositionError);
+  EXPECT_LT(single.meanPositionError, single.meanOdometryError);
+  // Map matching at 0.1 m cells cannot do much better than a few cm, and must not drift.
+  EXPECT_LT(coop.meanPositionError, 0.15);
+  EXPECT_LT(coop.maxPositionError, 0.3);
+  // The sightings are found and used: single mode uses none.
+  EXPECT_EQ(single.sightings, 0u);
+  EXPECT_GT(coop.associated, 0u);
+  EXPECT_GT(coop.mutualDetections, 0u);
+  std::size_t bySighting = 0;
+  for (const auto& sc : coop.scans)
+    bySighting += sc.fix == PoseFix::Mutual || sc.fix == PoseFix::SeenBy || sc.fix == PoseFix::Seeing;
+  EXPECT_GT(bySighting, 0u);
+  std::size_t histogramTotal = 0;
+  for (std::size_t n : coop.histogram) histogramTotal += n;
+  EXPECT_EQ(histogramTotal, coop.evaluated);
+}
+
+TEST(LocalizationMirrorTeam, ApplyingMovesFramesToTheLocalizedPoses) {
+  Session s = mirrorTeam();
+  const LocalizationReport coop = run(LocalizationMode::Cooperative);
+  applyLocalization(s, coop);
+  for (const auto& sc : coop.scans) {
+    const Pose2& e = s.frames()[sc.frame].meta.estimate;
+    EXPECT_DOUBLE_EQ(e.x, sc.pose.x);
+    EXPECT_DOUBLE_EQ(e.theta, sc.pose.theta);
+  }
+  // The first point of a frame is its sensor-frame point moved by the new sensor pose.
+  const Frame& f = s.frames()[10];
+  ASSERT_GT(f.count, 0u);
+  const Eigen::Vector3d local(f.localXyz[0], f.localXyz[1], f.localXyz[2]);
+  const Eigen::Vector3d world = (coop.scans[10].pose.toIsometry() * s.robots[std::size_t(f.meta.robot)].mount) * local;
+  EXPECT_NEAR(s.cloud().point(f.offset).x(), world.x(), 1e-4);
+  EXPECT_NEAR(s.cloud().point(f.offset).y(), world.y(), 1e-4);
+}
