@@ -82,7 +82,7 @@ RobotSpec teamRobot(int index, SensorKind kind) {
       r.sensor.pitchDeg = -8.0;
       break;
     case SensorKind::MirrorLaser:
-      // The beacon (on the mast, 0.65 to 0.75 m) sits over 0.4 m above the scanner, as
+      // The beacon (on the mast, 0.70 to 0.80 m) sits 0.45 m and more above the scanner, as
       // seed 2 requires for the retro-reflective tape to stand out.
       r.sensor.position = {0.15, 0.0, 0.25};
       r.sensor.pitchDeg = 0.0;
