@@ -1,0 +1,172 @@
+#include "io/KthLayout.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <stdexcept>
+
+#include "io/AtomicFile.h"
+#include "io/PcdReader.h"
+#include "io/PcdWriter.h"
+#include "io/PointDecoding.h"
+
+namespace ghostlab::io {
+
+namespace fs = std::filesystem;
+
+struct KthReader::State {
+  fs::path dir;
+  std::vector<fs::path> scans;
+  std::vector<Robot> robots;
+  std::vector<float> gt;       // gt_cloud intensity per point, empty when there is none
+  std::size_t gtUsed = 0;
+  std::size_t nextScan = 0;
+  fs::path gtFile;
+};
+
+namespace {
+
+bool numericStem(const fs::path& p, unsigned long long& out) {
+  const std::string s = p.stem().string();
+  if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos) return false;
+  out = std::stoull(s);
+  return true;
+}
+
+}  // namespace
+
+bool KthReader::isKthDir(const fs::path& dir) {
+  std::error_code ec;
+  return fs::is_directory(dir / "pcd", ec);
+}
+
+KthReader::KthReader(fs::path dir) : s_(std::make_unique<State>()) {
+  s_->dir = std::move(dir);
+  if (!isKthDir(s_->dir)) throw std::runtime_error(s_->dir.string() + ": not a KTH DynamicMap folder (no pcd/ folder)");
+  for (const auto& e : fs::directory_iterator(s_->dir / "pcd"))
+    if (e.is_regular_file() && e.path().extension() == ".pcd") s_->scans.push_back(e.path());
+  if (s_->scans.empty()) throw std::runtime_error((s_->dir / "pcd").string() + ": holds no .pcd scans");
+  // Numeric names in numeric order (000010 after 000009, and 10 after 9 too).
+  std::sort(s_->scans.begin(), s_->scans.end(), [](const fs::path& a, const fs::path& b) {
+    unsigned long long x, y;
+    if (numericStem(a, x) && numericStem(b, y) && x != y) return x < y;
+    return a.filename() < b.filename();
+  });
+  Robot r;
+  r.id = 0;
+  r.name = "robot0";
+  r.sensor = SensorKind::Unknown;
+  s_->robots.push_back(r);
+
+  s_->gtFile = s_->dir / "gt_cloud.pcd";
+  std::error_code ec;
+  if (fs::exists(s_->gtFile, ec)) {
+    const PointTable t = readPcd(s_->gtFile);
+    const PointField* fi = t.field("intensity");
+    if (!fi) throw std::runtime_error(s_->gtFile.string() + ": has no intensity field (0 static / 1 dynamic)");
+    DecodedPoints all = decodePoints(t, s_->gtFile);
+    if (all.droppedInvalid > 0)
+      throw std::runtime_error(s_->gtFile.string() + ": " + std::to_string(all.droppedInvalid) +
+                               " points have non-finite coordinates");
+    s_->gt = std::move(all.points.intensity);
+  }
+}
+
+KthReader::~KthReader() = default;
+
+std::string KthReader::name() const {
+  const fs::path d = s_->dir.filename().empty() ? s_->dir.parent_path() : s_->dir;
+  return d.filename().string();
+}
+const std::vector<Robot>& KthReader::robots() const { return s_->robots; }
+std::size_t KthReader::frameCountHint() const { return s_->scans.size(); }
+
+bool KthReader::next(FrameData& out, PoseSource& how) {
+  if (s_->nextScan >= s_->scans.size()) {
+    if (!s_->gt.empty() && s_->gtUsed != s_->gt.size())
+      throw std::runtime_error(s_->gtFile.string() + ": holds " + std::to_string(s_->gt.size()) +
+                               " points but the scans in pcd/ hold " + std::to_string(s_->gtUsed) +
+                               " (expected all scans concatenated)");
+    return false;
+  }
+  const fs::path file = s_->scans[s_->nextScan];
+  const PointTable t = readPcd(file);
+  DecodedPoints d = decodePoints(t, file);
+
+  out = FrameData{};
+  FrameMeta& m = out.meta;
+  m.robot = 0;
+  m.stamp = double(s_->nextScan);  // the layout has no stamps: one scan per second
+  m.sensorPose = t.viewpoint;
+  m.estimate = Pose2::fromIsometry(t.viewpoint);
+  m.odometry = m.estimate;
+  m.covariance.setZero();
+  m.droppedInvalid = d.droppedInvalid;
+
+  const std::size_t n = d.points.size();
+  // World -> sensor frame, in double.
+  const Eigen::Isometry3d inv = t.viewpoint.inverse();
+  for (std::size_t i = 0; i < n; ++i) {
+    float* p = d.points.xyz.data() + 3 * i;
+    const Eigen::Vector3d l = inv * Eigen::Vector3d(p[0], p[1], p[2]);
+    p[0] = float(l.x()), p[1] = float(l.y()), p[2] = float(l.z());
+  }
+  if (!s_->gt.empty()) {
+    // gt_cloud.pcd is the scans' valid points concatenated, in scan order.
+    if (s_->gtUsed + n > s_->gt.size())
+      throw std::runtime_error(s_->gtFile.string() + ": holds " + std::to_string(s_->gt.size()) +
+                               " points, fewer than the scans in pcd/");
+    out.truth.reserve(n);
+    for (std::size_t i = 0; i < n; ++i)
+      out.truth.push_back(s_->gt[s_->gtUsed + i] >= 0.5f ? label::ghostOf(0) : label::kStatic);
+    s_->gtUsed += n;
+  }
+  out.points = std::move(d.points);
+  how = PoseSource::AsGiven;
+  ++s_->nextScan;
+  return true;
+}
+
+void writeKth(const Session& s, const fs::path& dir, Progress* progress) {
+  AtomicDirectory out(dir);
+  fs::create_directory(out.path() / "pcd");
+  const FusedCloud& c = s.cloud();
+  const std::size_t frames = s.frames().size();
+  for (std::size_t i = 0; i < frames; ++i) {
+    const Frame& f = s.frames()[i];
+    PointTable t;
+    t.addField("x", FieldType::Float32);
+    t.addField("y", FieldType::Float32);
+    t.addField("z", FieldType::Float32);
+    t.addField("intensity", FieldType::Float32);
+    t.resize(f.count);
+    t.viewpoint = f.meta.sensorPose;
+    for (std::size_t k = 0; k < f.count; ++k) {
+      std::uint8_t* rec = t.data.data() + k * t.pointStep;
+      std::memcpy(rec, c.xyz.data() + 3 * (f.offset + k), 12);
+      std::memcpy(rec + 12, &c.intensity[f.offset + k], 4);
+    }
+    char name[32];
+    std::snprintf(name, sizeof name, "%06zu.pcd", i);
+    writeBinaryPcd(out.path() / "pcd" / name, t);
+    reportProgress(progress, 0.9 * double(i + 1) / double(frames));
+  }
+  if (s.hasTruth()) {
+    PointTable t;
+    t.addField("x", FieldType::Float32);
+    t.addField("y", FieldType::Float32);
+    t.addField("z", FieldType::Float32);
+    t.addField("intensity", FieldType::Float32);
+    t.resize(s.pointCount());
+    for (std::size_t k = 0; k < s.pointCount(); ++k) {
+      std::uint8_t* rec = t.data.data() + k * t.pointStep;
+      std::memcpy(rec, c.xyz.data() + 3 * k, 12);
+      const float dyn = label::isGhost(s.truth().codes[k]) ? 1.0f : 0.0f;
+      std::memcpy(rec + 12, &dyn, 4);
+    }
+    writeBinaryPcd(out.path() / "gt_cloud.pcd", t);
+  }
+  out.commit();
+  reportProgress(progress, 1.0);
+}
+
+}  // namespace ghostlab::io

@@ -1,0 +1,273 @@
+// Every kind of bad input gets one line naming the file and the problem.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <pcl/io/pcd_io.h>
+#include <pcl/io/ply_io.h>
+#include <pcl/point_types.h>
+
+#include <fstream>
+#include <limits>
+
+#include "SessionFixtures.h"
+#include "TempDir.h"
+#include "io/PathOpener.h"
+#include "io/SessionWriter.h"
+
+namespace ghostlab::io {
+namespace {
+
+namespace fs = std::filesystem;
+using test::TempDir;
+
+/// The message openPath(path) throws; fails the test if it throws none or a multi-line one.
+std::string openError(const fs::path& path) {
+  try {
+    openPath(path);
+  } catch (const std::runtime_error& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    return msg;
+  }
+  ADD_FAILURE() << "no error for " << path;
+  return {};
+}
+
+void expectMentions(const std::string& msg, const std::string& what) {
+  EXPECT_NE(msg.find(what), std::string::npos) << "'" << msg << "' does not mention '" << what << "'";
+}
+
+void truncate(const fs::path& p, std::size_t bytes) { fs::resize_file(p, bytes); }
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+void spit(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
+
+fs::path writeCloud(const TempDir& d, const std::string& name, bool compressed) {
+  pcl::PointCloud<pcl::PointXYZ> c;
+  for (int i = 0; i < 100; ++i) c.push_back(pcl::PointXYZ(float(i), float(i % 7), 1.5f));
+  const fs::path p = d / name;
+  if (compressed) pcl::io::savePCDFileBinaryCompressed(p.string(), c);
+  else pcl::io::savePCDFileBinary(p.string(), c);
+  return p;
+}
+
+TEST(BadInput, MissingPath) {
+  TempDir d;
+  const std::string msg = openError(d / "nowhere");
+  expectMentions(msg, (d / "nowhere").string());
+  expectMentions(msg, "no such file");
+}
+
+TEST(BadInput, DirectoryThatIsNoSession) {
+  TempDir d;
+  fs::create_directory(d / "empty");
+  spit(d / "empty/readme.txt", "hi");
+  const std::string msg = openError(d / "empty");
+  expectMentions(msg, (d / "empty").string());
+  expectMentions(msg, "not a session");
+}
+
+TEST(BadInput, UnknownFileType) {
+  TempDir d;
+  spit(d / "cloud.xyz", "1 2 3\n");
+  expectMentions(openError(d / "cloud.xyz"), "not a .pcd or .ply");
+}
+
+TEST(BadInput, TruncatedBinaryPcd) {
+  TempDir d;
+  const fs::path p = writeCloud(d, "t.pcd", false);
+  truncate(p, fs::file_size(p) - 10);
+  const std::string msg = openError(p);
+  expectMentions(msg, p.string());
+  expectMentions(msg, "truncated");
+}
+
+TEST(BadInput, TruncatedBinaryCompressedPcd) {
+  TempDir d;
+  const fs::path p = writeCloud(d, "c.pcd", true);
+  truncate(p, fs::file_size(p) - 10);
+  const std::string msg = openError(p);
+  expectMentions(msg, p.string());
+  expectMentions(msg, "truncated");
+}
+
+TEST(BadInput, PcdCutInsideItsHeader) {
+  TempDir d;
+  const fs::path p = writeCloud(d, "h.pcd", false);
+  truncate(p, 120);  // in the middle of the header lines
+  const std::string msg = openError(p);
+  expectMentions(msg, p.string());
+}
+
+TEST(BadInput, MalformedPcdHeaders) {
+  TempDir d;
+  const fs::path good = writeCloud(d, "good.pcd", false);
+  const std::string text = slurp(good);
+  struct Case {
+    const char* from;
+    const char* to;
+    const char* mention;
+  } cases[] = {
+      {"SIZE 4 4 4", "SIZE 4 4", "SIZE"},
+      {"TYPE F F F", "TYPE F F Q", "TYPE"},
+      {"WIDTH 100", "WIDTH banana", "WIDTH"},
+      {"POINTS 100", "POINTS 99", "POINTS"},
+      {"DATA binary", "DATA zipped", "DATA"},
+      {"VIEWPOINT 0 0 0 1 0 0 0", "VIEWPOINT 0 0 0 1", "VIEWPOINT"},
+  };
+  for (const Case& c : cases) {
+    std::string bad = text;
+    const auto at = bad.find(c.from);
+    ASSERT_NE(at, std::string::npos) << c.from;
+    bad.replace(at, std::strlen(c.from), c.to);
+    const fs::path p = d / "bad.pcd";
+    spit(p, bad);
+    const std::string msg = openError(p);
+    expectMentions(msg, p.string());
+    expectMentions(msg, c.mention);
+  }
+}
+
+TEST(BadInput, EmptyAndGarbagePcd) {
+  // PCL 1.13 itself crashes (SIGSEGV) on both; the header check refuses them first.
+  TempDir d;
+  spit(d / "empty.pcd", "");
+  expectMentions(openError(d / "empty.pcd"), "empty");
+  spit(d / "garbage.pcd", "hello world\nthis is not a cloud\n");
+  expectMentions(openError(d / "garbage.pcd"), "not");
+}
+
+TEST(BadInput, TruncatedAsciiPcd) {
+  TempDir d;
+  spit(d / "a.pcd",
+       "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\nHEIGHT 1\nPOINTS 3\nDATA ascii\n1 2 3\n4 5 6\n");
+  expectMentions(openError(d / "a.pcd"), "truncated");
+}
+
+TEST(BadInput, CloudWithoutAnyValidPoint) {
+  TempDir d;
+  pcl::PointCloud<pcl::PointXYZ> c(4, 2);
+  for (auto& p : c) p.x = p.y = p.z = std::numeric_limits<float>::quiet_NaN();
+  c.is_dense = false;
+  pcl::io::savePCDFileBinaryCompressed((d / "nan.pcd").string(), c);
+  const std::string msg = openError(d / "nan.pcd");
+  expectMentions(msg, "no valid point");
+  expectMentions(msg, "8 of 8");
+}
+
+TEST(BadInput, PcdWithoutXyz) {
+  TempDir d;
+  spit(d / "n.pcd", "VERSION .7\nFIELDS a b\nSIZE 4 4\nTYPE F F\nCOUNT 1 1\nWIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n1 2\n");
+  expectMentions(openError(d / "n.pcd"), "no x, y and z");
+}
+
+TEST(BadInput, TruncatedPly) {
+  TempDir d;
+  pcl::PointCloud<pcl::PointXYZ> c;
+  for (int i = 0; i < 50; ++i) c.push_back(pcl::PointXYZ(float(i), 0, 0));
+  pcl::PLYWriter w;
+  w.write((d / "t.ply").string(), c, true);
+  truncate(d / "t.ply", 200);
+  expectMentions(openError(d / "t.ply"), (d / "t.ply").string());
+  spit(d / "x.ply", "not a ply\n");
+  expectMentions(openError(d / "x.ply"), "not a PLY");
+}
+
+class BadSession : public ::testing::Test {
+ protected:
+  void SetUp() override { writeSession(test::handBuiltSession(), d / "s"); }
+  nlohmann::json manifest() { return nlohmann::json::parse(slurp(d / "s/manifest.json")); }
+  void setManifest(const nlohmann::json& j) { spit(d / "s/manifest.json", j.dump(1)); }
+  std::string error() {
+    const std::string msg = openError(d / "s");
+    expectMentions(msg, (d / "s/manifest.json").string());
+    return msg;
+  }
+  TempDir d;
+};
+
+TEST_F(BadSession, ManifestMissingKey) {
+  auto j = manifest();
+  j["frames"][3].erase("stamp");
+  setManifest(j);
+  const std::string msg = error();
+  expectMentions(msg, "frames[3].stamp");
+  expectMentions(msg, "missing");
+}
+
+TEST_F(BadSession, ManifestMissingTopLevelKey) {
+  auto j = manifest();
+  j.erase("robots");
+  setManifest(j);
+  expectMentions(error(), "'robots' is missing");
+}
+
+TEST_F(BadSession, ManifestWrongTypedKey) {
+  auto j = manifest();
+  j["frames"][2]["stamp"] = "soon";
+  setManifest(j);
+  const std::string msg = error();
+  expectMentions(msg, "frames[2].stamp");
+  expectMentions(msg, "must be a number");
+}
+
+TEST_F(BadSession, ManifestWrongTypedNestedKey) {
+  auto j = manifest();
+  j["robots"][1]["body"]["size"] = {0.5, 0.5};
+  setManifest(j);
+  expectMentions(error(), "robots[1].body.size");
+}
+
+TEST_F(BadSession, ManifestRobotOutOfRange) {
+  auto j = manifest();
+  j["frames"][0]["robot"] = 2;
+  setManifest(j);
+  expectMentions(error(), "frames[0].robot");
+}
+
+TEST_F(BadSession, ManifestUnknownSensor) {
+  auto j = manifest();
+  j["robots"][0]["sensor"] = "sonar";
+  setManifest(j);
+  expectMentions(error(), "sonar");
+}
+
+TEST_F(BadSession, ManifestNotJson) {
+  spit(d / "s/manifest.json", "{\"format\": \"ghostlab-session\", ");
+  expectMentions(error(), "not valid JSON");
+}
+
+TEST_F(BadSession, FramePcdTruncated) {
+  const fs::path p = d / "s/frames/000004.pcd";
+  truncate(p, fs::file_size(p) - 1);
+  const std::string msg = openError(d / "s");
+  expectMentions(msg, p.string());
+  expectMentions(msg, "truncated");
+}
+
+TEST_F(BadSession, FramePcdMissing) {
+  fs::remove(d / "s/frames/000001.pcd");
+  expectMentions(openError(d / "s"), "000001.pcd");
+}
+
+TEST_F(BadSession, FramePointCountDiffersFromManifest) {
+  auto j = manifest();
+  j["frames"][0]["points"] = j["frames"][0]["points"].get<int>() + 1;
+  j["points"] = j["points"].get<int>() + 1;
+  setManifest(j);
+  // The truth file is checked first against the manifest's total.
+  expectMentions(openError(d / "s"), "truth.label");
+}
+
+TEST_F(BadSession, LabelFileOfWrongCount) {
+  const fs::path p = d / "s/labels/hand.label";
+  truncate(p, fs::file_size(p) - 4);
+  const std::string msg = openError(d / "s");
+  expectMentions(msg, p.string());
+  expectMentions(msg, "labels for a session of");
+}
+
+}  // namespace
+}  // namespace ghostlab::io
