@@ -1,0 +1,170 @@
+// ghostlab render: draw a session through the same scene code as the window, offscreen
+// (OSMesa or EGL surfaceless; no X display needed), and write a PNG.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <numeric>
+#include <optional>
+#include <string>
+
+#include "app/CommandRegistry.h"
+#include "app/ProgressBar.h"
+#include "core/filters/FilterRegistry.h"
+#include "core/sim/TeamSimulator.h"
+#include "io/PathOpener.h"
+#include "io/ScenarioReader.h"
+#include "ui/colour/ColourModes.h"
+#include "ui/render/PngFile.h"
+#include "ui/render/RenderBackend.h"
+#include "ui/scene/CameraPose.h"
+#include "ui/scene/Scene.h"
+
+namespace ghostlab::app {
+namespace {
+
+struct RenderOptions {
+  std::string path;
+  std::string out;
+  std::string view = "iso";
+  std::string colourBy;
+  std::string filter;
+  std::string size = "800x600";
+  std::string backend = "osmesa";
+  float pointSize = 2;
+  std::optional<double> robotsAt;
+  std::optional<double> until;
+  bool trajectories = false;
+  bool noLegend = false;
+  bool timing = false;
+};
+
+std::pair<int, int> parseSize(const std::string& s) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') || w <= 0 || h <= 0 ||
+      w > 16384 || h > 16384)
+    throw std::invalid_argument("--size '" + s + "': expected WIDTHxHEIGHT, e.g. 800x600");
+  return {w, h};
+}
+
+/// "sim:NAME[:SEED]" simulates a named scenario; anything else is opened as a file or folder.
+/// (To be replaced by io::loadSession once the shared loader lands.)
+Session loadForRender(const std::string& path, Progress* progress) {
+  if (path.rfind("sim:", 0) == 0) {
+    std::string name = path.substr(4);
+    std::uint64_t seed = 1;
+    if (const auto colon = name.find(':'); colon != std::string::npos) {
+      const std::string seedText = name.substr(colon + 1);
+      char* end = nullptr;
+      seed = std::strtoull(seedText.c_str(), &end, 10);
+      if (seedText.empty() || *end) throw std::invalid_argument(path + ": the seed '" + seedText + "' is not a number");
+      name = name.substr(0, colon);
+    }
+    return sim::simulate(io::loadScenario(name), seed, progress);
+  }
+  return io::openPath(path, progress);
+}
+
+int runRender(const RenderOptions& o) {
+  // Everything the user can get wrong is checked before the (slow) load.
+  const auto [w, h] = parseSize(o.size);
+  if (o.backend != "osmesa" && o.backend != "egl")
+    throw std::invalid_argument("--backend '" + o.backend + "': expected osmesa or egl");
+  const ui::ViewSpec view = ui::parseViewSpec(o.view);
+  std::optional<ui::ColourMode> mode;
+  if (!o.colourBy.empty()) mode = ui::parseColourMode(o.colourBy);
+  std::unique_ptr<Filter> filter;
+  if (!o.filter.empty()) filter = makeFilter(o.filter);
+  if (!mode) mode = filter ? ui::ColourMode::FilterOutcome : ui::ColourMode::Robot;
+  if (*mode == ui::ColourMode::FilterOutcome && !filter)
+    throw std::invalid_argument("--color-by outcome needs --filter NAME");
+  const auto outDir = std::filesystem::path(o.out).parent_path();
+  if (!outDir.empty() && !std::filesystem::is_directory(outDir))
+    throw std::invalid_argument("-o " + o.out + ": the folder " + outDir.string() + " does not exist");
+
+  Progress progress;
+  Session session;
+  {
+    ProgressBar bar(progress, "loading " + o.path);
+    session = loadForRender(o.path, &progress);
+  }
+  std::optional<Mask> keep;
+  if (filter) {
+    ProgressBar bar(progress, "filtering with " + o.filter);
+    keep = filter->run(session, &progress);
+  }
+  ui::ColourOptions co;
+  if (keep) co.keep = &*keep;
+  const auto t0 = std::chrono::steady_clock::now();
+  ui::Colouring colouring = ui::colourBy(session, *mode, co);
+  const auto t1 = std::chrono::steady_clock::now();
+
+  auto backend = ui::makeBackend(o.backend, w, h);
+  ui::Scene scene(session);
+  scene.setColouring(std::move(colouring));
+  scene.setPointSize(o.pointSize);
+  scene.setView(view);
+  scene.showLegend(!o.noLegend);
+  scene.showTrajectories(o.trajectories);
+  if (o.robotsAt) scene.showRobotsAt(*o.robotsAt);
+  // The drawn set: the timeline cut, and with a filter in a mode other than its outcome,
+  // only the points it keeps.
+  if (o.until || (keep && *mode != ui::ColourMode::FilterOutcome)) {
+    std::vector<std::uint32_t> drawn;
+    drawn.reserve(session.pointCount());
+    for (const Frame& f : session.frames()) {
+      if (o.until && f.meta.stamp > *o.until) continue;
+      for (std::size_t i = f.offset; i < f.offset + f.count; ++i)
+        if (!keep || *mode == ui::ColourMode::FilterOutcome || (*keep)[i]) drawn.push_back(std::uint32_t(i));
+    }
+    scene.setDrawnPoints(std::move(drawn));
+  }
+  const auto t2 = std::chrono::steady_clock::now();
+  scene.render(*backend);
+  backend->present();
+  const auto t3 = std::chrono::steady_clock::now();
+  // A second frame of the same scene: the cost of a redraw once the data is on the "GPU".
+  scene.render(*backend);
+  backend->present();
+  const auto t4 = std::chrono::steady_clock::now();
+  ui::writePng(o.out, backend->readPixels());
+  if (o.timing) {
+    auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+    std::printf("%s: %zu points (%zu drawn), %dx%d, %s: colour %.1f ms, first frame %.0f ms, redraw %.0f ms\n",
+                o.out.c_str(), session.pointCount(), scene.drawnPointCount(), w, h, backend->name(), ms(t0, t1),
+                ms(t2, t3), ms(t3, t4));
+  }
+  return kOk;
+}
+
+RegisterCommand reg("render", 60, [](CLI::App& parent) -> std::function<int()> {
+  auto o = std::make_shared<RenderOptions>();
+  CLI::App* c = parent.add_subcommand("render", "Render a session offscreen (no display needed) to a PNG");
+  c->add_option("path", o->path, "Session folder, benchmark folder, PCD, PLY, or sim:SCENARIO[:SEED]")->required();
+  c->add_option("-o,--output", o->out, "PNG file to write")->required();
+  c->add_option("--view", o->view, "top, front, side, iso or robot:ID@TIME")->capture_default_str();
+  c->add_option("--color-by", o->colourBy,
+                "robot, sensor, height, rgb, truth, labels or outcome (default: robot; outcome with --filter)");
+  c->add_option("--filter", o->filter, "Run this filter; colour by its outcome against the truth");
+  c->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
+  c->add_option("--backend", o->backend, "osmesa or egl")->capture_default_str();
+  c->add_option("--point-size", o->pointSize, "Point size in pixels")->capture_default_str();
+  c->add_option("--robots-at", o->robotsAt, "Draw robot bodies and sensor frusta at this time (s)");
+  c->add_option("--until", o->until, "Draw only frames up to this time (s): the timeline cut");
+  c->add_flag("--trajectories", o->trajectories, "Draw the robots' estimated trajectories");
+  c->add_flag("--no-legend", o->noLegend, "Leave the legend out");
+  c->add_flag("--timing", o->timing, "Print colouring and frame times");
+  return [o] {
+    try {
+      return runRender(*o);
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "ghostlab render: %s\n", e.what());
+      return int(kBadInput);
+    }
+  };
+});
+
+}  // namespace
+}  // namespace ghostlab::app
