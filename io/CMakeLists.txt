@@ -1,6 +1,8 @@
 # io: readers, writers and live sources. PCL is used for PCD/PLY; its headers stay in .cpp files.
 find_package(PCL 1.13 REQUIRED COMPONENTS common io)
 file(GLOB_RECURSE GHOSTLAB_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# io/ros/ is built only when ROS 1 is found (io/ros/RosSupport.cmake).
+list(FILTER GHOSTLAB_IO_SOURCES EXCLUDE REGEX "/io/ros/")
 add_library(ghostlab_io STATIC ${GHOSTLAB_IO_SOURCES})
 target_include_directories(ghostlab_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(ghostlab_io SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
@@ -8,3 +10,6 @@ target_compile_definitions(ghostlab_io PRIVATE ${PCL_DEFINITIONS}
   GHOSTLAB_SOURCE_ASSETS="${GHOSTLAB_SOURCE_ASSETS}")
 target_link_libraries(ghostlab_io PUBLIC ghostlab_core nlohmann_json::nlohmann_json
   PRIVATE ${PCL_LIBRARIES})
+
+# ROS 1 bags and live topics (optional, detected at configure time).
+include(${CMAKE_CURRENT_SOURCE_DIR}/ros/RosSupport.cmake)

@@ -1,0 +1,151 @@
+#include "io/ros/RosBagWriter.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+#include <set>
+#include <stdexcept>
+
+#include <rosbag/bag.h>
+
+#include "io/ros/RosConvert.h"
+#include "io/ros/RosTeamInfo.h"
+
+namespace ghostlab::io {
+
+namespace {
+bool validRosName(const std::string& s) {
+  if (s.empty() || !std::isalpha((unsigned char)s[0])) return false;
+  return std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isalnum(c) || c == '_'; });
+}
+
+ros1::PointField field(const char* name, std::uint32_t offset, std::uint8_t type) {
+  ros1::PointField f;
+  f.name = name;
+  f.offset = offset;
+  f.datatype = type;
+  f.count = 1;
+  return f;
+}
+}  // namespace
+
+std::vector<std::string> bagNamespaces(const Session& s) {
+  std::vector<std::string> out;
+  std::set<std::string> used;
+  for (std::size_t i = 0; i < s.robots.size(); ++i) {
+    std::string ns = s.robots[i].name;
+    if (!validRosName(ns) || used.count(ns)) ns = "robot" + std::to_string(i);
+    while (used.count(ns)) ns += "_";
+    used.insert(ns);
+    out.push_back(ns);
+  }
+  return out;
+}
+
+void writeRosBag(const Session& s, const std::string& path, Progress* progress, double origin) {
+  const std::vector<std::string> ns = bagNamespaces(s);
+  rosbag::Bag bag;
+  try {
+    bag.open(path, rosbag::bagmode::Write);
+  } catch (const rosbag::BagException& e) {
+    throw std::runtime_error(path + ": cannot write the bag (" + e.what() + ")");
+  }
+  try {
+    const ros::Time t0(origin + std::min(0.0, s.startTime()));
+    TeamInfo info;
+    info.name = s.name;
+    info.stampOrigin = origin;
+    info.robots = s.robots;
+    info.namespaces = ns;
+    info.room = s.room;
+    ros1::String team;
+    team.data = encodeTeamInfo(info).c_str();
+    bag.write("/ghostlab/session", t0, team);
+
+    ros1::TFMessage mounts;
+    for (std::size_t i = 0; i < s.robots.size(); ++i) {
+      ros1::TransformStamped t;
+      t.header.stamp = t0;
+      t.header.frame_id = (ns[i] + "/base_link").c_str();
+      t.child_frame_id = (ns[i] + "/sensor").c_str();
+      const Eigen::Isometry3d& m = s.robots[i].mount;
+      const Eigen::Quaterniond q(m.linear());
+      t.transform.translation.x = m.translation().x();
+      t.transform.translation.y = m.translation().y();
+      t.transform.translation.z = m.translation().z();
+      t.transform.rotation.w = q.w();
+      t.transform.rotation.x = q.x();
+      t.transform.rotation.y = q.y();
+      t.transform.rotation.z = q.z();
+      mounts.transforms.push_back(t);
+    }
+    bag.write("/tf_static", t0, mounts);
+
+    const FusedCloud& cloud = s.cloud();
+    const bool labels = s.hasTruth();
+    const std::uint32_t step = labels ? 24 : 20;
+    const auto& frames = s.frames();
+    for (std::size_t fi = 0; fi < frames.size(); ++fi) {
+      const Frame& f = frames[fi];
+      const std::size_t r = std::size_t(f.meta.robot);
+      const ros::Time stamp(origin + f.meta.stamp);
+      const std::string& n = ns[r];
+
+      ros1::Odometry odom;
+      odom.header.stamp = stamp;
+      odom.header.frame_id = (n + "/odom").c_str();
+      odom.child_frame_id = (n + "/base_link").c_str();
+      ros1::setPose(odom.pose.pose, f.meta.odometry.toIsometry());
+      bag.write("/" + n + "/odom", stamp, odom);
+
+      ros1::PoseWithCovarianceStamped pose;
+      pose.header.stamp = stamp;
+      pose.header.frame_id = "map";
+      ros1::setPose(pose.pose.pose, f.meta.sensorPose * s.robots[r].mount.inverse());
+      ros1::setPlanarCovariance(pose.pose.covariance, f.meta.covariance);
+      bag.write("/" + n + "/pose", stamp, pose);
+
+      if (f.meta.truth) {
+        ros1::Odometry gt;
+        gt.header.stamp = stamp;
+        gt.header.frame_id = "map";
+        gt.child_frame_id = (n + "/base_link").c_str();
+        ros1::setPose(gt.pose.pose, f.meta.truth->toIsometry());
+        bag.write("/" + n + "/ground_truth", stamp, gt);
+      }
+
+      ros1::PointCloud2 pc;
+      pc.header.stamp = stamp;
+      pc.header.frame_id = (n + "/sensor").c_str();
+      pc.header.seq = std::uint32_t(fi);
+      pc.height = 1;
+      pc.width = std::uint32_t(f.count);
+      pc.is_bigendian = false;
+      pc.is_dense = true;
+      pc.point_step = step;
+      pc.row_step = step * pc.width;
+      pc.fields = {field("x", 0, 7), field("y", 4, 7), field("z", 8, 7), field("rgb", 12, 7),
+                   field("intensity", 16, 7)};
+      if (labels) pc.fields.push_back(field("label", 20, 2));
+      pc.data.assign(std::size_t(pc.row_step), 0);
+      std::uint8_t* out = pc.data.data();
+      for (std::size_t k = 0; k < f.count; ++k) {
+        const std::size_t gi = f.offset + k;
+        std::uint8_t* p = out + k * step;
+        std::memcpy(p, f.localXyz.data() + 3 * k, 12);
+        const std::uint32_t rgb = (std::uint32_t(cloud.rgb[3 * gi]) << 16) |
+                                  (std::uint32_t(cloud.rgb[3 * gi + 1]) << 8) | std::uint32_t(cloud.rgb[3 * gi + 2]);
+        std::memcpy(p + 12, &rgb, 4);
+        std::memcpy(p + 16, &cloud.intensity[gi], 4);
+        if (labels) p[20] = s.truth().codes[gi];
+      }
+      bag.write("/" + n + "/points", stamp, pc);
+      if (progress && !frames.empty()) progress->step(double(fi + 1) / double(frames.size()));
+    }
+    bag.close();
+  } catch (const rosbag::BagException& e) {
+    throw std::runtime_error(path + ": writing the bag failed (" + e.what() + ")");
+  }
+}
+
+}  // namespace ghostlab::io

@@ -1,0 +1,52 @@
+#pragma once
+// ROS 1 message types as GhostLab uses them. Included by io/ros/*.cpp only (ROS headers are
+// heavy and must not leak into widely included headers).
+//
+// Debian's generated message headers name `ContainerAllocator::template rebind<T>::other`,
+// which std::allocator<void> lost in C++20, so the stock `sensor_msgs::PointCloud2`
+// (PointCloud2_<std::allocator<void>>) does not compile here. The message templates, their
+// serializers and traits are generic in the allocator, so they are instantiated with
+// RosAllocator, a std::allocator that keeps `rebind`. Wire format, MD5 sums and data types
+// are unchanged: bags and topics interoperate with every other ROS 1 tool.
+#include <memory>
+
+namespace ghostlab::io::ros1 {
+template <class T>
+struct RosAllocator : std::allocator<T> {
+  using value_type = T;
+  RosAllocator() noexcept = default;
+  template <class U>
+  RosAllocator(const RosAllocator<U>&) noexcept {}
+  template <class U>
+  struct rebind {
+    using other = RosAllocator<U>;
+  };
+};
+template <class T, class U>
+bool operator==(const RosAllocator<T>&, const RosAllocator<U>&) {
+  return true;
+}
+template <class T, class U>
+bool operator!=(const RosAllocator<T>&, const RosAllocator<U>&) {
+  return false;
+}
+}  // namespace ghostlab::io::ros1
+
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <sensor_msgs/PointField.h>
+#include <std_msgs/String.h>
+#include <tf2_msgs/TFMessage.h>
+
+namespace ghostlab::io::ros1 {
+using Alloc = RosAllocator<void>;
+using PointCloud2 = sensor_msgs::PointCloud2_<Alloc>;
+using PointField = sensor_msgs::PointField_<Alloc>;
+using Odometry = nav_msgs::Odometry_<Alloc>;
+using PoseWithCovarianceStamped = geometry_msgs::PoseWithCovarianceStamped_<Alloc>;
+using TransformStamped = geometry_msgs::TransformStamped_<Alloc>;
+using TFMessage = tf2_msgs::TFMessage_<Alloc>;  // same MD5 as tf/tfMessage
+using String = std_msgs::String_<Alloc>;
+}  // namespace ghostlab::io::ros1
