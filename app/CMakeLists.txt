@@ -1,5 +1,12 @@
 # app: the `ghostlab` executable. Each subcommand is one file that registers itself.
 file(GLOB GHOSTLAB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# Commands that need the render layer are left out of a build without the UI.
+set(GHOSTLAB_APP_UI_ONLY cmd_render.cpp)
+if(NOT GHOSTLAB_WITH_UI)
+  foreach(f ${GHOSTLAB_APP_UI_ONLY})
+    list(REMOVE_ITEM GHOSTLAB_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${f})
+  endforeach()
+endif()
 add_executable(ghostlab ${GHOSTLAB_APP_SOURCES})
 target_link_libraries(ghostlab PRIVATE ghostlab_io CLI11::CLI11)
 if(GHOSTLAB_WITH_UI)
