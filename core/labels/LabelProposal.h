@@ -12,7 +12,7 @@ namespace ghostlab::labels {
 /// Proposed labels from `keep` (1 = keep, 0 = remove, one per fused point): a kept point is
 /// proposed static; a removed one a ghost of the robot nearest to it (in the plane, from
 /// the estimated poses at the time of the point's frame) among the robots other than the
-/// one that scanned it. With no other robot posed (one-robot logs) a removed point is
+/// one that scanned it (ties go to the lower index). With no other robot posed (one-robot logs) a removed point is
 /// proposed a ghost of robot 0, the dynamic class of single-sensor benchmarks.
 /// Throws std::invalid_argument when the mask size differs from the session's points.
 LabelLayer proposeLabels(const Session& session, const Mask& keep);
