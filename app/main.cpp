@@ -11,7 +11,9 @@ std::vector<CommandEntry>& commandRegistry() {
   static std::vector<CommandEntry> entries;
   return entries;
 }
-int runDefault(const std::string& path, int argc, char** argv);  // app/gui_main.cpp
+/// Adds the GUI's own options (the path to open, --frames, --record, ...) to the top-level
+/// command and returns what runs when no subcommand is given (app/gui_main.cpp).
+std::function<int()> setupDefault(CLI::App& cli);
 }  // namespace ghostlab::app
 
 int main(int argc, char** argv) {
@@ -27,8 +29,7 @@ int main(int argc, char** argv) {
     auto run = e.setup(cli);
     runs.emplace_back(cli.get_subcommand(e.name), std::move(run));
   }
-  std::string openPath;
-  cli.add_option("path", openPath, "Session, benchmark folder, PCD or PLY to open in the GUI (default: the built-in demo team)");
+  auto runDefault = setupDefault(cli);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -37,7 +38,7 @@ int main(int argc, char** argv) {
   try {
     for (auto& [sub, run] : runs)
       if (sub && sub->parsed()) return run();
-    return runDefault(openPath, argc, argv);
+    return runDefault();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ghostlab: %s\n", e.what());
     return kFailure;
