@@ -1,15 +1,161 @@
-// The default action: the GUI on a session (or the demo team); with no display or no UI
-// build, the headless demo report.
+// The default action: `ghostlab [PATH]` opens the GUI on PATH (the built-in demo team when
+// none is given). Options for scripted runs: --frames N --screenshot FILE (draw N frames
+// once loaded, save, exit), --record FILE (write the input events), --play FILE (replay a
+// recording offscreen and save the result), --ui-state FILE (start from a saved UI state).
+// With no DISPLAY, or when no window can be made, the headless demo: the default scenario
+// is simulated, its report printed and a snapshot of the whole window written.
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <memory>
+#include <sstream>
 #include <string>
 
 #include "app/CommandRegistry.h"
+#include "io/SessionSource.h"
+
+#if GHOSTLAB_WITH_UI
+#include "ui/app/VisiblePoints.h"
+#include "ui/app/WindowLoop.h"
+#include "ui/render/PngFile.h"
+#endif
 
 namespace ghostlab::app {
 
-int runDefault(const std::string& path, int, char**) {
-  std::fprintf(stderr, "ghostlab: the GUI is not built yet (path '%s')\n", path.c_str());
-  return kFailure;
+namespace {
+constexpr const char* kDemoSource = "sim:lap-laser";
+constexpr const char* kHeadlessSnapshot = "ghostlab-demo.png";
+
+struct GuiOptions {
+  std::string path;
+  int frames = 0;
+  std::string screenshot;
+  std::string record;
+  std::string play;
+  std::string uiState;
+  std::string size = "1280x800";
+  std::string backend = "osmesa";
+  bool headless = false;
+};
+
+bool parseSize(const std::string& s, int& w, int& h) {
+  return std::sscanf(s.c_str(), "%dx%d", &w, &h) == 2 && w >= 64 && h >= 64 && w <= 8192 && h <= 8192;
+}
+
+#if GHOSTLAB_WITH_UI
+ui::ViewerOptions viewerOptions() {
+  ui::ViewerOptions v;
+  v.loader = [](const std::string& source, Progress& p) { return io::loadSession(source, &p); };
+  v.demoSource = kDemoSource;
+  return v;
+}
+
+std::string readText(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw std::invalid_argument(path + ": cannot open the UI state file");
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+void printDemoReport(const Session& s, const std::string& source) {
+  std::printf("GhostLab demo (no display: headless)\n");
+  std::printf("  source   %s\n", source.c_str());
+  std::printf("  robots   %zu\n", s.robots.size());
+  for (const auto& r : s.robots) std::printf("    %d %-14s %s\n", r.id, r.name.c_str(), toString(r.sensor));
+  std::printf("  frames   %zu over %.1f s\n", s.frames().size(), s.endTime() - s.startTime());
+  std::printf("  points   %zu\n", s.pointCount());
+  if (s.hasTruth()) {
+    const auto c = ui::countLabels(s.truth().codes, s.robots.size());
+    std::printf("  ghosts   %zu (%.2f %%)\n", c.ghosts, s.pointCount() ? 100.0 * double(c.ghosts) / double(s.pointCount()) : 0.0);
+    for (std::size_t r = 0; r < c.ghostsOfRobot.size(); ++r)
+      std::printf("    showing robot %zu: %zu\n", r, c.ghostsOfRobot[r]);
+  }
+}
+
+int headlessDemo(const GuiOptions& o, int w, int h, const ui::AppState& state) {
+  ui::OffscreenRunOptions run;
+  run.backend = o.backend;
+  run.source = o.path;
+  run.width = w;
+  run.height = h;
+  run.state = state;
+  // The demo session, simulated once, is reported and rendered.
+  auto session = std::make_shared<Session>(io::loadSession(o.path.empty() ? kDemoSource : o.path));
+  printDemoReport(*session, o.path.empty() ? kDemoSource : o.path);
+  ui::ViewerOptions vo = viewerOptions();
+  vo.loader = [session](const std::string&, Progress&) { return *session; };
+  vo.recentFile = "-";
+  const std::string out = o.screenshot.empty() ? kHeadlessSnapshot : o.screenshot;
+  ui::writePng(out, ui::renderWindowOffscreen(std::move(vo), run));
+  std::printf("snapshot: %s (%dx%d, %s backend)\n", out.c_str(), w, h, o.backend.c_str());
+  return kOk;
+}
+#endif
+}  // namespace
+
+std::function<int()> setupDefault(CLI::App& cli) {
+  auto o = std::make_shared<GuiOptions>();
+  cli.add_option("path", o->path,
+                 "Session folder, benchmark folder, PCD, PLY or sim:SCENARIO[:SEED] to open in the GUI "
+                 "(default: the built-in demo team)");
+  cli.add_option("--frames", o->frames, "Draw this many frames once loaded, then exit (with --screenshot)");
+  cli.add_option("--screenshot", o->screenshot, "PNG written after the last frame (--frames, --play, headless demo)");
+  cli.add_option("--record", o->record, "Write the window's input events to this file (JSON Lines)");
+  cli.add_option("--play", o->play, "Replay a recording offscreen and write --screenshot (default: FILE.png)");
+  cli.add_option("--ui-state", o->uiState, "Start from this UI state (JSON: panels, colour mode, camera, selection)");
+  cli.add_option("--size", o->size, "Window size WIDTHxHEIGHT")->capture_default_str();
+  cli.add_option("--backend", o->backend, "Offscreen backend for --play and the headless demo: osmesa or egl")
+      ->capture_default_str();
+  cli.add_flag("--headless", o->headless, "Run the headless demo even when a display is available");
+  return [o]() -> int {
+    int w = 0, h = 0;
+    if (!parseSize(o->size, w, h)) {
+      std::fprintf(stderr, "ghostlab: --size %s: expected WIDTHxHEIGHT between 64 and 8192\n", o->size.c_str());
+      return kBadInput;
+    }
+#if GHOSTLAB_WITH_UI
+    ui::AppState state;
+    std::string stateJson;
+    if (!o->uiState.empty()) {
+      stateJson = readText(o->uiState);
+      state = ui::appStateFromJson(stateJson, o->uiState);
+    }
+    if (!o->play.empty()) {
+      const ui::InputRecording rec = ui::readRecording(o->play);
+      ui::ViewerOptions vo = viewerOptions();
+      vo.recentFile = "-";
+      const std::string out = o->screenshot.empty() ? o->play + ".png" : o->screenshot;
+      ui::writePng(out, ui::replayOffscreen(std::move(vo), rec, o->backend, o->path));
+      std::printf("replayed %llu frames of %s: %s\n", static_cast<unsigned long long>(rec.frames), o->play.c_str(),
+                  out.c_str());
+      return kOk;
+    }
+    const char* display = std::getenv("DISPLAY");
+    if (!o->headless && display && *display) {
+      ui::WindowRunOptions run;
+      run.source = o->path;
+      run.width = w;
+      run.height = h;
+      run.frames = o->frames;
+      run.screenshot = o->screenshot;
+      run.recordPath = o->record;
+      run.state = state;
+      run.stateJson = stateJson;
+      try {
+        return ui::runWindow(viewerOptions(), run);
+      } catch (const std::runtime_error& e) {
+        std::fprintf(stderr, "ghostlab: no window (%s): running the headless demo\n", e.what());
+      }
+    } else if (!o->record.empty()) {
+      std::fprintf(stderr, "ghostlab: --record needs a window (no DISPLAY): running the headless demo\n");
+    }
+    return headlessDemo(*o, w, h, state);
+#else
+    std::fprintf(stderr, "ghostlab: built without the UI (GHOSTLAB_WITH_UI=OFF); use the subcommands\n");
+    return kFailure;
+#endif
+  };
 }
 
 }  // namespace ghostlab::app

@@ -1,0 +1,477 @@
+#include "ui/app/Viewer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+
+#include <imgui.h>
+
+#include "core/filters/FilterRegistry.h"
+#include "core/metrics/FilterEvaluation.h"
+#include "core/metrics/FloorPlane.h"
+#include "ui/app/ImGuiLayer.h"
+#include "ui/app/RecentFiles.h"
+#include "ui/app/Shortcuts.h"
+#include "ui/app/VisiblePoints.h"
+#include "ui/colour/ColourModes.h"
+#include "ui/jobs/JobRunner.h"
+#include "ui/lod/LodSampler.h"
+#include "ui/panels/Panels.h"
+#include "ui/panels/WindowLayout.h"
+#include "ui/render/PngFile.h"
+#include "ui/render/RenderBackend.h"
+#include "ui/scene/Scene.h"
+#include "ui/timeline/TimelineCut.h"
+
+namespace ghostlab::ui {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+bool inside(const PanelRect& r, double x, double y) { return x >= r.x && y >= r.y && x < r.x + r.w && y < r.y + r.h; }
+}  // namespace
+
+struct Viewer::Impl {
+  RenderBackend& backend;
+  ViewerOptions options;
+  AppState state;
+  LogBook log;
+  RecentFiles recent;
+  std::unique_ptr<ImGuiLayer> imgui;
+
+  // The session, then the scene that draws it (destroyed first).
+  std::shared_ptr<Session> session;
+  std::unique_ptr<Scene> scene;
+  std::string source;
+  bool hasSession = false;  // false while the placeholder (empty) session is shown
+
+  TimelineCut cut;
+  TimelinePlayer player;
+  std::optional<Legend> legend;
+  std::string colourError;
+  std::vector<MetricsRow> metrics;
+  std::optional<Mask> lastMask;
+  std::optional<FloorPlaneStats> planeBefore;
+  std::optional<LabelCounts> truthCounts, handCounts;
+
+  FrameCostModel cost;
+  LodSwitch lod;
+  std::vector<std::uint32_t> visible, sample;
+  enum class Bound { None, Visible, Sample } bound = Bound::None;
+  bool visibleDirty = true, colourDirty = true, contextDirty = true;
+  bool forceMotion = false, wasCoarse = false;
+  double recolourMs = 0;
+  FrameStats stats;
+  std::uint64_t frameNo = 0;
+  bool quit = false, selectTab = true;
+  int robotViewIndex = -1;
+  std::vector<std::string> screenshotRequests;
+  Clock::time_point lastFrameStart{};
+  bool dragging = false;
+
+  // The job runner goes last: its destructor joins workers that may hold the session.
+  JobRunner jobs;
+
+  Impl(RenderBackend& b, ViewerOptions o, AppState s)
+      : backend(b), options(std::move(o)), state(std::move(s)), recent(options.recentFile) {}
+
+  std::size_t budget() const { return cost.budget(options.targetFrameMs, 20000); }
+  std::size_t selectedCount() const {
+    std::size_t n = state.selectedPoints.size();
+    if (state.selectedBox && hasSession) {
+      const auto& c = session->cloud();
+      for (std::size_t i = 0; i < c.size(); ++i)
+        if (state.selectedBox->contains(c.point(i))) ++n;
+    }
+    return n;
+  }
+};
+
+Viewer::Viewer(RenderBackend& backend, ViewerOptions options, AppState initial)
+    : impl_(std::make_unique<Impl>(backend, std::move(options), std::move(initial))) {
+  Impl& m = *impl_;
+  if (!m.recent.loadError().empty()) m.log.warning(m.recent.loadError());
+  m.imgui = std::make_unique<ImGuiLayer>(backend);
+  m.jobs.setListener([this](const JobOutcome& o) {
+    Impl& mm = *impl_;
+    if (o.status == JobStatus::Failed) mm.log.error(o.title + ": " + o.error);
+    else if (o.status == JobStatus::Cancelled) mm.log.warning(o.title + ": cancelled");
+    else mm.log.info(o.title + ": done in " + std::to_string(o.seconds).substr(0, 5) + " s");
+  });
+  // An empty session until the first one loads, so the frame loop is the same throughout.
+  m.session = std::make_shared<Session>();
+  m.scene = std::make_unique<Scene>(*m.session);
+  m.scene->showLegend(false);
+  m.player.setSpeed(m.state.playSpeed);
+}
+
+Viewer::~Viewer() {
+  impl_->jobs.cancelAll();
+}
+
+void Viewer::open(const std::string& requested) {
+  Impl& m = *impl_;
+  const std::string src = requested.empty() ? m.options.demoSource : requested;
+  if (!m.options.loader) {
+    m.log.error("open " + src + ": this viewer has no loader");
+    return;
+  }
+  m.log.info("opening " + src);
+  auto loader = m.options.loader;
+  m.jobs.start("open " + src, [this, loader, src](Progress& p) -> JobRunner::Apply {
+    auto s = std::make_shared<Session>(loader(src, p));
+    return [this, s, src] { show(s, src); };
+  });
+  if (m.options.synchronousJobs) m.jobs.waitAll();
+}
+
+void Viewer::show(std::shared_ptr<Session> s, std::string src) {
+  Impl& m = *impl_;
+  m.scene.reset();
+  m.session = std::move(s);
+  m.scene = std::make_unique<Scene>(*m.session);
+  m.scene->showLegend(false);
+  m.source = src;
+  m.hasSession = true;
+  m.cut = TimelineCut(m.session->frames());
+  m.player.setRange(m.cut.start(), m.cut.end());
+  m.player.seek(std::min(m.state.time, m.cut.end()));
+  m.state.time = m.player.time();
+  if (m.state.playing) m.player.play();
+  else m.player.pause();
+  if (m.state.robotShown.size() != m.session->robots.size()) m.state.robotShown.assign(m.session->robots.size(), 1);
+  m.truthCounts.reset();
+  m.handCounts.reset();
+  if (m.session->hasTruth()) m.truthCounts = countLabels(m.session->truth().codes, m.session->robots.size());
+  if (m.session->hasHandLabels()) m.handCounts = countLabels(m.session->handLabels().codes, m.session->robots.size());
+  m.metrics.clear();
+  m.lastMask.reset();
+  m.planeBefore.reset();
+  m.visibleDirty = m.colourDirty = m.contextDirty = true;
+  m.bound = Impl::Bound::None;
+  if (m.state.camera) m.scene->setCamera(*m.state.camera);
+  else applyView(m.state.view);
+  if (!src.empty() && src.rfind("sim:", 0) != 0) {
+    if (auto err = m.recent.add(src); !err.empty()) m.log.warning(err);
+  } else if (!src.empty()) {
+    m.recent.add(src);
+  }
+  m.log.info("opened " + src + ": " + std::to_string(m.session->pointCount()) + " points, " +
+             std::to_string(m.session->frames().size()) + " frames, " + std::to_string(m.session->robots.size()) +
+             " robots");
+  if (m.session->pointCount() == 0) m.log.warning(src + ": the session has no points");
+}
+
+void Viewer::runFilter(const std::string& name) {
+  Impl& m = *impl_;
+  if (!m.hasSession || m.session->pointCount() == 0) {
+    m.log.warning("filter " + name + ": no points to filter");
+    return;
+  }
+  std::shared_ptr<Filter> filter;
+  try {
+    filter = makeFilter(name);
+  } catch (const std::exception& e) {
+    m.log.error(e.what());
+    return;
+  }
+  auto session = m.session;
+  std::optional<FloorPlaneStats> before = m.planeBefore;
+  m.jobs.start("filter " + name, [this, session, filter, before, name](Progress& p) -> JobRunner::Apply {
+    const auto t0 = Clock::now();
+    Mask keep = filter->run(*session, &p);
+    const double seconds = msSince(t0) / 1000.0;
+    const LabelLayer* truth = session->hasTruth() ? &session->truth()
+                              : session->hasHandLabels() ? &session->handLabels() : nullptr;
+    std::optional<MetricsRow> row;
+    std::optional<FloorPlaneStats> b = before;
+    if (truth) {
+      const FloorPlaneParams params;
+      if (!b) b = measureFloorPlane(session->cloud(), nullptr, truth, params);
+      row = MetricsRow{name, evaluateMask(*session, name, keep, *truth, *b, params)};
+      row->eval.seconds = seconds;
+      row->eval.pointsPerSecond = seconds > 0 ? double(session->pointCount()) / seconds : 0;
+    }
+    return [this, session, keep = std::move(keep), row, b, name, seconds]() mutable {
+      Impl& mm = *impl_;
+      if (session != mm.session) return;  // another session was opened meanwhile
+      std::size_t removed = std::size_t(std::count(keep.begin(), keep.end(), std::uint8_t(0)));
+      mm.log.info("filter " + name + ": removed " + std::to_string(removed) + " of " + std::to_string(keep.size()) +
+                  " points in " + std::to_string(seconds).substr(0, 5) + " s");
+      mm.lastMask = std::move(keep);
+      if (b) mm.planeBefore = b;
+      if (row) mm.metrics.push_back(std::move(*row));
+      mm.state.colourMode = "outcome";
+      mm.colourDirty = true;
+    };
+  });
+  if (m.options.synchronousJobs) m.jobs.waitAll();
+}
+
+void Viewer::cancelJob(std::uint64_t id) { impl_->jobs.cancel(id); }
+
+void Viewer::applyView(const std::string& view) {
+  Impl& m = *impl_;
+  try {
+    if (view == "reset") {
+      m.scene->resetCamera();
+      m.state.view = "iso";
+    } else if (view == "focus") {
+      Eigen::AlignedBox3f box;
+      if (m.state.selectedBox) box = *m.state.selectedBox;
+      for (auto i : m.state.selectedPoints)
+        if (i < m.session->pointCount()) box.extend(m.session->cloud().point(i));
+      if (box.isEmpty()) box = sceneBounds(*m.session).cast<float>();
+      m.scene->focusOn(box);
+    } else {
+      m.scene->setView(parseViewSpec(view));
+      m.state.view = view;
+    }
+    m.state.camera.reset();
+    m.forceMotion = false;
+  } catch (const std::exception& e) {
+    m.log.error("view " + view + ": " + e.what());
+  }
+}
+
+void Viewer::saveScreenshot(const std::string& path) {
+  Impl& m = *impl_;
+  std::string p = path;
+  if (p.empty()) {
+    char stamp[32];
+    const std::time_t t = std::time(nullptr);
+    std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&t));
+    p = (std::filesystem::path(m.options.screenshotDir) / ("ghostlab-" + std::string(stamp) + ".png")).string();
+  }
+  m.screenshotRequests.push_back(p);
+}
+
+void Viewer::quit() { impl_->quit = true; }
+
+void Viewer::stateChanged() {
+  Impl& m = *impl_;
+  m.colourDirty = m.visibleDirty = m.contextDirty = true;
+}
+
+namespace {
+void runAction(Action a, Viewer& v, AppState& s, TimelinePlayer& player, const Session& session, int& robotView,
+               std::function<void(const std::string&)> view, std::function<void()> changed,
+               std::function<void(const std::string&)> shot, std::function<void()> quit) {
+  switch (a) {
+    case Action::ViewTop: view("top"); break;
+    case Action::ViewFront: view("front"); break;
+    case Action::ViewSide: view("side"); break;
+    case Action::ViewIso: view("iso"); break;
+    case Action::ViewNextRobot:
+      if (!session.robots.empty()) {
+        robotView = (robotView + 1) % int(session.robots.size());
+        view("robot:" + std::to_string(robotView) + "@" + std::to_string(player.time()));
+      }
+      break;
+    case Action::ResetView: view("reset"); break;
+    case Action::Focus: view("focus"); break;
+    case Action::PlayPause: player.toggle(); break;
+    case Action::StepBack: player.pause(); player.seek(player.time() - 1); break;
+    case Action::StepForward: player.pause(); player.seek(player.time() + 1); break;
+    case Action::PointSizeUp: s.pointSize = std::min(20.0f, s.pointSize + 1); changed(); break;
+    case Action::PointSizeDown: s.pointSize = std::max(1.0f, s.pointSize - 1); changed(); break;
+    case Action::NextColourMode: {
+      const auto& modes = allColourModes();
+      std::size_t i = 0;
+      while (i < modes.size() && s.colourMode != toString(modes[i])) ++i;
+      s.colourMode = toString(modes[(i + 1) % modes.size()]);
+      changed();
+      break;
+    }
+    case Action::ToggleDataPanel: s.panels.data = !s.panels.data; break;
+    case Action::ToggleRightPanel: s.panels.right = !s.panels.right; break;
+    case Action::ToggleLog: s.panels.log = true; s.panels.logExpanded = !s.panels.logExpanded; break;
+    case Action::ToggleHelp: s.panels.help = !s.panels.help; break;
+    case Action::ToggleFileBrowser: s.panels.fileBrowser = !s.panels.fileBrowser; break;
+    case Action::Screenshot: shot(""); break;
+    case Action::Quit: quit(); break;
+  }
+  (void)v;
+}
+}  // namespace
+
+void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
+  Impl& m = *impl_;
+  const auto t0 = Clock::now();
+  if (m.frameNo > 0) {
+    const double ms = std::chrono::duration<double, std::milli>(t0 - m.lastFrameStart).count();
+    m.stats.frameMs = ms;
+    m.stats.fps = ms > 0 ? 1000.0 / ms : 0;
+    // Only frames whose cost was the cloud's (not a recolour or a load) teach the model.
+    m.cost.observe(ms, m.stats.drawnPoints);
+  }
+  m.lastFrameStart = t0;
+  m.log.setFrame(m.frameNo);
+  m.jobs.poll();
+
+  for (const auto& e : events) {
+    if (e.kind == InputKind::Resize && !m.backend.hasWindow()) m.backend.resize(int(e.x), int(e.y));
+    if (e.kind == InputKind::Drop && !e.paths.empty()) {
+      if (e.paths.size() > 1) m.log.warning("dropped " + std::to_string(e.paths.size()) + " files: opening the first");
+      open(e.paths.front());
+    }
+  }
+  const int w = m.backend.width(), h = m.backend.height();
+  m.imgui->beginFrame(events, w, h, dt);
+  const PointerState& ptr = m.imgui->pointer();
+
+  // --- panels -----------------------------------------------------------------------
+  const WindowLayout layout = layoutWindow(m.state.panels, float(w), float(h));
+  PanelContext ctx{m.state, *this, m.hasSession ? m.session.get() : nullptr, m.source, m.log, m.jobs.active(),
+                   m.legend ? &*m.legend : nullptr, m.metrics, m.truthCounts ? &*m.truthCounts : nullptr,
+                   m.handCounts ? &*m.handCounts : nullptr, m.player, m.stats, m.recent.items(), m.backend.name(),
+                   m.state.selectedPoints.size(), m.selectTab, m.colourError};
+  m.selectTab = false;
+  const double timeBefore = m.player.time();
+  drawMenuBar(ctx);
+  if (m.state.panels.data) drawDataPanel(ctx, layout.left);
+  if (m.state.panels.right) drawRightPanel(ctx, layout.right);
+  if (m.state.panels.timeline) drawTimelinePanel(ctx, layout.timeline);
+  if (m.state.panels.log) drawLogPanel(ctx, layout.log);
+  if (m.state.panels.statusBar) drawStatusBar(ctx, layout.status);
+  drawViewOverlay(ctx, layout.centre);
+  drawHelpPanel(ctx);
+  drawFileBrowser(ctx);
+  bool acknowledged = false;
+  drawErrorMessage(ctx, acknowledged);
+  if (acknowledged) m.log.acknowledgeError();
+
+  // --- shortcuts and camera ---------------------------------------------------------
+  if (!ptr.imguiWantsKeyboard) {
+    for (int key : ptr.keysPressed)
+      for (const auto& sc : shortcuts())
+        if (sc.key == key && (ptr.mods & (input::kCtrl | input::kAlt)) == sc.mods)
+          runAction(sc.action, *this, m.state, m.player, *m.session, m.robotViewIndex,
+                    [this](const std::string& v) { applyView(v); }, [this] { stateChanged(); },
+                    [this](const std::string& p) { saveScreenshot(p); }, [this] { quit(); });
+  }
+  bool moving = m.forceMotion;
+  const bool anyDown = ptr.down[0] || ptr.down[1] || ptr.down[2];
+  if (!anyDown) m.dragging = false;
+  else if (!m.dragging && !ptr.imguiWantsMouse && inside(layout.centre, ptr.x, ptr.y)) m.dragging = true;
+  if (m.dragging) {
+    moving = true;
+    if (ptr.dx != 0 || ptr.dy != 0) {
+      if (ptr.down[0]) m.scene->orbit(-ptr.dx * 200.0 / std::max(1, w), ptr.dy * 200.0 / std::max(1, h));
+      else m.scene->pan(ptr.dx / std::max(1, h), -ptr.dy / std::max(1, h));
+      m.state.camera.reset();
+    }
+  }
+  if (ptr.wheel != 0 && !ptr.imguiWantsMouse && inside(layout.centre, ptr.x, ptr.y)) {
+    if (ptr.mods & input::kCtrl) {
+      m.state.pointSize = std::clamp(m.state.pointSize + float(ptr.wheel), 1.0f, 20.0f);
+      m.contextDirty = true;
+    } else {
+      m.scene->dolly(std::pow(1.1, ptr.wheel));
+      moving = true;
+    }
+  }
+
+  // --- timeline ---------------------------------------------------------------------
+  m.player.advance(dt);
+  m.state.playing = m.player.playing();
+  m.state.playSpeed = m.player.speed();
+  if (m.player.time() != timeBefore || (m.hasSession && m.player.time() != std::min(m.state.time, m.cut.end()))) {
+    m.state.time = m.player.time();
+    m.visibleDirty = m.contextDirty = true;
+  }
+
+  // --- scene content ----------------------------------------------------------------
+  if (m.colourDirty) {
+    const auto c0 = Clock::now();
+    m.colourError.clear();
+    try {
+      ColourOptions opts;
+      if (m.lastMask) opts.keep = &*m.lastMask;
+      const ColourMode mode = parseColourMode(m.state.colourMode);
+      if (mode == ColourMode::FilterOutcome && !m.lastMask) throw std::invalid_argument("outcome: run a filter first");
+      Colouring c = colourBy(*m.session, mode, opts);
+      m.legend = c.legend;
+      m.scene->setColouring(std::move(c));
+    } catch (const std::exception& e) {
+      m.colourError = e.what();
+      Colouring c = colourByRobot(*m.session);
+      m.legend = c.legend;
+      m.scene->setColouring(std::move(c));
+    }
+    m.recolourMs = msSince(c0);
+    m.stats.lastRecolourMs = m.recolourMs;
+    m.colourDirty = false;
+  }
+  if (m.visibleDirty) {
+    m.visible = visiblePoints(*m.session, m.state, m.cut);
+    m.sample = stratifiedSample(m.visible, m.budget());
+    m.visibleDirty = false;
+    m.bound = Impl::Bound::None;
+  }
+  m.lod.frame(moving);
+  const bool coarse = m.lod.coarse() && m.sample.size() < m.visible.size();
+  const Impl::Bound want = coarse ? Impl::Bound::Sample : Impl::Bound::Visible;
+  if (m.bound != want) {
+    if (want == Impl::Bound::Sample && m.sample.size() != std::min(m.visible.size(), m.budget()))
+      m.sample = stratifiedSample(m.visible, m.budget());  // the budget moved with the measured frames
+    if (want == Impl::Bound::Visible && m.visible.size() == m.session->pointCount()) m.scene->drawAllPoints();
+    else m.scene->setDrawnPoints(want == Impl::Bound::Sample ? m.sample : m.visible);
+    m.bound = want;
+  }
+  m.stats.drawnPoints = coarse ? m.sample.size() : m.visible.size();
+  m.stats.coarse = coarse;
+  m.wasCoarse = coarse;
+  if (m.contextDirty) {
+    m.scene->setPointSize(m.state.pointSize);
+    m.scene->showRobotsAt(m.hasSession && m.state.showBodies ? std::optional<double>(m.state.time) : std::nullopt);
+    m.scene->showTrajectories(m.hasSession && m.state.showTrajectories);
+    std::optional<Eigen::Vector4d> plane;
+    if (m.state.showFloorPlane && m.planeBefore && m.planeBefore->found) {
+      const auto& p = m.planeBefore->plane;
+      plane = Eigen::Vector4d(p.normal.x(), p.normal.y(), p.normal.z(), p.offset);
+    } else if (m.state.showFloorPlane && m.hasSession) {
+      m.log.info("floor plane: run a filter first (the plane is fitted with the metrics)");
+    }
+    m.scene->setFloorPlane(plane);
+    m.contextDirty = false;
+  }
+
+  // --- draw -------------------------------------------------------------------------
+  m.scene->render(m.backend);
+  m.imgui->render();
+  ++m.frameNo;
+
+  for (const auto& p : m.screenshotRequests) {
+    try {
+      writePng(p, m.backend.readPixels());
+      m.log.info("screenshot saved to " + p);
+    } catch (const std::exception& e) {
+      m.log.error(std::string("screenshot: ") + e.what());
+    }
+  }
+  m.screenshotRequests.clear();
+  if (m.options.synchronousJobs) m.jobs.waitAll();
+}
+
+RgbaImage Viewer::capture() { return impl_->backend.readPixels(); }
+void Viewer::waitForJobs() { impl_->jobs.waitAll(); }
+bool Viewer::quitRequested() const { return impl_->quit; }
+bool Viewer::busy() const { return impl_->jobs.busy(); }
+std::uint64_t Viewer::frameNumber() const { return impl_->frameNo; }
+AppState& Viewer::state() { return impl_->state; }
+const LogBook& Viewer::log() const { return impl_->log; }
+const FrameStats& Viewer::stats() const { return impl_->stats; }
+const Session* Viewer::session() const { return impl_->hasSession ? impl_->session.get() : nullptr; }
+const std::vector<MetricsRow>& Viewer::metrics() const { return impl_->metrics; }
+std::size_t Viewer::lodBudget() const { return impl_->budget(); }
+bool Viewer::coarse() const { return impl_->wasCoarse; }
+double Viewer::lastRecolourMs() const { return impl_->recolourMs; }
+void Viewer::simulateMotion(bool moving) { impl_->forceMotion = moving; }
+
+}  // namespace ghostlab::ui

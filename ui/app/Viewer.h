@@ -1,0 +1,90 @@
+#pragma once
+// The GhostLab window's logic, one frame at a time, on any RenderBackend: a GLFW window
+// (app/gui_main.cpp feeds it the window's events) or an offscreen backend (`render --ui`,
+// `--play` replays, tests). Each frame: finished background jobs are applied, the frame's
+// input events go to ImGui and the camera, the panels are drawn, the 3-D scene is drawn
+// (the LOD subsample while the camera moves, every point at rest) and ImGui over it.
+// VTK and ImGui stay behind the pimpl.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/Progress.h"
+#include "core/model/Session.h"
+#include "ui/app/AppState.h"
+#include "ui/app/InputEvent.h"
+#include "ui/app/LogBook.h"
+#include "ui/panels/PanelContext.h"
+#include "ui/render/RgbaImage.h"
+
+namespace ghostlab::ui {
+
+class RenderBackend;
+
+/// Loads a source ("sim:NAME[:SEED]", a session or benchmark folder, a PCD, a PLY) on a
+/// worker thread; throws with a one-line message naming the file and the problem.
+using SessionLoader = std::function<Session(const std::string& source, Progress& progress)>;
+
+struct ViewerOptions {
+  SessionLoader loader;
+  std::string demoSource = "sim:lap-laser";  // what "" opens
+  /// Jobs are waited for at the end of the frame that started them (replays and tests:
+  /// the same events give the same frames whatever the machine's speed).
+  bool synchronousJobs = false;
+  std::string recentFile;  // "" = ~/.config/ghostlab/recent.json; "-" = keep none
+  std::string screenshotDir = ".";
+  double targetFrameMs = 85;  // LOD: frame time aimed at while the camera moves
+};
+
+class Viewer : private ViewerCommands {
+ public:
+  Viewer(RenderBackend& backend, ViewerOptions options, AppState initial = {});
+  ~Viewer() override;
+  Viewer(const Viewer&) = delete;
+  Viewer& operator=(const Viewer&) = delete;
+
+  /// Starts loading `source` ("" = the demo team) in the background.
+  void open(const std::string& source) override;
+  /// Shows a session loaded elsewhere (benchmarks, tests).
+  void show(std::shared_ptr<Session> session, std::string source);
+  /// Draws one frame with the events that arrived since the last one; dt in seconds.
+  /// Does not present (read the frame with capture() first when you need it).
+  void frame(const std::vector<InputEvent>& events, double dt);
+  /// The frame just drawn (RGBA, top row first).
+  RgbaImage capture();
+  /// Waits for the background jobs and applies their results.
+  void waitForJobs();
+
+  bool quitRequested() const;
+  bool busy() const;
+  std::uint64_t frameNumber() const;
+  AppState& state();
+  const LogBook& log() const;
+  const FrameStats& stats() const;
+  const Session* session() const;
+  const std::vector<MetricsRow>& metrics() const;
+  /// The LOD budget (points) currently used while the camera moves.
+  std::size_t lodBudget() const;
+  /// The camera is moving this frame (LOD subsample drawn).
+  bool coarse() const;
+  /// Milliseconds the last recolouring took.
+  double lastRecolourMs() const;
+  /// Forces the next frames to draw the subsample (benchmarks of motion).
+  void simulateMotion(bool moving);
+
+ private:
+  // ViewerCommands
+  void runFilter(const std::string& name) override;
+  void cancelJob(std::uint64_t id) override;
+  void applyView(const std::string& view) override;
+  void saveScreenshot(const std::string& path) override;
+  void quit() override;
+  void stateChanged() override;
+
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ghostlab::ui

@@ -1,0 +1,141 @@
+#include "ui/app/WindowLoop.h"
+
+#include <chrono>
+#include <cstdio>
+#include <optional>
+#include <stdexcept>
+
+#include <GLFW/glfw3.h>
+
+#include "ui/render/PngFile.h"
+#include "ui/render/RenderBackend.h"
+
+namespace ghostlab::ui {
+
+namespace {
+// GLFW callbacks are plain functions: they append to the one window's queue.
+std::vector<InputEvent>* gQueue = nullptr;
+
+void onCursor(GLFWwindow*, double x, double y) { gQueue->push_back(InputEvent::move(x, y)); }
+void onButton(GLFWwindow*, int b, int action, int mods) { gQueue->push_back(InputEvent::button(b, action, mods)); }
+void onScroll(GLFWwindow*, double dx, double dy) { gQueue->push_back(InputEvent::scroll(dx, dy)); }
+void onKey(GLFWwindow*, int key, int, int action, int mods) {
+  if (key >= 0 && key < input::kKeyCount) gQueue->push_back(InputEvent::key(key, action, mods));
+}
+void onChar(GLFWwindow*, unsigned c) { gQueue->push_back(InputEvent::character(c)); }
+void onSize(GLFWwindow*, int w, int h) {
+  if (w > 0 && h > 0) gQueue->push_back(InputEvent::resize(w, h));
+}
+void onDrop(GLFWwindow*, int n, const char** paths) {
+  std::vector<std::string> p(paths, paths + n);
+  gQueue->push_back(InputEvent::drop(std::move(p)));
+}
+
+bool animating(const Viewer& v, Viewer& mv) { return v.busy() || mv.state().playing || v.coarse(); }
+}  // namespace
+
+int runWindow(ViewerOptions vo, const WindowRunOptions& run) {
+  auto backend = makeBackend("glfw", run.width, run.height);
+  GLFWwindow* win = backend->glfwWindow();
+  std::vector<InputEvent> queue;
+  gQueue = &queue;
+  glfwSetCursorPosCallback(win, onCursor);
+  glfwSetMouseButtonCallback(win, onButton);
+  glfwSetScrollCallback(win, onScroll);
+  glfwSetKeyCallback(win, onKey);
+  glfwSetCharCallback(win, onChar);
+  glfwSetFramebufferSizeCallback(win, onSize);
+  glfwSetDropCallback(win, onDrop);
+  glfwSetWindowTitle(win, run.source.empty() ? "GhostLab - demo team" : ("GhostLab - " + run.source).c_str());
+
+  std::optional<InputRecorder> recorder;
+  if (!run.recordPath.empty())
+    recorder.emplace(run.recordPath, backend->width(), backend->height(), run.source, run.stateJson);
+
+  int code = 0;
+  {
+    Viewer viewer(*backend, std::move(vo), run.state);
+    viewer.open(run.source);
+    using Clock = std::chrono::steady_clock;
+    auto last = Clock::now();
+    int counted = 0;
+    std::uint64_t frame = 0;
+    while (!backend->shouldClose() && !viewer.quitRequested()) {
+      if (animating(viewer, viewer) || !queue.empty() || frame < 3 || run.frames > 0) glfwPollEvents();
+      else glfwWaitEventsTimeout(0.25);  // idle: no busy loop, wake on input
+      const auto now = Clock::now();
+      const double dt = std::chrono::duration<double>(now - last).count();
+      last = now;
+      std::vector<InputEvent> events;
+      events.swap(queue);
+      if (recorder) {
+        recorder->frame(frame, dt);
+        for (const auto& e : events) recorder->event(frame, e);
+      }
+      viewer.frame(events, dt);
+      ++frame;
+      if (run.frames > 0 && !viewer.busy() && viewer.session() && ++counted >= run.frames) {
+        if (!run.screenshot.empty()) {
+          writePng(run.screenshot, viewer.capture());
+          std::printf("screenshot: %s (%dx%d, %llu frames)\n", run.screenshot.c_str(), backend->width(),
+                      backend->height(), static_cast<unsigned long long>(frame));
+        }
+        backend->present();
+        break;
+      }
+      backend->present();
+    }
+    if (viewer.log().errorCount() > 0 && run.frames > 0) code = 1;
+  }
+  if (recorder) {
+    recorder->save();
+    std::printf("recording: %s\n", recorder->path().c_str());
+  }
+  glfwSetCursorPosCallback(win, nullptr);
+  glfwSetMouseButtonCallback(win, nullptr);
+  glfwSetScrollCallback(win, nullptr);
+  glfwSetKeyCallback(win, nullptr);
+  glfwSetCharCallback(win, nullptr);
+  glfwSetFramebufferSizeCallback(win, nullptr);
+  glfwSetDropCallback(win, nullptr);
+  gQueue = nullptr;
+  return code;
+}
+
+RgbaImage renderWindowOffscreen(ViewerOptions vo, const OffscreenRunOptions& run) {
+  auto backend = makeBackend(run.backend, run.width, run.height);
+  vo.synchronousJobs = true;
+  Viewer viewer(*backend, std::move(vo), run.state);
+  viewer.open(run.source);
+  viewer.waitForJobs();
+  for (int i = 0; i < std::max(1, run.frames); ++i) viewer.frame({}, 1.0 / 30.0);
+  RgbaImage img = viewer.capture();
+  backend->present();
+  return img;
+}
+
+RgbaImage replayOffscreen(ViewerOptions vo, const InputRecording& rec, const std::string& backendName,
+                          const std::string& sourceOverride, int extraFrames) {
+  auto backend = makeBackend(backendName, rec.width, rec.height);
+  vo.synchronousJobs = true;
+  AppState state = rec.stateJson.empty() ? AppState{} : appStateFromJson(rec.stateJson, "recording state");
+  Viewer viewer(*backend, std::move(vo), state);
+  viewer.open(sourceOverride.empty() ? rec.source : sourceOverride);
+  viewer.waitForJobs();
+  auto ev = rec.events.begin();
+  for (std::uint64_t f = 0; f < rec.frames; ++f) {
+    std::vector<InputEvent> events;
+    for (; ev != rec.events.end() && ev->frame == f; ++ev) events.push_back(*ev);
+    viewer.frame(events, rec.stepOf(f));
+    backend->present();
+  }
+  for (int i = 0; i < extraFrames; ++i) {
+    viewer.frame({}, 1.0 / 30.0);
+    if (i + 1 < extraFrames) backend->present();
+  }
+  RgbaImage img = viewer.capture();
+  backend->present();
+  return img;
+}
+
+}  // namespace ghostlab::ui

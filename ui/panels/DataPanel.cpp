@@ -1,0 +1,122 @@
+// Left panel: the source, the robots (colour swatch, sensor, frames, points, pose error,
+// visibility), sensors, and label classes with counts.
+#include <cmath>
+#include <cstdio>
+
+#include <imgui.h>
+
+#include "ui/panels/PanelWindow.h"
+#include "ui/panels/Panels.h"
+
+namespace ghostlab::ui {
+
+namespace {
+// Mean planar distance between estimated and true poses over a robot's frames (m), or -1.
+double meanPoseError(const Session& s, int robot) {
+  double sum = 0;
+  std::size_t n = 0;
+  for (const auto& f : s.frames())
+    if (f.meta.robot == robot && f.meta.truth) {
+      sum += f.meta.estimate.distanceTo(*f.meta.truth);
+      ++n;
+    }
+  return n ? sum / double(n) : -1;
+}
+
+void labelRow(const char* name, bool* shown, std::size_t count, std::size_t total, PanelContext& ctx) {
+  if (ImGui::Checkbox(name, shown)) ctx.commands.stateChanged();
+  ImGui::SameLine(120);
+  ImGui::Text("%zu", count);
+  ImGui::SameLine(200);
+  ImGui::Text("%.2f %%", total ? 100.0 * double(count) / double(total) : 0.0);
+}
+}  // namespace
+
+void drawDataPanel(PanelContext& ctx, const PanelRect& r) {
+  if (!beginDocked("Data", r)) {
+    ImGui::End();
+    return;
+  }
+  AppState& s = ctx.state;
+  const Session* ses = ctx.session;
+  ImGui::TextDisabled("Source");
+  ImGui::TextWrapped("%s", ctx.source.empty() ? "(nothing open)" : ctx.source.c_str());
+  if (!ses) {
+    ImGui::TextWrapped("No session yet: File > Open, drop a file on the window, or wait for the demo to load.");
+    ImGui::End();
+    return;
+  }
+  ImGui::Text("%zu points, %zu frames, %zu robots", ses->pointCount(), ses->frames().size(), ses->robots.size());
+  if (ses->endTime() > ses->startTime()) ImGui::Text("%.1f s of log", ses->endTime() - ses->startTime());
+
+  if (ImGui::CollapsingHeader("Robots", ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (s.robotShown.size() != ses->robots.size()) s.robotShown.assign(ses->robots.size(), 1);
+    std::vector<std::size_t> frames(ses->robots.size(), 0), points(ses->robots.size(), 0);
+    for (const auto& f : ses->frames()) {
+      ++frames[std::size_t(f.meta.robot)];
+      points[std::size_t(f.meta.robot)] += f.count;
+    }
+    for (const auto& rb : ses->robots) {
+      ImGui::PushID(rb.id);
+      ImGui::ColorButton("##c", toImColour(rb.displayColour), ImGuiColorEditFlags_NoTooltip, ImVec2(14, 14));
+      ImGui::SameLine();
+      bool shown = s.robotShown[std::size_t(rb.id)] != 0;
+      if (ImGui::Checkbox(rb.name.empty() ? "robot" : rb.name.c_str(), &shown)) {
+        s.robotShown[std::size_t(rb.id)] = shown;
+        ctx.commands.stateChanged();
+      }
+      ImGui::Indent(22);
+      ImGui::TextDisabled("%s, %zu fr, %zu pts", toString(rb.sensor), frames[std::size_t(rb.id)],
+                          points[std::size_t(rb.id)]);
+      const double err = meanPoseError(*ses, rb.id);
+      if (err >= 0) ImGui::TextDisabled("pose error %.3f m (mean)", err);
+      if (ctx.truthCounts && std::size_t(rb.id) < ctx.truthCounts->ghostsOfRobot.size())
+        ImGui::TextDisabled("seen as ghost: %zu pts", ctx.truthCounts->ghostsOfRobot[std::size_t(rb.id)]);
+      ImGui::Unindent(22);
+      ImGui::PopID();
+    }
+  }
+  if (ImGui::CollapsingHeader("Sensors", ImGuiTreeNodeFlags_DefaultOpen)) {
+    for (int k = 0; k < 5; ++k) {
+      const auto kind = SensorKind(k);
+      bool present = false;
+      for (const auto& rb : ses->robots) present |= rb.sensor == kind;
+      if (!present) continue;
+      ImGui::ColorButton(toString(kind), toImColour(palette::sensorColour(kind)), ImGuiColorEditFlags_NoTooltip,
+                         ImVec2(14, 14));
+      ImGui::SameLine();
+      bool shown = s.sensorShown[std::size_t(k)];
+      if (ImGui::Checkbox(toString(kind), &shown)) {
+        s.sensorShown[std::size_t(k)] = shown;
+        ctx.commands.stateChanged();
+      }
+    }
+  }
+  if (ImGui::CollapsingHeader("Label classes", ImGuiTreeNodeFlags_DefaultOpen)) {
+    const bool hasTruth = ses->hasTruth(), hasHand = ses->hasHandLabels();
+    if (hasHand && hasTruth) {
+      int which = s.labelsFromHand ? 1 : 0;
+      bool changed = ImGui::RadioButton("truth", &which, 0);
+      ImGui::SameLine();
+      changed |= ImGui::RadioButton("hand labels", &which, 1);
+      if (changed) {
+        s.labelsFromHand = which == 1;
+        ctx.commands.stateChanged();
+      }
+    } else {
+      s.labelsFromHand = hasHand && !hasTruth;
+    }
+    const LabelCounts* c = s.labelsFromHand ? ctx.handCounts : ctx.truthCounts;
+    const std::size_t total = ses->pointCount();
+    if (c) {
+      labelRow("ghost", &s.labelsShown.ghosts, c->ghosts, total, ctx);
+      labelRow("static", &s.labelsShown.staticPts, c->staticPts, total, ctx);
+      labelRow("unknown", &s.labelsShown.unknown, c->unknown, total, ctx);
+    } else {
+      ImGui::TextDisabled("no labels in this session (all points unknown)");
+    }
+  }
+  ImGui::End();
+}
+
+}  // namespace ghostlab::ui

@@ -1,0 +1,84 @@
+// The main menu: File, View, Filters, Help.
+#include <imgui.h>
+
+#include "core/filters/FilterRegistry.h"
+#include "ui/panels/Panels.h"
+
+namespace ghostlab::ui {
+
+void drawMenuBar(PanelContext& ctx) {
+  AppState& s = ctx.state;
+  if (!ImGui::BeginMainMenuBar()) return;
+  if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) s.panels.fileBrowser = true;
+    if (ImGui::MenuItem("Open the demo team")) ctx.commands.open("");
+    if (ImGui::BeginMenu("Recent", !ctx.recent.empty())) {
+      for (const auto& r : ctx.recent)
+        if (ImGui::MenuItem(r.c_str())) ctx.commands.open(r);
+      ImGui::EndMenu();
+    }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Screenshot", "F12")) ctx.commands.saveScreenshot("");
+    ImGui::Separator();
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) ctx.commands.quit();
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("View")) {
+    if (ImGui::BeginMenu("Colour by")) {
+      for (ColourMode m : allColourModes()) {
+        const char* name = toString(m);
+        if (ImGui::MenuItem(name, nullptr, s.colourMode == name)) {
+          s.colourMode = name;
+          ctx.commands.stateChanged();
+        }
+      }
+      ImGui::EndMenu();
+    }
+    if (ImGui::SliderFloat("Point size", &s.pointSize, 1, 10, "%.0f px")) ctx.commands.stateChanged();
+    ImGui::Separator();
+    if (ImGui::MenuItem("Top", "8")) ctx.commands.applyView("top");
+    if (ImGui::MenuItem("Front", "5")) ctx.commands.applyView("front");
+    if (ImGui::MenuItem("Side", "6")) ctx.commands.applyView("side");
+    if (ImGui::MenuItem("Iso", "7")) ctx.commands.applyView("iso");
+    if (ctx.session && ImGui::BeginMenu("From a robot's sensor")) {
+      for (const auto& r : ctx.session->robots)
+        if (ImGui::MenuItem(r.name.c_str()))
+          ctx.commands.applyView("robot:" + std::to_string(r.id) + "@" + std::to_string(ctx.player.time()));
+      ImGui::EndMenu();
+    }
+    if (ImGui::MenuItem("Reset camera", "R")) ctx.commands.applyView("reset");
+    if (ImGui::MenuItem("Focus", "F")) ctx.commands.applyView("focus");
+    ImGui::Separator();
+    bool changed = false;
+    changed |= ImGui::MenuItem("Trajectories", nullptr, &s.showTrajectories);
+    changed |= ImGui::MenuItem("Robot bodies", nullptr, &s.showBodies);
+    changed |= ImGui::MenuItem("Floor plane", nullptr, &s.showFloorPlane);
+    if (changed) ctx.commands.stateChanged();
+    ImGui::Separator();
+    ImGui::MenuItem("Data panel", "F7", &s.panels.data);
+    ImGui::MenuItem("Filters / Metrics panel", "F8", &s.panels.right);
+    ImGui::MenuItem("Timeline", nullptr, &s.panels.timeline);
+    ImGui::MenuItem("Log", nullptr, &s.panels.log);
+    ImGui::MenuItem("Legend", nullptr, &s.panels.legend);
+    ImGui::MenuItem("Tool strip", nullptr, &s.panels.toolStrip);
+    ImGui::MenuItem("Status bar", nullptr, &s.panels.statusBar);
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Filters", ctx.session != nullptr)) {
+    for (const auto& name : filterNames()) {
+      if (name == "pipeline") continue;  // needs stages: edited in the Filters tab later
+      if (ImGui::MenuItem(name.c_str())) {
+        s.filterName = name;
+        ctx.commands.runFilter(name);
+      }
+    }
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Help")) {
+    ImGui::MenuItem("Shortcuts", "F1", &s.panels.help);
+    ImGui::EndMenu();
+  }
+  ImGui::EndMainMenuBar();
+}
+
+}  // namespace ghostlab::ui

@@ -1,0 +1,85 @@
+// Over the 3-D view: the tool strip (views; the selection tools come with the labeling
+// issue), the legend of the colour mode, and running jobs with progress and Cancel.
+#include <cstdio>
+
+#include <imgui.h>
+
+#include "ui/panels/PanelWindow.h"
+#include "ui/panels/Panels.h"
+
+namespace ghostlab::ui {
+
+namespace {
+constexpr ImGuiWindowFlags kOverlay = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                                      ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoMove |
+                                      ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav;
+
+void toolStrip(PanelContext& ctx, const PanelRect& c) {
+  ImGui::SetNextWindowPos(ImVec2(c.x + 8, c.y + 8));
+  ImGui::SetNextWindowBgAlpha(0.75f);
+  if (ImGui::Begin("##tools", nullptr, kOverlay)) {
+    struct B {
+      const char* label;
+      const char* view;
+      const char* tip;
+    };
+    const B buttons[] = {{"Top", "top", "Top view (8)"},   {"Front", "front", "Front view (5)"},
+                         {"Side", "side", "Side view (6)"}, {"Iso", "iso", "Isometric view (7)"},
+                         {"Reset", "reset", "Reset camera (R)"}, {"Focus", "focus", "Focus on selection (F)"}};
+    for (const auto& b : buttons) {
+      if (ImGui::Button(b.label)) ctx.commands.applyView(b.view);
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", b.tip);
+      ImGui::SameLine();
+    }
+    ImGui::TextDisabled("| orbit: drag, pan: right drag, zoom: wheel");
+  }
+  ImGui::End();
+}
+
+void legend(PanelContext& ctx, const PanelRect& c) {
+  if (!ctx.legend && ctx.colourError.empty()) return;
+  ImGui::SetNextWindowPos(ImVec2(c.x + c.w - 8, c.y + c.h - 8), 0, ImVec2(1, 1));
+  ImGui::SetNextWindowBgAlpha(0.75f);
+  if (ImGui::Begin("##legend", nullptr, kOverlay)) {
+    if (!ctx.colourError.empty()) {
+      ImGui::TextColored(ImVec4(1, 0.7f, 0.3f, 1), "%s", ctx.colourError.c_str());
+    } else {
+      ImGui::TextUnformatted(ctx.legend->title.c_str());
+      for (const auto& e : ctx.legend->entries) {
+        ImGui::ColorButton(e.label.c_str(), toImColour(e.colour), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
+        ImGui::SameLine();
+        ImGui::Text("%-22s %10zu", e.label.c_str(), e.count);
+      }
+    }
+  }
+  ImGui::End();
+}
+
+void jobs(PanelContext& ctx, const PanelRect& c) {
+  if (ctx.jobs.empty()) return;
+  ImGui::SetNextWindowPos(ImVec2(c.x + 0.5f * c.w, c.y + 48), 0, ImVec2(0.5f, 0));
+  ImGui::SetNextWindowBgAlpha(0.85f);
+  if (ImGui::Begin("##jobs", nullptr, kOverlay & ~ImGuiWindowFlags_NoNav)) {
+    for (const auto& j : ctx.jobs) {
+      ImGui::PushID(int(j.id));
+      ImGui::TextUnformatted(j.title.c_str());
+      char pct[32];
+      std::snprintf(pct, sizeof pct, "%.0f %%", 100.0 * j.fraction);
+      ImGui::ProgressBar(float(j.fraction), ImVec2(260, 0), pct);
+      ImGui::SameLine();
+      if (ImGui::Button("Cancel")) ctx.commands.cancelJob(j.id);
+      ImGui::PopID();
+    }
+  }
+  ImGui::End();
+}
+}  // namespace
+
+void drawViewOverlay(PanelContext& ctx, const PanelRect& centre) {
+  if (centre.w < 50 || centre.h < 50) return;
+  if (ctx.state.panels.toolStrip) toolStrip(ctx, centre);
+  if (ctx.state.panels.legend) legend(ctx, centre);
+  jobs(ctx, centre);
+}
+
+}  // namespace ghostlab::ui
