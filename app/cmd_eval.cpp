@@ -1,0 +1,161 @@
+// ghostlab eval SESSION [--filters LIST|all] [--labels truth|hand] [--json]: the paper-style
+// table (rows = metrics, columns = filters, as in seed 1's Tables 2 and 4).
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "app/CommandRegistry.h"
+#include "core/filters/FilterRegistry.h"
+#include "core/metrics/FilterEvaluation.h"
+#include "io/FilterParamsReader.h"
+#include "io/SessionSource.h"
+
+namespace ghostlab::app {
+namespace {
+
+struct EvalOptions {
+  std::string session;
+  std::string filters = "all";
+  std::string labels = "truth";
+  bool json = false;
+  int iterations = 1000;
+  double threshold = 0.01;
+  std::uint64_t seed = 1;
+};
+
+std::vector<std::string> splitList(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+nlohmann::json planeJson(const FloorPlaneStats& p) {
+  return {{"found", p.found},
+          {"normal", {p.plane.normal.x(), p.plane.normal.y(), p.plane.normal.z()}},
+          {"offset_m", p.plane.offset},
+          {"mean_error_mm", p.meanErrorMm},
+          {"mean_abs_error_mm", p.meanAbsErrorMm},
+          {"inliers", p.inliers},
+          {"inliers_pct", p.inlierPct},
+          {"ghost_inliers_pct", p.ghostInlierPct}};
+}
+
+int run(const EvalOptions& o) {
+  const Session session = io::loadSession(o.session);
+  const LabelLayer* truth = nullptr;
+  if (o.labels == "truth") {
+    if (!session.hasTruth()) {
+      std::fprintf(stderr, "ghostlab eval: %s has no ground-truth labels (try --labels hand)\n", o.session.c_str());
+      return kBadInput;
+    }
+    truth = &session.truth();
+  } else {
+    if (!session.hasHandLabels()) {
+      std::fprintf(stderr, "ghostlab eval: %s has no hand labels (try --labels truth)\n", o.session.c_str());
+      return kBadInput;
+    }
+    truth = &session.handLabels();
+  }
+  std::vector<std::unique_ptr<Filter>> filters;
+  for (const auto& spec : (o.filters == "all" ? evaluatedFilterNames() : splitList(o.filters)))
+    filters.push_back(io::filterFromSpec(spec));
+  if (filters.empty()) {
+    std::fprintf(stderr, "ghostlab eval: --filters names no filter\n");
+    return kBadInput;
+  }
+  FloorPlaneParams plane;
+  plane.fit.iterations = o.iterations;
+  plane.fit.threshold = float(o.threshold);
+  plane.fit.seed = o.seed;
+  const FloorPlaneStats before = measureFloorPlane(session.cloud(), nullptr, truth, plane);
+  std::vector<FilterEvaluation> evs;
+  for (const auto& f : filters) evs.push_back(evaluateFilter(session, *f, *truth, before, plane));
+
+  const GhostCounts all = countGhosts(*truth, Mask(session.pointCount(), 1));
+  if (o.json) {
+    nlohmann::json j;
+    j["session"] = o.session;
+    j["labels"] = o.labels;
+    j["points"] = session.pointCount();
+    j["ghost_points"] = all.ghosts;
+    j["static_points"] = all.others;
+    j["unknown_points"] = all.unknown;
+    j["plane_fit"] = {{"iterations", o.iterations}, {"threshold_m", o.threshold}, {"seed", o.seed},
+                      {"sign", "error = a x + b y + c z - d with (a, b, c) pointing up: positive above the plane"}};
+    j["filters"] = nlohmann::json::array();
+    for (const auto& e : evs) {
+      const GhostCounts& c = e.counts;
+      j["filters"].push_back({{"name", e.name},
+                              {"ghosts_removed_pct", c.ghostsRemovedPct()},
+                              {"other_removed_pct", c.otherRemovedPct()},
+                              {"filtered_pct", c.filteredPct()},
+                              {"ghosts_removed", c.ghostsRemoved},
+                              {"other_removed", c.othersRemoved},
+                              {"removed", c.removed},
+                              {"sa", c.sa()},
+                              {"da", c.da()},
+                              {"aa", c.aa()},
+                              {"ha", c.ha()},
+                              {"plane_error_improvement_pct", e.planeErrorImprovementPct},
+                              {"plane_abs_error_improvement_pct", e.planeAbsErrorImprovementPct},
+                              {"plane_inlier_improvement_pct", e.planeInlierImprovementPct},
+                              {"plane", {{"before", planeJson(e.before)}, {"after", planeJson(e.after)}}},
+                              {"seconds", e.seconds},
+                              {"points_per_second", e.pointsPerSecond}});
+    }
+    std::cout << j.dump(2) << "\n";
+    return kOk;
+  }
+
+  std::printf("%s: %zu points, %zu ghosts (%.2f %%), %zu static, %zu unknown (left out of the counts); labels: %s\n",
+              o.session.c_str(), session.pointCount(), all.ghosts,
+              session.pointCount() ? 100.0 * double(all.ghosts) / double(session.pointCount()) : 0.0, all.others,
+              all.unknown, o.labels.c_str());
+  std::printf("Floor plane before: mean error %+.2f mm (|e| %.2f mm), %.1f %% inliers, %.2f %% of them ghosts\n",
+              before.meanErrorMm, before.meanAbsErrorMm, before.inlierPct, before.ghostInlierPct);
+  std::printf("%-22s", "Metric");
+  for (const auto& e : evs) std::printf(" %11s", e.name.c_str());
+  std::printf("\n");
+  auto row = [&](const char* name, auto get, const char* fmt = " %11.2f") {
+    std::printf("%-22s", name);
+    for (const auto& e : evs) std::printf(fmt, double(get(e)));
+    std::printf("\n");
+  };
+  row("% Ghosts removed", [](const FilterEvaluation& e) { return e.counts.ghostsRemovedPct(); });
+  row("% Other removed", [](const FilterEvaluation& e) { return e.counts.otherRemovedPct(); });
+  row("% Imp. plane error", [](const FilterEvaluation& e) { return e.planeErrorImprovementPct; });
+  row("% Imp. plane |error|", [](const FilterEvaluation& e) { return e.planeAbsErrorImprovementPct; });
+  row("% Imp. plane inliers", [](const FilterEvaluation& e) { return e.planeInlierImprovementPct; });
+  row("% Filtered", [](const FilterEvaluation& e) { return e.counts.filteredPct(); });
+  row("Plane error after mm", [](const FilterEvaluation& e) { return e.after.meanErrorMm; }, " %+11.3f");
+  row("Plane inliers after %", [](const FilterEvaluation& e) { return e.after.inlierPct; });
+  row("Ghost inliers after %", [](const FilterEvaluation& e) { return e.after.ghostInlierPct; }, " %11.3f");
+  row("SA", [](const FilterEvaluation& e) { return e.counts.sa(); });
+  row("DA", [](const FilterEvaluation& e) { return e.counts.da(); });
+  row("AA", [](const FilterEvaluation& e) { return e.counts.aa(); });
+  row("HA", [](const FilterEvaluation& e) { return e.counts.ha(); });
+  row("Seconds", [](const FilterEvaluation& e) { return e.seconds; }, " %11.4f");
+  row("M points/s", [](const FilterEvaluation& e) { return e.pointsPerSecond / 1e6; }, " %11.1f");
+  return kOk;
+}
+
+const RegisterCommand reg("eval", 40, [](CLI::App& parent) -> std::function<int()> {
+  auto opts = std::make_shared<EvalOptions>();
+  CLI::App* sub = parent.add_subcommand("eval", "Run ghost filters and measure them against the labels (paper Tables 2 and 4)");
+  sub->add_option("session", opts->session, "Session path (dir, KTH folder, PCD, PLY) or sim:NAME[:SEED]")->required();
+  sub->add_option("--filters", opts->filters, "Comma-separated filter names, presets or parameter files, or 'all'");
+  sub->add_option("--labels", opts->labels, "Ground truth to score against")->check(CLI::IsMember({"truth", "hand"}));
+  sub->add_flag("--json", opts->json, "Machine-readable output");
+  sub->add_option("--ransac-iterations", opts->iterations, "Floor-plane RANSAC iterations")->check(CLI::PositiveNumber);
+  sub->add_option("--ransac-threshold", opts->threshold, "Floor-plane inlier distance (m)")->check(CLI::PositiveNumber);
+  sub->add_option("--seed", opts->seed, "Floor-plane RANSAC seed");
+  return [opts] { return run(*opts); };
+});
+
+}  // namespace
+}  // namespace ghostlab::app
