@@ -1,0 +1,136 @@
+#pragma once
+// The live ingest logic, free of ROS so it is tested without a master: clouds, poses and
+// transforms come in (from any thread) with the wall-clock time they arrived; frames come
+// out in stamp order per robot, posed at their stamps, ready for Session::append.
+//   - Reorder window: a cloud waits `reorderWindow` seconds (wall clock) for earlier-stamped
+//     ones; within that it is re-ordered by stamp ("reordered"). A cloud stamped before one
+//     already released is "late" and dropped (the fused map stays in time order).
+//   - Validation: a malformed cloud (missing field, wrong point_step, data size mismatch,
+//     big-endian, bad field type) is counted by kind and dropped; nothing else is affected.
+//   - Staleness: a robot silent for `staleAfter` seconds is marked stale; its next message
+//     counts a reconnect and restarts its ordering (a restarted robot or replayed log may
+//     begin again at earlier stamps).
+//   - Master loss/return are counted here too, for one report.
+// A robot joins robots() (and so the session) when its first frame is released, with its
+// sensor mount looked up in the tf tree from its body frame to that cloud's frame.
+#include <cstddef>
+#include <deque>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/model/Frame.h"
+#include "core/model/Robot.h"
+#include "core/model/Session.h"
+#include "io/ros/PointCloudDecoder.h"
+#include "io/ros/PoseTrack.h"
+#include "io/ros/RosTeamInfo.h"
+#include "io/ros/TransformTree.h"
+
+namespace ghostlab::io {
+
+struct LiveIngestOptions {
+  double reorderWindow = 0.25;  // s
+  double staleAfter = 2.0;      // s
+  double rateWindow = 2.0;      // s over which the message rate is measured
+};
+
+struct RobotLiveStatus {
+  std::string name;
+  bool joined = false;             // has a frame in the session
+  bool stale = false;
+  std::size_t frames = 0;          // released into the session
+  std::size_t points = 0;
+  double rateHz = 0;               // cloud messages per second, recent
+  double latency = 0;              // s, arrival - header stamp of the last cloud
+  double meanLatency = 0;
+  double lastSeenAgo = -1;         // s since the last message (-1: never)
+  std::size_t pending = 0;         // waiting in the reorder window
+  std::size_t reordered = 0, late = 0, malformed = 0, staleEvents = 0, reconnects = 0;
+  std::size_t droppedInvalid = 0;  // NaN points dropped
+  std::size_t clampedPoses = 0;    // clouds stamped outside the robot's pose track
+};
+
+struct LiveFaults {
+  std::map<CloudFault, std::size_t> malformed;  // by kind
+  std::size_t reordered = 0, late = 0, staleEvents = 0, reconnects = 0;
+  std::size_t masterLost = 0, masterReconnects = 0;
+  std::size_t totalMalformed() const;
+};
+
+class LiveIngest {
+ public:
+  explicit LiveIngest(LiveIngestOptions options = {});
+
+  /// A robot slot (topic-map index order); returns its index. `bodyFrame` names the frame
+  /// the mount is looked up from ("" = NAME/base_link).
+  int addRobot(const std::string& name, SensorKind sensor = SensorKind::Unknown, const std::string& bodyFrame = "");
+  std::size_t slotCount() const;
+
+  enum class PoseKind { Odometry, Estimate, Truth };
+  void onPose(int slot, PoseKind kind, const StampedPose& pose, double now);
+  void onTransform(const std::string& parent, const std::string& child, const Eigen::Isometry3d& parentFromChild);
+  void onTeam(const TeamInfo& team);
+  /// Validates and decodes now (the bytes need not outlive the call).
+  void onCloud(int slot, double stamp, const std::string& frameId, const CloudView& cloud, double now);
+  void noteMasterLost();
+  void noteMasterBack();
+
+  /// Releases clouds whose window has passed and updates staleness.
+  void tick(double now);
+  /// Releases everything pending (closing).
+  void flush();
+  /// The next released frame, if any.
+  bool pop(FrameData& out, PoseSource& how);
+
+  /// Robots that have joined, in joining order (robots()[i].id == i): what a FrameSource
+  /// hands the session.
+  std::vector<Robot> robots() const;
+  std::vector<RobotLiveStatus> status(double now) const;
+  LiveFaults faults() const;
+  std::size_t releasedFrames() const;
+  /// Frames released and not yet popped.
+  std::size_t readyCount() const;
+  std::size_t releasedPoints() const;
+  /// ROS time (s) of session time 0: the first released cloud's stamp, or the team's origin.
+  std::optional<double> stampOrigin() const;
+
+ private:
+  struct Pending {
+    double stamp, arrival;
+    std::string frameId;
+    DecodedCloud cloud;
+  };
+  struct Slot {
+    std::string name, bodyFrame;
+    SensorKind sensor = SensorKind::Unknown;
+    int robot = -1;  // index in robots_ once joined
+    PoseTrack odom, estimate, truth;
+    std::vector<Pending> pending;  // unsorted; small
+    std::optional<double> lastReleased, maxArrived;
+    double lastSeen = -1;
+    bool stale = false;
+    std::deque<double> arrivals;
+    double latency = 0, latencySum = 0;
+    std::size_t latencyCount = 0;
+    RobotLiveStatus counts;
+  };
+  void seen(Slot& s, double now);
+  void release(Slot& s, std::size_t index);
+  void releaseDue(double now, bool all);
+
+  LiveIngestOptions opt_;
+  mutable std::mutex mutex_;
+  std::vector<Slot> slots_;
+  std::vector<Robot> robots_;
+  TransformTree tf_;
+  std::optional<TeamInfo> team_;
+  std::optional<double> origin_;
+  std::deque<std::pair<FrameData, PoseSource>> ready_;
+  LiveFaults faults_;
+  std::size_t releasedFrames_ = 0, releasedPoints_ = 0;
+};
+
+}  // namespace ghostlab::io
