@@ -77,7 +77,33 @@ class Localizer {
     const SearchWindow w = SearchWindow::around(pred, p_.searchHalfMetres, p_.searchHalfAngle, p_.resolution, p_.angleStep);
     const SearchResult r = searchFast(grid, scan, w);
     if (r.best.score < p_.minScore) return {pred, PoseFix::Odometry, r.best.score};
-    return {r.best.pose, PoseFix::Search, r.best.score};
+    return {p_.subCell ? subCell(grid, scan, r.best.pose) : r.best.pose, PoseFix::Search, r.best.score};
+  }
+
+  /// The grid search moves in whole cells; within +-half a cell and +-one heading step of
+  /// its best pose, the centre of the poses that keep the best score locates it finer.
+  Pose2 subCell(const CrossSectionGrid& grid, const std::vector<Eigen::Vector2d>& scan, const Pose2& at) const {
+    const double h = 0.5 * p_.resolution, dx = h / 5, dth = p_.angleStep / 4;
+    int best = -1;
+    double sx = 0, sy = 0, st = 0;
+    int n = 0;
+    for (int a = -4; a <= 4; ++a)
+      for (int j = -5; j <= 5; ++j)
+        for (int i = -5; i <= 5; ++i) {
+          const Pose2 q{at.x + i * dx, at.y + j * dx, at.theta + a * dth};
+          const int s = scoreAtPose(grid, scan, q);
+          if (s < best) continue;
+          if (s > best) {
+            best = s;
+            sx = sy = st = 0;
+            n = 0;
+          }
+          sx += q.x;
+          sy += q.y;
+          st += a * dth;
+          ++n;
+        }
+    return {sx / n, sy / n, Pose2::wrapAngle(at.theta + st / n)};
   }
 
   /// Best-scoring pose of the locus within the search window about the prediction.
@@ -97,6 +123,18 @@ class Localizer {
     }
     // A fixed relative pose needs no map support; a swept locus does.
     if (best && fix != PoseFix::Mutual && best->score < p_.minScore) return std::nullopt;
+    if (best && grid.width() && p_.subCell && best->score >= p_.minScore) best->pose = subCell(grid, scan, best->pose);
+    // The sighting carries the placed robot's own error: let the map correct the locus
+    // pose within a cell or two. The window's centre is the locus pose itself and wins ties.
+    if (best && grid.width() && p_.refineHalfMetres > 0) {
+      const SearchWindow w =
+          SearchWindow::around(best->pose, p_.refineHalfMetres, p_.refineHalfAngle, p_.resolution, p_.angleStep);
+      const SearchResult r = searchFast(grid, scan, w);
+      if (r.best.score > best->score) {
+        best->pose = r.best.pose;
+        best->score = r.best.score;
+      }
+    }
     return best;
   }
 

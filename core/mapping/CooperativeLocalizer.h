@@ -40,6 +40,13 @@ struct LocalizationParams {
   HeightBand band{2.8, 3.3};                    // sub-ceiling slab (3.5 m ceiling)
   double searchHalfMetres = 0.5;                // exhaustive search about the prediction
   double searchHalfAngle = 10.0 * M_PI / 180.0;
+  /// Map-matching window about a pose placed along a sighting's locus (0 = keep it as is).
+  /// Measured on mirror-team: refining moved poses away from the truth (the score snaps to
+  /// cells), so it is off by default.
+  double refineHalfMetres = 0.0;
+  double refineHalfAngle = 2.0 * M_PI / 180.0;
+  /// Locate a searched pose within its cell (centre of the best-scoring sub-cell poses).
+  bool subCell = true;
   int minScore = 8;  // a best match with fewer coincident cells keeps the prediction
   double associationGate = 1.0;                 // m, sighting to predicted team-mate
   BeaconDetectionParams beacons;
