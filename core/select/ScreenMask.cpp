@@ -63,6 +63,21 @@ void ScreenMask::allocate(int x0, int y0, int x1, int y1) {
   bits_.assign(std::size_t(width_) * std::size_t(height_), 0);
 }
 
+void ScreenMask::pack() {
+  wordsPerRow_ = (std::size_t(width_) + 63) / 64;
+  packed_.assign(wordsPerRow_ * std::size_t(height_), 0);
+  bool full = !empty();
+  for (int y = 0; y < height_; ++y) {
+    const std::uint8_t* row = bits_.data() + std::size_t(y) * std::size_t(width_);
+    std::uint64_t* out = packed_.data() + std::size_t(y) * wordsPerRow_;
+    for (int x = 0; x < width_; ++x) {
+      out[x >> 6] |= std::uint64_t(row[x] != 0) << (x & 63);
+      full = full && row[x];
+    }
+  }
+  fillsBox_ = full;
+}
+
 std::size_t ScreenMask::area() const {
   return std::size_t(std::count(bits_.begin(), bits_.end(), std::uint8_t(1)));
 }
@@ -77,6 +92,7 @@ ScreenMask ScreenMask::rectangle(const Eigen::Vector2f& a, const Eigen::Vector2f
   const int iy1 = std::min(vp.height - 1, lastCentreAtOrBefore(maxY));
   m.allocate(ix0, iy0, ix1, iy1);
   std::fill(m.bits_.begin(), m.bits_.end(), std::uint8_t(1));
+  m.pack();
   return m;
 }
 
@@ -95,7 +111,7 @@ ScreenMask ScreenMask::polygon(const ScreenPolygon& v, Viewport vp) {
   const int ix1 = std::min(vp.width - 1, lastCentreAtOrBefore(clampCoord(maxX)));
   const int iy1 = std::min(vp.height - 1, lastCentreAtOrBefore(clampCoord(maxY)));
   m.allocate(ix0, iy0, ix1, iy1);
-  if (m.empty()) return m;
+  if (m.empty()) return m;  // (an empty mask needs no packing)
 
   std::vector<float> xs;
   const std::size_t n = v.size();
@@ -117,12 +133,13 @@ ScreenMask ScreenMask::polygon(const ScreenPolygon& v, Viewport vp) {
       for (int x = a; x <= b; ++x) out[x - m.x0_] ^= 1;  // xor keeps even-odd under ties
     }
   }
+  m.pack();
   return m;
 }
 
 ScreenMask ScreenMask::disc(const Eigen::Vector2f& c, float r, Viewport vp) {
   ScreenMask m;
-  if (!(r >= 0)) return m;
+  if (!(r >= 0)) return m;  // (an empty mask needs no packing)
   const float cx = clampCoord(c.x()), cy = clampCoord(c.y());
   const int ix0 = std::max(0, firstCentreAtOrAfter(cx - r));
   const int iy0 = std::max(0, firstCentreAtOrAfter(cy - r));
@@ -138,6 +155,7 @@ ScreenMask ScreenMask::disc(const Eigen::Vector2f& c, float r, Viewport vp) {
       out[col] = dx * dx + dy * dy <= r2 ? 1 : 0;
     }
   }
+  m.pack();
   return m;
 }
 

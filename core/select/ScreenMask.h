@@ -43,13 +43,24 @@ class ScreenMask {
   }
   /// Row-major bytes of the bounding box (1 = inside).
   const std::uint8_t* data() const { return bits_.data(); }
+  /// The same packed 64 pixels a word (bit x & 63 of word x >> 6 of a row), wordsPerRow()
+  /// words a row: an eighth of the bytes, so a whole-view mask stays in cache while
+  /// points land on it in any order.
+  const std::uint64_t* packed() const { return packed_.data(); }
+  std::size_t wordsPerRow() const { return wordsPerRow_; }
+  /// Every pixel of the bounding box is inside (a rectangle): the box test suffices.
+  bool fillsBox() const { return fillsBox_; }
   /// Number of pixels inside.
   std::size_t area() const;
 
  private:
   void allocate(int x0, int y0, int x1, int y1);  // inclusive pixel range, may be empty
+  void pack();  // fills packed_ and fillsBox_ from bits_
   int x0_ = 0, y0_ = 0, width_ = 0, height_ = 0;
   std::vector<std::uint8_t> bits_;
+  std::vector<std::uint64_t> packed_;
+  std::size_t wordsPerRow_ = 0;
+  bool fillsBox_ = false;
 };
 
 }  // namespace ghostlab::select

@@ -33,6 +33,13 @@ Selection Selection::fromBits(std::vector<std::uint8_t> bits) {
   return s;
 }
 
+Selection Selection::fromCountedBits(std::vector<std::uint8_t> bits, std::size_t count) {
+  Selection s;
+  s.bits_ = std::move(bits);
+  s.count_ = count;
+  return s;
+}
+
 void Selection::set(std::size_t i, bool on) {
   const std::uint8_t v = on ? 1 : 0;
   if (bits_.at(i) == v) return;

@@ -22,6 +22,9 @@ class Selection {
   static Selection fromIndices(std::size_t points, const std::vector<std::uint32_t>& indices);
   /// Takes a byte per point (non-zero = selected).
   static Selection fromBits(std::vector<std::uint8_t> bits);
+  /// Takes bytes that are already 0 or 1 with their count known (the selectors' output:
+  /// they count while they test). Neither is checked.
+  static Selection fromCountedBits(std::vector<std::uint8_t> bits, std::size_t count);
 
   std::size_t size() const { return bits_.size(); }  // points in the cloud
   std::size_t count() const { return count_; }       // points selected
