@@ -14,11 +14,11 @@
 namespace ghostlab {
 
 std::vector<std::string> filterNames() {
-  return {"frequency", "visibility", "position", "direction", "fd", "vfa", "occupancy", "body", "ghostlab", "pipeline"};
+  return {"frequency", "visibility", "position", "direction", "fd", "vfa", "occupancy", "body", "pipeline"};
 }
 
 std::vector<std::string> evaluatedFilterNames() {
-  return {"frequency", "visibility", "position", "direction", "fd", "vfa", "occupancy", "body", "ghostlab"};
+  return {"frequency", "visibility", "position", "direction", "fd", "vfa", "occupancy", "body"};
 }
 
 std::unique_ptr<Filter> makeFilter(const std::string& name) {
@@ -32,11 +32,6 @@ std::unique_ptr<Filter> makeFilter(const std::string& name) {
   if (name == "fd") {
     auto p = std::make_unique<FilterPipeline>("fd", PipelineMode::Union);
     p->add(std::make_unique<FrequencyFilter>()).add(std::make_unique<DirectionFilter>());
-    return p;
-  }
-  if (name == "ghostlab") {
-    auto p = std::make_unique<FilterPipeline>("ghostlab", PipelineMode::Union);
-    p->add(std::make_unique<BodyFilter>()).add(std::make_unique<OccupancyFilter>());
     return p;
   }
   if (name == "pipeline") return std::make_unique<FilterPipeline>("pipeline", PipelineMode::Union);

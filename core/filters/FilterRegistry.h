@@ -3,7 +3,6 @@
 //   frequency, visibility, position, direction, vfa   - seed 1's filters
 //   fd                                                 - frequency + direction (union)
 //   occupancy, body                                    - GhostLab's own
-//   ghostlab                                           - GhostLab's best pipeline
 //   pipeline                                           - an empty pipeline (stages from JSON)
 #include <memory>
 #include <string>
