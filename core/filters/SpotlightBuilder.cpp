@@ -25,6 +25,7 @@ namespace {
 struct Candidate {
   float dist;
   Eigen::Vector3f p;
+  std::uint32_t index;  // in the cloud
 };
 
 float percentile(std::vector<float>& v, double q) {
@@ -40,7 +41,8 @@ struct AxisBox {
 
 /// The d % most distant candidates bound one box on `axis` (or the thinner of x, y when
 /// axis < 0). Needs a few points to say anything.
-bool boxFromSlice(std::vector<Candidate>& c, const SpotlightParams& p, int axis, AxisBox& out) {
+bool boxFromSlice(std::vector<Candidate>& c, const SpotlightParams& p, int axis, AxisBox& out,
+                  std::vector<std::uint32_t>* distant = nullptr) {
   constexpr std::size_t kMinPoints = 8;
   if (c.size() < kMinPoints) return false;
   const std::size_t keep = std::max<std::size_t>(kMinPoints, std::size_t(std::ceil(double(p.distantFraction) * double(c.size()))));
@@ -48,6 +50,8 @@ bool boxFromSlice(std::vector<Candidate>& c, const SpotlightParams& p, int axis,
     std::nth_element(c.begin(), c.begin() + std::ptrdiff_t(c.size() - keep), c.end(),
                      [](const Candidate& a, const Candidate& b) { return a.dist < b.dist; });
   const auto first = c.end() - std::ptrdiff_t(std::min(keep, c.size()));
+  if (distant)
+    for (auto it = first; it != c.end(); ++it) distant->push_back(it->index);
   auto rangeOf = [&](int a, float& lo, float& hi) {
     std::vector<float> v;
     v.reserve(std::size_t(c.end() - first));
@@ -75,7 +79,7 @@ bool boxFromSlice(std::vector<Candidate>& c, const SpotlightParams& p, int axis,
 }  // namespace
 
 std::vector<Eigen::AlignedBox3f> buildSpotlights(const Session& session, const SpotlightParams& params,
-                                                 const Mask* active) {
+                                                 const Mask* active, SpotlightTrace* trace) {
   validate(params);
   const FusedCloud& cloud = session.cloud();
   const Eigen::AlignedBox3f bounds = activeBounds(cloud, active);
@@ -84,11 +88,43 @@ std::vector<Eigen::AlignedBox3f> buildSpotlights(const Session& session, const S
   const std::size_t total = activeCount(active, n);
   const std::size_t stride = std::max<std::size_t>(1, total / std::size_t(params.maxSamples));
   std::vector<Eigen::Vector3f> sample;
+  std::vector<std::uint32_t> sampleIndex;
   sample.reserve(total / stride + 1);
   for (std::size_t i = 0, seen = 0; i < n; ++i) {
     if (active && !(*active)[i]) continue;
-    if (seen++ % stride == 0) sample.push_back(cloud.point(i));
+    if (seen++ % stride == 0) {
+      sample.push_back(cloud.point(i));
+      sampleIndex.push_back(std::uint32_t(i));
+    }
   }
+  const Eigen::Vector3f pad = Eigen::Vector3f::Constant(params.padding);
+  auto boxOf = [&](const AxisBox& b) {
+    Eigen::Vector3f lo = bounds.min() - pad, hi = bounds.max() + pad;
+    lo[b.axis] = b.lo;
+    hi[b.axis] = b.hi;
+    return Eigen::AlignedBox3f(lo, hi);
+  };
+  // One slice: its box, and in the trace its points, distant points and box.
+  auto slice = [&](std::vector<Candidate>& c, int axis, SpotlightSlice::Kind kind, int robot, std::size_t frame,
+                   int index, const Eigen::Vector3f& centre, std::vector<AxisBox>& boxes) {
+    SpotlightSlice* rec = nullptr;
+    if (trace) {
+      rec = &trace->slices.emplace_back();
+      rec->kind = kind;
+      rec->robot = robot;
+      rec->frame = frame;
+      rec->index = index;
+      rec->centre = centre;
+      for (const Candidate& k : c) rec->points.push_back(k.index);
+    }
+    AxisBox b;
+    if (!boxFromSlice(c, params, axis, b, rec ? &rec->distant : nullptr)) return;
+    boxes.push_back(b);
+    if (rec) {
+      rec->hasBox = true;
+      rec->box = boxOf(b);
+    }
+  };
 
   const float h = 0.5f * params.sliceAngleDeg * float(M_PI) / 180.0f;
   const float cosH = std::cos(h);
@@ -109,27 +145,28 @@ std::vector<Eigen::AlignedBox3f> buildSpotlights(const Session& session, const S
         const float az = 2.0f * float(M_PI) * float(i) / float(params.slices);
         const Eigen::Vector2f u(std::cos(az), std::sin(az));
         wedge.clear();
-        for (const Eigen::Vector3f& p : sample) {
+        for (std::size_t j = 0; j < sample.size(); ++j) {
+          const Eigen::Vector3f& p = sample[j];
           const Eigen::Vector3f v = p - c;
           const float rxy = v.head<2>().norm();
-          if (std::abs(v.z()) <= halfW && v.head<2>().dot(u) >= rxy * cosH) wedge.push_back({rxy, p});
+          if (std::abs(v.z()) <= halfW && v.head<2>().dot(u) >= rxy * cosH) wedge.push_back({rxy, p, sampleIndex[j]});
         }
-        AxisBox b;
-        if (boxFromSlice(wedge, params, -1, b)) boxes.push_back(b);
+        slice(wedge, -1, SpotlightSlice::Kind::Horizontal, robot.id, f, i, c, boxes);
         // Vertical slice: slab through the robot at azimuth pi i / n, its downward and upward wedges.
         const float vaz = float(M_PI) * float(i) / float(params.slices);
         const Eigen::Vector2f m(-std::sin(vaz), std::cos(vaz));
         down.clear();
         up.clear();
-        for (const Eigen::Vector3f& p : sample) {
+        for (std::size_t j = 0; j < sample.size(); ++j) {
+          const Eigen::Vector3f& p = sample[j];
           const Eigen::Vector3f v = p - c;
           if (std::abs(v.head<2>().dot(m)) > halfW) continue;
           const float r = v.norm();
-          if (-v.z() >= r * cosH) down.push_back({r, p});
-          else if (v.z() >= r * cosH) up.push_back({r, p});
+          if (-v.z() >= r * cosH) down.push_back({r, p, sampleIndex[j]});
+          else if (v.z() >= r * cosH) up.push_back({r, p, sampleIndex[j]});
         }
-        if (boxFromSlice(down, params, 2, b)) boxes.push_back(b);
-        if (boxFromSlice(up, params, 2, b)) boxes.push_back(b);
+        slice(down, 2, SpotlightSlice::Kind::Down, robot.id, f, i, c, boxes);
+        slice(up, 2, SpotlightSlice::Kind::Up, robot.id, f, i, c, boxes);
       }
     }
   }
@@ -146,13 +183,8 @@ std::vector<Eigen::AlignedBox3f> buildSpotlights(const Session& session, const S
       merged.push_back(b);
   }
   std::vector<Eigen::AlignedBox3f> out;
-  const Eigen::Vector3f pad = Eigen::Vector3f::Constant(params.padding);
-  for (const AxisBox& b : merged) {
-    Eigen::Vector3f lo = bounds.min() - pad, hi = bounds.max() + pad;
-    lo[b.axis] = b.lo;
-    hi[b.axis] = b.hi;
-    out.emplace_back(lo, hi);
-  }
+  for (const AxisBox& b : merged) out.push_back(boxOf(b));
+  if (trace) trace->boxes = out;
   return out;
 }
 
