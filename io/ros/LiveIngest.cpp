@@ -164,17 +164,26 @@ void LiveIngest::release(Slot& s, std::size_t index) {
 }
 
 void LiveIngest::releaseDue(double now, bool all) {
-  for (Slot& s : slots_) {
-    for (;;) {
-      if (s.pending.empty()) break;
+  // Each robot whose window has passed for some cloud offers its earliest-stamped cloud;
+  // the earliest of those goes first, so robots interleave in stamp order too.
+  for (;;) {
+    Slot* best = nullptr;
+    std::size_t bestIndex = 0;
+    for (Slot& s : slots_) {
+      if (s.pending.empty()) continue;
       bool due = all;
       for (const Pending& p : s.pending) due = due || now - p.arrival >= opt_.reorderWindow;
-      if (!due) break;
+      if (!due) continue;
       std::size_t first = 0;
       for (std::size_t i = 1; i < s.pending.size(); ++i)
         if (s.pending[i].stamp < s.pending[first].stamp) first = i;
-      release(s, first);
+      if (!best || s.pending[first].stamp < best->pending[bestIndex].stamp) {
+        best = &s;
+        bestIndex = first;
+      }
     }
+    if (!best) break;
+    release(*best, bestIndex);
   }
 }
 
