@@ -16,6 +16,7 @@
 #include "core/labels/EditHistory.h"
 #include "core/labels/LabelAssignment.h"
 #include "core/select/Projector.h"
+#include "core/select/ScreenIndex.h"
 #include "core/select/ScreenSelection.h"
 #include "core/sim/TeamSimulator.h"
 #include "io/ScenarioReader.h"
@@ -109,8 +110,27 @@ void BM_RectangleVisible(benchmark::State& state, Cloud c) { selectBench(state, 
 void BM_LassoVisible(benchmark::State& state, Cloud c) {
   selectBench(state, c, ScreenMask::polygon(star(), view().viewport()), DepthTest::VisibleOnly);
 }
+// A dab projecting the whole cloud (what a dab would cost without the stroke's index).
 void BM_BrushDab(benchmark::State& state, Cloud c) {
   selectBench(state, c, ScreenMask::disc({640, 400}, 30.0f, view().viewport()), DepthTest::Through);
+}
+
+// A brush stroke: the screen index built at the press, then each dab through it.
+void BM_BrushStrokeStart(benchmark::State& state, Cloud c) {
+  const PointSet pts = points(c);
+  for (auto _ : state) benchmark::DoNotOptimize(ScreenIndex(pts, view()).indexedPoints());
+}
+void BM_BrushDabIndexed(benchmark::State& state, Cloud c) {
+  const PointSet pts = points(c);
+  const ScreenIndex index(pts, view());
+  Selection sel(pts.count);
+  const ScreenMask disc = ScreenMask::disc({640, 400}, 30.0f, view().viewport());
+  std::size_t marked = 0;
+  for (auto _ : state) {
+    marked = index.mark(disc, sel, true);
+    index.mark(disc, sel, false);
+  }
+  state.counters["selected"] = double(marked);
 }
 
 // The reference the issue quotes: one thread, project every point, look it up in the mask.
@@ -163,6 +183,8 @@ GHOSTLAB_SELECT_BENCH(BM_LassoThrough, "select/lasso_through");
 GHOSTLAB_SELECT_BENCH(BM_RectangleVisible, "select/rectangle_visible");
 GHOSTLAB_SELECT_BENCH(BM_LassoVisible, "select/lasso_visible");
 GHOSTLAB_SELECT_BENCH(BM_BrushDab, "select/brush_dab");
+GHOSTLAB_SELECT_BENCH(BM_BrushStrokeStart, "select/brush_stroke_start");
+GHOSTLAB_SELECT_BENCH(BM_BrushDabIndexed, "select/brush_dab_and_undab_indexed");
 GHOSTLAB_SELECT_BENCH(BM_PlainLoopReference, "select/plain_single_thread_lasso");
 GHOSTLAB_SELECT_BENCH(BM_AssignAndUndo, "labels/assign_and_undo");
 BENCHMARK(BM_LassoRasterise)->Name("ui/select/lasso_rasterise_64_vertices")->Unit(benchmark::kMicrosecond);

@@ -13,12 +13,10 @@ SelectMode SelectionTool::modeFor(const Modifiers& m) const {
   return settings_.mode;
 }
 
-void SelectionTool::brushDab(const Eigen::Vector2f& at, const PointSet& points, const Camera& camera,
-                             Selection& selection) {
+std::size_t SelectionTool::brushDab(const Eigen::Vector2f& at, const Camera& camera, Selection& selection) {
   const ScreenMask disc = ScreenMask::disc(at, settings_.brushRadius, camera.viewport());
-  const Selection hits = selectOnScreen(points, camera, disc, strokeDepth_ ? &*strokeDepth_ : nullptr);
   // A replacing stroke cleared the selection at its press; its dabs add.
-  selection.combine(hits, gestureMode_ == SelectMode::Subtract ? SelectMode::Subtract : SelectMode::Add);
+  return strokeIndex_->mark(disc, selection, gestureMode_ != SelectMode::Subtract);
 }
 
 bool SelectionTool::handle(const PointerEvent& e, const PointSet& points, const Camera& camera,
@@ -37,7 +35,7 @@ bool SelectionTool::handle(const PointerEvent& e, const PointSet& points, const 
     case T::Cancel:
       active_ = false;
       outline_.clear();
-      strokeDepth_.reset();
+      strokeIndex_.reset();
       return false;
     case T::Press: {
       active_ = true;
@@ -52,14 +50,18 @@ bool SelectionTool::handle(const PointerEvent& e, const PointSet& points, const 
         outline_.push_back(e.pixel);
         return false;
       }
-      // Brush: the stroke's depth buffer covers the whole view (the camera stays put).
+      // Brush: the stroke's points are bucketed on screen once (the camera stays put),
+      // visible ones only for a visible-only brush (depth buffer over the whole view).
       outline_ = {e.pixel};
-      strokeDepth_.reset();
-      if (settings_.depth == DepthTest::VisibleOnly)
-        strokeDepth_.emplace(points, camera, PixelRegion::whole(camera.viewport()), settings_.visibility);
-      const Selection before = selection;
+      if (settings_.depth == DepthTest::VisibleOnly) {
+        const DepthBuffer depth(points, camera, PixelRegion::whole(camera.viewport()), settings_.visibility);
+        strokeIndex_.emplace(points, camera, &depth);
+      } else {
+        strokeIndex_.emplace(points, camera, nullptr);
+      }
+      const Selection before = selection;  // once a stroke
       if (gestureMode_ == SelectMode::Replace) selection.clear();
-      brushDab(e.pixel, points, camera, selection);
+      brushDab(e.pixel, camera, selection);
       return !(selection == before);
     }
     case T::Move: {
@@ -77,27 +79,23 @@ bool SelectionTool::handle(const PointerEvent& e, const PointSet& points, const 
         return false;
       }
       // Brush: dabs along the segment, half a radius apart, so a fast drag leaves no gaps.
-      const Selection before = selection;
       const float step = std::max(1.0f, 0.5f * settings_.brushRadius);
       const float len = (e.pixel - last_).norm();
       const int n = std::max(1, int(std::ceil(len / step)));
-      for (int k = 1; k <= n; ++k) brushDab(last_ + (e.pixel - last_) * (float(k) / float(n)), points, camera, selection);
+      std::size_t changed = 0;
+      for (int k = 1; k <= n; ++k) changed += brushDab(last_ + (e.pixel - last_) * (float(k) / float(n)), camera, selection);
       last_ = e.pixel;
       outline_ = {e.pixel};
-      return !(selection == before);
+      return changed > 0;
     }
     case T::Release: {
       if (!active_) return false;
       active_ = false;
       if (kind_ == ToolKind::Brush) {
-        strokeDepth_.reset();
         outline_ = {e.pixel};
-        if (e.pixel != last_) {
-          const Selection before = selection;
-          brushDab(e.pixel, points, camera, selection);
-          return !(selection == before);
-        }
-        return false;
+        const bool changed = e.pixel != last_ && brushDab(e.pixel, camera, selection) > 0;
+        strokeIndex_.reset();
+        return changed;
       }
       ScreenMask shape;
       if (kind_ == ToolKind::Rectangle) {

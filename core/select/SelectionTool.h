@@ -12,6 +12,7 @@
 #include "core/select/Camera.h"
 #include "core/select/DepthBuffer.h"
 #include "core/select/PointSet.h"
+#include "core/select/ScreenIndex.h"
 #include "core/select/ScreenMask.h"
 #include "core/select/ScreenSelection.h"
 #include "core/select/Selection.h"
@@ -70,7 +71,8 @@ class SelectionTool {
 
  private:
   SelectMode modeFor(const Modifiers& m) const;
-  void brushDab(const Eigen::Vector2f& at, const PointSet& points, const Camera& camera, Selection& selection);
+  /// One brush disc through the stroke's index; returns the points that changed.
+  std::size_t brushDab(const Eigen::Vector2f& at, const Camera& camera, Selection& selection);
 
   ToolKind kind_;
   ToolSettings settings_;
@@ -78,7 +80,7 @@ class SelectionTool {
   SelectMode gestureMode_ = SelectMode::Replace;
   Eigen::Vector2f start_ = Eigen::Vector2f::Zero(), last_ = Eigen::Vector2f::Zero();
   ScreenPolygon outline_;
-  std::optional<DepthBuffer> strokeDepth_;  // the brush's, built once per stroke
+  std::optional<ScreenIndex> strokeIndex_;  // the brush's, built once per stroke
 };
 
 }  // namespace ghostlab::select

@@ -5,6 +5,7 @@
 
 #include "core/labels/EditHistory.h"
 #include "core/labels/LabelAssignment.h"
+#include "core/select/ScreenIndex.h"
 #include "core/select/SelectionTool.h"
 
 using namespace ghostlab;
@@ -143,4 +144,28 @@ TEST(SelectTool, BrushStrokeAndWheel) {
   brush.handle(PointerEvent::release(50.5f, 50.5f), pts, cam, sel);
   EXPECT_EQ(sel.count(), 13u);
   for (auto i : sel.indices()) EXPECT_GE(i, 10000u);
+}
+
+TEST(SelectTool, ScreenIndexMarksWhatTheFullProjectionSelects) {
+  const auto xyz = cloud();
+  const PointSet pts{xyz.data(), xyz.size() / 3, nullptr};
+  const Camera cam = topDown();
+  VisibilityOptions opt;
+  opt.splatPixels = 1;
+  const DepthBuffer depth(pts, cam, PixelRegion::whole(cam.viewport()), opt);
+  for (const DepthBuffer* d : {static_cast<const DepthBuffer*>(nullptr), &depth}) {
+    const ScreenIndex index(pts, cam, d, 7);  // tiles that do not divide the view
+    EXPECT_EQ(index.indexedPoints(), d ? 10000u : 10400u);
+    for (const ScreenMask& m : {ScreenMask::disc({45.2f, 52.7f}, 9.5f, cam.viewport()),
+                                ScreenMask::rectangle({0, 0}, {100, 100}, cam.viewport()),
+                                ScreenMask::polygon({{3, 90}, {97, 80}, {50, 5}}, cam.viewport())}) {
+      Selection viaIndex(pts.count);
+      const std::size_t changed = index.mark(m, viaIndex, true);
+      const Selection direct = selectOnScreen(pts, cam, m, d);
+      EXPECT_EQ(changed, direct.count());
+      EXPECT_EQ(viaIndex, direct);
+      EXPECT_EQ(index.mark(m, viaIndex, false), direct.count());
+      EXPECT_TRUE(viaIndex.empty());
+    }
+  }
 }
