@@ -20,7 +20,8 @@ Session threeRobots() {
   for (int r = 0; r < 3; ++r) {
     Robot rb;
     rb.id = r;
-    rb.name = "r" + std::to_string(r);
+    rb.name = "r";
+    rb.name += std::to_string(r);  // (GCC 12 warns falsely on "r" + string)
     s.robots.push_back(rb);
   }
   const double xs[3] = {1, 3, 1}, ys[3] = {1, 1, 3};
