@@ -90,6 +90,8 @@ TEST(RosLiveMaster, EveryPlayedFrameIsFusedAndAMasterRestartIsSurvived) {
   ChildProcess master = startMaster();
   ASSERT_TRUE(waitFor([&] { return portOpen(port); }, 20)) << test::readText((dir / "master.log").string());
 
+  // roscpp writes its logs under $ROS_HOME (default ~/.ros): keep them in the temp dir.
+  ::setenv("ROS_HOME", (dir / "roshome").c_str(), 1);
   RosLiveOptions opt;
   opt.masterUri = uri;
   opt.pollInterval = 0.1;
