@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
+#include <bit>
 
 namespace ghostlab::select {
 
@@ -54,32 +54,37 @@ bool polygonContains(const ScreenPolygon& poly, const Eigen::Vector2f& p) {
 }
 
 void ScreenMask::allocate(int x0, int y0, int x1, int y1) {
-  bits_.clear();
   x0_ = x0;
   y0_ = y0;
   width_ = std::max(0, x1 - x0 + 1);
   height_ = std::max(0, y1 - y0 + 1);
   if (width_ == 0 || height_ == 0) width_ = height_ = 0;
-  bits_.assign(std::size_t(width_) * std::size_t(height_), 0);
-}
-
-void ScreenMask::pack() {
   wordsPerRow_ = (std::size_t(width_) + 63) / 64;
   packed_.assign(wordsPerRow_ * std::size_t(height_), 0);
-  bool full = !empty();
-  for (int y = 0; y < height_; ++y) {
-    const std::uint8_t* row = bits_.data() + std::size_t(y) * std::size_t(width_);
-    std::uint64_t* out = packed_.data() + std::size_t(y) * wordsPerRow_;
-    for (int x = 0; x < width_; ++x) {
-      out[x >> 6] |= std::uint64_t(row[x] != 0) << (x & 63);
-      full = full && row[x];
-    }
+  fillsBox_ = false;
+}
+
+void ScreenMask::flipSpan(int row, int a, int b) {
+  a = std::max(a, x0_) - x0_;
+  b = std::min(b, x0_ + width_ - 1) - x0_;
+  if (a > b) return;
+  std::uint64_t* w = packed_.data() + std::size_t(row) * wordsPerRow_;
+  const int wa = a >> 6, wb = b >> 6;
+  const std::uint64_t lo = ~std::uint64_t(0) << (a & 63);
+  const std::uint64_t hi = ~std::uint64_t(0) >> (63 - (b & 63));
+  if (wa == wb) {
+    w[wa] ^= lo & hi;
+    return;
   }
-  fillsBox_ = full;
+  w[wa] ^= lo;
+  for (int k = wa + 1; k < wb; ++k) w[k] = ~w[k];
+  w[wb] ^= hi;
 }
 
 std::size_t ScreenMask::area() const {
-  return std::size_t(std::count(bits_.begin(), bits_.end(), std::uint8_t(1)));
+  std::size_t n = 0;
+  for (std::uint64_t w : packed_) n += std::size_t(std::popcount(w));
+  return n;
 }
 
 ScreenMask ScreenMask::rectangle(const Eigen::Vector2f& a, const Eigen::Vector2f& b, Viewport vp) {
@@ -91,8 +96,8 @@ ScreenMask ScreenMask::rectangle(const Eigen::Vector2f& a, const Eigen::Vector2f
   const int ix1 = std::min(vp.width - 1, lastCentreAtOrBefore(maxX));
   const int iy1 = std::min(vp.height - 1, lastCentreAtOrBefore(maxY));
   m.allocate(ix0, iy0, ix1, iy1);
-  std::fill(m.bits_.begin(), m.bits_.end(), std::uint8_t(1));
-  m.pack();
+  for (int row = 0; row < m.height_; ++row) m.flipSpan(row, ix0, ix1);
+  m.fillsBox_ = !m.empty();
   return m;
 }
 
@@ -111,7 +116,7 @@ ScreenMask ScreenMask::polygon(const ScreenPolygon& v, Viewport vp) {
   const int ix1 = std::min(vp.width - 1, lastCentreAtOrBefore(clampCoord(maxX)));
   const int iy1 = std::min(vp.height - 1, lastCentreAtOrBefore(clampCoord(maxY)));
   m.allocate(ix0, iy0, ix1, iy1);
-  if (m.empty()) return m;  // (an empty mask needs no packing)
+  if (m.empty()) return m;
 
   std::vector<float> xs;
   const std::size_t n = v.size();
@@ -126,20 +131,15 @@ ScreenMask ScreenMask::polygon(const ScreenPolygon& v, Viewport vp) {
     std::sort(xs.begin(), xs.end());
     // A centre xc is inside when an odd number of crossings lie strictly right of it,
     // that is xc in [xs[2k], xs[2k+1]).
-    std::uint8_t* out = m.bits_.data() + std::size_t(row) * std::size_t(m.width_);
-    for (std::size_t k = 0; k + 1 < xs.size(); k += 2) {
-      const int a = std::max(m.x0_, firstCentreAtOrAfter(clampCoord(xs[k])));
-      const int b = std::min(m.x0_ + m.width_ - 1, lastCentreBefore(clampCoord(xs[k + 1])));
-      for (int x = a; x <= b; ++x) out[x - m.x0_] ^= 1;  // xor keeps even-odd under ties
-    }
+    for (std::size_t k = 0; k + 1 < xs.size(); k += 2)  // (the spans are disjoint)
+      m.flipSpan(row, firstCentreAtOrAfter(clampCoord(xs[k])), lastCentreBefore(clampCoord(xs[k + 1])));
   }
-  m.pack();
   return m;
 }
 
 ScreenMask ScreenMask::disc(const Eigen::Vector2f& c, float r, Viewport vp) {
   ScreenMask m;
-  if (!(r >= 0)) return m;  // (an empty mask needs no packing)
+  if (!(r >= 0)) return m;
   const float cx = clampCoord(c.x()), cy = clampCoord(c.y());
   const int ix0 = std::max(0, firstCentreAtOrAfter(cx - r));
   const int iy0 = std::max(0, firstCentreAtOrAfter(cy - r));
@@ -149,13 +149,20 @@ ScreenMask ScreenMask::disc(const Eigen::Vector2f& c, float r, Viewport vp) {
   const float r2 = r * r;
   for (int row = 0; row < m.height_; ++row) {
     const float dy = float(m.y0_ + row) + 0.5f - cy;
-    std::uint8_t* out = m.bits_.data() + std::size_t(row) * std::size_t(m.width_);
-    for (int col = 0; col < m.width_; ++col) {
-      const float dx = float(m.x0_ + col) + 0.5f - cx;
-      out[col] = dx * dx + dy * dy <= r2 ? 1 : 0;
-    }
+    if (dy * dy > r2) continue;
+    // The row's span from the circle, then settled on the exact test at both ends.
+    const float half = std::sqrt(std::max(0.0f, r2 - dy * dy));
+    auto inside = [&](int x) {
+      const float dx = float(x) + 0.5f - cx;
+      return dx * dx + dy * dy <= r2;
+    };
+    int a = firstCentreAtOrAfter(cx - half), b = lastCentreAtOrBefore(cx + half);
+    while (a <= b && !inside(a)) ++a;
+    while (inside(a - 1)) --a;
+    while (b >= a && !inside(b)) --b;
+    while (inside(b + 1)) ++b;
+    if (a <= b) m.flipSpan(row, a, b);
   }
-  m.pack();
   return m;
 }
 

@@ -39,13 +39,12 @@ class ScreenMask {
   /// Pixel (px, py) in viewport pixels is inside.
   bool contains(int px, int py) const {
     const int x = px - x0_, y = py - y0_;
-    return x >= 0 && y >= 0 && x < width_ && y < height_ && bits_[std::size_t(y) * std::size_t(width_) + std::size_t(x)];
+    return x >= 0 && y >= 0 && x < width_ && y < height_ &&
+           ((packed_[std::size_t(y) * wordsPerRow_ + std::size_t(x >> 6)] >> (x & 63)) & 1u);
   }
-  /// Row-major bytes of the bounding box (1 = inside).
-  const std::uint8_t* data() const { return bits_.data(); }
-  /// The same packed 64 pixels a word (bit x & 63 of word x >> 6 of a row), wordsPerRow()
-  /// words a row: an eighth of the bytes, so a whole-view mask stays in cache while
-  /// points land on it in any order.
+  /// The bounding box's pixels packed 64 a word (bit x & 63 of word x >> 6 of a row, x
+  /// from x0()), wordsPerRow() words a row: a bit a pixel, so a whole-view mask stays in
+  /// cache while points land on it in any order.
   const std::uint64_t* packed() const { return packed_.data(); }
   std::size_t wordsPerRow() const { return wordsPerRow_; }
   /// Every pixel of the bounding box is inside (a rectangle): the box test suffices.
@@ -55,9 +54,9 @@ class ScreenMask {
 
  private:
   void allocate(int x0, int y0, int x1, int y1);  // inclusive pixel range, may be empty
-  void pack();  // fills packed_ and fillsBox_ from bits_
+  /// Flips pixels a..b (viewport columns, inclusive) of a row of the box.
+  void flipSpan(int row, int a, int b);
   int x0_ = 0, y0_ = 0, width_ = 0, height_ = 0;
-  std::vector<std::uint8_t> bits_;
   std::vector<std::uint64_t> packed_;
   std::size_t wordsPerRow_ = 0;
   bool fillsBox_ = false;

@@ -154,3 +154,29 @@ TEST(SelectProjection, PerspectiveRectangleThroughTwoPlanes) {
   const Selection sel = selectOnScreen(of(xyz), cam, rect, DepthTest::Through);
   EXPECT_EQ(sel.count(), 25u + 121u);
 }
+
+TEST(SelectProjection, DiscAndRectangleAgreeWithExactTestsAtEveryPixelCentre) {
+  const Viewport vp{100, 80};
+  struct D { float x, y, r; };
+  for (const D d : {D{50.5f, 40.5f, 3.0f}, D{17.3f, 62.9f, 11.7f}, D{-4.0f, 10.0f, 20.0f}, D{97.1f, 79.9f, 33.3f},
+                    D{40.0f, 40.0f, 0.2f}, D{40.0f, 40.0f, 0.5f}, D{10.0f, 10.0f, 200.0f}}) {
+    const ScreenMask m = ScreenMask::disc({d.x, d.y}, d.r, vp);
+    std::size_t exact = 0;
+    for (int j = 0; j < vp.height; ++j)
+      for (int i = 0; i < vp.width; ++i) {
+        const float dx = float(i) + 0.5f - d.x, dy = float(j) + 0.5f - d.y;
+        const bool in = dx * dx + dy * dy <= d.r * d.r;
+        exact += in;
+        ASSERT_EQ(m.contains(i, j), in) << "disc " << d.x << "," << d.y << " r " << d.r << " pixel " << i << "," << j;
+      }
+    EXPECT_EQ(m.area(), exact);
+  }
+  // Rectangles with corners anywhere, wider than one 64-pixel word included.
+  const ScreenMask r = ScreenMask::rectangle({3.7f, 2.2f}, {90.1f, 70.5f}, vp);
+  // Centres 4.5 .. 89.5 across (86 columns, two words a row) and 2.5 .. 70.5 down (69 rows;
+  // the edge at 70.5 is included).
+  EXPECT_EQ(r.area(), 86u * 69u);
+  EXPECT_TRUE(r.fillsBox());
+  EXPECT_TRUE(r.contains(89, 70));
+  EXPECT_FALSE(r.contains(3, 10));
+}
