@@ -41,13 +41,23 @@ void paintByTable(std::size_t n, const std::vector<Rgb8>& table, Key key, std::v
   });
 }
 
-/// Histogram of a byte-valued key over all points, in parallel.
+/// paintByTable and a histogram of the (byte-valued) key in the same pass.
 template <class Key>
-std::array<std::size_t, 256> histogram(std::size_t n, Key key) {
+std::array<std::size_t, 256> paintAndCount(std::size_t n, const std::vector<Rgb8>& table, Key key,
+                                           std::vector<std::uint8_t>& rgb) {
+  rgb.resize(3 * n);
+  std::uint8_t* out = rgb.data();
   tbb::combinable<std::array<std::size_t, 256>> local([] { return std::array<std::size_t, 256>{}; });
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
     auto& h = local.local();
-    for (std::size_t i = r.begin(); i != r.end(); ++i) ++h[key(i)];
+    for (std::size_t i = r.begin(); i != r.end(); ++i) {
+      const auto k = key(i);
+      ++h[k];
+      const Rgb8 c = table[k];
+      out[3 * i] = c.r;
+      out[3 * i + 1] = c.g;
+      out[3 * i + 2] = c.b;
+    }
   });
   std::array<std::size_t, 256> total{};
   local.combine_each([&](const std::array<std::size_t, 256>& h) {
@@ -93,8 +103,7 @@ Colouring colourByLabels(const Session& s, const LabelLayer& layer, const char* 
   const auto table = labelTable(s);
   const LabelCode* codes = layer.codes.data();
   const std::size_t n = s.pointCount();
-  paintByTable(n, table, [codes](std::size_t i) { return codes[i]; }, c.rgb);
-  const auto h = histogram(n, [codes](std::size_t i) { return codes[i]; });
+  const auto h = paintAndCount(n, table, [codes](std::size_t i) { return codes[i]; }, c.rgb);
   for (int code = label::kGhostBase; code < 256; ++code)
     addEntry(c.legend, table[std::size_t(code)], "ghost of " + robotName(s, label::ghostRobot(LabelCode(code))),
              h[std::size_t(code)]);
@@ -212,8 +221,7 @@ Colouring colourByHeight(const Session& s, float zMin, float zMax) {
     const float b = (xyz[3 * i + 2] - zMin) * scale + 0.5f;
     return b > 0 ? (b < kBins - 1 ? std::size_t(b) : std::size_t(kBins - 1)) : std::size_t(0);  // NaN -> 0
   };
-  paintByTable(s.pointCount(), table, bin, c.rgb);
-  const auto h = histogram(s.pointCount(), bin);
+  const auto h = paintAndCount(s.pointCount(), table, bin, c.rgb);
   // Five legend bands over the ramp.
   constexpr int kBands = 5;
   for (int band = 0; band < kBands; ++band) {
@@ -276,8 +284,7 @@ Colouring colourByFilterOutcome(const Session& s, const Mask& keep, const LabelL
   };
   Colouring c;
   c.legend.title = "Filter outcome";
-  paintByTable(n, table, key, c.rgb);
-  const auto h = histogram(n, key);
+  const auto h = paintAndCount(n, table, key, c.rgb);
   addEntry(c.legend, palette::kTruePositive, "ghost removed (TP)", h[kRemovedGhost]);
   addEntry(c.legend, palette::kFalsePositive, "static removed (FP)", h[kRemovedStatic]);
   addEntry(c.legend, palette::kFalseNegative, "ghost kept (FN)", h[kKeptGhost]);

@@ -1,7 +1,9 @@
 #include "ui/scene/Scene.h"
 
 #include <vtkActor.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
+#include <vtkCommand.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCubeSource.h>
@@ -25,6 +27,8 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstring>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -98,6 +102,15 @@ vtkSmartPointer<vtkPolyData> frustumLines(SensorKind kind) {
   return pd;
 }
 
+/// The render window's errors, minus the one that is harmless on GhostLab's contexts:
+/// "GLEW could not be initialized" (VTK's GLX-only GLEW finds no GLX display under
+/// OSMesa/EGL, yet every GL entry point loads; DESIGN.md "Facts measured").
+void reportVtkError(vtkObject*, unsigned long, void*, void* callData) {
+  const char* text = static_cast<const char*>(callData);
+  if (!text || std::strstr(text, "GLEW could not be initialized")) return;
+  std::fprintf(stderr, "VTK: %s\n", text);
+}
+
 }  // namespace
 
 struct Scene::Impl {
@@ -131,7 +144,11 @@ struct Scene::Impl {
   std::optional<ViewSpec> pendingView;  // resolved at render time, for the backend's aspect
   double lastAspect = 4.0 / 3.0;
 
+  vtkNew<vtkCallbackCommand> errorObserver;
+
   explicit Impl(const Session& s) : session(s) {
+    errorObserver->SetCallback(reportVtkError);
+    window->AddObserver(vtkCommand::ErrorEvent, errorObserver);
     window->SetMultiSamples(0);
     window->SetFrameBlitModeToBlitToCurrent();
     window->SetIsCurrent(true);
