@@ -35,7 +35,7 @@ struct RosLiveSource::Impl {
   std::unique_ptr<ros::NodeHandle> nh;
   ros::CallbackQueue queue;
   std::unique_ptr<ros::AsyncSpinner> spinner;
-  std::vector<ros::Subscriber> subs;
+  std::map<std::string, ros::Subscriber> subs;  // by topic
   std::map<std::string, int> slotOfRobotName;
   std::thread watcher;
   std::mutex wakeMutex;
@@ -46,7 +46,9 @@ struct RosLiveSource::Impl {
   explicit Impl(RosLiveOptions o)
       : opt(std::move(o)), ingest(LiveIngestOptions{opt.config.reorderWindow, opt.config.staleAfter, 2.0}) {}
 
-  void subscribeAll();
+  /// Subscribes every mapped topic not yet subscribed; `fresh` drops and redoes them all
+  /// (a restarted master has no record of the old ones).
+  void subscribeAll(bool fresh);
   void discover();
   void watch();
   int slotFor(std::size_t mapIndex);
@@ -61,18 +63,21 @@ int RosLiveSource::Impl::slotFor(std::size_t i) {
   return slot;
 }
 
-void RosLiveSource::Impl::subscribeAll() {
-  for (ros::Subscriber& s : subs) s.shutdown();
-  subs.clear();
+void RosLiveSource::Impl::subscribeAll(bool fresh) {
+  if (fresh) {
+    for (auto& [topic, s] : subs) s.shutdown();
+    subs.clear();
+  }
+  auto want = [this](const std::string& topic) { return !topic.empty() && !subs.count(topic); };
   ros::NodeHandle& n = *nh;
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
   auto onTf = [this](const boost::shared_ptr<const ros1::TFMessage>& m) {
     for (const auto& t : m->transforms)
       ingest.onTransform(ros1::str(t.header.frame_id), ros1::str(t.child_frame_id), ros1::isometryOf(t.transform));
   };
-  subs.push_back(n.subscribe<ros1::TFMessage>(map.tfTopic, kPoseQueue, onTf, ros::VoidConstPtr(), hints));
-  subs.push_back(n.subscribe<ros1::TFMessage>(map.tfStaticTopic, kPoseQueue, onTf, ros::VoidConstPtr(), hints));
-  subs.push_back(n.subscribe<ros1::String>(
+  if (want(map.tfTopic)) subs[map.tfTopic] = (n.subscribe<ros1::TFMessage>(map.tfTopic, kPoseQueue, onTf, ros::VoidConstPtr(), hints));
+  if (want(map.tfStaticTopic)) subs[map.tfStaticTopic] = (n.subscribe<ros1::TFMessage>(map.tfStaticTopic, kPoseQueue, onTf, ros::VoidConstPtr(), hints));
+  if (want(map.teamTopic)) subs[map.teamTopic] = (n.subscribe<ros1::String>(
       map.teamTopic, 10,
       [this](const boost::shared_ptr<const ros1::String>& m) {
         try {
@@ -86,7 +91,7 @@ void RosLiveSource::Impl::subscribeAll() {
     const int slot = slotFor(i);
     const RobotTopics& r = map.robots[i];
     for (const std::string& topic : r.clouds)
-      subs.push_back(n.subscribe<ros1::PointCloud2>(
+      if (want(topic)) subs[topic] = (n.subscribe<ros1::PointCloud2>(
           topic, kCloudQueue,
           [this, slot](const boost::shared_ptr<const ros1::PointCloud2>& m) {
             ingest.onCloud(slot, m->header.stamp.toSec(), ros1::str(m->header.frame_id), ros1::viewOf(*m),
@@ -94,8 +99,8 @@ void RosLiveSource::Impl::subscribeAll() {
           },
           ros::VoidConstPtr(), hints));
     auto odomSub = [&](const std::string& topic, LiveIngest::PoseKind kind) {
-      if (topic.empty()) return;
-      subs.push_back(n.subscribe<ros1::Odometry>(
+      if (!want(topic)) return;
+      subs[topic] = (n.subscribe<ros1::Odometry>(
           topic, kPoseQueue,
           [this, slot, kind](const boost::shared_ptr<const ros1::Odometry>& m) {
             ingest.onPose(slot, kind, ros1::stampedPoseOf(m->header.stamp.toSec(), m->pose.pose, m->pose.covariance),
@@ -105,8 +110,8 @@ void RosLiveSource::Impl::subscribeAll() {
     };
     odomSub(r.odom, LiveIngest::PoseKind::Odometry);
     odomSub(r.truth, LiveIngest::PoseKind::Truth);
-    if (!r.pose.empty())
-      subs.push_back(n.subscribe<ros1::PoseWithCovarianceStamped>(
+    if (want(r.pose))
+      subs[r.pose] = (n.subscribe<ros1::PoseWithCovarianceStamped>(
           r.pose, kPoseQueue,
           [this, slot](const boost::shared_ptr<const ros1::PoseWithCovarianceStamped>& m) {
             ingest.onPose(slot, LiveIngest::PoseKind::Estimate,
@@ -130,7 +135,7 @@ void RosLiveSource::Impl::discover() {
   for (std::size_t i = 0; i < before.robots.size() && !changed; ++i)
     changed = before.robots[i].odom != map.robots[i].odom || before.robots[i].pose != map.robots[i].pose ||
               before.robots[i].truth != map.robots[i].truth || before.robots[i].clouds != map.robots[i].clouds;
-  if (changed) subscribeAll();
+  if (changed) subscribeAll(false);
 }
 
 void RosLiveSource::Impl::watch() {
@@ -139,7 +144,7 @@ void RosLiveSource::Impl::watch() {
     const bool up = ros::master::check();
     if (up && !masterUp) {
       if (everUp) ingest.noteMasterBack();
-      subscribeAll();  // a (re)started master has no record of our subscriptions
+      subscribeAll(true);  // a (re)started master has no record of our subscriptions
       everUp = true;
     } else if (!up && masterUp) {
       ingest.noteMasterLost();
@@ -178,7 +183,7 @@ RosLiveSource::RosLiveSource(RosLiveOptions options) : impl_(std::make_unique<Im
   // watcher subscribes again whenever the master (re)appears.
   if (ros::master::check()) {
     d.masterUp = true;
-    d.subscribeAll();
+    d.subscribeAll(false);
   }
   d.spinner = std::make_unique<ros::AsyncSpinner>(1, &d.queue);
   d.spinner->start();
@@ -197,7 +202,7 @@ void RosLiveSource::close() {
   d.wake.notify_all();
   if (d.watcher.joinable()) d.watcher.join();
   if (d.spinner) d.spinner->stop();
-  for (ros::Subscriber& s : d.subs) s.shutdown();
+  for (auto& [topic, s] : d.subs) s.shutdown();
   d.subs.clear();
   d.ingest.flush();
 }
