@@ -19,8 +19,7 @@ namespace {
 constexpr float kInf = std::numeric_limits<float>::infinity();
 }
 
-DepthBuffer::DepthBuffer(const PointSet& points, const Camera& camera, PixelRegion region,
-                         VisibilityOptions options)
+DepthBuffer::DepthBuffer(const Camera& camera, PixelRegion region, VisibilityOptions options)
     : options_(options) {
   if (options.splatPixels < 1)
     throw std::invalid_argument("visibility: splatPixels " + std::to_string(options.splatPixels) +
@@ -43,28 +42,40 @@ DepthBuffer::DepthBuffer(const PointSet& points, const Camera& camera, PixelRegi
   cellsX_ = (x1 - 1) / s - cellX0_ + 1;
   cellsY_ = (y1 - 1) / s - cellY0_ + 1;
   depth_.assign(std::size_t(cellsX_) * std::size_t(cellsY_), kInf);
+}
 
+DepthBuffer DepthBuffer::empty(const Camera& camera, PixelRegion region, VisibilityOptions options) {
+  return DepthBuffer(camera, region, options);
+}
+
+void DepthBuffer::insertInRegion(float px, float py, float z) {
   // Cells are filled by atomic minimum on the float's bits: depths are positive (in front
   // of the near plane), and positive IEEE floats order like their bit patterns.
   static_assert(sizeof(float) == sizeof(std::uint32_t));
   auto* cells = reinterpret_cast<std::uint32_t*>(depth_.data());
+  const std::uint32_t bits = std::bit_cast<std::uint32_t>(z);
+  std::atomic_ref<std::uint32_t> slot(cells[cellIndex(px, py)]);
+  std::uint32_t cur = slot.load(std::memory_order_relaxed);
+  while (bits < cur && !slot.compare_exchange_weak(cur, bits, std::memory_order_relaxed)) {
+  }
+}
+
+void DepthBuffer::insert(float px, float py, float z) {
+  if (inRegion(px, py)) insertInRegion(px, py, z);
+}
+
+DepthBuffer::DepthBuffer(const PointSet& points, const Camera& camera, PixelRegion region,
+                         VisibilityOptions options)
+    : DepthBuffer(camera, region, options) {
+  if (depth_.empty()) return;
   const Projector proj(camera);
-  const float fx0 = x0_, fy0 = y0_, fx1 = x1_, fy1 = y1_;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, points.count, 1 << 14),
                     [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t i = r.begin(); i < r.end(); ++i) {
       const float* p = points.xyz + 3 * i;
       float px, py;
       const bool front = proj.project(p, px, py);
-      const bool in = front & (px >= fx0) & (px < fx1) & (py >= fy0) & (py < fy1) & points.isShown(i);
-      if (!in) continue;
-      const float z = proj.depth(p);
-      const std::size_t cell = cellIndex(px, py);
-      const std::uint32_t bits = std::bit_cast<std::uint32_t>(z);
-      std::atomic_ref<std::uint32_t> slot(cells[cell]);
-      std::uint32_t cur = slot.load(std::memory_order_relaxed);
-      while (bits < cur && !slot.compare_exchange_weak(cur, bits, std::memory_order_relaxed)) {
-      }
+      if (front & inRegion(px, py) & points.isShown(i)) insertInRegion(px, py, proj.depth(p));
     }
   });
 }

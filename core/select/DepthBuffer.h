@@ -33,6 +33,13 @@ class DepthBuffer {
   /// splatPixels < 1 or a negative tolerance.
   DepthBuffer(const PointSet& points, const Camera& camera, PixelRegion region,
               VisibilityOptions options = {});
+  /// A buffer over the region with no point in it yet, for callers that fill it with
+  /// insert() while they do other work in the same pass over the points.
+  static DepthBuffer empty(const Camera& camera, PixelRegion region, VisibilityOptions options = {});
+
+  /// Lowers the cell's nearest depth to `depth` (thread-safe: atomic minimum). A position
+  /// outside the region is ignored.
+  void insert(float px, float py, float depth);
 
   /// Nearest depth in the cell of pixel position (px, py); +infinity when no point
   /// landed there or the position lies outside the region.
@@ -54,8 +61,11 @@ class DepthBuffer {
     return std::size_t(cy) * std::size_t(cellsX_) + std::size_t(cx);
   }
   float cellDepth(std::size_t cell) const { return depth_[cell]; }
+  /// insert() for a position known to be in the region.
+  void insertInRegion(float px, float py, float depth);
 
  private:
+  DepthBuffer(const Camera& camera, PixelRegion region, VisibilityOptions options);
   VisibilityOptions options_;
   float invCell_ = 1;
   int cellX0_ = 0, cellY0_ = 0, cellsX_ = 0, cellsY_ = 0;
