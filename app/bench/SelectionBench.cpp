@@ -17,6 +17,7 @@
 #include "core/labels/LabelAssignment.h"
 #include "core/select/Projector.h"
 #include "core/select/ScreenIndex.h"
+#include "core/select/SelectionGrowth.h"
 #include "core/select/ScreenSelection.h"
 #include "core/sim/TeamSimulator.h"
 #include "io/ScenarioReader.h"
@@ -133,6 +134,21 @@ void BM_BrushDabIndexed(benchmark::State& state, Cloud c) {
   state.counters["selected"] = double(marked);
 }
 
+// Grow a brush dab's points by three rings of 2 cm neighbours (the voxel hash is built
+// over the whole cloud each time).
+void BM_GrowThreeRings(benchmark::State& state, Cloud c) {
+  const PointSet pts = points(c);
+  const Selection seed = selectOnScreen(pts, view(), ScreenMask::disc({640, 400}, 30.0f, view().viewport()),
+                                        DepthTest::Through);
+  std::size_t added = 0;
+  for (auto _ : state) {
+    Selection s = seed;
+    added = growSelection(pts, s, 0.02f, 3);
+  }
+  state.counters["seed"] = double(seed.count());
+  state.counters["added"] = double(added);
+}
+
 // The reference the issue quotes: one thread, project every point, look it up in the mask.
 void BM_PlainLoopReference(benchmark::State& state, Cloud c) {
   const ScreenMask mask = ScreenMask::polygon(star(), view().viewport());
@@ -185,6 +201,7 @@ GHOSTLAB_SELECT_BENCH(BM_LassoVisible, "select/lasso_visible");
 GHOSTLAB_SELECT_BENCH(BM_BrushDab, "select/brush_dab");
 GHOSTLAB_SELECT_BENCH(BM_BrushStrokeStart, "select/brush_stroke_start");
 GHOSTLAB_SELECT_BENCH(BM_BrushDabIndexed, "select/brush_dab_and_undab_indexed");
+GHOSTLAB_SELECT_BENCH(BM_GrowThreeRings, "select/grow_3_rings_2cm");
 GHOSTLAB_SELECT_BENCH(BM_PlainLoopReference, "select/plain_single_thread_lasso");
 GHOSTLAB_SELECT_BENCH(BM_AssignAndUndo, "labels/assign_and_undo");
 BENCHMARK(BM_LassoRasterise)->Name("ui/select/lasso_rasterise_64_vertices")->Unit(benchmark::kMicrosecond);

@@ -1,6 +1,7 @@
 // Selection set operations and growth to connected neighbours.
 #include <gtest/gtest.h>
 
+#include <random>
 #include <vector>
 
 #include "core/select/NeighbourGrid.h"
@@ -72,4 +73,36 @@ TEST(SelectGrow, GrowsToTheConnectedComponentOnly) {
   shown[5] = 0;
   Selection broken = Selection::fromIndices(22, {0});
   EXPECT_EQ(growSelection(PointSet{xyz.data(), 22, shown.data()}, broken, 0.15f), 4u);
+}
+
+TEST(SelectGrow, RingLimitedGrowthMatchesBruteForce) {
+  // 1500 seeded random points in a 2 m cube; rings of 0.12 m from two seeds, checked
+  // against a brute-force breadth-first search over all pairs.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(0.0f, 2.0f);
+  std::vector<float> xyz(3 * 1500);
+  for (float& v : xyz) v = u(rng);
+  const PointSet pts{xyz.data(), 1500, nullptr};
+  const float r = 0.12f;
+  for (int steps : {1, 3, 6}) {
+    Selection grown = Selection::fromIndices(1500, {10, 700});
+    growSelection(pts, grown, r, steps);
+    std::vector<std::uint8_t> in(1500, 0);
+    in[10] = in[700] = 1;
+    std::vector<std::uint32_t> frontier{10, 700};
+    for (int s = 0; s < steps; ++s) {
+      std::vector<std::uint32_t> next;
+      for (std::uint32_t i : frontier)
+        for (std::uint32_t j = 0; j < 1500; ++j) {
+          const float dx = xyz[3 * j] - xyz[3 * i], dy = xyz[3 * j + 1] - xyz[3 * i + 1], dz = xyz[3 * j + 2] - xyz[3 * i + 2];
+          if (!in[j] && dx * dx + dy * dy + dz * dz <= r * r) {
+            in[j] = 1;
+            next.push_back(j);
+          }
+        }
+      frontier.swap(next);
+    }
+    EXPECT_EQ(grown, Selection::fromBits(in)) << steps << " rings";
+    EXPECT_GT(grown.count(), 2u);
+  }
 }
