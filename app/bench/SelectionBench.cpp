@@ -121,6 +121,7 @@ void BM_BrushStrokeStart(benchmark::State& state, Cloud c) {
   const PointSet pts = points(c);
   for (auto _ : state) benchmark::DoNotOptimize(ScreenIndex(pts, view()).indexedPoints());
 }
+// One dab selects then deselects (so every iteration changes the same points).
 void BM_BrushDabIndexed(benchmark::State& state, Cloud c) {
   const PointSet pts = points(c);
   const ScreenIndex index(pts, view());
@@ -188,20 +189,25 @@ void BM_AssignAndUndo(benchmark::State& state, Cloud c) {
 
 }  // namespace
 
-#define GHOSTLAB_SELECT_BENCH(fn, name)                                                        \
+// Names follow `ghostlab bench`'s pairing: "ui/<case>-<cloud>/ghostlab" beside
+// "ui/<case>-<cloud>/peer:<what>" (the plain loop the issue quotes; a brush dab that
+// re-projects the whole cloud). Times are wall-clock; CPU is the whole process's.
+#define GHOSTLAB_SELECT_BENCH(fn, name, role)                                                   \
   BENCHMARK_CAPTURE(fn, lap_stereo_large, Cloud::Simulated)                                     \
-      ->Name("ui/" name "/lap-stereo-large")->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime(); \
+      ->Name("ui/" name "-lap-stereo-large/" role)                                              \
+      ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();                  \
   BENCHMARK_CAPTURE(fn, shuffled, Cloud::Shuffled)                                              \
-      ->Name("ui/" name "/shuffled-2.3M")->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()
+      ->Name("ui/" name "-shuffled-2.3M/" role)                                                 \
+      ->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()
 
-GHOSTLAB_SELECT_BENCH(BM_RectangleThrough, "select/rectangle_through");
-GHOSTLAB_SELECT_BENCH(BM_LassoThrough, "select/lasso_through");
-GHOSTLAB_SELECT_BENCH(BM_RectangleVisible, "select/rectangle_visible");
-GHOSTLAB_SELECT_BENCH(BM_LassoVisible, "select/lasso_visible");
-GHOSTLAB_SELECT_BENCH(BM_BrushDab, "select/brush_dab");
-GHOSTLAB_SELECT_BENCH(BM_BrushStrokeStart, "select/brush_stroke_start");
-GHOSTLAB_SELECT_BENCH(BM_BrushDabIndexed, "select/brush_dab_and_undab_indexed");
-GHOSTLAB_SELECT_BENCH(BM_GrowThreeRings, "select/grow_3_rings_2cm");
-GHOSTLAB_SELECT_BENCH(BM_PlainLoopReference, "select/plain_single_thread_lasso");
-GHOSTLAB_SELECT_BENCH(BM_AssignAndUndo, "labels/assign_and_undo");
-BENCHMARK(BM_LassoRasterise)->Name("ui/select/lasso_rasterise_64_vertices")->Unit(benchmark::kMicrosecond);
+GHOSTLAB_SELECT_BENCH(BM_RectangleThrough, "select_rectangle_through", "ghostlab");
+GHOSTLAB_SELECT_BENCH(BM_LassoThrough, "select_lasso_through", "ghostlab");
+GHOSTLAB_SELECT_BENCH(BM_PlainLoopReference, "select_lasso_through", "peer:plain-single-thread-loop");
+GHOSTLAB_SELECT_BENCH(BM_RectangleVisible, "select_rectangle_visible", "ghostlab");
+GHOSTLAB_SELECT_BENCH(BM_LassoVisible, "select_lasso_visible", "ghostlab");
+GHOSTLAB_SELECT_BENCH(BM_BrushDabIndexed, "select_brush_dab", "ghostlab");
+GHOSTLAB_SELECT_BENCH(BM_BrushDab, "select_brush_dab", "peer:full-projection");
+GHOSTLAB_SELECT_BENCH(BM_BrushStrokeStart, "select_brush_stroke_start", "ghostlab");
+GHOSTLAB_SELECT_BENCH(BM_GrowThreeRings, "select_grow_3_rings_2cm", "ghostlab");
+GHOSTLAB_SELECT_BENCH(BM_AssignAndUndo, "labels_assign_and_undo", "ghostlab");
+BENCHMARK(BM_LassoRasterise)->Name("ui/select_lasso_rasterise_64_vertices/ghostlab")->Unit(benchmark::kMicrosecond);
