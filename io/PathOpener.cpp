@@ -5,6 +5,9 @@
 #include "io/CloudFileReader.h"
 #include "io/KthLayout.h"
 #include "io/SessionReader.h"
+#if GHOSTLAB_WITH_ROS
+#include "io/ros/RosBagSource.h"
+#endif
 
 namespace ghostlab::io {
 
@@ -20,6 +23,9 @@ std::unique_ptr<FrameSource> openSource(const fs::path& path) {
                              ": not a session (no manifest.json) nor a KTH DynamicMap folder (no pcd/ folder)");
   }
   if (path.filename() == "manifest.json") return std::make_unique<SessionReader>(path.parent_path().empty() ? fs::path(".") : path.parent_path());
+#if GHOSTLAB_WITH_ROS
+  if (path.extension() == ".bag") return std::make_unique<RosBagSource>(path.string());
+#endif
   return std::make_unique<CloudFileReader>(path);
 }
 
