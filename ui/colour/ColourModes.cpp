@@ -97,8 +97,8 @@ std::vector<Rgb8> labelTable(const Session& s) {
   return t;
 }
 
-Colouring colourByLabels(const Session& s, const LabelLayer& layer, const char* title, const char* unknownName) {
-  Colouring c;
+void paintByLabels(const Session& s, const LabelLayer& layer, const char* title, const char* unknownName, Colouring& c) {
+  c.legend = {};
   c.legend.title = title;
   const auto table = labelTable(s);
   const LabelCode* codes = layer.codes.data();
@@ -109,7 +109,6 @@ Colouring colourByLabels(const Session& s, const LabelLayer& layer, const char* 
              h[std::size_t(code)]);
   addEntry(c.legend, palette::kStaticMuted, "static", h[label::kStatic]);
   addEntry(c.legend, palette::kUnknownMuted, unknownName, h[label::kUnknown]);
-  return c;
 }
 
 }  // namespace
@@ -164,8 +163,8 @@ Rgb8 heightRamp(float t) {
 }
 }  // namespace palette
 
-Colouring colourByRobot(const Session& s) {
-  Colouring c;
+static void paintByRobot(const Session& s, Colouring& c) {
+  c.legend = {};
   c.legend.title = "Robot";
   const auto robots = frameRobots(s);
   std::vector<Rgb8> table(robots.size());
@@ -176,11 +175,10 @@ Colouring colourByRobot(const Session& s) {
   for (const Frame& f : s.frames())
     if (f.meta.robot >= 0 && std::size_t(f.meta.robot) < counts.size()) counts[std::size_t(f.meta.robot)] += f.count;
   for (std::size_t r = 0; r < counts.size(); ++r) addEntry(c.legend, robotColour(s, int(r)), robotName(s, int(r)), counts[r]);
-  return c;
 }
 
-Colouring colourBySensor(const Session& s) {
-  Colouring c;
+static void paintBySensor(const Session& s, Colouring& c) {
+  c.legend = {};
   c.legend.title = "Sensor";
   const auto robots = frameRobots(s);
   auto kindOf = [&](int r) {
@@ -195,10 +193,9 @@ Colouring colourBySensor(const Session& s) {
   std::array<std::size_t, 5> counts{};
   for (const Frame& f : s.frames()) counts[std::size_t(kindOf(f.meta.robot))] += f.count;
   for (SensorKind k : kinds) addEntry(c.legend, palette::sensorColour(k), toString(k), counts[std::size_t(k)]);
-  return c;
 }
 
-Colouring colourByHeight(const Session& s, float zMin, float zMax) {
+static void paintByHeight(const Session& s, float zMin, float zMax, Colouring& c) {
   if (!(zMin < zMax)) {
     if (s.room) {
       zMin = 0;
@@ -210,7 +207,7 @@ Colouring colourByHeight(const Session& s, float zMin, float zMax) {
     }
     if (!(zMin < zMax)) zMax = zMin + 1;
   }
-  Colouring c;
+  c.legend = {};
   c.legend.title = "Height (m)";
   constexpr int kBins = 256;
   std::vector<Rgb8> table(kBins);
@@ -233,11 +230,10 @@ Colouring colourByHeight(const Session& s, float zMin, float zMax) {
     std::snprintf(label, sizeof label, "%.2f - %.2f", z0, z1);
     addEntry(c.legend, table[std::size_t((lo + hi) / 2)], label, count);
   }
-  return c;
 }
 
-Colouring colourByRgb(const Session& s) {
-  Colouring c;
+static void paintByRgb(const Session& s, Colouring& c) {
+  c.legend = {};
   c.legend.title = "Sensor colour";
   const auto& src = s.cloud().rgb;
   const std::size_t n = s.pointCount();
@@ -247,24 +243,23 @@ Colouring colourByRgb(const Session& s) {
     c.rgb.assign(3 * n, 128);
   }
   addEntry(c.legend, Rgb8{128, 128, 128}, "as scanned", n);
-  return c;
 }
 
-Colouring colourByTruthGhosts(const Session& s) {
+static void paintByTruthGhosts(const Session& s, Colouring& c) {
   if (!s.hasTruth() || s.truth().size() != s.pointCount())
     throw std::invalid_argument("colour mode 'truth': the session '" + s.name + "' has no ground-truth labels");
-  return colourByLabels(s, s.truth(), "Ground truth", "unknown");
+  paintByLabels(s, s.truth(), "Ground truth", "unknown", c);
 }
 
-Colouring colourByHandLabels(const Session& s) {
+static void paintByHandLabels(const Session& s, Colouring& c) {
   if (s.hasHandLabels() && s.handLabels().size() == s.pointCount())
-    return colourByLabels(s, s.handLabels(), "Hand labels", "unlabelled");
+    return paintByLabels(s, s.handLabels(), "Hand labels", "unlabelled", c);
   LabelLayer none;
   none.codes.assign(s.pointCount(), label::kUnknown);
-  return colourByLabels(s, none, "Hand labels", "unlabelled");
+  paintByLabels(s, none, "Hand labels", "unlabelled", c);
 }
 
-Colouring colourByFilterOutcome(const Session& s, const Mask& keep, const LabelLayer& truth) {
+static void paintByFilterOutcome(const Session& s, const Mask& keep, const LabelLayer& truth, Colouring& c) {
   const std::size_t n = s.pointCount();
   if (keep.size() != n)
     throw std::invalid_argument("colour mode 'outcome': the mask has " + std::to_string(keep.size()) +
@@ -282,7 +277,7 @@ Colouring colourByFilterOutcome(const Session& s, const Mask& keep, const LabelL
     const std::uint8_t cls = label::isGhost(t[i]) ? 2 : (label::isStatic(t[i]) ? 1 : 0);
     return std::uint8_t((k[i] ? 0 : 3) + cls);
   };
-  Colouring c;
+  c.legend = {};
   c.legend.title = "Filter outcome";
   const auto h = paintAndCount(n, table, key, c.rgb);
   addEntry(c.legend, palette::kTruePositive, "ghost removed (TP)", h[kRemovedGhost]);
@@ -290,26 +285,49 @@ Colouring colourByFilterOutcome(const Session& s, const Mask& keep, const LabelL
   addEntry(c.legend, palette::kFalseNegative, "ghost kept (FN)", h[kKeptGhost]);
   addEntry(c.legend, palette::kTrueNegative, "static kept (TN)", h[kKeptStatic]);
   addEntry(c.legend, palette::kNoTruth, "no truth", h[kKeptUnknown] + h[kRemovedUnknown]);
-  return c;
 }
 
-Colouring colourBy(const Session& s, ColourMode mode, const ColourOptions& o) {
+void colourInto(const Session& s, ColourMode mode, const ColourOptions& o, Colouring& out) {
   switch (mode) {
-    case ColourMode::Robot: return colourByRobot(s);
-    case ColourMode::Sensor: return colourBySensor(s);
-    case ColourMode::Height: return colourByHeight(s, o.zMin, o.zMax);
-    case ColourMode::Rgb: return colourByRgb(s);
-    case ColourMode::TruthGhosts: return colourByTruthGhosts(s);
-    case ColourMode::HandLabels: return colourByHandLabels(s);
+    case ColourMode::Robot: return paintByRobot(s, out);
+    case ColourMode::Sensor: return paintBySensor(s, out);
+    case ColourMode::Height: return paintByHeight(s, o.zMin, o.zMax, out);
+    case ColourMode::Rgb: return paintByRgb(s, out);
+    case ColourMode::TruthGhosts: return paintByTruthGhosts(s, out);
+    case ColourMode::HandLabels: return paintByHandLabels(s, out);
     case ColourMode::FilterOutcome: {
       if (!o.keep) throw std::invalid_argument("colour mode 'outcome' needs a filter result (--filter NAME)");
-      if (o.truth) return colourByFilterOutcome(s, *o.keep, *o.truth);
+      if (o.truth) return paintByFilterOutcome(s, *o.keep, *o.truth, out);
       if (!s.hasTruth())
         throw std::invalid_argument("colour mode 'outcome': the session '" + s.name + "' has no ground truth to judge against");
-      return colourByFilterOutcome(s, *o.keep, s.truth());
+      return paintByFilterOutcome(s, *o.keep, s.truth(), out);
     }
   }
   throw std::invalid_argument("unknown colour mode");
+}
+
+Colouring colourBy(const Session& s, ColourMode mode, const ColourOptions& o) {
+  Colouring c;
+  colourInto(s, mode, o, c);
+  return c;
+}
+
+Colouring colourByRobot(const Session& s) { return colourBy(s, ColourMode::Robot); }
+Colouring colourBySensor(const Session& s) { return colourBy(s, ColourMode::Sensor); }
+Colouring colourByHeight(const Session& s, float zMin, float zMax) {
+  ColourOptions o;
+  o.zMin = zMin;
+  o.zMax = zMax;
+  return colourBy(s, ColourMode::Height, o);
+}
+Colouring colourByRgb(const Session& s) { return colourBy(s, ColourMode::Rgb); }
+Colouring colourByTruthGhosts(const Session& s) { return colourBy(s, ColourMode::TruthGhosts); }
+Colouring colourByHandLabels(const Session& s) { return colourBy(s, ColourMode::HandLabels); }
+Colouring colourByFilterOutcome(const Session& s, const Mask& keep, const LabelLayer& truth) {
+  ColourOptions o;
+  o.keep = &keep;
+  o.truth = &truth;
+  return colourBy(s, ColourMode::FilterOutcome, o);
 }
 
 }  // namespace ghostlab::ui

@@ -88,6 +88,10 @@ Colouring colourByHandLabels(const Session& s);
 /// Throws std::invalid_argument when the mask or the truth does not have one entry per point.
 Colouring colourByFilterOutcome(const Session& s, const Mask& keep, const LabelLayer& truth);
 
+/// Colours into `out`, reusing its memory (no allocation once out.rgb has the size): the
+/// recolour path of the window. Throws like colourBy.
+void colourInto(const Session& s, ColourMode mode, const ColourOptions& options, Colouring& out);
+
 /// Dispatches on `mode`. Throws std::invalid_argument when the mode needs an input that is
 /// missing (FilterOutcome without a mask, TruthGhosts on a session without truth).
 Colouring colourBy(const Session& s, ColourMode mode, const ColourOptions& options = {});

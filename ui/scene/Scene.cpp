@@ -279,6 +279,21 @@ void Scene::setColouring(Colouring colouring) {
   m.applyLegend();
 }
 
+void Scene::recolour(ColourMode mode, const ColourOptions& options) {
+  Impl& m = *impl_;
+  Colouring c;
+  c.rgb.swap(m.rgb);  // keep the buffer: colourInto writes over it
+  try {
+    colourInto(m.session, mode, options, c);
+  } catch (...) {
+    m.rgb.swap(c.rgb);
+    throw;
+  }
+  setColouring(std::move(c));
+}
+
+const Legend& Scene::legend() const { return impl_->legendData; }
+
 void Scene::setDrawnPoints(std::vector<std::uint32_t> indices) {
   Impl& m = *impl_;
   const std::size_t n = m.session.pointCount();

@@ -47,6 +47,11 @@ class Scene {
   /// One RGB triple per fused point (3 * pointCount bytes); the legend is replaced too.
   /// Throws std::invalid_argument on a wrong length.
   void setColouring(Colouring colouring);
+  /// Recolours in place by `mode` (no allocation: the scene's colour buffer is reused and
+  /// VTK keeps sharing it). Throws like colourBy.
+  void recolour(ColourMode mode, const ColourOptions& options = {});
+  /// The legend of the current colours.
+  const Legend& legend() const;
   /// Draw only these fused point indices (each < pointCount). Cheap: only the index list
   /// changes. Throws std::invalid_argument on an index out of range.
   void setDrawnPoints(std::vector<std::uint32_t> indices);
