@@ -11,31 +11,15 @@
 
 #include "core/model/Session.h"
 #include "io/SessionWriter.h"
+#include "tests/app/CommandRun.h"
 
 namespace ghostlab {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int code = -1;
-  std::string out, err;
-};
-
-CommandRun run(const std::string& args, const fs::path& scratch) {
-  const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-  const std::string cmd = std::string("'") + GHOSTLAB_BINARY + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
-  const int status = std::system(cmd.c_str());
-  CommandRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  auto slurp = [](const fs::path& p) {
-    std::ifstream in(p);
-    return std::string((std::istreambuf_iterator<char>(in)), {});
-  };
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
+using testing::CommandRun;
+CommandRun run(const std::string& args, const fs::path& scratch) { return testing::runGhostlab(args, scratch); }
 
 class InfoCommand : public ::testing::Test {
  protected:

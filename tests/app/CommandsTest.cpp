@@ -1,0 +1,125 @@
+// The headless subcommands end to end, run as processes: simulate, info, filter, eval,
+// render, with their outputs checked against the same work done in-process.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <numeric>
+
+#include "core/sim/TeamSimulator.h"
+#include "io/LabelFile.h"
+#include "io/ScenarioReader.h"
+#include "tests/app/CommandRun.h"
+
+namespace ghostlab {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::runGhostlab;
+using testing::ScratchDir;
+
+TEST(SimulateCommand, WritesTheSessionTheSimulatorMakes) {
+  ScratchDir dir("simulate");
+  const auto r = runGhostlab("simulate --scenario lap-laser --seed 3 -o " + (dir / "s"), dir.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Session expected = sim::simulate(io::loadScenario("lap-laser"), 3);
+
+  const auto info = runGhostlab("info " + (dir / "s") + " --json", dir.path);
+  ASSERT_EQ(info.code, 0) << info.err;
+  const auto j = nlohmann::json::parse(info.out);
+  EXPECT_EQ(j["points"].get<std::size_t>(), expected.pointCount());
+  EXPECT_EQ(j["ghost_points"].get<std::size_t>(), expected.truth().countGhosts());
+  EXPECT_EQ(j["frames"].get<std::size_t>(), expected.frames().size());
+  EXPECT_EQ(j["robots"].size(), expected.robots.size());
+}
+
+TEST(SimulateCommand, SameSeedSameBytesOtherSeedOtherCloud) {
+  ScratchDir dir("simulate-seed");
+  ASSERT_EQ(runGhostlab("simulate --scenario lap-laser --seed 5 -o " + (dir / "a"), dir.path).code, 0);
+  ASSERT_EQ(runGhostlab("simulate --scenario lap-laser --seed 5 -o " + (dir / "b"), dir.path).code, 0);
+  ASSERT_EQ(runGhostlab("simulate --scenario lap-laser --seed 6 -o " + (dir / "c"), dir.path).code, 0);
+  EXPECT_EQ(testing::slurp(dir.path / "a/manifest.json"), testing::slurp(dir.path / "b/manifest.json"));
+  EXPECT_EQ(testing::slurp(dir.path / "a/frames/000010.pcd"), testing::slurp(dir.path / "b/frames/000010.pcd"));
+  EXPECT_NE(testing::slurp(dir.path / "a/frames/000010.pcd"), testing::slurp(dir.path / "c/frames/000010.pcd"));
+}
+
+TEST(SimulateCommand, KthLayoutKeepsPointsAndGhosts) {
+  ScratchDir dir("simulate-kth");
+  ASSERT_EQ(runGhostlab("simulate --scenario lap-laser --seed 2 --format kth -o " + (dir / "k"), dir.path).code, 0);
+  EXPECT_TRUE(fs::exists(dir.path / "k/gt_cloud.pcd"));
+  const auto info = runGhostlab("info " + (dir / "k") + " --json", dir.path);
+  ASSERT_EQ(info.code, 0) << info.err;
+  const Session expected = sim::simulate(io::loadScenario("lap-laser"), 2);
+  const auto j = nlohmann::json::parse(info.out);
+  EXPECT_EQ(j["points"].get<std::size_t>(), expected.pointCount());
+  EXPECT_EQ(j["ghost_points"].get<std::size_t>(), expected.truth().countGhosts());
+}
+
+TEST(SimulateCommand, BadInputNamesTheProblemAndWritesNothing) {
+  ScratchDir dir("simulate-bad");
+  auto r = runGhostlab("simulate --scenario no-such-team -o " + (dir / "x"), dir.path);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("no-such-team"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("lap-laser"), std::string::npos) << "the message lists the known scenarios: " << r.err;
+  EXPECT_FALSE(fs::exists(dir.path / "x"));
+
+  r = runGhostlab("simulate --scenario lap-laser", dir.path);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("-o"), std::string::npos) << r.err;
+}
+
+TEST(FilterCommand, WritesAMaskForEveryPointAndTheKeptCloud) {
+  ScratchDir dir("filter");
+  const auto r = runGhostlab("filter sim:lap-laser:1 --filter body -o " + (dir / "out"), dir.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Session s = sim::simulate(io::loadScenario("lap-laser"), 1);
+  const auto mask = io::readLabelValues(dir.path / "out/mask.label");
+  ASSERT_EQ(mask.size(), s.pointCount());
+  std::size_t kept = 0, ghostsKept = 0;
+  for (std::size_t i = 0; i < mask.size(); ++i) {
+    kept += mask[i] != 0;
+    ghostsKept += mask[i] != 0 && label::isGhost(s.truth().codes[i]);
+  }
+  EXPECT_GT(kept, s.pointCount() * 98 / 100);
+  EXPECT_LT(ghostsKept, s.truth().countGhosts() / 100 + 1);
+  EXPECT_TRUE(fs::exists(dir.path / "out/kept.pcd"));
+  const auto info = runGhostlab("info " + (dir / "out/kept.pcd") + " --json", dir.path);
+  ASSERT_EQ(info.code, 0) << info.err;
+  EXPECT_EQ(nlohmann::json::parse(info.out)["points"].get<std::size_t>(), kept);
+}
+
+TEST(EvalCommand, JsonCarriesEveryFilterWithItsMetrics) {
+  ScratchDir dir("eval");
+  const auto r = runGhostlab("eval sim:lap-laser:1 --filters body,frequency --json", dir.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["filters"].size(), 2u);
+  for (const auto& f : j["filters"]) {
+    for (const char* key : {"name", "ghosts_removed_pct", "other_removed_pct", "sa", "da", "aa", "seconds",
+                            "points_per_second", "plane"})
+      EXPECT_TRUE(f.contains(key)) << key;
+    EXPECT_TRUE(f["plane"].contains("before"));
+    EXPECT_TRUE(f["plane"].contains("after"));
+  }
+  const auto& body = j["filters"][0];
+  EXPECT_EQ(body["name"], "body");
+  // The robot-body filter meets the issue's accuracy target on the laser team.
+  EXPECT_GE(body["da"].get<double>(), 99.0);
+  EXPECT_GE(body["sa"].get<double>(), 99.0);
+}
+
+TEST(EvalCommand, UnknownFilterAndBadParamsAreRefused) {
+  ScratchDir dir("eval-bad");
+  auto r = runGhostlab("eval sim:lap-laser:1 --filters nonsense", dir.path);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("nonsense"), std::string::npos) << r.err;
+
+  { std::ofstream(dir.path / "p.json") << R"({"filter": "frequency", "k": "three"})"; }
+  r = runGhostlab("filter sim:lap-laser:1 --params " + (dir / "p.json") + " -o " + (dir / "o"), dir.path);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("k"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir.path / "o/mask.label"));
+}
+
+}  // namespace
+}  // namespace ghostlab
