@@ -30,7 +30,6 @@ ImGuiLayer::ImGuiLayer(RenderBackend& backend) : impl_(std::make_unique<Impl>())
   io.IniFilename = nullptr;  // the layout comes from AppState, not from imgui.ini
   io.LogFilename = nullptr;
   io.BackendPlatformName = "ghostlab-input-events";
-  io.ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;
   const int map[][2] = {{ImGuiKey_Tab, input::kTab},          {ImGuiKey_LeftArrow, input::kLeftArrow},
                         {ImGuiKey_RightArrow, input::kRightArrow}, {ImGuiKey_UpArrow, input::kUpArrow},
                         {ImGuiKey_DownArrow, input::kDownArrow}, {ImGuiKey_PageUp, input::kPageUp},
@@ -78,8 +77,14 @@ void ImGuiLayer::beginFrame(const std::vector<InputEvent>& events, int width, in
   std::vector<InputEvent> queue;
   queue.swap(impl_->held);
   queue.insert(queue.end(), events.begin(), events.end());
-  bool pressedThisFrame[5] = {false, false, false, false, false};
+  // ImGui 1.86 sees one mouse state a frame: once a button changed, later mouse events of
+  // the frame wait for the next one (a click then a move must not become a click elsewhere).
+  bool buttonChanged = false;
   for (auto& e : queue) {
+    if (buttonChanged && (e.kind == InputKind::MouseMove || e.kind == InputKind::MouseButton)) {
+      impl_->held.push_back(e);
+      continue;
+    }
     switch (e.kind) {
       case InputKind::MouseMove:
         if (impl_->lastX >= 0) {
@@ -92,17 +97,10 @@ void ImGuiLayer::beginFrame(const std::vector<InputEvent>& events, int width, in
         break;
       case InputKind::MouseButton:
         if (e.code < 0 || e.code > 4) break;
-        if (e.action == input::kPress) {
-          io.MouseDown[e.code] = true;
-          pressedThisFrame[e.code] = true;
-          if (e.code < 3) p.down[e.code] = true;
-        } else if (pressedThisFrame[e.code]) {
-          impl_->held.push_back(e);  // let ImGui see the press for one frame
-        } else {
-          io.MouseDown[e.code] = false;
-          if (e.code < 3) p.down[e.code] = false;
-        }
+        io.MouseDown[e.code] = e.action == input::kPress;
+        if (e.code < 3) p.down[e.code] = e.action == input::kPress;
         p.mods = e.mods;
+        buttonChanged = true;
         break;
       case InputKind::Scroll:
         io.MouseWheel += float(e.y);
@@ -135,7 +133,7 @@ void ImGuiLayer::beginFrame(const std::vector<InputEvent>& events, int width, in
   else ImGui_ImplOpenGL3_NewFrame();
   ImGui::NewFrame();
   p.imguiWantsMouse = io.WantCaptureMouse;
-  p.imguiWantsKeyboard = io.WantCaptureKeyboard;
+  p.imguiWantsKeyboard = io.WantTextInput;  // shortcuts work unless a text field has the keyboard
 }
 
 void ImGuiLayer::render() {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <optional>
@@ -32,6 +33,15 @@ namespace ghostlab::ui {
 namespace {
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+// Durations in messages; a deterministic (replayed) run leaves wall-clock times out so the
+// same events give the same pixels.
+std::string took(double seconds, bool deterministic) {
+  if (deterministic) return "";
+  char b[32];
+  std::snprintf(b, sizeof b, " in %.2f s", seconds);
+  return b;
+}
 
 bool inside(const PanelRect& r, double x, double y) { return x >= r.x && y >= r.y && x < r.x + r.w && y < r.y + r.h; }
 }  // namespace
@@ -80,7 +90,7 @@ struct Viewer::Impl {
   Impl(RenderBackend& b, ViewerOptions o, AppState s)
       : backend(b), options(std::move(o)), state(std::move(s)), recent(options.recentFile) {}
 
-  std::size_t budget() const { return cost.budget(options.targetFrameMs, 20000); }
+  std::size_t budget() const { return cost.budget(options.targetFrameMs, options.minLodPoints); }
   std::size_t selectedCount() const {
     std::size_t n = state.selectedPoints.size();
     if (state.selectedBox && hasSession) {
@@ -101,7 +111,7 @@ Viewer::Viewer(RenderBackend& backend, ViewerOptions options, AppState initial)
     Impl& mm = *impl_;
     if (o.status == JobStatus::Failed) mm.log.error(o.title + ": " + o.error);
     else if (o.status == JobStatus::Cancelled) mm.log.warning(o.title + ": cancelled");
-    else mm.log.info(o.title + ": done in " + std::to_string(o.seconds).substr(0, 5) + " s");
+    else mm.log.info(o.title + ": done" + took(o.seconds, mm.options.synchronousJobs));
   });
   // An empty session until the first one loads, so the frame loop is the same throughout.
   m.session = std::make_shared<Session>();
@@ -202,7 +212,7 @@ void Viewer::runFilter(const std::string& name) {
       if (session != mm.session) return;  // another session was opened meanwhile
       std::size_t removed = std::size_t(std::count(keep.begin(), keep.end(), std::uint8_t(0)));
       mm.log.info("filter " + name + ": removed " + std::to_string(removed) + " of " + std::to_string(keep.size()) +
-                  " points in " + std::to_string(seconds).substr(0, 5) + " s");
+                  " points" + took(seconds, mm.options.synchronousJobs));
       mm.lastMask = std::move(keep);
       if (b) mm.planeBefore = b;
       if (row) mm.metrics.push_back(std::move(*row));
@@ -304,11 +314,13 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
   Impl& m = *impl_;
   const auto t0 = Clock::now();
   if (m.frameNo > 0) {
-    const double ms = std::chrono::duration<double, std::milli>(t0 - m.lastFrameStart).count();
+    // A deterministic run reports the time steps it is given, not the wall clock.
+    const double ms = m.options.synchronousJobs ? dt * 1000.0
+                                                : std::chrono::duration<double, std::milli>(t0 - m.lastFrameStart).count();
     m.stats.frameMs = ms;
     m.stats.fps = ms > 0 ? 1000.0 / ms : 0;
     // Only frames whose cost was the cloud's (not a recolour or a load) teach the model.
-    m.cost.observe(ms, m.stats.drawnPoints);
+    if (!m.options.synchronousJobs) m.cost.observe(ms, m.stats.drawnPoints);
   }
   m.lastFrameStart = t0;
   m.log.setFrame(m.frameNo);
@@ -405,7 +417,7 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
       m.scene->setColouring(std::move(c));
     }
     m.recolourMs = msSince(c0);
-    m.stats.lastRecolourMs = m.recolourMs;
+    m.stats.lastRecolourMs = m.options.synchronousJobs ? 0 : m.recolourMs;
     m.colourDirty = false;
   }
   if (m.visibleDirty) {

@@ -36,6 +36,7 @@ struct ViewerOptions {
   std::string recentFile;  // "" = ~/.config/ghostlab/recent.json; "-" = keep none
   std::string screenshotDir = ".";
   double targetFrameMs = 85;  // LOD: frame time aimed at while the camera moves
+  std::size_t minLodPoints = 20000;  // LOD: never fewer points than this while moving
 };
 
 class Viewer : private ViewerCommands {

@@ -1,0 +1,116 @@
+// The window's logic offscreen (OSMesa): panels, scene, timeline, LOD, jobs, errors.
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "GuiTestSession.h"
+#include "ui/app/Viewer.h"
+#include "ui/colour/ColourModes.h"
+#include "ui/render/RenderBackend.h"
+
+using namespace ghostlab;
+using namespace ghostlab::ui;
+
+namespace {
+ViewerOptions testOptions() {
+  ViewerOptions o;
+  o.loader = [](const std::string& source, Progress&) -> Session {
+    if (source == "team") return guitest::teamSession();
+    throw std::runtime_error(source + ": no such file");
+  };
+  o.synchronousJobs = true;
+  o.recentFile = "-";
+  return o;
+}
+
+std::size_t countColour(const RgbaImage& img, Rgb8 c) {
+  std::size_t n = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const auto* p = img.at(x, y);
+      n += p[0] == c.r && p[1] == c.g && p[2] == c.b;
+    }
+  return n;
+}
+
+void frames(Viewer& v, int n, const std::vector<InputEvent>& first = {}) {
+  v.frame(first, 1.0 / 30);
+  for (int i = 1; i < n; ++i) v.frame({}, 1.0 / 30);
+}
+}  // namespace
+
+TEST(GuiViewer, OpensInTheBackgroundAndDrawsEveryPoint) {
+  auto backend = makeBackend("osmesa", 800, 600);
+  Viewer v(*backend, testOptions());
+  EXPECT_EQ(v.session(), nullptr);
+  v.open("team");
+  ASSERT_NE(v.session(), nullptr);
+  EXPECT_EQ(v.session()->pointCount(), 840u);
+  frames(v, 3);
+  EXPECT_EQ(v.stats().drawnPoints, 840u);
+  EXPECT_FALSE(v.stats().coarse);
+  EXPECT_EQ(v.log().errorCount(), 0u);
+  // Ghosts are drawn in the colour the truth mode gives the robot they show.
+  const Colouring truth = colourByTruthGhosts(*v.session());
+  const RgbaImage img = v.capture();
+  ASSERT_EQ(img.width, 800);
+  ASSERT_EQ(img.height, 600);
+  for (const auto& e : truth.legend.entries)
+    if (e.label.find("ghost") != std::string::npos) EXPECT_GT(countColour(img, e.colour), 0u) << e.label;
+}
+
+TEST(GuiViewer, TimelineAndVisibilityChooseTheDrawnPoints) {
+  auto backend = makeBackend("osmesa", 640, 480);
+  AppState s;
+  s.time = 1.0;  // frames at t = 0 and 1: 4 frames of 105
+  Viewer v(*backend, testOptions(), s);
+  v.open("team");
+  frames(v, 2);
+  EXPECT_EQ(v.stats().drawnPoints, 420u);
+  v.state().robotShown = {1, 0};  // hide blue
+  v.state().labelsShown.staticPts = false;
+  // Any panel change goes through stateChanged(); a key press is the public way in.
+  frames(v, 1, {InputEvent::key(input::kMinus, input::kPress), InputEvent::key(input::kMinus, input::kRelease)});
+  EXPECT_EQ(v.stats().drawnPoints, 10u);  // red's 2 frames x 5 ghosts
+  EXPECT_EQ(v.state().pointSize, 1.0f);
+  // Right arrow: one second on; red's frame at t = 2 adds 5 more ghosts.
+  frames(v, 1, {InputEvent::key(input::kRightArrow, input::kPress), InputEvent::key(input::kRightArrow, input::kRelease)});
+  EXPECT_DOUBLE_EQ(v.state().time, 2.0);
+  EXPECT_EQ(v.stats().drawnPoints, 15u);
+}
+
+TEST(GuiViewer, DraggingDrawsTheSubsampleAndRestDrawsAll) {
+  auto backend = makeBackend("osmesa", 640, 480);
+  ViewerOptions o = testOptions();
+  o.targetFrameMs = 30 + 200 * 0.37e-3;  // 200 points a frame: 840 must be subsampled
+  o.minLodPoints = 50;
+  Viewer v(*backend, o);
+  v.open("team");
+  frames(v, 2);
+  ASSERT_EQ(v.lodBudget(), 200u);
+  EXPECT_FALSE(v.stats().coarse);
+  // A left drag in the 3-D view orbits the camera: the subsample is drawn while it moves.
+  frames(v, 1, {InputEvent::move(320, 240), InputEvent::button(input::kLeft, input::kPress)});
+  frames(v, 1, {InputEvent::move(360, 250)});
+  EXPECT_TRUE(v.stats().coarse);
+  EXPECT_EQ(v.stats().drawnPoints, 200u);
+  // Released and still for two frames: every point again.
+  frames(v, 1, {InputEvent::button(input::kLeft, input::kRelease)});
+  frames(v, 2);
+  EXPECT_FALSE(v.stats().coarse);
+  EXPECT_EQ(v.stats().drawnPoints, 840u);
+}
+
+TEST(GuiViewer, BadFileIsAnErrorInTheLogNotACrash) {
+  auto backend = makeBackend("osmesa", 640, 480);
+  Viewer v(*backend, testOptions());
+  v.open("missing.pcd");
+  frames(v, 2);
+  EXPECT_EQ(v.session(), nullptr);
+  ASSERT_EQ(v.log().errorCount(), 1u);
+  EXPECT_EQ(v.log().pendingError(), "open missing.pcd: missing.pcd: no such file");
+  // Enter acknowledges the message box; the log keeps the error.
+  frames(v, 2, {InputEvent::key(input::kEnter, input::kPress)});
+  EXPECT_TRUE(v.log().pendingError().empty());
+  EXPECT_EQ(v.log().errorCount(), 1u);
+}
