@@ -1,6 +1,10 @@
 #include "ui/scene/Scene.h"
 
 #include <vtkActor.h>
+#include <vtkActor2D.h>
+#include <vtkCoordinate.h>
+#include <vtkPolyDataMapper2D.h>
+#include <vtkProperty2D.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCommand.h>
@@ -118,6 +122,8 @@ struct Scene::Impl {
   RenderBackend* backend = nullptr;  // the one this scene draws through
   vtkNew<vtkGenericOpenGLRenderWindow> window;
   vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkRenderer> panelLayer;  // layer 1: the legend's dark panel, over the points
+  vtkNew<vtkRenderer> overlay;     // layer 2: the legend, over its panel
   bool initialised = false;
 
   // The cloud: xyz shared with the session, colours and the drawn index list owned here.
@@ -138,6 +144,11 @@ struct Scene::Impl {
   std::vector<vtkSmartPointer<vtkActor>> robotActors, trajectoryActors, boxActors;
   vtkSmartPointer<vtkActor> floorActor;
   vtkNew<vtkLegendBoxActor> legend;
+  // A dark panel under the legend, one layer below it (vtkLegendBoxActor's own background,
+  // and any 2-D actor in its layer, is drawn over its text): a quad in normalised viewport
+  // coordinates.
+  vtkNew<vtkPolyData> legendPanel;
+  vtkNew<vtkActor2D> legendPanelActor;
   Legend legendData;
   bool legendShown = true;
 
@@ -154,7 +165,15 @@ struct Scene::Impl {
     window->SetIsCurrent(true);
     window->SetReadyForRendering(true);
     window->SetMapped(1);
+    window->SetNumberOfLayers(3);
     window->AddRenderer(renderer);
+    panelLayer->SetLayer(1);
+    panelLayer->InteractiveOff();
+    window->AddRenderer(panelLayer);
+    overlay->SetLayer(2);
+    overlay->InteractiveOff();
+    overlay->SetActiveCamera(renderer->GetActiveCamera());
+    window->AddRenderer(overlay);
     renderer->SetBackground(0.08, 0.08, 0.10);
     renderer->SetBackgroundAlpha(1.0);
 
@@ -181,7 +200,25 @@ struct Scene::Impl {
     legend->GetEntryTextProperty()->SetFontSize(12);
     legend->GetEntryTextProperty()->SetColor(0.9, 0.9, 0.9);
     legend->GetEntryTextProperty()->SetFontFamilyToArial();
-    renderer->AddViewProp(legend);
+    {
+      vtkNew<vtkPoints> corners;
+      corners->SetNumberOfPoints(4);
+      vtkNew<vtkCellArray> quad;
+      const vtkIdType ids[4] = {0, 1, 2, 3};
+      quad->InsertNextCell(4, ids);
+      legendPanel->SetPoints(corners);
+      legendPanel->SetPolys(quad);
+      vtkNew<vtkCoordinate> normalised;
+      normalised->SetCoordinateSystemToNormalizedViewport();
+      vtkNew<vtkPolyDataMapper2D> panelMapper;
+      panelMapper->SetInputData(legendPanel);
+      panelMapper->SetTransformCoordinate(normalised);
+      legendPanelActor->SetMapper(panelMapper);
+      legendPanelActor->GetProperty()->SetColor(0.03, 0.03, 0.04);
+      legendPanelActor->GetProperty()->SetOpacity(0.8);
+    }
+    panelLayer->AddViewProp(legendPanelActor);
+    overlay->AddViewProp(legend);
     pendingView = ViewSpec{ViewPreset::Iso};
   }
 
@@ -223,9 +260,19 @@ struct Scene::Impl {
       const std::string text = e.label + " (" + std::to_string(e.count) + ")";
       legend->SetEntry(int(i), square->GetOutput(), text.c_str(), c);
     }
-    legend->SetVisibility(legendShown && !legendData.entries.empty());
-    legend->SetPosition2(0.30, std::min(0.06 * double(legendData.entries.size()), 0.5));
-    legend->SetPosition(0.01, 0.99 - std::min(0.06 * double(legendData.entries.size()), 0.5));
+    const bool visible = legendShown && !legendData.entries.empty();
+    const double h = std::min(0.06 * double(legendData.entries.size()), 0.5), x0 = 0.01, y0 = 0.99 - h;
+    legend->SetVisibility(visible);
+    legend->SetPosition(x0, y0);
+    legend->SetPosition2(0.30, h);
+    vtkPoints* c = legendPanel->GetPoints();
+    c->SetPoint(0, x0 - 0.005, y0 - 0.005, 0);
+    c->SetPoint(1, x0 + 0.305, y0 - 0.005, 0);
+    c->SetPoint(2, x0 + 0.305, y0 + h + 0.005, 0);
+    c->SetPoint(3, x0 - 0.005, y0 + h + 0.005, 0);
+    c->Modified();
+    legendPanel->Modified();
+    legendPanelActor->SetVisibility(visible);
   }
 
   void setCamera(const CameraPose& p) {
