@@ -3,7 +3,8 @@
 // ones with the software depth buffer (<= 30 ms); a brush dab, a label assignment with its
 // undo, and a plain single-thread loop as the reference the issue quotes.
 // Two clouds, each seen from a corner of the room by a 1280 x 800 perspective view:
-//  - lap-stereo-large as the simulator makes it (seed 1), points in frame order;
+//  - lap-stereo-large as the simulator makes it (seed 1, bench::stereoLarge()), points in
+//    frame order;
 //  - "shuffled": 2.3 M points spread uniformly over the walls, floor, ceiling and a few
 //    boxes of the same 4 m x 4 m x 3.5 m room, in random order, the worst case for the
 //    mask and depth-buffer lookups (no two consecutive points land near each other).
@@ -19,8 +20,7 @@
 #include "core/select/ScreenIndex.h"
 #include "core/select/SelectionGrowth.h"
 #include "core/select/ScreenSelection.h"
-#include "core/sim/TeamSimulator.h"
-#include "io/ScenarioReader.h"
+#include "app/bench/BenchData.h"
 
 namespace {
 using namespace ghostlab;
@@ -60,13 +60,7 @@ const std::vector<float>& shuffledCloud() {
   return xyz;
 }
 
-const std::vector<float>& simulatedCloud() {
-  static const std::vector<float> xyz = [] {
-    const Session s = sim::simulate(io::loadScenario("lap-stereo-large"), 1);
-    return s.cloud().xyz;
-  }();
-  return xyz;
-}
+const std::vector<float>& simulatedCloud() { return bench::stereoLarge().cloud().xyz; }
 
 enum class Cloud { Simulated, Shuffled };
 PointSet points(Cloud c) {
