@@ -1,23 +1,19 @@
 # app: the `ghostlab` executable. Each subcommand is one file that registers itself.
 file(GLOB GHOSTLAB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-# Commands that need the render layer are left out of a build without the UI.
-set(GHOSTLAB_APP_UI_ONLY cmd_render.cpp)
+# `ghostlab bench`: every app/bench/*.cpp (Google Benchmark; each engineer adds a file).
+# PCL and OctoMap are the measured peers; their headers stay inside app/bench/*.cpp.
+if(GHOSTLAB_BUILD_BENCH)
+  file(GLOB GHOSTLAB_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
+  list(APPEND GHOSTLAB_APP_SOURCES ${GHOSTLAB_BENCH_SOURCES})
+else()
+  list(REMOVE_ITEM GHOSTLAB_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cmd_bench.cpp)
+endif()
+# Files that need the render layer are left out of a build without the UI.
+set(GHOSTLAB_APP_UI_ONLY cmd_render.cpp bench/UiBench.cpp bench/RenderBench.cpp)
 if(NOT GHOSTLAB_WITH_UI)
   foreach(f ${GHOSTLAB_APP_UI_ONLY})
     list(REMOVE_ITEM GHOSTLAB_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${f})
   endforeach()
-endif()
-# `ghostlab bench`: every app/bench/*.cpp (Google Benchmark; each engineer adds a file).
-# UiBench.cpp needs the render layer. PCL and OctoMap are the measured peers; their headers
-# stay inside app/bench/*.cpp.
-if(GHOSTLAB_BUILD_BENCH)
-  file(GLOB GHOSTLAB_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
-  if(NOT GHOSTLAB_WITH_UI)
-    list(REMOVE_ITEM GHOSTLAB_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/bench/UiBench.cpp)
-  endif()
-  list(APPEND GHOSTLAB_APP_SOURCES ${GHOSTLAB_BENCH_SOURCES})
-else()
-  list(REMOVE_ITEM GHOSTLAB_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cmd_bench.cpp)
 endif()
 add_executable(ghostlab ${GHOSTLAB_APP_SOURCES})
 target_link_libraries(ghostlab PRIVATE ghostlab_io CLI11::CLI11)
