@@ -2,28 +2,30 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
-#include <atomic>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include "core/filters/DenseGrid.h"
-#include "core/mapping/VoxelRay.h"
+#include "core/filters/GridRay.h"
+#include "core/filters/OccupiedCells.h"
 
 namespace ghostlab {
 
 namespace {
 
-struct Ray {
-  std::uint32_t cell;
-  std::uint32_t point;
-};
+constexpr std::uint32_t kNoCell = std::numeric_limits<std::uint32_t>::max();
 
 // Surface normal of an occupied cell from the occupied cells of its 3x3x3 neighbourhood
 // (smallest principal axis); zero when fewer than 4 are occupied or the spread is not flat.
-Eigen::Vector3f cellNormal(const DenseGrid& g, const std::vector<std::uint32_t>& hits, int x, int y, int z) {
+Eigen::Vector3f cellNormal(const DenseGrid& g, const OccupiedCells& occ, std::uint32_t cell) {
+  const int x = int(cell % std::uint32_t(g.nx));
+  const int y = int((cell / std::uint32_t(g.nx)) % std::uint32_t(g.ny));
+  const int z = int(cell / (std::uint32_t(g.nx) * std::uint32_t(g.ny)));
   Eigen::Vector3f sum = Eigen::Vector3f::Zero();
   Eigen::Matrix3f sq = Eigen::Matrix3f::Zero();
   int n = 0;
@@ -31,7 +33,7 @@ Eigen::Vector3f cellNormal(const DenseGrid& g, const std::vector<std::uint32_t>&
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx) {
         const int X = x + dx, Y = y + dy, Z = z + dz;
-        if (!g.contains(X, Y, Z) || hits[g.index(X, Y, Z)] == 0) continue;
+        if (!g.contains(X, Y, Z) || !occ.test(g.index(X, Y, Z))) continue;
         const Eigen::Vector3f v{float(dx), float(dy), float(dz)};
         sum += v;
         sq += v * v.transpose();
@@ -47,12 +49,37 @@ Eigen::Vector3f cellNormal(const DenseGrid& g, const std::vector<std::uint32_t>&
   return es.eigenvectors().col(0).normalized();
 }
 
+// One thread's evidence, per occupied cell id.
+struct Evidence {
+  explicit Evidence(std::size_t cells) : stamp(cells, 0), hits(cells, 0), misses(cells, 0) {}
+  std::vector<std::uint32_t> stamp;  // 1 + the last frame that hit or saw through the cell
+  std::vector<std::uint32_t> hits, misses;
+  std::vector<std::uint32_t> rays;   // scratch: the current frame's first point per end cell
+};
+
+// Pose error (m) of a frame's points at range r: sigma_xy + r * sigma_theta.
+struct PoseSpread {
+  float xy = 0, theta = 0;
+  explicit PoseSpread(const Eigen::Matrix3d& cov) {
+    const Eigen::Matrix2d cxy = cov.topLeftCorner<2, 2>();
+    const double l = cxy.allFinite() ? Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cxy, Eigen::EigenvaluesOnly)
+                                           .eigenvalues()
+                                           .maxCoeff()
+                                     : 0.0;
+    xy = float(std::sqrt(std::max(0.0, l)));
+    theta = std::isfinite(cov(2, 2)) ? float(std::sqrt(std::max(0.0, cov(2, 2)))) : 0.0f;
+  }
+};
+
 }  // namespace
 
 Mask OccupancyFilter::runOn(const Session& session, const Mask* active, Progress* progress) const {
   if (!(params.hit >= 0.0f)) throw std::invalid_argument("occupancy: hit must be >= 0");
   if (!(params.miss <= 0.0f)) throw std::invalid_argument("occupancy: miss must be <= 0");
   if (!(params.clearance >= 0.0f)) throw std::invalid_argument("occupancy: clearance must be >= 0");
+  if (!(params.poseSigmas >= 0.0f)) throw std::invalid_argument("occupancy: pose_sigmas must be >= 0");
+  if (!(params.maxStop >= 0.0f)) throw std::invalid_argument("occupancy: max_stop must be >= 0");
+  if (params.minFrames < 1) throw std::invalid_argument("occupancy: min_frames must be >= 1");
   const FusedCloud& cloud = session.cloud();
   const auto& frames = session.frames();
   const std::size_t n = cloud.size();
@@ -62,76 +89,101 @@ Mask OccupancyFilter::runOn(const Session& session, const Mask* active, Progress
   if (box.isEmpty()) return keep;
   for (const Frame& f : frames) box.extend(f.meta.sensorPose.translation().cast<float>());
   const DenseGrid grid = DenseGrid::covering(box, params.resolution, "occupancy");
-  if (grid.cells() > std::size_t(UINT32_MAX)) throw std::invalid_argument("occupancy: grid too large");
+  if (grid.cells() >= std::size_t(kNoCell)) throw std::invalid_argument("occupancy: grid too large");
   const float* xyz = cloud.xyz.data();
   const std::uint8_t* act = active ? active->data() : nullptr;
 
-  // 1. Each frame's distinct end cells (one ray each); a hit per (frame, cell).
-  std::vector<std::vector<Ray>> rays(frames.size());
-  std::vector<std::uint32_t> hits(grid.cells(), 0), misses(grid.cells(), 0);
-  tbb::parallel_for(std::size_t(0), frames.size(), [&](std::size_t f) {
-    const Frame& fr = frames[f];
-    std::vector<Ray>& r = rays[f];
-    r.reserve(fr.count);
-    for (std::size_t i = fr.offset; i < fr.offset + fr.count; ++i)
-      if (!act || act[i]) r.push_back({std::uint32_t(grid.index(xyz + 3 * i)), std::uint32_t(i)});
-    std::stable_sort(r.begin(), r.end(), [](const Ray& a, const Ray& b) { return a.cell < b.cell; });
-    r.erase(std::unique(r.begin(), r.end(), [](const Ray& a, const Ray& b) { return a.cell == b.cell; }), r.end());
-    for (const Ray& ray : r) std::atomic_ref<std::uint32_t>(hits[ray.cell]).fetch_add(1, std::memory_order_relaxed);
+  // 1. Every active point's cell (computed once) and the occupied cells.
+  std::vector<std::uint32_t> key(n);
+  OccupiedCells occ(grid.cells());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1 << 15), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i) {
+      if (act && !act[i]) {
+        key[i] = kNoCell;
+        continue;
+      }
+      const std::uint32_t c = std::uint32_t(grid.index(xyz + 3 * i));
+      key[i] = c;
+      occ.markAtomic(c);
+    }
   });
-  reportProgress(progress, 0.2);
+  occ.finish();
+  const std::size_t cells = occ.count();
+  const std::vector<std::uint32_t> cellList = occ.list();
+  reportProgress(progress, 0.15);
 
-  // 2. Surface normals of the occupied cells, packed as 3 signed bytes (+1 spare).
-  std::vector<std::int8_t> normals(4 * grid.cells(), 0);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, grid.cells(), 4096),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                      for (std::size_t c = r.begin(); c < r.end(); ++c) {
-                        if (hits[c] == 0) continue;
-                        const int x = int(c % std::size_t(grid.nx));
-                        const int y = int((c / std::size_t(grid.nx)) % std::size_t(grid.ny));
-                        const int z = int(c / (std::size_t(grid.nx) * std::size_t(grid.ny)));
-                        const Eigen::Vector3f nrm = cellNormal(grid, hits, x, y, z);
-                        for (int a = 0; a < 3; ++a) normals[4 * c + std::size_t(a)] = std::int8_t(std::lround(127.0f * nrm[a]));
-                      }
-                    });
-  reportProgress(progress, 0.3);
+  // 2. Surface normals of the occupied cells.
+  std::vector<Eigen::Vector3f> normal(cells);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells, 2048), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t k = r.begin(); k < r.end(); ++k) normal[k] = cellNormal(grid, occ, cellList[k]);
+  });
+  reportProgress(progress, 0.25);
 
-  // 3. Carve: each ray lowers the occupied cells it passes through.
-  const float maxStop = 10.0f * params.clearance;
+  // 3. Per frame: its distinct end cells (a hit each), then one ray per end cell, counting
+  //    each occupied cell it passes through once per frame (and never one the frame hit).
+  tbb::enumerable_thread_specific<Evidence> local([&] { return Evidence(cells); });
+  const float maxStop = params.maxStop;
   tbb::parallel_for(std::size_t(0), frames.size(), [&](std::size_t f) {
-    const Eigen::Vector3f o = frames[f].meta.sensorPose.translation().cast<float>() - grid.origin;
-    for (const Ray& ray : rays[f]) {
-      const Eigen::Vector3f e = Eigen::Map<const Eigen::Vector3f>(xyz + 3 * std::size_t(ray.point)) - grid.origin;
+    Evidence& ev = local.local();
+    const Frame& fr = frames[f];
+    const std::uint32_t mark = std::uint32_t(f + 1);
+    ev.rays.clear();
+    for (std::size_t i = fr.offset; i < fr.offset + fr.count; ++i) {
+      if (key[i] == kNoCell) continue;
+      const std::uint32_t id = occ.id(key[i]);
+      if (ev.stamp[id] == mark) continue;
+      ev.stamp[id] = mark;
+      ++ev.hits[id];
+      ev.rays.push_back(std::uint32_t(i));
+    }
+    const Eigen::Vector3f o = fr.meta.sensorPose.translation().cast<float>();
+    const PoseSpread spread(fr.meta.covariance);
+    std::uint32_t* stamp = ev.stamp.data();
+    std::uint32_t* misses = ev.misses.data();
+    for (const std::uint32_t i : ev.rays) {
+      const Eigen::Vector3f e = Eigen::Map<const Eigen::Vector3f>(xyz + 3 * std::size_t(i));
       const Eigen::Vector3f d = e - o;
       const float len = d.norm();
       if (!(len > 0.0f)) continue;
-      const std::int8_t* nb = normals.data() + 4 * std::size_t(ray.cell);
-      const Eigen::Vector3f nrm(float(nb[0]) / 127.0f, float(nb[1]) / 127.0f, float(nb[2]) / 127.0f);
-      float stop = params.clearance;
+      // The pose error is horizontal (x, y, heading): it moves a surface along its normal by
+      // its horizontal share only (walls fully, the floor not at all).
+      const float poseError = params.poseSigmas * (spread.xy + len * spread.theta);
+      const Eigen::Vector3f& nrm = normal[occ.id(key[i])];
+      float stop = std::min(params.clearance + poseError, maxStop);
       if (nrm.squaredNorm() > 0.5f) {
+        const float base = params.clearance + poseError * std::hypot(nrm.x(), nrm.y());
         const float c = std::abs(nrm.dot(d)) / len;
-        stop = c * maxStop > params.clearance ? params.clearance / c : maxStop;
+        stop = c * maxStop > base ? base / c : maxStop;
       }
-      traverseRay(o, e, grid.resolution,
-                  [&](const VoxelKey& k) {
-                    if (!grid.contains(k.x, k.y, k.z)) return;
-                    const std::size_t c = grid.index(k.x, k.y, k.z);
-                    if (hits[c] != 0)
-                      std::atomic_ref<std::uint32_t>(misses[c]).fetch_add(1, std::memory_order_relaxed);
-                  },
-                  stop);
+      walkGridRay(grid, o, e, stop, [&](std::size_t c) {
+        if (!occ.test(c)) return;
+        const std::uint32_t id = occ.id(c);
+        if (stamp[id] == mark) return;
+        stamp[id] = mark;
+        ++misses[id];
+      });
     }
   });
-  reportProgress(progress, 0.9);
+  reportProgress(progress, 0.85);
 
-  // 4. Classify the points by their cell's log-odds.
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1 << 15), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t i = r.begin(); i < r.end(); ++i) {
-      const std::size_t c = grid.index(xyz + 3 * i);
-      const float l = float(hits[c]) * params.hit + float(misses[c]) * params.miss;
-      const std::uint8_t k = l >= params.threshold;
-      keep[i] = act ? std::uint8_t(k & act[i]) : k;
+  // 4. Merge the threads' counts and decide per occupied cell.
+  std::vector<std::uint8_t> removeCell(cells, 0);
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t k = r.begin(); k < r.end(); ++k) {
+      std::uint32_t h = 0, m = 0;
+      for (const Evidence& ev : local) {
+        h += ev.hits[k];
+        m += ev.misses[k];
+      }
+      const float l = float(h) * params.hit + float(m) * params.miss;
+      removeCell[k] = m >= std::uint32_t(params.minFrames) && l < params.threshold;
     }
+  });
+
+  // 5. Classify the points by their cell.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1 << 15), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i)
+      keep[i] = key[i] != kNoCell && !removeCell[occ.id(key[i])];
   });
   reportProgress(progress, 1.0);
   return keep;

@@ -1,17 +1,28 @@
 #pragma once
 // GhostLab's free-space carving filter, on seed 2's occupancy idea: every point is a ray
-// from its frame's sensor origin (FrameMeta::sensorPose). A voxel gains `hit` for each
-// frame that has a point in it and `miss` for each ray that passes through it; a point is
-// removed when its voxel's total falls below `threshold`: something was there once (a
-// team-mate driving by) and later rays saw through it. The counts live in a dense grid over
-// the cloud, not a hash map (OccupancyList is the hash-map form of the same update).
+// from its frame's sensor origin (FrameMeta::sensorPose). Per voxel, the filter counts the
+// frames with a point in it (hits) and the other frames whose rays pass through it (misses:
+// frames, not rays, so one frame's many rays through a cell are one piece of evidence, and
+// a frame that both hits and sees through a cell says nothing about it). A voxel's log-odds
+// is hits * hit + misses * miss; its points are removed when that falls below `threshold`
+// and at least `minFrames` frames saw through it: something was there once (a team-mate
+// driving by) and later, independent views saw through it. Cells hit by many frames (walls,
+// floor) need as many views through them to go.
 //
-// Grazing rays (a far floor point seen at a shallow angle) would carve the surface cells
-// they skim just before their end: each ray stops where it comes within `clearance` of its
-// end cell's surface plane (normal from the occupied cells around it), i.e. clearance /
-// |cos| of the ray and the normal before its end, at most 10 clearances.
+// What must not carve static surfaces:
+// - grazing rays (a far floor point seen at a shallow angle) skim the surface cells just
+//   before their end, and the registration error between frames (pose covariance times
+//   range) moves a surface by a few centimetres from one frame to the next. Each ray stops
+//   short of its end by s = (clearance + poseSigmas * sigma(range)) / |cos a|, a the angle
+//   between the ray and its end cell's surface normal (from the occupied cells around it),
+//   sigma(range) = sqrt(largest eigenvalue of the frame's x-y covariance) + range * sigma_theta;
+//   s is at most maxStop.
 // Rays of one frame ending in the same voxel are cast once (as OctoMap's insertPointCloud
 // merges a scan's end cells), from the first such point.
+//
+// Speed: a dense bit grid of the occupied cells over the cloud's bounds (in cache), compact
+// ids for the per-cell counts, an integer-stepped DDA (GridRay.h) that only looks at
+// occupied cells, and frames in parallel with per-thread counts merged at the end.
 #include "core/filters/Filter.h"
 
 namespace ghostlab {
@@ -19,9 +30,12 @@ namespace ghostlab {
 struct OccupancyParams {
   float resolution = 0.05f;  // voxel edge (m)
   float hit = 0.85f;         // log-odds per frame with a point in the voxel
-  float miss = -0.4f;        // log-odds per ray passing through the voxel
-  float threshold = 0.0f;    // remove a point when its voxel's log-odds < threshold
-  float clearance = 0.1f;    // rays stop this far (m) from their end's surface
+  float miss = -0.4f;        // log-odds per other frame whose rays pass through the voxel
+  float threshold = 0.0f;    // remove a voxel's points when its log-odds < threshold ...
+  int minFrames = 2;         // ... and at least this many frames saw through it
+  float clearance = 0.1f;    // rays stop this far (m) from their end's surface ...
+  float poseSigmas = 2.0f;   // ... plus this many SDs of the frame's pose error at the ray's range
+  float maxStop = 1.0f;      // ... at most this far (m) before their end
 };
 
 class OccupancyFilter : public FilterWith<OccupancyParams> {
