@@ -2,7 +2,6 @@
 // (OSMesa or EGL surfaceless; no X display needed), and write a PNG.
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <numeric>
@@ -11,10 +10,9 @@
 
 #include "app/CommandRegistry.h"
 #include "app/ProgressBar.h"
-#include "core/filters/FilterRegistry.h"
-#include "core/sim/TeamSimulator.h"
-#include "io/PathOpener.h"
-#include "io/ScenarioReader.h"
+#include "core/filters/Filter.h"
+#include "io/FilterParamsReader.h"
+#include "io/SessionSource.h"
 #include "ui/colour/ColourModes.h"
 #include "ui/render/PngFile.h"
 #include "ui/render/RenderBackend.h"
@@ -30,6 +28,7 @@ struct RenderOptions {
   std::string view = "iso";
   std::string colourBy;
   std::string filter;
+  std::string params;
   std::string size = "800x600";
   std::string backend = "osmesa";
   float pointSize = 2;
@@ -49,24 +48,6 @@ std::pair<int, int> parseSize(const std::string& s) {
   return {w, h};
 }
 
-/// "sim:NAME[:SEED]" simulates a named scenario; anything else is opened as a file or folder.
-/// (To be replaced by io::loadSession once the shared loader lands.)
-Session loadForRender(const std::string& path, Progress* progress) {
-  if (path.rfind("sim:", 0) == 0) {
-    std::string name = path.substr(4);
-    std::uint64_t seed = 1;
-    if (const auto colon = name.find(':'); colon != std::string::npos) {
-      const std::string seedText = name.substr(colon + 1);
-      char* end = nullptr;
-      seed = std::strtoull(seedText.c_str(), &end, 10);
-      if (seedText.empty() || *end) throw std::invalid_argument(path + ": the seed '" + seedText + "' is not a number");
-      name = name.substr(0, colon);
-    }
-    return sim::simulate(io::loadScenario(name), seed, progress);
-  }
-  return io::openPath(path, progress);
-}
-
 int runRender(const RenderOptions& o) {
   // Everything the user can get wrong is checked before the (slow) load.
   const auto [w, h] = parseSize(o.size);
@@ -76,10 +57,17 @@ int runRender(const RenderOptions& o) {
   std::optional<ui::ColourMode> mode;
   if (!o.colourBy.empty()) mode = ui::parseColourMode(o.colourBy);
   std::unique_ptr<Filter> filter;
-  if (!o.filter.empty()) filter = makeFilter(o.filter);
+  if (!o.params.empty()) {
+    filter = io::readFilterParams(o.params);
+    if (!o.filter.empty() && filter->name() != o.filter)
+      throw std::invalid_argument("--params " + o.params + " is for filter '" + filter->name() + "', not '" +
+                                  o.filter + "'");
+  } else if (!o.filter.empty()) {
+    filter = io::filterFromSpec(o.filter);
+  }
   if (!mode) mode = filter ? ui::ColourMode::FilterOutcome : ui::ColourMode::Robot;
   if (*mode == ui::ColourMode::FilterOutcome && !filter)
-    throw std::invalid_argument("--color-by outcome needs --filter NAME");
+    throw std::invalid_argument("--color-by outcome needs --filter NAME or --params FILE");
   const auto outDir = std::filesystem::path(o.out).parent_path();
   if (!outDir.empty() && !std::filesystem::is_directory(outDir))
     throw std::invalid_argument("-o " + o.out + ": the folder " + outDir.string() + " does not exist");
@@ -88,7 +76,7 @@ int runRender(const RenderOptions& o) {
   Session session;
   {
     ProgressBar bar(progress, "loading " + o.path);
-    session = loadForRender(o.path, &progress);
+    session = io::loadSession(o.path, &progress);
   }
   std::optional<Mask> keep;
   if (filter) {
@@ -147,7 +135,9 @@ RegisterCommand reg("render", 60, [](CLI::App& parent) -> std::function<int()> {
   c->add_option("--view", o->view, "top, front, side, iso or robot:ID@TIME")->capture_default_str();
   c->add_option("--color-by", o->colourBy,
                 "robot, sensor, height, rgb, truth, labels or outcome (default: robot; outcome with --filter)");
-  c->add_option("--filter", o->filter, "Run this filter; colour by its outcome against the truth");
+  c->add_option("--filter", o->filter,
+                "Run this filter (a name, a preset or a parameter file); colour by its outcome against the truth");
+  c->add_option("--params", o->params, "The filter's parameters (JSON, as `ghostlab filter` and the GUI save them)");
   c->add_option("--size", o->size, "Image size WIDTHxHEIGHT")->capture_default_str();
   c->add_option("--backend", o->backend, "osmesa or egl")->capture_default_str();
   c->add_option("--point-size", o->pointSize, "Point size in pixels")->capture_default_str();
@@ -160,6 +150,9 @@ RegisterCommand reg("render", 60, [](CLI::App& parent) -> std::function<int()> {
     try {
       return runRender(*o);
     } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "ghostlab render: %s\n", e.what());
+      return int(kBadInput);
+    } catch (const std::runtime_error& e) {  // a file that cannot be read: the user's to fix
       std::fprintf(stderr, "ghostlab render: %s\n", e.what());
       return int(kBadInput);
     }

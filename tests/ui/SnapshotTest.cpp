@@ -63,6 +63,8 @@ std::vector<SnapshotCase> loadCases() {
     c.expectSame = cols[3] == "same";
     if (cols[3] != "same" && cols[3] != "differs") c.baseline.clear();
     c.arguments = cols[4];
+    for (std::size_t at; (at = c.arguments.find("@TESTDATA@")) != std::string::npos;)
+      c.arguments.replace(at, 10, GHOSTLAB_TEST_DATA);
     cases.push_back(c);
   }
   return cases;
