@@ -76,15 +76,15 @@ void printDemoReport(const Session& s, const std::string& source) {
 int headlessDemo(const GuiOptions& o, int w, int h, const ui::AppState& state) {
   ui::OffscreenRunOptions run;
   run.backend = o.backend;
-  run.source = o.path;
+  run.source = o.path.empty() ? kDemoSource : o.path;
   run.width = w;
   run.height = h;
   run.state = state;
   // The demo session, simulated once, is reported and rendered.
   auto session = std::make_shared<Session>(io::loadSession(o.path.empty() ? kDemoSource : o.path));
   printDemoReport(*session, o.path.empty() ? kDemoSource : o.path);
+  run.session = session;
   ui::ViewerOptions vo = viewerOptions();
-  vo.loader = [session](const std::string&, Progress&) { return *session; };
   vo.recentFile = "-";
   const std::string out = o.screenshot.empty() ? kHeadlessSnapshot : o.screenshot;
   ui::writePng(out, ui::renderWindowOffscreen(std::move(vo), run));

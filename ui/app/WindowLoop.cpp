@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include <GLFW/glfw3.h>
+#include <unistd.h>
 
 #include "ui/render/PngFile.h"
 #include "ui/render/RenderBackend.h"
@@ -29,6 +30,12 @@ void onSize(GLFWwindow*, int w, int h) {
 void onDrop(GLFWwindow*, int n, const char** paths) {
   std::vector<std::string> p(paths, paths + n);
   gQueue->push_back(InputEvent::drop(std::move(p)));
+}
+
+void printResident(const Viewer& v) {
+  const std::size_t rss = residentBytes();
+  const std::size_t n = v.session() ? v.session()->pointCount() : 0;
+  if (rss && n) std::printf("resident: %.1f MB for %zu points (%.1f bytes per point)\n", double(rss) / 1e6, n, double(rss) / double(n));
 }
 
 bool animating(const Viewer& v, Viewer& mv) { return v.busy() || mv.state().playing || v.coarse(); }
@@ -80,6 +87,7 @@ int runWindow(ViewerOptions vo, const WindowRunOptions& run) {
           std::printf("screenshot: %s (%dx%d, %llu frames)\n", run.screenshot.c_str(), backend->width(),
                       backend->height(), static_cast<unsigned long long>(frame));
         }
+        printResident(viewer);
         backend->present();
         break;
       }
@@ -102,14 +110,25 @@ int runWindow(ViewerOptions vo, const WindowRunOptions& run) {
   return code;
 }
 
+std::size_t residentBytes() {
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  if (!f) return 0;
+  unsigned long size = 0, resident = 0;
+  const int n = std::fscanf(f, "%lu %lu", &size, &resident);
+  std::fclose(f);
+  return n == 2 ? std::size_t(resident) * std::size_t(sysconf(_SC_PAGESIZE)) : 0;
+}
+
 RgbaImage renderWindowOffscreen(ViewerOptions vo, const OffscreenRunOptions& run) {
   auto backend = makeBackend(run.backend, run.width, run.height);
   vo.synchronousJobs = true;
   Viewer viewer(*backend, std::move(vo), run.state);
-  viewer.open(run.source);
+  if (run.session) viewer.show(run.session, run.source);
+  else viewer.open(run.source);
   viewer.waitForJobs();
   for (int i = 0; i < std::max(1, run.frames); ++i) viewer.frame({}, 1.0 / 30.0);
   RgbaImage img = viewer.capture();
+  printResident(viewer);
   backend->present();
   return img;
 }

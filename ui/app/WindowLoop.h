@@ -1,7 +1,9 @@
 #pragma once
 // Running the Viewer: in a GLFW window (events from GLFW callbacks, optionally recorded),
 // or offscreen from a UI state or a recording (`ghostlab render --ui`, `ghostlab --play`).
+#include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "ui/app/AppState.h"
@@ -28,10 +30,14 @@ int runWindow(ViewerOptions viewer, const WindowRunOptions& run);
 struct OffscreenRunOptions {
   std::string backend = "osmesa";  // osmesa | egl
   std::string source;              // "" = the demo team
+  std::shared_ptr<Session> session;  // shown as `source` instead of loading it, when set
   int width = 1280, height = 800;
   int frames = 3;                  // frames drawn after loading (ImGui settles in 2)
   AppState state;
 };
+
+/// Resident memory of this process (bytes), from /proc/self/statm; 0 when unknown.
+std::size_t residentBytes();
 
 /// Renders the whole window (panels included) offscreen from a UI state.
 RgbaImage renderWindowOffscreen(ViewerOptions viewer, const OffscreenRunOptions& run);
