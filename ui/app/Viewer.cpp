@@ -407,15 +407,12 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
       if (m.lastMask) opts.keep = &*m.lastMask;
       const ColourMode mode = parseColourMode(m.state.colourMode);
       if (mode == ColourMode::FilterOutcome && !m.lastMask) throw std::invalid_argument("outcome: run a filter first");
-      Colouring c = colourBy(*m.session, mode, opts);
-      m.legend = c.legend;
-      m.scene->setColouring(std::move(c));
+      m.scene->recolour(mode, opts);  // in place: no allocation, VTK keeps sharing the buffer
     } catch (const std::exception& e) {
       m.colourError = e.what();
-      Colouring c = colourByRobot(*m.session);
-      m.legend = c.legend;
-      m.scene->setColouring(std::move(c));
+      m.scene->recolour(ColourMode::Robot);
     }
+    m.legend = m.scene->legend();
     m.recolourMs = msSince(c0);
     m.stats.lastRecolourMs = m.options.synchronousJobs ? 0 : m.recolourMs;
     m.colourDirty = false;
