@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 #include <tbb/blocked_range.h>
@@ -11,6 +12,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/filters/DenseGrid.h"
+#include "core/filters/EmptySpace.h"
 #include "core/filters/GridRay.h"
 #include "core/filters/OccupiedCells.h"
 
@@ -94,7 +96,8 @@ Mask OccupancyFilter::runOn(const Session& session, const Mask* active, Progress
   const std::uint8_t* act = active ? active->data() : nullptr;
 
   // 1. Every active point's cell (computed once) and the occupied cells.
-  std::vector<std::uint32_t> key(n);
+  // key[i]: point i's cell, then (after step 1) its occupied cell's compact id.
+  const auto key = std::make_unique_for_overwrite<std::uint32_t[]>(n);
   OccupiedCells occ(grid.cells());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1 << 15), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t i = r.begin(); i < r.end(); ++i) {
@@ -110,6 +113,15 @@ Mask OccupancyFilter::runOn(const Session& session, const Mask* active, Progress
   occ.finish();
   const std::size_t cells = occ.count();
   const std::vector<std::uint32_t> cellList = occ.list();
+  // Compact id of every occupied cell by flat index (a load, not a rank, in the ray walks).
+  const auto idOf = std::make_unique_for_overwrite<std::uint32_t[]>(grid.cells());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells, 1 << 14), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t k = r.begin(); k < r.end(); ++k) idOf[cellList[k]] = std::uint32_t(k);
+  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1 << 15), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t i = r.begin(); i < r.end(); ++i)
+      if (key[i] != kNoCell) key[i] = idOf[key[i]];
+  });
   reportProgress(progress, 0.15);
 
   // 2. Surface normals of the occupied cells.
@@ -117,6 +129,7 @@ Mask OccupancyFilter::runOn(const Session& session, const Mask* active, Progress
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells, 2048), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t k = r.begin(); k < r.end(); ++k) normal[k] = cellNormal(grid, occ, cellList[k]);
   });
+  const EmptySpace empty(grid, occ);
   reportProgress(progress, 0.25);
 
   // 3. Per frame: its distinct end cells (a hit each), then one ray per end cell, counting
@@ -130,7 +143,7 @@ Mask OccupancyFilter::runOn(const Session& session, const Mask* active, Progress
     ev.rays.clear();
     for (std::size_t i = fr.offset; i < fr.offset + fr.count; ++i) {
       if (key[i] == kNoCell) continue;
-      const std::uint32_t id = occ.id(key[i]);
+      const std::uint32_t id = key[i];
       if (ev.stamp[id] == mark) continue;
       ev.stamp[id] = mark;
       ++ev.hits[id];
@@ -148,16 +161,15 @@ Mask OccupancyFilter::runOn(const Session& session, const Mask* active, Progress
       // The pose error is horizontal (x, y, heading): it moves a surface along its normal by
       // its horizontal share only (walls fully, the floor not at all).
       const float poseError = params.poseSigmas * (spread.xy + len * spread.theta);
-      const Eigen::Vector3f& nrm = normal[occ.id(key[i])];
+      const Eigen::Vector3f& nrm = normal[key[i]];
       float stop = std::min(params.clearance + poseError, maxStop);
       if (nrm.squaredNorm() > 0.5f) {
         const float base = params.clearance + poseError * std::hypot(nrm.x(), nrm.y());
         const float c = std::abs(nrm.dot(d)) / len;
         stop = c * maxStop > base ? base / c : maxStop;
       }
-      walkGridRay(grid, o, e, stop, [&](std::size_t c) {
-        if (!occ.test(c)) return;
-        const std::uint32_t id = occ.id(c);
+      walkOccupiedOnRay(grid, empty, o, e, stop, [&](std::size_t c) {
+        const std::uint32_t id = idOf[c];
         if (stamp[id] == mark) return;
         stamp[id] = mark;
         ++misses[id];
@@ -183,7 +195,7 @@ Mask OccupancyFilter::runOn(const Session& session, const Mask* active, Progress
   // 5. Classify the points by their cell.
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1 << 15), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t i = r.begin(); i < r.end(); ++i)
-      keep[i] = key[i] != kNoCell && !removeCell[occ.id(key[i])];
+      keep[i] = key[i] != kNoCell && !removeCell[key[i]];
   });
   reportProgress(progress, 1.0);
   return keep;

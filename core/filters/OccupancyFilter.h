@@ -21,8 +21,9 @@
 // merges a scan's end cells), from the first such point.
 //
 // Speed: a dense bit grid of the occupied cells over the cloud's bounds (in cache), compact
-// ids for the per-cell counts, an integer-stepped DDA (GridRay.h) that only looks at
-// occupied cells, and frames in parallel with per-thread counts merged at the end.
+// ids for the per-cell counts, a DDA that jumps across empty space (a capped Chebyshev
+// distance to the nearest occupied cell, EmptySpace.h; walkOccupiedOnRay in GridRay.h), and
+// frames in parallel with per-thread counts merged at the end.
 #include "core/filters/Filter.h"
 
 namespace ghostlab {
