@@ -15,6 +15,7 @@
 #include "io/SessionSource.h"
 #include "ui/colour/ColourModes.h"
 #include "ui/render/PngFile.h"
+#include "ui/app/WindowLoop.h"
 #include "ui/render/RenderBackend.h"
 #include "ui/scene/CameraPose.h"
 #include "ui/scene/Scene.h"
@@ -37,6 +38,9 @@ struct RenderOptions {
   bool trajectories = false;
   bool noLegend = false;
   bool timing = false;
+  bool ui = false;          // the whole window, panels included (ui/app/Viewer)
+  std::string uiState;      // --ui-state FILE: panels, colour mode, camera, selection
+  std::string play;         // --play FILE: replay a recorded interaction, then render
 };
 
 std::pair<int, int> parseSize(const std::string& s) {
@@ -48,11 +52,40 @@ std::pair<int, int> parseSize(const std::string& s) {
   return {w, h};
 }
 
+// --ui / --play: the GUI's own frame loop offscreen (ui/app/WindowLoop.h). The command's
+// view, colour, point size, timeline and trajectory options go into the UI state.
+int runUiRender(const RenderOptions& o, int w, int h) {
+  if (!o.filter.empty() || !o.params.empty())
+    throw std::invalid_argument("--ui: run filters through the recorded interaction (--play), not --filter/--params");
+  ui::ViewerOptions vo;
+  vo.loader = [](const std::string& source, Progress& p) { return io::loadSession(source, &p); };
+  vo.recentFile = "-";
+  if (!o.play.empty()) {
+    const ui::InputRecording rec = ui::readRecording(o.play);
+    ui::writePng(o.out, ui::replayOffscreen(std::move(vo), rec, o.backend, o.path));
+    return kOk;
+  }
+  ui::OffscreenRunOptions run;
+  run.backend = o.backend;
+  run.source = o.path;
+  run.width = w;
+  run.height = h;
+  if (!o.uiState.empty()) run.state = ui::readAppState(o.uiState);
+  if (o.view != "iso" || o.uiState.empty()) run.state.view = o.view;
+  if (!o.colourBy.empty()) run.state.colourMode = o.colourBy;
+  if (o.pointSize != 2) run.state.pointSize = o.pointSize;
+  if (o.until) run.state.time = *o.until;
+  if (o.trajectories) run.state.showTrajectories = true;
+  ui::writePng(o.out, ui::renderWindowOffscreen(std::move(vo), run));
+  return kOk;
+}
+
 int runRender(const RenderOptions& o) {
   // Everything the user can get wrong is checked before the (slow) load.
   const auto [w, h] = parseSize(o.size);
   if (o.backend != "osmesa" && o.backend != "egl")
     throw std::invalid_argument("--backend '" + o.backend + "': expected osmesa or egl");
+  if (o.ui || !o.play.empty()) return runUiRender(o, w, h);
   const ui::ViewSpec view = ui::parseViewSpec(o.view);
   std::optional<ui::ColourMode> mode;
   if (!o.colourBy.empty()) mode = ui::parseColourMode(o.colourBy);
@@ -146,6 +179,9 @@ RegisterCommand reg("render", 60, [](CLI::App& parent) -> std::function<int()> {
   c->add_flag("--trajectories", o->trajectories, "Draw the robots' estimated trajectories");
   c->add_flag("--no-legend", o->noLegend, "Leave the legend out");
   c->add_flag("--timing", o->timing, "Print colouring and frame times");
+  c->add_flag("--ui", o->ui, "Render the whole window, panels included (the GUI's frame loop, offscreen)");
+  c->add_option("--ui-state", o->uiState, "With --ui: the UI state to start from (JSON: panels, colour mode, camera, selection)");
+  c->add_option("--play", o->play, "Replay a recorded interaction (ghostlab --record FILE) and render its last frame; PATH overrides its source");
   return [o] {
     try {
       return runRender(*o);
