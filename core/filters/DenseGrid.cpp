@@ -15,7 +15,28 @@ Eigen::AlignedBox3f activeBounds(const FusedCloud& cloud, const Mask* active) {
   const MinMax r = tbb::parallel_reduce(
       tbb::blocked_range<std::size_t>(0, cloud.size(), 1 << 16), MinMax{},
       [&](const tbb::blocked_range<std::size_t>& range, MinMax m) {
-        for (std::size_t i = range.begin(); i < range.end(); ++i) {
+        std::size_t i = range.begin();
+        if (!act) {
+          // 16 points (48 floats) per step, lane j holding axis j % 3: the loop vectorises.
+          constexpr std::size_t kLanes = 48;
+          float mn[kLanes], mx[kLanes];
+          for (std::size_t j = 0; j < kLanes; ++j) {
+            mn[j] = m.mn[j % 3];
+            mx[j] = m.mx[j % 3];
+          }
+          for (; i + 16 <= range.end(); i += 16) {
+            const float* p = xyz + 3 * i;
+            for (std::size_t j = 0; j < kLanes; ++j) {
+              mn[j] = std::min(mn[j], p[j]);
+              mx[j] = std::max(mx[j], p[j]);
+            }
+          }
+          for (std::size_t j = 0; j < kLanes; ++j) {
+            m.mn[j % 3] = std::min(m.mn[j % 3], mn[j]);
+            m.mx[j % 3] = std::max(m.mx[j % 3], mx[j]);
+          }
+        }
+        for (; i < range.end(); ++i) {
           if (act && !act[i]) continue;
           for (int a = 0; a < 3; ++a) {
             const float v = xyz[3 * i + std::size_t(a)];

@@ -1,5 +1,6 @@
 #include "core/filters/FrequencyFilter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -20,38 +21,53 @@ Mask FrequencyFilter::runOn(const Session& session, const Mask* active, Progress
   if (n == 0) return keep;
   const DenseGrid grid = DenseGrid::covering(activeBounds(cloud, active), params.resolution, "frequency");
   if (grid.cells() == 0) return keep;
-  const std::vector<std::uint32_t> counts = countVoxels(grid, cloud, active);
+  const VoxelCounts vc = countVoxelsWithKeys(grid, cloud, active);
+  const std::vector<std::uint32_t>& counts = vc.counts;
   reportProgress(progress, 0.5);
 
+  // Moments over the occupied voxels, in integers (exact, branch-free: empty voxels add 0).
   struct Moments {
-    double n = 0, sum = 0, sq = 0;
+    std::uint64_t n = 0, sum = 0, sq = 0;
   };
   const Moments m = tbb::parallel_reduce(
       tbb::blocked_range<std::size_t>(0, counts.size(), 1 << 15), Moments{},
       [&](const tbb::blocked_range<std::size_t>& r, Moments acc) {
+        std::uint64_t cn = 0, cs = 0, cq = 0;
         for (std::size_t k = r.begin(); k < r.end(); ++k) {
-          const double v = counts[k];
-          if (v > 0) {
-            acc.n += 1;
-            acc.sum += v;
-            acc.sq += v * v;
-          }
+          const std::uint64_t v = counts[k];
+          cn += v != 0;
+          cs += v;
+          cq += v * v;
         }
+        acc.n += cn;
+        acc.sum += cs;
+        acc.sq += cq;
         return acc;
       },
       [](Moments a, const Moments& b) { return Moments{a.n + b.n, a.sum + b.sum, a.sq + b.sq}; });
   if (m.n == 0) return keep;
-  const double mean = m.sum / m.n;
-  const double sd = std::sqrt(std::max(0.0, m.sq / m.n - mean * mean));
+  const double mean = double(m.sum) / double(m.n);
+  const double sd = std::sqrt(std::max(0.0, double(m.sq) / double(m.n) - mean * mean));
   const double cut = mean - double(params.k) * sd;  // remove when V < cut
 
-  const float* xyz = cloud.xyz.data();
+  // Counts are integers: V < cut  <=>  V < ceil(cut).
+  const std::uint32_t least = cut <= 0.0 ? 0u : std::uint32_t(std::min(std::ceil(cut), 4294967295.0));
+  // The decision per voxel (a byte table a quarter the size of the counts), then per point.
+  std::vector<std::uint8_t> keepCell(counts.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, counts.size(), 1 << 15),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      for (std::size_t k = r.begin(); k < r.end(); ++k) keepCell[k] = counts[k] >= least;
+                    });
+  const std::uint32_t* keys = vc.keys.get();
+  const std::uint8_t* kc = keepCell.data();
   const std::uint8_t* act = active ? active->data() : nullptr;
+  std::uint8_t* out = keep.data();
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1 << 15),
                     [&](const tbb::blocked_range<std::size_t>& r) {
-                      for (std::size_t i = r.begin(); i < r.end(); ++i) {
-                        const std::uint8_t k = double(counts[grid.index(xyz + 3 * i)]) >= cut;
-                        keep[i] = act ? std::uint8_t(k & act[i]) : k;
+                      if (act) {
+                        for (std::size_t i = r.begin(); i < r.end(); ++i) out[i] = std::uint8_t(kc[keys[i]] & act[i]);
+                      } else {
+                        for (std::size_t i = r.begin(); i < r.end(); ++i) out[i] = kc[keys[i]];
                       }
                     });
   reportProgress(progress, 1.0);

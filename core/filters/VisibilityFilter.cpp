@@ -21,43 +21,49 @@ Mask VisibilityFilter::runOn(const Session& session, const Mask* active, Progres
   if (n == 0) return keep;
   const DenseGrid grid = DenseGrid::covering(activeBounds(cloud, active), params.resolution, "visibility");
   if (grid.cells() == 0) return keep;
-  const std::vector<std::uint32_t> counts = countVoxels(grid, cloud, active);
+  const VoxelCounts vc = countVoxelsWithKeys(grid, cloud, active);
+  const std::vector<std::uint32_t>& counts = vc.counts;
   reportProgress(progress, 0.4);
 
-  // below[x, y, z] = occupied voxels of column (x, y) at levels < z, so the occupied count
-  // in levels [a, b] is below[b + 1] - below[a]. nz + 1 entries per column, z fastest.
-  const int nz1 = grid.nz + 1;
+  // Per column, below[z] = occupied voxels at levels < z, so the occupied count in levels
+  // [a, b] is below[b + 1] - below[a]; from it, the decision for every cell of the column
+  // (keepCell), so each point's decision is one look-up by its key.
+  const int skip = 1 + int(std::floor(params.gap * grid.inv + 1e-6f));  // levels z - skip and lower
+  const int span = params.depth > 0 ? std::max(1, int(std::ceil(params.depth * grid.inv - 1e-6f))) : grid.nz;
   const std::size_t columns = std::size_t(grid.nx) * std::size_t(grid.ny);
-  std::vector<std::uint32_t> below(columns * std::size_t(nz1), 0);
+  std::vector<std::uint8_t> keepCell(grid.cells());
   const std::uint32_t minCount = std::uint32_t(params.minCount);
-  tbb::parallel_for(std::size_t(0), columns, [&](std::size_t c) {
-    const int x = int(c % std::size_t(grid.nx)), y = int(c / std::size_t(grid.nx));
-    std::uint32_t* col = below.data() + c * std::size_t(nz1);
-    std::uint32_t acc = 0;
-    for (int z = 0; z < grid.nz; ++z) {
-      col[z] = acc;
-      acc += counts[grid.index(x, y, z)] >= minCount;
+  // Blocks of columns, level by level, so both passes read the grid row by row.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, columns, 512), [&](const tbb::blocked_range<std::size_t>& r) {
+    const std::size_t w = r.size(), nz = std::size_t(grid.nz);
+    std::vector<std::uint32_t> below((nz + 1) * w, 0);  // level-major: below[z * w + column]
+    for (std::size_t z = 0; z < nz; ++z) {
+      const std::uint32_t* cnt = counts.data() + columns * z + r.begin();
+      const std::uint32_t* prev = below.data() + z * w;
+      std::uint32_t* next = below.data() + (z + 1) * w;
+      for (std::size_t j = 0; j < w; ++j) next[j] = prev[j] + (cnt[j] >= minCount);
     }
-    col[grid.nz] = acc;
+    for (std::size_t z = 0; z < nz; ++z) {
+      const int hi = std::max(int(z) - skip + 1, 0);  // exclusive top level + 1
+      const int lo = std::max(hi - span, 0);
+      const std::uint32_t* bh = below.data() + std::size_t(hi) * w;
+      const std::uint32_t* bl = below.data() + std::size_t(lo) * w;
+      std::uint8_t* kc = keepCell.data() + columns * z + r.begin();
+      for (std::size_t j = 0; j < w; ++j) kc[j] = bh[j] == bl[j];
+    }
   });
   reportProgress(progress, 0.6);
 
-  const int skip = 1 + int(std::floor(params.gap * grid.inv + 1e-6f));  // levels z - skip and lower
-  const int span = params.depth > 0 ? std::max(1, int(std::ceil(params.depth * grid.inv - 1e-6f))) : grid.nz;
-  const float* xyz = cloud.xyz.data();
+  const std::uint32_t* keys = vc.keys.get();
+  const std::uint8_t* kc = keepCell.data();
   const std::uint8_t* act = active ? active->data() : nullptr;
+  std::uint8_t* out = keep.data();
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1 << 15),
                     [&](const tbb::blocked_range<std::size_t>& r) {
-                      for (std::size_t i = r.begin(); i < r.end(); ++i) {
-                        const float* p = xyz + 3 * i;
-                        const int z = grid.clampZ(p[2]);
-                        const std::size_t col =
-                            (std::size_t(grid.clampX(p[0])) + std::size_t(grid.nx) * std::size_t(grid.clampY(p[1]))) *
-                            std::size_t(nz1);
-                        const int hi = std::max(z - skip + 1, 0);  // exclusive top level + 1
-                        const int lo = std::max(hi - span, 0);
-                        const std::uint8_t k = below[col + std::size_t(hi)] == below[col + std::size_t(lo)];
-                        keep[i] = act ? std::uint8_t(k & act[i]) : k;
+                      if (act) {
+                        for (std::size_t i = r.begin(); i < r.end(); ++i) out[i] = std::uint8_t(kc[keys[i]] & act[i]);
+                      } else {
+                        for (std::size_t i = r.begin(); i < r.end(); ++i) out[i] = kc[keys[i]];
                       }
                     });
   reportProgress(progress, 1.0);
