@@ -18,12 +18,16 @@ const char* toString(RightTab t) {
     case RightTab::Spotlights: return "spotlights";
     case RightTab::ColourBlocks: return "colour-blocks";
     case RightTab::Map: return "map";
+    case RightTab::Runs: return "runs";
+    case RightTab::Connect: return "connect";
+    case RightTab::Labels: return "labels";
   }
   return "filters";
 }
 
 bool parseRightTab(const std::string& s, RightTab& out) {
-  for (RightTab t : {RightTab::Filters, RightTab::Metrics, RightTab::Spotlights, RightTab::ColourBlocks, RightTab::Map})
+  for (RightTab t : {RightTab::Filters, RightTab::Metrics, RightTab::Spotlights, RightTab::ColourBlocks, RightTab::Map, RightTab::Labels,
+                     RightTab::Runs, RightTab::Connect})
     if (s == toString(t)) {
       out = t;
       return true;
@@ -110,6 +114,11 @@ std::string toJson(const AppState& s) {
     const auto& b = *s.selectedBox;
     j["selection"]["box"] = {b.min().x(), b.min().y(), b.min().z(), b.max().x(), b.max().y(), b.max().z()};
   }
+  j["tools"] = {{"tool", s.tools.tool},
+                {"mode", s.tools.mode},
+                {"visible_only", s.tools.visibleOnly},
+                {"brush_radius", s.tools.brushRadius},
+                {"grow_radius", s.tools.growRadius}};
   if (!s.filterName.empty()) j["filter"] = s.filterName;
   if (!s.filterParamsJson.empty()) j["filter_params"] = json::parse(s.filterParamsJson);
   return j.dump(2);
@@ -140,7 +149,7 @@ AppState appStateFromJson(const std::string& text, const std::string& source) {
   }
   std::string tab = toString(s.rightTab);
   r.get("right_tab", tab);
-  if (!parseRightTab(tab, s.rightTab)) r.fail("right_tab", "unknown tab \"" + tab + "\" (filters, metrics, spotlights, colour-blocks, map)");
+  if (!parseRightTab(tab, s.rightTab)) r.fail("right_tab", "unknown tab \"" + tab + "\" (filters, metrics, spotlights, colour-blocks, map, labels, runs, connect)");
   r.get("colour_mode", s.colourMode);
   r.get("point_size", s.pointSize);
   if (!(s.pointSize >= 1 && s.pointSize <= 20)) r.fail("point_size", "must be in [1, 20]");
@@ -205,6 +214,20 @@ AppState appStateFromJson(const std::string& text, const std::string& source) {
       s.selectedBox = Eigen::AlignedBox3f(Eigen::Vector3f(b[0], b[1], b[2]), Eigen::Vector3f(b[3], b[4], b[5]));
     }
     sr.finish();
+  }
+  if (const json* p = r.sub("tools")) {
+    Reader tr(*p, source + ": tools");
+    tr.get("tool", s.tools.tool);
+    tr.get("mode", s.tools.mode);
+    tr.get("visible_only", s.tools.visibleOnly);
+    tr.get("brush_radius", s.tools.brushRadius);
+    tr.get("grow_radius", s.tools.growRadius);
+    tr.finish();
+    const std::set<std::string> tools{"orbit", "rectangle", "lasso", "brush", "box"}, modes{"replace", "add", "subtract"};
+    if (!tools.count(s.tools.tool)) tr.fail("tool", "unknown tool \"" + s.tools.tool + "\" (orbit, rectangle, lasso, brush, box)");
+    if (!modes.count(s.tools.mode)) tr.fail("mode", "unknown mode \"" + s.tools.mode + "\" (replace, add, subtract)");
+    if (!(s.tools.brushRadius >= 1 && s.tools.brushRadius <= 400)) tr.fail("brush_radius", "must be in [1, 400] pixels");
+    if (!(s.tools.growRadius > 0)) tr.fail("grow_radius", "must be positive");
   }
   r.get("filter", s.filterName);
   if (const json* p = r.sub("filter_params")) s.filterParamsJson = p->dump();

@@ -16,7 +16,7 @@
 
 namespace ghostlab::ui {
 
-enum class RightTab : std::uint8_t { Filters, Metrics, Spotlights, ColourBlocks, Map };
+enum class RightTab : std::uint8_t { Filters, Metrics, Spotlights, ColourBlocks, Map, Labels, Runs, Connect };
 const char* toString(RightTab t);
 bool parseRightTab(const std::string& s, RightTab& out);
 
@@ -38,6 +38,15 @@ struct LabelClassesShown {
   bool unknown = true, staticPts = true, ghosts = true;
 };
 
+/// The labeling tools' settings (ui/tools), so a UI render shows the active tool.
+struct ToolState {
+  std::string tool = "orbit";    // orbit | rectangle | lasso | brush | box
+  std::string mode = "replace";  // replace | add | subtract
+  bool visibleOnly = false;      // depth-tested selection (else through the cloud)
+  float brushRadius = 20.0f;     // pixels
+  float growRadius = 0.05f;      // m
+};
+
 struct AppState {
   PanelsOpen panels;
   RightTab rightTab = RightTab::Filters;
@@ -56,6 +65,7 @@ struct AppState {
   /// Selection: explicit point indices, or the points inside a box (both may be given).
   std::vector<std::uint32_t> selectedPoints;
   std::optional<Eigen::AlignedBox3f> selectedBox;
+  ToolState tools;
   std::string filterName;       // the filter picked in the Filters panel
   std::string filterParamsJson;  // its parameters as JSON text ("" = defaults)
 

@@ -14,7 +14,10 @@
 #include "core/filters/FilterRegistry.h"
 #include "core/metrics/FilterEvaluation.h"
 #include "core/metrics/FloorPlane.h"
+#include "ui/app/EditorBinding.h"
 #include "ui/app/ImGuiLayer.h"
+#include "ui/app/LiveBinding.h"
+#include "ui/app/MapBinding.h"
 #include "ui/app/RecentFiles.h"
 #include "ui/app/Shortcuts.h"
 #include "ui/app/VisiblePoints.h"
@@ -27,6 +30,10 @@
 #include "ui/render/RenderBackend.h"
 #include "ui/scene/Scene.h"
 #include "ui/timeline/TimelineCut.h"
+#include "ui/tools/LabelingShortcuts.h"
+#include "ui/tools/LabelingTools.h"
+#include "ui/tools/ToolOutline.h"
+#include "ui/tools/ViewCamera.h"
 
 namespace ghostlab::ui {
 
@@ -57,6 +64,7 @@ struct Viewer::Impl {
   // The session, then the scene that draws it (destroyed first).
   std::shared_ptr<Session> session;
   std::unique_ptr<Scene> scene;
+  std::unique_ptr<LabelingTools> labeling;  // hand-labeling of the open session (null before one)
   std::string source;
   bool hasSession = false;  // false while the placeholder (empty) session is shown
 
@@ -84,11 +92,19 @@ struct Viewer::Impl {
   Clock::time_point lastFrameStart{};
   bool dragging = false;
 
+  // The editor tabs (spotlights, colour blocks, runs) and the map tab, with their jobs.
+  EditorBinding editors{options.synchronousJobs};
+  MapBinding map;
+  LiveBinding live;  // the Connect tab's ROS source (builds with ROS)
+  std::uint64_t editorViewKey = 0;
+
   // The job runner goes last: its destructor joins workers that may hold the session.
   JobRunner jobs;
 
   Impl(RenderBackend& b, ViewerOptions o, AppState s)
       : backend(b), options(std::move(o)), state(std::move(s)), recent(options.recentFile) {}
+
+  bool tabOpen(RightTab t) const { return state.panels.right && state.rightTab == t; }
 
   std::size_t budget() const { return cost.budget(options.targetFrameMs, options.minLodPoints); }
   std::size_t selectedCount() const {
@@ -126,6 +142,10 @@ Viewer::~Viewer() {
 
 void Viewer::open(const std::string& requested) {
   Impl& m = *impl_;
+  if (m.labeling && !m.labeling->mayLeave()) {  // unsaved labels: ask first (ui/panels/LabelPrompts.cpp)
+    m.labeling->askBeforeLeaving(requested.empty() ? "demo" : requested);
+    return;
+  }
   const std::string src = requested.empty() ? m.options.demoSource : requested;
   if (!m.options.loader) {
     m.log.error("open " + src + ": this viewer has no loader");
@@ -142,6 +162,8 @@ void Viewer::open(const std::string& requested) {
 
 void Viewer::show(std::shared_ptr<Session> s, std::string src) {
   Impl& m = *impl_;
+  if (m.labeling) m.labeling->waitForAutosave();
+  m.labeling.reset();
   m.scene.reset();
   m.session = std::move(s);
   m.scene = std::make_unique<Scene>(*m.session);
@@ -155,6 +177,12 @@ void Viewer::show(std::shared_ptr<Session> s, std::string src) {
   if (m.state.playing) m.player.play();
   else m.player.pause();
   if (m.state.robotShown.size() != m.session->robots.size()) m.state.robotShown.assign(m.session->robots.size(), 1);
+  LabelingTools::Options lo;
+  lo.scratchDir = m.options.labelsDir;
+  lo.autosaveInterval = std::chrono::milliseconds(std::int64_t(m.options.autosaveSeconds * 1000));
+  m.labeling = std::make_unique<LabelingTools>(*m.session, src, lo, m.state, m.log);
+  m.state.selectedPoints = m.labeling->selection().indices();
+  m.state.selectedBox.reset();
   m.truthCounts.reset();
   m.handCounts.reset();
   if (m.session->hasTruth()) m.truthCounts = countLabels(m.session->truth().codes, m.session->robots.size());
@@ -162,6 +190,9 @@ void Viewer::show(std::shared_ptr<Session> s, std::string src) {
   m.metrics.clear();
   m.lastMask.reset();
   m.planeBefore.reset();
+  m.editors.sessionChanged();
+  m.map.sessionChanged();
+  m.editorViewKey = 0;
   m.visibleDirty = m.colourDirty = m.contextDirty = true;
   m.bound = Impl::Bound::None;
   if (m.state.camera) m.scene->setCamera(*m.state.camera);
@@ -261,7 +292,53 @@ void Viewer::saveScreenshot(const std::string& path) {
   m.screenshotRequests.push_back(p);
 }
 
-void Viewer::quit() { impl_->quit = true; }
+void Viewer::quit() {
+  Impl& m = *impl_;
+  if (m.labeling && !m.labeling->mayLeave()) {  // unsaved labels: ask first
+    m.labeling->askBeforeLeaving("quit");
+    return;
+  }
+  m.quit = true;
+}
+
+void Viewer::afterEditorPanels(double dt) {
+  Impl& m = *impl_;
+  const std::shared_ptr<Session> session = m.hasSession ? m.session : nullptr;
+  EditorHost eh{m.jobs, session, m.log, m.options.synchronousJobs,
+                [this](Mask keep, std::optional<MetricsRow> row) {
+                  Impl& mm = *impl_;
+                  mm.lastMask = std::move(keep);
+                  if (row) mm.metrics.push_back(std::move(*row));
+                  mm.state.colourMode = "outcome";
+                  mm.colourDirty = true;
+                }};
+  m.editors.afterPanels(dt, eh);
+  MapHost mh{m.jobs, session, m.log, [this] {
+               Impl& mm = *impl_;
+               mm.scene->refreshPoints();  // the frames moved: same memory, new xyz
+               mm.planeBefore.reset();
+               mm.visibleDirty = mm.colourDirty = mm.contextDirty = true;
+               mm.bound = Impl::Bound::None;
+               mm.scene->focusOn(sceneBounds(*mm.session).cast<float>());  // the view follows
+               mm.state.camera.reset();
+             }};
+  m.map.afterPanels(mh);
+  LiveHost lh{m.log, session, m.source, [this](std::shared_ptr<Session> s, std::string src) { show(std::move(s), std::move(src)); },
+              [this](std::size_t) {  // frames streamed in: refresh the scene incrementally
+                Impl& mm = *impl_;
+                const bool atEnd = mm.player.time() >= mm.cut.end() - 1e-9;
+                mm.scene->refreshPoints();
+                mm.cut = TimelineCut(mm.session->frames());
+                mm.player.setRange(mm.cut.start(), mm.cut.end());
+                if (atEnd) mm.player.seek(mm.cut.end());
+                mm.state.time = mm.player.time();
+                if (mm.state.robotShown.size() < mm.session->robots.size()) mm.state.robotShown.resize(mm.session->robots.size(), 1);
+                if (mm.session->hasTruth() && !mm.truthCounts) mm.truthCounts = countLabels(mm.session->truth().codes, mm.session->robots.size());
+                mm.visibleDirty = mm.colourDirty = mm.contextDirty = true;
+                mm.bound = Impl::Bound::None;
+              }};
+  m.live.afterPanels(lh);
+}
 
 void Viewer::stateChanged() {
   Impl& m = *impl_;
@@ -344,6 +421,12 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
                    m.handCounts ? &*m.handCounts : nullptr, m.player, m.stats, m.recent.items(), m.backend.name(),
                    m.state.selectedPoints.size(), m.selectTab, m.colourError};
   m.selectTab = false;
+  ctx.labeling = m.labeling.get();
+  ctx.lastFilterMask = m.lastMask ? &*m.lastMask : nullptr;
+  if (m.labeling) ctx.selected = m.labeling->selection().count();
+  ctx.editorTabs = m.editors.tabs();
+  ctx.mapTab = m.map.tabForPanel();
+  ctx.connectTab = m.live.tabForPanel();
   const double timeBefore = m.player.time();
   drawMenuBar(ctx);
   if (m.state.panels.data) drawDataPanel(ctx, layout.left);
@@ -357,8 +440,15 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
   bool acknowledged = false;
   drawErrorMessage(ctx, acknowledged);
   if (acknowledged) m.log.acknowledgeError();
+  drawLabelPrompts(ctx);
+  afterEditorPanels(dt);
 
   // --- shortcuts and camera ---------------------------------------------------------
+  if (!ptr.imguiWantsKeyboard && m.labeling) {
+    const RightTab tabBefore = m.state.rightTab;
+    for (int key : ptr.keysPressed) runLabelShortcut(key, ptr.mods, *m.labeling, m.state);
+    if (m.state.rightTab != tabBefore) m.selectTab = true;
+  }
   if (!ptr.imguiWantsKeyboard) {
     for (int key : ptr.keysPressed)
       for (const auto& sc : shortcuts())
@@ -368,10 +458,26 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
                     [this](const std::string& p) { saveScreenshot(p); }, [this] { quit(); });
   }
   bool moving = m.forceMotion;
+  // The selection tools take the left button and (the brush) the wheel over the view.
+  bool toolUsed = false;
+  if (m.labeling && m.hasSession) {
+    ViewPointer vp;
+    vp.x = float(ptr.x), vp.y = float(ptr.y);
+    vp.leftDown = ptr.down[0];
+    vp.overView = !ptr.imguiWantsMouse && inside(layout.centre, ptr.x, ptr.y);
+    vp.shift = ptr.mods & input::kShift;
+    vp.ctrl = ptr.mods & input::kCtrl;
+    vp.wheel = float(ptr.wheel);
+    vp.escape = std::find(ptr.keysPressed.begin(), ptr.keysPressed.end(), input::kEscape) != ptr.keysPressed.end();
+    toolUsed = m.labeling->pointer(vp, selectionCamera(*m.scene, w, h), m.state);
+  }
+  const bool orbitTool = m.state.tools.tool == "orbit";
   const bool anyDown = ptr.down[0] || ptr.down[1] || ptr.down[2];
-  if (!anyDown) m.dragging = false;
+  const bool boxDrag = m.editors.pointer(ptr, !ptr.imguiWantsMouse && inside(layout.centre, ptr.x, ptr.y) && !m.dragging,
+                                         m.tabOpen(RightTab::Spotlights), m.scene->worldToClip(w, h), w, h);
+  if (!anyDown || boxDrag) m.dragging = false;
   else if (!m.dragging && !ptr.imguiWantsMouse && inside(layout.centre, ptr.x, ptr.y)) m.dragging = true;
-  if (m.dragging) {
+  if (m.dragging && !toolUsed && (orbitTool || !ptr.down[0])) {
     moving = true;
     if (ptr.dx != 0 || ptr.dy != 0) {
       if (ptr.down[0]) m.scene->orbit(-ptr.dx * 200.0 / std::max(1, w), ptr.dy * 200.0 / std::max(1, h));
@@ -379,7 +485,7 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
       m.state.camera.reset();
     }
   }
-  if (ptr.wheel != 0 && !ptr.imguiWantsMouse && inside(layout.centre, ptr.x, ptr.y)) {
+  if (ptr.wheel != 0 && !toolUsed && !ptr.imguiWantsMouse && inside(layout.centre, ptr.x, ptr.y)) {
     if (ptr.mods & input::kCtrl) {
       m.state.pointSize = std::clamp(m.state.pointSize + float(ptr.wheel), 1.0f, 20.0f);
       m.contextDirty = true;
@@ -398,7 +504,25 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
     m.visibleDirty = m.contextDirty = true;
   }
 
+  // --- labels -----------------------------------------------------------------------
+  if (m.labeling) {
+    m.labeling->tick(Clock::now());
+    const LabelingChanges ch = m.labeling->takeChanges();
+    if (ch.colours) m.colourDirty = true;
+    if (ch.shown) m.visibleDirty = true;
+    if (ch.labels) {
+      if (m.session->hasHandLabels()) m.handCounts = countLabels(m.session->handLabels().codes, m.session->robots.size());
+      if (m.state.labelsFromHand) m.visibleDirty = true;
+    }
+  }
+
   // --- scene content ----------------------------------------------------------------
+  const bool spotTab = m.tabOpen(RightTab::Spotlights), blockTab = m.tabOpen(RightTab::ColourBlocks);
+  if (const std::uint64_t key = m.editors.viewKey(spotTab, blockTab); key != m.editorViewKey) {
+    m.scene->setBoxes(m.editors.sceneBoxes(spotTab));
+    m.editorViewKey = key;
+    m.colourDirty = true;  // the overlay may have changed
+  }
   if (m.colourDirty) {
     const auto c0 = Clock::now();
     m.colourError.clear();
@@ -408,17 +532,28 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
       const ColourMode mode = parseColourMode(m.state.colourMode);
       if (mode == ColourMode::FilterOutcome && !m.lastMask) throw std::invalid_argument("outcome: run a filter first");
       m.scene->recolour(mode, opts);  // in place: no allocation, VTK keeps sharing the buffer
+      if ((spotTab || blockTab) && m.hasSession) {  // the editors' highlights over the colours
+        Colouring c = colourBy(*m.session, mode, opts);
+        m.editors.overlay(c, spotTab, blockTab);
+        m.scene->setColouring(std::move(c));
+      }
     } catch (const std::exception& e) {
       m.colourError = e.what();
       m.scene->recolour(ColourMode::Robot);
     }
     m.legend = m.scene->legend();
+    if (m.labeling) {  // the selection highlight, and proposals apart from confirmed labels
+      const bool hand = m.colourError.empty() && m.state.colourMode == toString(ColourMode::HandLabels);
+      m.scene->editColours([&](std::vector<std::uint8_t>& rgb) { m.labeling->paint(rgb, hand); });
+      m.labeling->extendLegend(*m.legend, hand);
+    }
     m.recolourMs = msSince(c0);
     m.stats.lastRecolourMs = m.options.synchronousJobs ? 0 : m.recolourMs;
     m.colourDirty = false;
   }
   if (m.visibleDirty) {
     m.visible = visiblePoints(*m.session, m.state, m.cut);
+    if (m.labeling) m.labeling->restrictDrawn(m.visible);
     m.sample = stratifiedSample(m.visible, m.budget());
     m.visibleDirty = false;
     m.bound = Impl::Bound::None;
@@ -452,6 +587,7 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
   }
 
   // --- draw -------------------------------------------------------------------------
+  if (m.labeling && m.hasSession) drawToolOutline(*m.labeling, selectionCamera(*m.scene, w, h));
   m.scene->render(m.backend);
   m.imgui->render();
   ++m.frameNo;
@@ -482,5 +618,11 @@ std::size_t Viewer::lodBudget() const { return impl_->budget(); }
 bool Viewer::coarse() const { return impl_->wasCoarse; }
 double Viewer::lastRecolourMs() const { return impl_->recolourMs; }
 void Viewer::simulateMotion(bool moving) { impl_->forceMotion = moving; }
+LabelingTools* Viewer::labeling() { return impl_->labeling.get(); }
+EditorBinding& Viewer::editors() { return impl_->editors; }
+MapBinding& Viewer::map() { return impl_->map; }
+Eigen::Matrix4d Viewer::worldToClip() const {
+  return impl_->scene->worldToClip(impl_->backend.width(), impl_->backend.height());
+}
 
 }  // namespace ghostlab::ui

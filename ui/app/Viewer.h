@@ -5,6 +5,7 @@
 // input events go to ImGui and the camera, the panels are drawn, the 3-D scene is drawn
 // (the LOD subsample while the camera moves, every point at rest) and ImGui over it.
 // VTK and ImGui stay behind the pimpl.
+#include <Eigen/Core>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -22,6 +23,9 @@
 namespace ghostlab::ui {
 
 class RenderBackend;
+class LabelingTools;
+class EditorBinding;
+class MapBinding;
 
 /// Loads a source ("sim:NAME[:SEED]", a session or benchmark folder, a PCD, a PLY) on a
 /// worker thread; throws with a one-line message naming the file and the problem.
@@ -37,6 +41,8 @@ struct ViewerOptions {
   std::string screenshotDir = ".";
   double targetFrameMs = 85;  // LOD: frame time aimed at while the camera moves
   std::size_t minLodPoints = 20000;  // LOD: never fewer points than this while moving
+  double autosaveSeconds = 60;       // hand labels autosaved to <session>.recovery.label
+  std::string labelsDir = ".";       // where the labels of simulated teams are kept
 };
 
 class Viewer : private ViewerCommands {
@@ -74,6 +80,14 @@ class Viewer : private ViewerCommands {
   double lastRecolourMs() const;
   /// Forces the next frames to draw the subsample (benchmarks of motion).
   void simulateMotion(bool moving);
+  /// Hand-labeling of the open session (null before one is shown).
+  LabelingTools* labeling();
+  /// The analyst's editors (VFA editor, tab states, run history, debounced re-run) and
+  /// the map tab, as the panels edit them.
+  EditorBinding& editors();
+  MapBinding& map();
+  /// World -> clip matrix of the 3-D view as drawn now (picking, tests of box drags).
+  Eigen::Matrix4d worldToClip() const;
 
  private:
   // ViewerCommands
@@ -83,6 +97,8 @@ class Viewer : private ViewerCommands {
   void saveScreenshot(const std::string& path) override;
   void quit() override;
   void stateChanged() override;
+  /// Acts on the editor and map tabs' events (re-runs, sweeps, map jobs).
+  void afterEditorPanels(double dt);
 
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -2,6 +2,7 @@
 #include <imgui.h>
 
 #include "ui/app/Shortcuts.h"
+#include "ui/tools/LabelingShortcuts.h"
 #include "ui/panels/Panels.h"
 
 namespace ghostlab::ui {
@@ -24,6 +25,13 @@ void drawHelpPanel(PanelContext& ctx) {
         ImGui::TextUnformatted(g.description.c_str());
       }
       for (const auto& s : shortcuts()) {
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(s.keys.c_str());
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(s.description.c_str());
+      }
+      for (const auto& s : labelShortcuts()) {
         ImGui::TableNextRow();
         ImGui::TableNextColumn();
         ImGui::TextUnformatted(s.keys.c_str());

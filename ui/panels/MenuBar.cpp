@@ -1,8 +1,9 @@
-// The main menu: File, View, Filters, Help.
+// The main menu: File, Edit, View, Filters, Help.
 #include <imgui.h>
 
 #include "core/filters/FilterRegistry.h"
 #include "ui/panels/Panels.h"
+#include "ui/tools/LabelingTools.h"
 
 namespace ghostlab::ui {
 
@@ -18,9 +19,46 @@ void drawMenuBar(PanelContext& ctx) {
       ImGui::EndMenu();
     }
     ImGui::Separator();
+    if (LabelingTools* lt = ctx.labeling) {
+      if (ImGui::MenuItem("Save labels", "Ctrl+S", false, !lt->labeling().labels().empty())) lt->save();
+      const std::string home = lt->paths().home.string();
+      if (ImGui::BeginMenu("Export labels")) {
+        if (ImGui::MenuItem("SemanticKITTI .label")) lt->exportLabels(home + ".labels.label");
+        if (ImGui::MenuItem("PCD with a label field")) lt->exportLabels(home + ".labels.pcd");
+        ImGui::TextDisabled("beside the session; other paths: the Labels tab");
+        ImGui::EndMenu();
+      }
+      if (ImGui::BeginMenu("Import labels")) {
+        if (ImGui::MenuItem("SemanticKITTI .label")) lt->importLabels(home + ".labels.label");
+        if (ImGui::MenuItem("PCD with a label field")) lt->importLabels(home + ".labels.pcd");
+        ImGui::TextDisabled("beside the session; other paths: the Labels tab");
+        ImGui::EndMenu();
+      }
+      ImGui::Separator();
+    }
     if (ImGui::MenuItem("Screenshot", "F12")) ctx.commands.saveScreenshot("");
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) ctx.commands.quit();
+    ImGui::EndMenu();
+  }
+  if (LabelingTools* lt = ctx.labeling; lt && ImGui::BeginMenu("Edit")) {
+    const auto& h = lt->labeling().history();
+    const std::string undo = "Undo " + h.undoDescription(), redo = "Redo " + h.redoDescription();
+    if (ImGui::MenuItem(undo.c_str(), "Ctrl+Z", false, h.canUndo())) lt->undo();
+    if (ImGui::MenuItem(redo.c_str(), "Ctrl+Y", false, h.canRedo())) lt->redo();
+    ImGui::Separator();
+    if (ImGui::MenuItem("Invert selection", "I")) lt->invertSelection(s);
+    if (ImGui::MenuItem("Clear selection", "Delete")) lt->clearSelection(s);
+    if (ImGui::MenuItem("Grow selection", "G")) lt->growSelection(s.tools.growRadius, s);
+    ImGui::Separator();
+    if (ImGui::BeginMenu("Tool")) {
+      const char* keys[] = {"Esc", "S", "L", "B", "X"};
+      int k = 0;
+      for (ViewTool t : {ViewTool::Orbit, ViewTool::Rectangle, ViewTool::Lasso, ViewTool::Brush, ViewTool::Box})
+        if (ImGui::MenuItem(toString(t), keys[k++], s.tools.tool == toString(t))) s.tools.tool = toString(t);
+      ImGui::EndMenu();
+    }
+    ImGui::MenuItem("Visible points only", nullptr, &s.tools.visibleOnly);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {

@@ -3,10 +3,40 @@
 #include <imgui.h>
 
 #include "ui/panels/Panels.h"
+#include "ui/tools/LabelingTools.h"
 
 namespace ghostlab::ui {
 
+namespace {
+// Hand labels against the simulator's truth, when both exist: the class summary.
+void handVsTruth(PanelContext& ctx) {
+  if (!ctx.labeling || !ctx.labeling->confusion()) return;
+  const labels::ConfusionSummary c = ctx.labeling->confusion()->summary();
+  if (!ImGui::CollapsingHeader("Hand labels vs truth", ImGuiTreeNodeFlags_DefaultOpen)) return;
+  if (ImGui::BeginTable("confusion", 3, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
+    for (const char* h : {"truth \\ hand", "ghost", "static"}) ImGui::TableSetupColumn(h);
+    ImGui::TableHeadersRow();
+    const std::uint64_t rows[2][2] = {{c.ghostAsGhost, c.ghostAsStatic}, {c.staticAsGhost, c.staticAsStatic}};
+    const char* names[2] = {"ghost", "static"};
+    for (int r = 0; r < 2; ++r) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(names[r]);
+      for (int k = 0; k < 2; ++k) {
+        ImGui::TableNextColumn();
+        ImGui::Text("%llu", static_cast<unsigned long long>(rows[r][k]));
+      }
+    }
+    ImGui::EndTable();
+  }
+  ImGui::Text("compared %llu | unlabeled %llu | wrong robot %llu", static_cast<unsigned long long>(c.compared()),
+              static_cast<unsigned long long>(c.unlabeled), static_cast<unsigned long long>(c.wrongRobot));
+  ImGui::Text("agreement %.1f %% | kappa %.3f", 100.0 * c.agreement(), c.kappa());
+}
+}  // namespace
+
 void drawMetricsTab(PanelContext& ctx) {
+  handVsTruth(ctx);
   if (ctx.metrics.empty()) {
     ImGui::TextWrapped("No runs yet. Run a filter from the Filters tab or the Filters menu.");
     return;

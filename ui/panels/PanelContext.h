@@ -17,6 +17,12 @@
 
 namespace ghostlab::ui {
 
+class LabelingTools;
+
+struct EditorTabs;   // ui/panels/EditorTabs.h
+struct MapTab;       // ui/panels/MapPanel.h
+struct ConnectTab;   // ui/panels/ConnectPanel.h
+
 /// One filter run as the Metrics panel lists it.
 struct MetricsRow {
   std::string filter;
@@ -69,6 +75,12 @@ struct PanelContext {
   std::size_t selected = 0;  // points in the selection
   bool selectTab = false;    // open the state's right tab this frame (else ImGui keeps the user's)
   std::string colourError;   // why the chosen colour mode cannot be shown ("" = it is)
+  LabelingTools* labeling = nullptr;    // hand-labeling of the open session (ui/tools)
+  const Mask* lastFilterMask = nullptr;  // the last filter's keep mask (pre-labeling)
+  // The editor, map and live tabs' states (null: the tab is not offered).
+  EditorTabs* editorTabs = nullptr;
+  MapTab* mapTab = nullptr;
+  ConnectTab* connectTab = nullptr;
 };
 
 }  // namespace ghostlab::ui

@@ -18,5 +18,7 @@ void drawViewOverlay(PanelContext& ctx, const PanelRect& centre);  // ViewOverla
 void drawHelpPanel(PanelContext& ctx);                        // HelpPanel.cpp
 void drawFileBrowser(PanelContext& ctx);                      // FileBrowser.cpp
 void drawErrorMessage(PanelContext& ctx, bool& acknowledged); // ErrorMessage.cpp
+void drawLabelsTab(PanelContext& ctx);                        // LabelsPanel.cpp
+void drawLabelPrompts(PanelContext& ctx);                     // LabelPrompts.cpp: recover, unsaved changes
 
 }  // namespace ghostlab::ui

@@ -1,7 +1,10 @@
-// Right panel: tabs (Filters, Metrics; Spotlights, Colour blocks and Map come with their
-// editors).
+// Right panel: tabs (Filters, Metrics; Spotlights, Colour blocks, Runs, Map and Connect when
+// the viewer passes their states in).
 #include <imgui.h>
 
+#include "ui/panels/ConnectPanel.h"
+#include "ui/panels/EditorTabs.h"
+#include "ui/panels/MapPanel.h"
 #include "ui/panels/PanelWindow.h"
 #include "ui/panels/Panels.h"
 
@@ -25,6 +28,38 @@ void drawRightPanel(PanelContext& ctx, const PanelRect& r) {
     if (ImGui::BeginTabItem("Metrics", nullptr, force ? mFlags : 0)) {
       if (!force) s.rightTab = RightTab::Metrics;
       drawMetricsTab(ctx);
+      ImGui::EndTabItem();
+    }
+    // A tab opened by the state (first frame) or by a click.
+    auto tab = [&](const char* label, RightTab t) {
+      const bool open = ImGui::BeginTabItem(label, nullptr, force && s.rightTab == t ? ImGuiTabItemFlags_SetSelected : 0);
+      if (open && !force) s.rightTab = t;
+      return open;
+    };
+    if (EditorTabs* e = ctx.editorTabs) {
+      if (tab("Spotlights", RightTab::Spotlights)) {
+        e->spotlightEvents = drawSpotlightPanel(ctx, e->editor, e->spotlights);
+        ImGui::EndTabItem();
+      }
+      if (tab("Colour blocks", RightTab::ColourBlocks)) {
+        e->colourBlockEvents = drawColourBlockPanel(ctx, e->editor, e->colourBlocks, e->spotlightsInUse);
+        ImGui::EndTabItem();
+      }
+      if (tab("Runs", RightTab::Runs)) {
+        e->runEvents = drawRunHistoryPanel(ctx, e->history, e->runs);
+        ImGui::EndTabItem();
+      }
+    }
+    if (ctx.mapTab && tab("Map", RightTab::Map)) {
+      drawMapPanel(ctx, *ctx.mapTab);
+      ImGui::EndTabItem();
+    }
+    if (ctx.connectTab && tab("Connect", RightTab::Connect)) {
+      drawConnectPanel(ctx, *ctx.connectTab);
+      ImGui::EndTabItem();
+    }
+    if (ctx.labeling && tab("Labels", RightTab::Labels)) {
+      drawLabelsTab(ctx);
       ImGui::EndTabItem();
     }
     ImGui::EndTabBar();

@@ -1,5 +1,6 @@
-// Over the 3-D view: the tool strip (views; the selection tools come with the labeling
-// issue), the legend of the colour mode, and running jobs with progress and Cancel.
+// Over the 3-D view: the tool strip (orbit and the selection tools rectangle, lasso, brush
+// and box; the views), the legend of the colour mode, and running jobs with progress and
+// Cancel.
 #include <cstdio>
 
 #include <imgui.h>
@@ -18,6 +19,26 @@ void toolStrip(PanelContext& ctx, const PanelRect& c) {
   ImGui::SetNextWindowPos(ImVec2(c.x + 8, c.y + 8));
   ImGui::SetNextWindowBgAlpha(0.75f);
   if (ImGui::Begin("##tools", nullptr, kOverlay)) {
+    struct T {
+      const char* label;
+      const char* tool;
+      const char* tip;
+    };
+    const T tools[] = {{"Orbit", "orbit", "Orbit the camera (Esc)"},
+                       {"Rect", "rectangle", "Rectangle selection (S); Shift adds, Ctrl subtracts"},
+                       {"Lasso", "lasso", "Lasso selection (L); Shift adds, Ctrl subtracts"},
+                       {"Brush", "brush", "Brush selection (B); the wheel sizes the brush"},
+                       {"Box", "box", "3-D box selection (X): drag its footprint on the floor"}};
+    for (const auto& t : tools) {
+      const bool on = ctx.state.tools.tool == t.tool;
+      if (on) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+      if (ImGui::Button(t.label)) ctx.state.tools.tool = t.tool;
+      if (on) ImGui::PopStyleColor();
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", t.tip);
+      ImGui::SameLine();
+    }
+    ImGui::TextDisabled("|");
+    ImGui::SameLine();
     struct B {
       const char* label;
       const char* view;
@@ -31,7 +52,9 @@ void toolStrip(PanelContext& ctx, const PanelRect& c) {
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", b.tip);
       ImGui::SameLine();
     }
-    ImGui::TextDisabled("| orbit: drag, pan: right drag, zoom: wheel");
+    if (ctx.state.tools.tool == "orbit") ImGui::TextDisabled("| orbit: drag, pan: right drag, zoom: wheel");
+    else ImGui::TextDisabled("| %s: left drag, %s mode%s | pan: right drag", ctx.state.tools.tool.c_str(),
+                             ctx.state.tools.mode.c_str(), ctx.state.tools.visibleOnly ? ", visible only" : "");
   }
   ImGui::End();
 }

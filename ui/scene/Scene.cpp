@@ -341,6 +341,17 @@ void Scene::recolour(ColourMode mode, const ColourOptions& options) {
 
 const Legend& Scene::legend() const { return impl_->legendData; }
 
+void Scene::editColours(const std::function<void(std::vector<std::uint8_t>& rgb)>& edit) {
+  Impl& m = *impl_;
+  if (m.boundPoints != m.session.pointCount()) m.bindPoints();
+  const std::uint8_t* before = m.rgb.data();
+  const std::size_t size = m.rgb.size();
+  edit(m.rgb);
+  if (m.rgb.data() != before || m.rgb.size() != size) throw std::logic_error("scene colours: an edit may not resize the buffer");
+  m.colours->Modified();
+  m.cloud->Modified();
+}
+
 void Scene::setDrawnPoints(std::vector<std::uint32_t> indices) {
   Impl& m = *impl_;
   const std::size_t n = m.session.pointCount();
@@ -520,6 +531,25 @@ void Scene::dolly(double factor) {
   if (!(factor > 0)) return;
   if (impl_->pendingView) setCamera(camera());
   impl_->renderer->GetActiveCamera()->Dolly(factor);
+}
+
+Eigen::Matrix4d Scene::worldToEye(int width, int height) const {
+  worldToClip(width, height);  // resolves a pending view and the clipping range
+  vtkMatrix4x4* vm = impl_->renderer->GetActiveCamera()->GetModelViewTransformMatrix();
+  Eigen::Matrix4d out;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) out(r, c) = vm->GetElement(r, c);
+  return out;
+}
+
+Eigen::Matrix4d Scene::eyeToClip(int width, int height) const {
+  worldToClip(width, height);
+  vtkMatrix4x4* vm =
+      impl_->renderer->GetActiveCamera()->GetProjectionTransformMatrix(double(width) / std::max(height, 1), -1, 1);
+  Eigen::Matrix4d out;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) out(r, c) = vm->GetElement(r, c);
+  return out;
 }
 
 Eigen::Matrix4d Scene::worldToClip(int width, int height) const {

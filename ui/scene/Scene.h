@@ -8,6 +8,7 @@
 // VTK stays behind the pimpl: no VTK header is included here.
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -52,6 +53,9 @@ class Scene {
   void recolour(ColourMode mode, const ColourOptions& options = {});
   /// The legend of the current colours.
   const Legend& legend() const;
+  /// Edits the current colours in place (3 bytes a point, fused order), for overlays such
+  /// as the selection highlight; the legend is kept. The next recolour undoes the edit.
+  void editColours(const std::function<void(std::vector<std::uint8_t>& rgb)>& edit);
   /// Draw only these fused point indices (each < pointCount). Cheap: only the index list
   /// changes. Throws std::invalid_argument on an index out of range.
   void setDrawnPoints(std::vector<std::uint32_t> indices);
@@ -89,6 +93,10 @@ class Scene {
   /// World -> clip matrix of the current camera for a width x height view (for selection
   /// geometry in core: project points and test polygons without GL).
   Eigen::Matrix4d worldToClip(int width, int height) const;
+  /// The same camera as two matrices (OpenGL conventions), as core/select's Camera takes
+  /// them: world -> eye, and eye -> clip for a width x height view.
+  Eigen::Matrix4d worldToEye(int width, int height) const;
+  Eigen::Matrix4d eyeToClip(int width, int height) const;
 
   // --- drawing ------------------------------------------------------------------------
   /// Draws the scene into backend.framebuffer() at the backend's size. Makes the

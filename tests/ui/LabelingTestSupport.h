@@ -1,0 +1,57 @@
+#pragma once
+// Shared by the labeling tests: a viewer on the offscreen backend that loads real sources
+// (simulated teams, session folders) synchronously, its labels kept in a fresh directory,
+// and a recording builder for scripted input.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "io/SessionSource.h"
+#include "ui/app/InputEvent.h"
+#include "ui/app/InputRecording.h"
+#include "ui/app/Viewer.h"
+
+namespace ghostlab::ui::labeltest {
+
+inline std::filesystem::path freshDir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("ghostlab-labeling-" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+inline ViewerOptions options(const std::filesystem::path& labelsDir) {
+  ViewerOptions o;
+  o.loader = [](const std::string& source, Progress& p) { return io::loadSession(source, &p); };
+  o.recentFile = "-";
+  o.synchronousJobs = true;
+  o.labelsDir = labelsDir.string();
+  return o;
+}
+
+/// Events at frames, one gesture step a frame (ImGui sees one mouse state a frame).
+class Script {
+ public:
+  Script& at(std::uint64_t frame, InputEvent e) {
+    e.frame = frame;
+    rec_.events.push_back(e);
+    rec_.frames = std::max(rec_.frames, frame + 2);
+    return *this;
+  }
+  /// A key pressed at `frame` and released at the next.
+  Script& key(std::uint64_t frame, int k, int mods = 0) {
+    at(frame, InputEvent::key(k, input::kPress, mods));
+    return at(frame + 1, InputEvent::key(k, input::kRelease, 0));
+  }
+  const InputRecording& recording() const { return rec_; }
+
+ private:
+  InputRecording rec_;
+};
+
+/// Plays frames [from, rec.frames) of a script into the viewer.
+inline void play(Viewer& v, const InputRecording& rec, std::uint64_t from = 0) {
+  for (std::uint64_t f = from; f < rec.frames; ++f) v.frame(rec.eventsOf(f), rec.stepOf(f));
+}
+
+}  // namespace ghostlab::ui::labeltest

@@ -1,0 +1,206 @@
+// Labels tab: the hand-labeling controls. Tool and mode, the selection (invert, clear,
+// grow, a 3-D box), assigning a class (ghost of robot N, static, unknown), undo / redo with
+// the history's size, what the labeling view shows (hide labeled, one class, one robot or
+// frame), pre-labels from the last filter (proposed apart from confirmed), class counts,
+// and the label files (save, import, export).
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+#include <imgui.h>
+
+#include "core/labels/LabelAssignment.h"
+#include "ui/panels/PanelWindow.h"
+#include "ui/panels/Panels.h"
+#include "ui/tools/LabelingTools.h"
+
+namespace ghostlab::ui {
+
+namespace {
+void toolRow(AppState& s) {
+  for (ViewTool t : {ViewTool::Orbit, ViewTool::Rectangle, ViewTool::Lasso, ViewTool::Brush, ViewTool::Box}) {
+    if (ImGui::RadioButton(toString(t), s.tools.tool == toString(t))) s.tools.tool = toString(t);
+    ImGui::SameLine();
+  }
+  ImGui::NewLine();
+  for (auto m : {select::SelectMode::Replace, select::SelectMode::Add, select::SelectMode::Subtract}) {
+    if (ImGui::RadioButton(toString(m), s.tools.mode == toString(m))) s.tools.mode = toString(m);
+    ImGui::SameLine();
+  }
+  ImGui::TextDisabled("(Shift adds, Ctrl subtracts)");
+  ImGui::Checkbox("Visible points only (else through the cloud)", &s.tools.visibleOnly);
+  ImGui::SliderFloat("Brush radius", &s.tools.brushRadius, 1, 400, "%.0f px", ImGuiSliderFlags_Logarithmic);
+}
+
+void selectionSection(PanelContext& ctx, LabelingTools& lt) {
+  AppState& s = ctx.state;
+  ImGui::Text("Selected: %zu points", lt.selection().count());
+  if (ImGui::Button("Invert")) lt.invertSelection(s);
+  ImGui::SameLine();
+  if (ImGui::Button("Clear")) lt.clearSelection(s);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(90);
+  ImGui::DragFloat("##grow", &s.tools.growRadius, 0.005f, 0.005f, 2.0f, "%.3f m");
+  ImGui::SameLine();
+  if (ImGui::Button("Grow")) lt.growSelection(s.tools.growRadius, s);
+  if (ImGui::TreeNode("3-D box")) {
+    static float lo[3] = {0, 0, 0}, hi[3] = {1, 1, 1};
+    if (lt.lastBox()) {
+      for (int k = 0; k < 3; ++k) lo[k] = lt.lastBox()->min()[k], hi[k] = lt.lastBox()->max()[k];
+    }
+    ImGui::DragFloat3("min", lo, 0.01f);
+    ImGui::DragFloat3("max", hi, 0.01f);
+    if (ImGui::Button("Select in box")) {
+      select::SelectMode mode = select::SelectMode::Replace;
+      parseSelectMode(s.tools.mode, mode);
+      lt.selectInBox(Eigen::AlignedBox3f(Eigen::Vector3f(lo[0], lo[1], lo[2]), Eigen::Vector3f(hi[0], hi[1], hi[2])), mode, s);
+    }
+    ImGui::TextDisabled("or drag its footprint with the box tool");
+    ImGui::TreePop();
+  }
+}
+
+void assignSection(PanelContext& ctx, LabelingTools& lt) {
+  const bool none = lt.selection().empty();
+  ImGui::BeginDisabled(none);
+  for (const auto& r : ctx.session->robots) {
+    ImGui::PushID(r.id);
+    ImGui::ColorButton("##c", toImColour(r.displayColour), ImGuiColorEditFlags_NoTooltip, ImVec2(14, 14));
+    ImGui::SameLine();
+    char b[96];
+    std::snprintf(b, sizeof b, "Ghost of %s (robot %d)", r.name.c_str(), r.id);
+    if (ImGui::Button(b)) lt.assign(label::ghostOf(r.id));
+    if (r.id < 9 && ImGui::IsItemHovered()) ImGui::SetTooltip("Ctrl+%d", r.id + 1);
+    ImGui::PopID();
+  }
+  if (ImGui::Button("Static")) lt.assign(label::kStatic);
+  ImGui::SameLine();
+  if (ImGui::Button("Unknown")) lt.assign(label::kUnknown);
+  ImGui::EndDisabled();
+  const auto& h = lt.labeling().history();
+  ImGui::BeginDisabled(!h.canUndo());
+  if (ImGui::Button("Undo")) lt.undo();
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!h.canRedo());
+  if (ImGui::Button("Redo")) lt.redo();
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::TextDisabled("%zu undo, %zu redo, %.1f KiB of %.0f MiB", h.undoCount(), h.redoCount(),
+                      double(h.memoryBytes()) / 1024.0, double(h.budget()) / 1048576.0);
+  if (h.canUndo()) ImGui::TextDisabled("undo: %s", h.undoDescription().c_str());
+}
+
+void viewSection(PanelContext& ctx, LabelingTools& lt) {
+  labels::ViewFilter f = lt.viewFilter();
+  bool changed = ImGui::Checkbox("Hide labeled points", &f.hideLabeled);
+  std::string cls = "any class";
+  if (f.onlyClass.kind == labels::LabelClass::Kind::Unknown) cls = "unknown";
+  if (f.onlyClass.kind == labels::LabelClass::Kind::Static) cls = "static";
+  if (f.onlyClass.kind == labels::LabelClass::Kind::Ghost) cls = "ghosts";
+  if (f.onlyClass.kind == labels::LabelClass::Kind::GhostOfRobot) cls = labels::labelName(label::ghostOf(f.onlyClass.robot));
+  if (ImGui::BeginCombo("Show only", cls.c_str())) {
+    using K = labels::LabelClass::Kind;
+    auto item = [&](const char* name, labels::LabelClass c) {
+      if (ImGui::Selectable(name, cls == name)) {
+        f.onlyClass = c;
+        changed = true;
+      }
+    };
+    item("any class", {K::Any, -1});
+    item("unknown", {K::Unknown, -1});
+    item("static", {K::Static, -1});
+    item("ghosts", {K::Ghost, -1});
+    for (const auto& r : ctx.session->robots) item(labels::labelName(label::ghostOf(r.id)).c_str(), labels::LabelClass::ghostOf(r.id));
+    ImGui::EndCombo();
+  }
+  const std::string robot = f.robot ? ctx.session->robots[std::size_t(*f.robot)].name : "all robots";
+  if (ImGui::BeginCombo("Isolate robot", robot.c_str())) {
+    if (ImGui::Selectable("all robots", !f.robot)) f.robot.reset(), changed = true;
+    for (const auto& r : ctx.session->robots)
+      if (ImGui::Selectable(r.name.c_str(), f.robot && *f.robot == r.id)) f.robot = r.id, changed = true;
+    ImGui::EndCombo();
+  }
+  bool oneFrame = f.frame.has_value();
+  if (ImGui::Checkbox("Isolate frame", &oneFrame)) {
+    f.frame = oneFrame ? std::optional<std::size_t>(0) : std::nullopt;
+    changed = true;
+  }
+  if (f.frame && !ctx.session->frames().empty()) {
+    int fr = int(*f.frame);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(120);
+    if (ImGui::InputInt("##frame", &fr)) {
+      f.frame = std::size_t(std::clamp(fr, 0, int(ctx.session->frames().size()) - 1));
+      changed = true;
+    }
+    const auto& meta = ctx.session->frames()[*f.frame].meta;
+    ImGui::SameLine();
+    ImGui::TextDisabled("robot %d, t %.2f s", meta.robot, meta.stamp);
+  }
+  if (changed) lt.setViewFilter(f);
+}
+
+void proposalSection(PanelContext& ctx, LabelingTools& lt) {
+  ImGui::BeginDisabled(!ctx.lastFilterMask);
+  if (ImGui::Button("Pre-label from the last filter")) {
+    lt.propose(*ctx.lastFilterMask);
+    ctx.state.colourMode = "labels";
+    ctx.commands.stateChanged();
+  }
+  ImGui::EndDisabled();
+  if (!ctx.lastFilterMask) ImGui::TextDisabled("(run a filter first)");
+  if (!lt.labeling().hasProposals()) return;
+  ImGui::Text("Proposed (not confirmed): %zu ghosts, %zu static", lt.proposedGhosts(), lt.proposedStatic());
+  ImGui::TextDisabled("shown lighter than confirmed labels in the \"labels\" colours");
+  if (ImGui::Button("Confirm all")) lt.confirmProposals(false);
+  ImGui::SameLine();
+  ImGui::BeginDisabled(lt.selection().empty());
+  if (ImGui::Button("Confirm at selection")) lt.confirmProposals(true);
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (ImGui::Button("Drop proposals")) lt.clearProposals();
+}
+
+void countsSection(PanelContext& ctx) {
+  if (!ctx.handCounts) {
+    ImGui::TextDisabled("No hand labels yet.");
+    return;
+  }
+  const LabelCounts& c = *ctx.handCounts;
+  ImGui::Text("unknown %zu | static %zu | ghosts %zu", c.unknown, c.staticPts, c.ghosts);
+  for (std::size_t r = 0; r < c.ghostsOfRobot.size(); ++r)
+    ImGui::Text("  ghost of robot %zu: %zu", r, c.ghostsOfRobot[r]);
+}
+
+void filesSection(LabelingTools& lt) {
+  ImGui::TextWrapped("Saved in %s%s", lt.paths().saved.string().c_str(), lt.modified() ? " (unsaved changes)" : "");
+  if (ImGui::Button("Save labels (Ctrl+S)")) lt.save();
+  static char path[512] = "";
+  if (path[0] == 0) std::snprintf(path, sizeof path, "%s.labels.label", lt.paths().home.string().c_str());
+  ImGui::SetNextItemWidth(-1);
+  ImGui::InputText("##path", path, sizeof path);
+  if (ImGui::Button("Import")) lt.importLabels(path);
+  ImGui::SameLine();
+  if (ImGui::Button("Export")) lt.exportLabels(path);
+  ImGui::SameLine();
+  ImGui::TextDisabled(".label (SemanticKITTI) or .pcd (label field)");
+}
+}  // namespace
+
+void drawLabelsTab(PanelContext& ctx) {
+  if (!ctx.session || !ctx.labeling) {
+    ImGui::TextWrapped("Open a session to label it.");
+    return;
+  }
+  LabelingTools& lt = *ctx.labeling;
+  if (ImGui::CollapsingHeader("Tool", ImGuiTreeNodeFlags_DefaultOpen)) toolRow(ctx.state);
+  if (ImGui::CollapsingHeader("Selection", ImGuiTreeNodeFlags_DefaultOpen)) selectionSection(ctx, lt);
+  if (ImGui::CollapsingHeader("Assign", ImGuiTreeNodeFlags_DefaultOpen)) assignSection(ctx, lt);
+  if (ImGui::CollapsingHeader("Labeling view")) viewSection(ctx, lt);
+  if (ImGui::CollapsingHeader("Pre-labeling")) proposalSection(ctx, lt);
+  if (ImGui::CollapsingHeader("Counts", ImGuiTreeNodeFlags_DefaultOpen)) countsSection(ctx);
+  if (ImGui::CollapsingHeader("Files", ImGuiTreeNodeFlags_DefaultOpen)) filesSection(lt);
+}
+
+}  // namespace ghostlab::ui

@@ -1,0 +1,74 @@
+#include "ui/tools/LabelingShortcuts.h"
+
+#include "ui/app/InputEvent.h"
+#include "ui/tools/LabelingTools.h"
+
+namespace ghostlab::ui {
+
+const std::vector<LabelShortcut>& labelShortcuts() {
+  using namespace input;
+  static const std::vector<LabelShortcut> table = [] {
+    std::vector<LabelShortcut> t{
+        {LabelAction::Undo, letter('z'), kCtrl, -1, "Ctrl+Z", "Undo the last label edit"},
+        {LabelAction::Redo, letter('y'), kCtrl, -1, "Ctrl+Y", "Redo"},
+        {LabelAction::Redo, letter('z'), kCtrl | kShift, -1, "Ctrl+Shift+Z", "Redo"},
+        {LabelAction::Save, letter('s'), kCtrl, -1, "Ctrl+S", "Save the hand labels"},
+        {LabelAction::ToolOrbit, kEscape, 0, -1, "Esc", "Orbit tool (cancels a selection gesture)"},
+        {LabelAction::ToolRectangle, letter('s'), 0, -1, "S", "Rectangle selection"},
+        {LabelAction::ToolLasso, letter('l'), 0, -1, "L", "Lasso selection"},
+        {LabelAction::ToolBrush, letter('b'), 0, -1, "B", "Brush selection (wheel: radius)"},
+        {LabelAction::ToolBox, letter('x'), 0, -1, "X", "3-D box selection (drag its footprint)"},
+        {LabelAction::InvertSelection, letter('i'), 0, -1, "I", "Invert the selection"},
+        {LabelAction::ClearSelection, kDelete, 0, -1, "Delete", "Clear the selection"},
+        {LabelAction::GrowSelection, letter('g'), 0, -1, "G", "Grow the selection to connected points"},
+        {LabelAction::AssignStatic, k0, kCtrl, -1, "Ctrl+0", "Label the selection static"},
+        {LabelAction::AssignUnknown, kBackspace, kCtrl, -1, "Ctrl+Backspace", "Label the selection unknown"},
+        {LabelAction::ToggleHideLabeled, letter('h'), 0, -1, "H", "Hide / show labeled points"},
+        {LabelAction::LabelsTab, kF6, 0, -1, "F6", "The Labels tab"},
+    };
+    for (int r = 0; r < 9; ++r)
+      t.push_back({LabelAction::AssignGhost, k1 + r, kCtrl, r, "Ctrl+" + std::to_string(r + 1),
+                   "Label the selection ghost of robot " + std::to_string(r)});
+    return t;
+  }();
+  return table;
+}
+
+bool runLabelShortcut(int key, int mods, LabelingTools& tools, AppState& state) {
+  const int relevant = mods & (input::kCtrl | input::kShift | input::kAlt);
+  for (const auto& s : labelShortcuts()) {
+    if (s.key != key || s.mods != relevant) continue;
+    switch (s.action) {
+      case LabelAction::Undo: tools.undo(); break;
+      case LabelAction::Redo: tools.redo(); break;
+      case LabelAction::Save: tools.save(); break;
+      case LabelAction::ToolOrbit: state.tools.tool = "orbit"; break;
+      case LabelAction::ToolRectangle: state.tools.tool = "rectangle"; break;
+      case LabelAction::ToolLasso: state.tools.tool = "lasso"; break;
+      case LabelAction::ToolBrush: state.tools.tool = "brush"; break;
+      case LabelAction::ToolBox: state.tools.tool = "box"; break;
+      case LabelAction::InvertSelection: tools.invertSelection(state); break;
+      case LabelAction::ClearSelection: tools.clearSelection(state); break;
+      case LabelAction::GrowSelection: tools.growSelection(state.tools.growRadius, state); break;
+      case LabelAction::AssignStatic: tools.assign(label::kStatic); break;
+      case LabelAction::AssignUnknown: tools.assign(label::kUnknown); break;
+      case LabelAction::AssignGhost:
+        if (std::size_t(s.robot) < tools.robotCount()) tools.assign(label::ghostOf(s.robot));
+        break;
+      case LabelAction::ToggleHideLabeled: {
+        labels::ViewFilter f = tools.viewFilter();
+        f.hideLabeled = !f.hideLabeled;
+        tools.setViewFilter(f);
+        break;
+      }
+      case LabelAction::LabelsTab:
+        state.panels.right = true;
+        state.rightTab = RightTab::Labels;
+        break;
+    }
+    return true;
+  }
+  return false;
+}
+
+}  // namespace ghostlab::ui

@@ -1,0 +1,180 @@
+#pragma once
+// Hand-labeling in the window, over the one open session: the selection and the tools
+// that make it (rectangle, lasso and brush through core/select's SelectionTool, a 3-D box),
+// the hand labels with their undo history and proposals (core/labels' HandLabeling), what
+// the labeling view shows (hide labeled, one class, one robot or frame), saving, import,
+// export, the autosave and the offer to recover it. The viewer feeds it the pointer over
+// the 3-D view and the selection camera; the Labels panel calls its edits; no GL here.
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "core/labels/HandLabeling.h"
+#include "core/labels/LabelConfusion.h"
+#include "core/labels/ViewFilter.h"
+#include "core/model/Session.h"
+#include "core/select/Camera.h"
+#include "core/select/Selection.h"
+#include "core/select/SelectionTool.h"
+#include "io/LabelAutosave.h"
+#include "ui/app/AppState.h"
+#include "ui/app/LogBook.h"
+#include "ui/colour/ColourModes.h"
+#include "ui/tools/LabelFiles.h"
+#include "ui/tools/ViewTool.h"
+
+namespace ghostlab::ui {
+
+/// The pointer over the 3-D view in one frame (window pixels).
+struct ViewPointer {
+  float x = 0, y = 0;
+  bool leftDown = false;
+  bool overView = false;  // inside the view and not over a panel
+  bool shift = false, ctrl = false;
+  float wheel = 0;        // notches this frame
+  bool escape = false;    // Escape pressed (cancels a gesture)
+};
+
+/// What changed since the viewer last asked (it recolours / recomputes what is drawn).
+struct LabelingChanges {
+  bool colours = false;  // selection, labels or proposals changed
+  bool shown = false;    // the labeling view's shown points changed
+  bool labels = false;   // the hand labels changed (counts)
+};
+
+/// The question the window puts to the user about labels, if any.
+enum class LabelPrompt { None, Recover, UnsavedBeforeLeaving };
+
+class LabelingTools {
+ public:
+  struct Options {
+    std::filesystem::path scratchDir = ".";      // labels of simulated teams
+    std::chrono::milliseconds autosaveInterval{60000};
+  };
+  /// `session` outlives this. Reads saved labels beside a non-directory source, takes the
+  /// selection from `state` (points and box) and looks for a recovery file to offer.
+  LabelingTools(Session& session, std::string source, Options options, const AppState& state, LogBook& log);
+  ~LabelingTools();
+
+  // --- tools ------------------------------------------------------------------------
+  /// Feeds the frame's pointer to the active tool. True when the tool used it (the camera
+  /// must not move with it): a gesture, or the wheel sizing the brush.
+  bool pointer(const ViewPointer& p, const select::Camera& camera, AppState& state);
+  /// The outline to draw (rectangle corners, lasso vertices, the brush centre), with the
+  /// tool it belongs to; empty when none.
+  const select::ScreenPolygon& outline() const { return outline_; }
+  ViewTool outlineTool() const { return outlineTool_; }
+  float brushRadius() const { return brushRadius_; }
+  /// The box being dragged by the box tool (world), if any.
+  const std::optional<Eigen::AlignedBox3f>& boxDraft() const { return boxDraft_; }
+  /// The box last selected with (drawn until the selection is cleared).
+  const std::optional<Eigen::AlignedBox3f>& lastBox() const { return lastBox_; }
+
+  // --- the selection ----------------------------------------------------------------
+  const select::Selection& selection() const { return selection_; }
+  void selectInBox(const Eigen::AlignedBox3f& box, select::SelectMode mode, AppState& state);
+  void invertSelection(AppState& state);
+  void clearSelection(AppState& state);
+  /// Grows the selection to connected shown points within `radius` m; returns the count added.
+  std::size_t growSelection(float radius, AppState& state);
+
+  // --- labels -----------------------------------------------------------------------
+  bool assign(LabelCode code);
+  bool undo();
+  bool redo();
+  /// Proposals from a filter's keep mask; confirm them at the selection (or everywhere).
+  void propose(const Mask& keep);
+  bool confirmProposals(bool selectionOnly);
+  void clearProposals();
+  const labels::HandLabeling& labeling() const { return *labeling_; }
+  bool modified() const { return labeling_->modified(); }
+  std::size_t robotCount() const { return session_.robots.size(); }
+
+  // --- the labeling view ------------------------------------------------------------
+  const labels::ViewFilter& viewFilter() const { return filter_; }
+  /// Replaces the view filter (an invalid robot or frame is refused with a log message).
+  void setViewFilter(const labels::ViewFilter& f);
+  /// Removes from `drawn` (fused indices) the points the view filter hides, and remembers
+  /// the result as the points the tools may select.
+  void restrictDrawn(std::vector<std::uint32_t>& drawn);
+  /// Paints the selection highlight, and proposed labels apart from confirmed ones when
+  /// `handLabelColours` (the "labels" colour mode), into the scene's colours.
+  void paint(std::vector<std::uint8_t>& rgb, bool handLabelColours) const;
+  /// Points proposed (no hand label yet) by class: static, ghost.
+  std::size_t proposedStatic() const { return proposedStatic_; }
+  std::size_t proposedGhosts() const { return proposedGhosts_; }
+
+  // --- files ------------------------------------------------------------------------
+  const LabelPaths& paths() const { return paths_; }
+  /// Saves the hand labels (atomically); false with a logged error when it failed.
+  bool save();
+  bool importLabels(const std::filesystem::path& file);
+  bool exportLabels(const std::filesystem::path& file);
+  /// Autosaves when due (from the UI loop; the write runs in the background).
+  void tick(io::LabelAutosave::Clock::time_point now);
+  /// Waits for an autosave in flight.
+  void waitForAutosave();
+  io::LabelAutosave& autosave() { return *autosave_; }
+
+  // --- prompts ----------------------------------------------------------------------
+  LabelPrompt prompt() const;
+  const std::optional<io::RecoveryOffer>& recoveryOffer() const { return offer_; }
+  /// Takes the offered labels (one undoable edit); decline removes the recovery file.
+  bool acceptRecovery();
+  void declineRecovery();
+  /// Leaving (quit, open another source) is fine: nothing unsaved, or the user said so.
+  bool mayLeave() const { return !modified() || leaveApproved_; }
+  /// Asks before leaving; `resume` is what to do once answered ("quit" or a source to open).
+  void askBeforeLeaving(std::string resume) { leaving_ = std::move(resume); }
+  const std::optional<std::string>& leaving() const { return leaving_; }
+  /// The answer: leave without saving (true) or stay (false). Returns what to resume.
+  std::optional<std::string> answerLeaving(bool leave);
+
+  LabelingChanges takeChanges();
+  /// Adds the selection and the proposals to a legend (shown over the view).
+  void extendLegend(Legend& legend, bool handLabelColours) const;
+  /// Hand labels against the simulator's truth, when the session has both (recomputed
+  /// after each label edit).
+  const std::optional<labels::LabelConfusion>& confusion() const { return confusion_; }
+
+ private:
+  void selectionChanged(AppState& state);
+  void labelsChanged();
+  void recountProposals();
+  void updateConfusion();
+  select::PointSet pointSet() const;
+  select::SelectionTool& toolFor(select::ToolKind kind);
+
+  Session& session_;
+  std::string source_;
+  Options options_;
+  LogBook& log_;
+  LabelPaths paths_;
+  std::unique_ptr<labels::HandLabeling> labeling_;
+  std::unique_ptr<io::LabelAutosave> autosave_;
+  select::Selection selection_;
+  labels::ViewFilter filter_;
+  Mask shown_;            // 1 = drawn and shown by the filter (empty = every point)
+  std::vector<select::SelectionTool> tools_;  // rectangle, lasso, brush
+  ViewTool active_ = ViewTool::Orbit;
+  bool gesture_ = false;  // a press over the view started a gesture
+  Eigen::Vector2f boxStart_ = Eigen::Vector2f::Zero();
+  std::optional<Eigen::AlignedBox3f> boxDraft_, lastBox_;
+  select::ScreenPolygon outline_;
+  ViewTool outlineTool_ = ViewTool::Orbit;
+  float brushRadius_ = 20;
+  std::size_t proposedStatic_ = 0, proposedGhosts_ = 0;
+  std::optional<io::RecoveryOffer> offer_;
+  std::optional<std::string> leaving_;
+  bool leaveApproved_ = false;
+  LabelingChanges changes_;
+  std::optional<labels::LabelConfusion> confusion_;
+};
+
+}  // namespace ghostlab::ui
