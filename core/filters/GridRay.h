@@ -117,56 +117,63 @@ int walkOccupiedOnRay(const DenseGrid& g, const EmptySpace& empty, const Eigen::
     tDelta[a] = std::abs(inv[a]);
     tMax[a] = std::max(0.0f, (float(step[a] > 0 ? c[a] + 1 : c[a]) - o[a]) * inv[a]);
   }
+  // Scalars per axis (no arrays indexed by a variable in the loop: they would live in memory).
+  struct Axis {
+    int c, ec, step, left;
+    float o, d, inv, tMax, tDelta;
+    std::int64_t off;
+  };
   const std::int64_t stride[3] = {1, std::int64_t(g.nx), std::int64_t(g.nx) * std::int64_t(g.ny)};
-  const std::int64_t off[3] = {step[0] * stride[0], step[1] * stride[1], step[2] * stride[2]};
-  std::int64_t idx = c[0] * stride[0] + c[1] * stride[1] + c[2] * stride[2];
-  int remaining = left[0] + left[1] + left[2];
+  Axis X{c[0], ec[0], step[0], left[0], o[0], d[0], inv[0], tMax[0], tDelta[0], step[0] * stride[0]};
+  Axis Y{c[1], ec[1], step[1], left[1], o[1], d[1], inv[1], tMax[1], tDelta[1], step[1] * stride[1]};
+  Axis Z{c[2], ec[2], step[2], left[2], o[2], d[2], inv[2], tMax[2], tDelta[2], step[2] * stride[2]};
+  std::int64_t idx = X.c * stride[0] + Y.c * stride[1] + Z.c * stride[2];
   const std::uint8_t* dist = empty.distance.data();
   float t = 0.0f;
   int steps = 0;
-  while (remaining > 0 && t <= tStop) {
+  auto exitTime = [](const Axis& A, int D) {
+    return A.left == 0 ? kInf : (float(A.step > 0 ? A.c + D : A.c - D + 1) - A.o) * A.inv;
+  };
+  auto relocate = [](Axis& A, bool exitAxis, int D, float tExit) {
+    if (A.left == 0) return;
+    int ca = exitAxis ? A.c + A.step * D : int(std::floor(A.o + tExit * A.d));
+    ca = A.step > 0 ? std::clamp(ca, A.c, A.ec) : std::clamp(ca, A.ec, A.c);
+    A.c = ca;
+    A.left = std::abs(A.ec - ca);
+    A.tMax = A.left == 0 ? kInf : std::max(tExit, (float(A.step > 0 ? ca + 1 : ca) - A.o) * A.inv);
+  };
+  auto advance = [](Axis& A, std::int64_t& idx) {
+    idx += A.off;
+    A.c += A.step;
+    A.tMax = --A.left == 0 ? kInf : A.tMax + A.tDelta;
+  };
+  while ((X.left | Y.left | Z.left) != 0 && t <= tStop) {
     ++steps;
     const int D = dist[idx];
     if (D >= 3) {
       // Leave the empty cube [c - (D - 1), c + (D - 1)]: the first face the ray reaches.
-      float tExit = kInf;
-      int axis = 0;
-      for (int a = 0; a < 3; ++a) {
-        if (left[a] == 0) continue;
-        const float face = float(step[a] > 0 ? c[a] + D : c[a] - D + 1);
-        const float ta = (face - o[a]) * inv[a];
-        if (ta < tExit) {
-          tExit = ta;
-          axis = a;
-        }
-      }
+      const float ex = exitTime(X, D), ey = exitTime(Y, D), ez = exitTime(Z, D);
+      const float tExit = std::min(ex, std::min(ey, ez));
       if (!(tExit <= tStop)) break;
-      for (int a = 0; a < 3; ++a) {
-        if (left[a] == 0) continue;
-        int ca;
-        if (a == axis) {
-          ca = c[a] + step[a] * D;
-        } else {
-          ca = int(std::floor(o[a] + tExit * d[a]));
-          ca = step[a] > 0 ? std::clamp(ca, c[a], ec[a]) : std::clamp(ca, ec[a], c[a]);
-        }
-        ca = step[a] > 0 ? std::min(ca, ec[a]) : std::max(ca, ec[a]);
-        c[a] = ca;
-        left[a] = std::abs(ec[a] - ca);
-        tMax[a] = left[a] == 0 ? kInf : std::max(tExit, (float(step[a] > 0 ? ca + 1 : ca) - o[a]) * inv[a]);
-      }
-      remaining = left[0] + left[1] + left[2];
-      idx = c[0] * stride[0] + c[1] * stride[1] + c[2] * stride[2];
+      const int axis = ex == tExit ? 0 : (ey == tExit ? 1 : 2);
+      relocate(X, axis == 0, D, tExit);
+      relocate(Y, axis == 1, D, tExit);
+      relocate(Z, axis == 2, D, tExit);
+      idx = X.c * stride[0] + Y.c * stride[1] + Z.c * stride[2];
       t = tExit;
       continue;
     }
     if (D == 0) visit(std::size_t(idx));
-    const int a = tMax[0] <= tMax[1] ? (tMax[0] <= tMax[2] ? 0 : 2) : (tMax[1] <= tMax[2] ? 1 : 2);
-    t = tMax[a];
-    idx += off[a];
-    c[a] += step[a];
-    tMax[a] = --left[a] == 0 ? kInf : tMax[a] + tDelta[a];
-    --remaining;
+    if (X.tMax <= Y.tMax && X.tMax <= Z.tMax) {
+      t = X.tMax;
+      advance(X, idx);
+    } else if (Y.tMax <= Z.tMax) {
+      t = Y.tMax;
+      advance(Y, idx);
+    } else {
+      t = Z.tMax;
+      advance(Z, idx);
+    }
   }
   return steps;
 }
