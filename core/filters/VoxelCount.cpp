@@ -17,6 +17,9 @@ constexpr std::size_t kBlock = 256;
 constexpr std::size_t kChunk = std::size_t(1) << 15;  // points per task
 }  // namespace
 
+// Built for AVX2 as well as the baseline (the loader picks the clone the CPU runs): the
+// float-to-int conversions and integer clamps vectorise 8 wide.
+__attribute__((target_clones("avx2", "default")))
 void voxelKeys(const DenseGrid& g, const float* xyz, std::size_t n, std::uint32_t* out) {
   const float ox = g.origin.x(), oy = g.origin.y(), oz = g.origin.z(), inv = g.inv;
   const int mx = g.nx - 1, my = g.ny - 1, mz = g.nz - 1;
