@@ -1,0 +1,112 @@
+#pragma once
+// The viewer's side of the analyst's editors (issue 7): it keeps the VFA editor, the three
+// tabs' states, the run history and the debounced re-run, and
+//   - after the panels: schedules a re-run when a tab changed something, starts the VFA
+//     job when the pause has passed (RerunScheduler), runs the Runs tab's sweeps and
+//     re-runs, and hands finished results to the viewer (keep mask + metrics row);
+//   - in the 3-D view: the spotlight boxes to draw (translucent, the selected one with
+//     handles, or the traced construction step), the colours laid over the cloud (a
+//     block's removed points, a step's slice and distant points), and box drags: a press
+//     on a handle grabs it (core BoxDrag), each move re-applies the ray, release ends it.
+// Deterministic viewers (replays, tests) debounce on the frame time they are given
+// (FrameClock) so the same events re-run at the same frame; windows use the steady clock.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/analysis/RerunScheduler.h"
+#include "core/analysis/RunHistory.h"
+#include "core/analysis/VfaEditor.h"
+#include "core/metrics/FloorPlane.h"
+#include "core/model/Session.h"
+#include "ui/app/ImGuiLayer.h"
+#include "ui/app/LogBook.h"
+#include "ui/colour/ColourModes.h"
+#include "ui/jobs/JobRunner.h"
+#include "ui/panels/EditorTabs.h"
+#include "ui/panels/PanelContext.h"
+#include "ui/scene/Scene.h"
+
+namespace ghostlab::ui {
+
+/// A clock that moves only when told (by the frames' time steps).
+class FrameClock : public Clock {
+ public:
+  double now() const override { return t_; }
+  void advance(double seconds) { t_ += seconds; }
+
+ private:
+  double t_ = 0;
+};
+
+/// What the binding needs of the viewer for one frame.
+struct EditorHost {
+  JobRunner& jobs;
+  std::shared_ptr<Session> session;  // null: nothing open
+  LogBook& log;
+  bool deterministic = false;        // leave wall-clock times out of messages
+  /// Shows a finished run: its keep mask and (with labels) its metrics row. UI thread.
+  std::function<void(Mask keep, std::optional<MetricsRow> row)> show;
+};
+
+class EditorBinding {
+ public:
+  explicit EditorBinding(bool deterministic, double pauseSeconds = 0.4);
+
+  VfaEditor editor;
+  SpotlightPanelState spotlights;
+  ColourBlockPanelState colourBlocks;
+  RunHistoryPanelState runs;
+  RunHistory history;
+
+  /// The tabs' view of this binding for PanelContext (events cleared).
+  EditorTabs* tabs();
+  /// A new session is shown: the traced steps, highlights and cached planes refer to the old one.
+  void sessionChanged();
+  /// After the panels were drawn: acts on the tabs' events, starts due re-runs.
+  void afterPanels(double dt, EditorHost& host);
+  /// Schedules a re-run (the editor was changed outside the tabs).
+  void changed();
+
+  /// The pointer in the 3-D view; true while a box drag owns it (the camera must not move).
+  /// `inView`: the pointer is over the view and not over a panel; `editable`: the
+  /// Spotlights tab is open.
+  bool pointer(const PointerState& p, bool inView, bool editable, const Eigen::Matrix4d& worldToClip, int width,
+               int height);
+  bool dragging() const { return drag_.has_value(); }
+
+  /// Boxes for the scene: `spotlightsTab` / `colourTab` say which tab is open.
+  std::vector<SceneBox> sceneBoxes(bool spotlightsTab) const;
+  /// A number that changes whenever the overlay colours or boxes would.
+  std::uint64_t viewKey(bool spotlightsTab, bool colourTab) const;
+  /// Lays the highlight colours over `c` (one RGB per fused point).
+  void overlay(Colouring& c, bool spotlightsTab, bool colourTab) const;
+
+  /// The spotlights the last VFA run used (automatic or edited).
+  const std::vector<Eigen::AlignedBox3f>& spotlightsInUse() const { return inUse_; }
+  const std::optional<Mask>& lastMask() const { return lastMask_; }
+  const RerunScheduler& scheduler() const { return rerun_; }
+
+ private:
+  void startRerun(const RerunTicket& ticket, EditorHost& host);
+  void startSweep(EditorHost& host);
+  void startHistoryRerun(std::uint64_t id, EditorHost& host);
+
+  FrameClock frameClock_;
+  SteadyClock steadyClock_;
+  bool deterministic_;
+  RerunScheduler rerun_;
+  std::optional<EditorTabs> tabs_;
+  std::vector<Eigen::AlignedBox3f> inUse_;
+  std::optional<Mask> lastMask_;
+  std::optional<BoxDrag> drag_;  // the handle being dragged
+  std::size_t dragBox_ = 0;      // of this box
+  bool wasDown_ = false;
+  std::shared_ptr<std::optional<FloorPlaneStats>> plane_ = std::make_shared<std::optional<FloorPlaneStats>>();
+  std::uint64_t sessionEpoch_ = 0;
+};
+
+}  // namespace ghostlab::ui

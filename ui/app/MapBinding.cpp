@@ -1,0 +1,119 @@
+#include "ui/app/MapBinding.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/mapping/BeaconDetector.h"
+#include "core/mapping/CooperativeLocalizer.h"
+
+namespace ghostlab::ui {
+
+ScoreSurface scoreSurfaceOf(const Session& s, std::size_t frame, const HeightBand& band, double r, double halfMetres,
+                            double halfAngle) {
+  const Frame& f = s.frames().at(frame);
+  std::vector<Eigen::Vector2i> cells;
+  {
+    // The map: the other frames' fused points in the band.
+    std::vector<float> others;
+    const auto& xyz = s.cloud().xyz;
+    others.reserve(xyz.size());
+    others.insert(others.end(), xyz.begin(), xyz.begin() + std::ptrdiff_t(3 * f.offset));
+    others.insert(others.end(), xyz.begin() + std::ptrdiff_t(3 * (f.offset + f.count)), xyz.end());
+    cells = crossSectionCells(others.data(), others.size() / 3, Eigen::Isometry3d::Identity(), band, r);
+  }
+  const CrossSectionGrid map = CrossSectionGrid::fromCells(cells, r);
+  // The scan: its returns in the body frame (the robot's mount), those in the band.
+  const Eigen::Isometry3d& mount = s.robotOfFrame(frame).mount;
+  std::vector<Eigen::Vector2d> scan;
+  for (std::size_t i = 0; i < f.count; ++i) {
+    const Eigen::Vector3d q = mount * Eigen::Vector3d(f.localXyz[3 * i], f.localXyz[3 * i + 1], f.localXyz[3 * i + 2]);
+    if (band.contains(q.z())) scan.emplace_back(q.x(), q.y());
+  }
+  ScoreSurface out;
+  out.frame = frame;
+  out.resolution = r;
+  out.window = SearchWindow::around(f.meta.estimate, halfMetres, halfAngle, r, M_PI / 180.0);
+  out.result = searchDistribution(map, scan, out.window);
+  for (int v : out.result.surface) out.maxScore = std::max(out.maxScore, v);
+  return out;
+}
+
+void MapBinding::sessionChanged() {
+  tab.surface.reset();
+  tab.sightings.clear();
+  tab.sightingObservers.clear();
+  tab.report.reset();
+  tab.layers.reset();
+  tab.message.clear();
+  ++sessionEpoch_;
+}
+
+void MapBinding::afterPanels(MapHost& host) {
+  const bool ask = tab.surfaceRequested || tab.sightingsRequested || tab.localizeRequested;
+  if (!ask) return;
+  auto session = host.session;
+  if (!session || session->frames().empty()) {
+    host.log.warning("map: open a session first");
+    tab.surfaceRequested = tab.sightingsRequested = tab.localizeRequested = false;
+    return;
+  }
+  const std::uint64_t epoch = sessionEpoch_;
+  if (tab.surfaceRequested) {
+    const std::size_t frame = std::size_t(std::clamp(tab.scanFrame, 0, int(session->frames().size()) - 1));
+    const HeightBand band = tab.band();
+    const double r = tab.resolution, hm = tab.searchHalfMetres, ha = tab.searchHalfAngleDeg * M_PI / 180.0;
+    host.jobs.start("score surface of scan " + std::to_string(frame),
+                    [this, session, frame, band, r, hm, ha, epoch](Progress&) -> JobRunner::Apply {
+                      auto sf = scoreSurfaceOf(*session, frame, band, r, hm, ha);
+                      return [this, sf = std::move(sf), epoch]() mutable {
+                        if (epoch == sessionEpoch_) tab.surface = std::move(sf);
+                      };
+                    });
+  }
+  if (tab.sightingsRequested) {
+    host.jobs.start("beacon sightings", [this, session, epoch](Progress& p) -> JobRunner::Apply {
+      std::vector<Sighting> all;
+      std::vector<Pose2> observers;
+      const std::size_t n = session->frames().size();
+      for (std::size_t i = 0; i < n; ++i) {
+        for (Sighting& s : detectBeacons(*session, i)) {
+          all.push_back(s);
+          observers.push_back(session->frames()[i].meta.estimate);
+        }
+        p.step(double(i + 1) / double(n));
+      }
+      return [this, all = std::move(all), observers = std::move(observers), epoch]() mutable {
+        if (epoch != sessionEpoch_) return;
+        tab.sightings = std::move(all);
+        tab.sightingObservers = std::move(observers);
+        tab.message = std::to_string(tab.sightings.size()) + " beacon sightings";
+      };
+    });
+  }
+  if (tab.localizeRequested) {
+    LocalizationParams params;
+    params.mode = tab.mode == 0 ? LocalizationMode::Single : LocalizationMode::Cooperative;
+    params.band = tab.band();
+    params.resolution = tab.resolution;
+    host.jobs.start(std::string("localize (") + toString(params.mode) + ")",
+                    [this, session, params, epoch, &log = host.log, done = host.reregistered](Progress& p) -> JobRunner::Apply {
+                      auto report = localize(*session, params, &p);
+                      return [this, session, report = std::move(report), epoch, &log, done]() mutable {
+                        if (epoch != sessionEpoch_) return;
+                        applyLocalization(*session, report);  // on the UI thread: the scene shares the xyz
+                        char b[160];
+                        std::snprintf(b, sizeof b, "localization applied to %zu scans (%s)%s", report.scans.size(),
+                                      toString(report.mode), report.hasTruth ? "" : ", no truth to compare");
+                        tab.message = b;
+                        log.info(tab.message);
+                        tab.report = std::move(report);
+                        ++tab.epoch;  // the layers follow the moved cloud
+                        tab.surface.reset();
+                        if (done) done();
+                      };
+                    });
+  }
+  tab.surfaceRequested = tab.sightingsRequested = tab.localizeRequested = false;
+}
+
+}  // namespace ghostlab::ui

@@ -1,0 +1,63 @@
+#include "ui/panels/ConnectPanel.h"
+
+#include <imgui.h>
+
+#include <cstdio>
+
+namespace ghostlab::ui {
+
+std::string lastSeenText(double ago) {
+  if (ago < 0) return "never";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f s ago", ago);
+  return b;
+}
+
+void drawConnectPanel(PanelContext&, ConnectTab& tab) {
+  tab.connectRequested = tab.disconnectRequested = false;
+  ImGui::BeginDisabled(tab.connected);
+  ImGui::SetNextItemWidth(-90);
+  ImGui::InputText("master", tab.masterUri, sizeof tab.masterUri);
+  ImGui::EndDisabled();
+  if (!tab.connected) {
+    if (ImGui::Button("Connect")) tab.connectRequested = true;
+  } else if (ImGui::Button("Disconnect")) {
+    tab.disconnectRequested = true;
+  }
+  if (tab.connected) {
+    ImGui::SameLine();
+    if (tab.masterUp) ImGui::TextColored(ImVec4(0.4f, 1, 0.4f, 1), "master %s up", tab.masterShown.c_str());
+    else ImGui::TextColored(ImVec4(1, 0.5f, 0.3f, 1), "master %s DOWN (waiting)", tab.masterShown.c_str());
+  }
+  if (!tab.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", tab.error.c_str());
+  ImGui::Text("%zu frames, %zu points streamed; master lost %zu, back %zu", tab.frames, tab.points, tab.masterLost,
+              tab.masterReconnects);
+  const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit;
+  if (!ImGui::BeginTable("robots", 8, flags)) return;
+  for (const char* h : {"robot", "frames", "points", "msg/s", "latency", "last seen", "state", "faults"})
+    ImGui::TableSetupColumn(h);
+  ImGui::TableHeadersRow();
+  for (const ConnectRow& r : tab.robots) {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(r.name.c_str());
+    ImGui::TableNextColumn();
+    ImGui::Text("%zu", r.frames);
+    ImGui::TableNextColumn();
+    ImGui::Text("%zu", r.points);
+    ImGui::TableNextColumn();
+    ImGui::Text("%.1f", r.rateHz);
+    ImGui::TableNextColumn();
+    ImGui::Text("%.0f ms", r.latency * 1000.0);
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(lastSeenText(r.lastSeenAgo).c_str());
+    ImGui::TableNextColumn();
+    if (r.stale) ImGui::TextColored(ImVec4(1, 0.5f, 0.3f, 1), "stale");
+    else ImGui::TextUnformatted(r.joined ? "live" : "waiting");
+    ImGui::TableNextColumn();
+    ImGui::Text("%zu bad, %zu late, %zu reord, %zu reconn", r.malformed, r.late, r.reordered, r.reconnects);
+  }
+  ImGui::EndTable();
+}
+
+}  // namespace ghostlab::ui
