@@ -80,7 +80,7 @@ TEST(GuiAppState, ErrorsNameTheFileAndTheKey) {
   EXPECT_EQ(message(R"({"panels":{"dat":true}})"), "ui.json: panels: key \"dat\": unknown key");
   EXPECT_EQ(message(R"({"point_size":0})"), "ui.json: key \"point_size\": must be in [1, 20]");
   EXPECT_EQ(message(R"({"right_tab":"x"})"),
-            "ui.json: key \"right_tab\": unknown tab \"x\" (filters, metrics, spotlights, colour-blocks, map)");
+            "ui.json: key \"right_tab\": unknown tab \"x\" (filters, metrics, spotlights, colour-blocks, map, labels, runs, connect)");
   EXPECT_EQ(message(R"({"selection":{"box":[1,2,3]}})"),
             "ui.json: selection: key \"box\": needs 6 numbers: xmin ymin zmin xmax ymax zmax");
   EXPECT_NE(message("{"), "no error");

@@ -24,7 +24,7 @@ ViewerOptions testOptions() {
   return o;
 }
 
-// The Filters menu sits at x 100..148 of the menu bar; its first item (the registry's first
+// The Filters menu sits at x 144..192 of the menu bar (File, Edit, View, Filters); its first item (the registry's first
 // filter) is the line under the bar.
 InputRecording interaction() {
   InputRecording r;
@@ -40,10 +40,10 @@ InputRecording interaction() {
   at(2, InputEvent::key(input::k8, input::kRelease));
   at(3, InputEvent::key(input::kF7, input::kPress));  // hide the Data panel
   at(4, InputEvent::key(input::kF7, input::kRelease));
-  at(5, InputEvent::move(124, 9));  // open the Filters menu (press and release in one frame)
+  at(5, InputEvent::move(168, 9));  // open the Filters menu (press and release in one frame)
   at(6, InputEvent::button(input::kLeft, input::kPress));
   at(6, InputEvent::button(input::kLeft, input::kRelease));
-  at(8, InputEvent::move(140, 30));  // its first item runs that filter
+  at(8, InputEvent::move(184, 30));  // its first item runs that filter
   at(9, InputEvent::button(input::kLeft, input::kPress));
   at(9, InputEvent::button(input::kLeft, input::kRelease));
   at(10, InputEvent::move(500, 450));  // drag in the view: orbit

@@ -41,7 +41,8 @@ void drawMenuBar(PanelContext& ctx) {
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) ctx.commands.quit();
     ImGui::EndMenu();
   }
-  if (LabelingTools* lt = ctx.labeling; lt && ImGui::BeginMenu("Edit")) {
+  if (ImGui::BeginMenu("Edit", ctx.labeling != nullptr)) {  // always there, so the bar's layout stays put
+    LabelingTools* lt = ctx.labeling;
     const auto& h = lt->labeling().history();
     const std::string undo = "Undo " + h.undoDescription(), redo = "Redo " + h.redoDescription();
     if (ImGui::MenuItem(undo.c_str(), "Ctrl+Z", false, h.canUndo())) lt->undo();
