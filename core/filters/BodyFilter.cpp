@@ -1,25 +1,67 @@
 #include "core/filters/BodyFilter.h"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "core/filters/RobotFrameLoop.h"
+#include <tbb/parallel_for.h>
+
+#include "core/filters/TeamPoses.h"
 
 namespace ghostlab {
+
+namespace {
+
+struct Mate {
+  float x, y, c, s;      // position and heading (cos, sin)
+  float hx, hy, z0, z1;  // body half sizes (inflated) and height range
+  float mhx, mhy, mz1;   // mast half sizes (inflated) and top (it starts at z1)
+};
+
+constexpr std::size_t kBlock = 256;
+
+// keep[j] = 0 for the points of one block inside any mate's body or mast box: the block is
+// de-interleaved so the per-mate loop vectorises; built for AVX2 as well as the baseline.
+__attribute__((target_clones("avx2", "default")))
+void keepOutsideBodies(const float* xyz, std::size_t n, const Mate* mates, std::size_t nm, std::uint8_t* keep) {
+  alignas(64) float px[kBlock], py[kBlock], pz[kBlock];
+  alignas(64) std::uint8_t out[kBlock];
+  for (std::size_t j = 0; j < n; ++j) {
+    px[j] = xyz[3 * j];
+    py[j] = xyz[3 * j + 1];
+    pz[j] = xyz[3 * j + 2];
+    out[j] = 1;
+  }
+  for (std::size_t k = 0; k < nm; ++k) {
+    const Mate m = mates[k];
+    for (std::size_t j = 0; j < n; ++j) {
+      const float dx = px[j] - m.x, dy = py[j] - m.y;
+      const float lx = std::abs(m.c * dx + m.s * dy), ly = std::abs(-m.s * dx + m.c * dy);
+      const float z = pz[j];
+      const bool low = (z >= m.z0) & (z <= m.z1), high = (z >= m.z0) & (z <= m.mz1);
+      const bool inBody = (lx <= m.hx) & (ly <= m.hy) & low;
+      const bool inMast = (lx <= m.mhx) & (ly <= m.mhy) & high;
+      out[j] &= std::uint8_t(!(inBody | inMast));
+    }
+  }
+  for (std::size_t j = 0; j < n; ++j) keep[j] = out[j];
+}
+
+}  // namespace
 
 Mask BodyFilter::runOn(const Session& session, const Mask* active, Progress* progress) const {
   if (!(params.k >= 0.0f)) throw std::invalid_argument("body: k must be >= 0");
   if (!(params.margin >= 0.0f)) throw std::invalid_argument("body: margin must be >= 0");
   if (!(params.floorGap >= 0.0f)) throw std::invalid_argument("body: floor_gap must be >= 0");
-  struct Mate {
-    float x, y, c, s;            // position and heading (cos, sin)
-    float hx, hy, z0, z1;        // body half sizes (inflated) and height range
-    float mhx, mhy, mz1;         // mast half sizes (inflated) and top (it starts at z1)
-  };
-  Mask keep = runPerFrame(session, active, [&](std::size_t, const FrameTeam& team) {
+  const std::vector<FrameTeam> team = teamPosesByFrame(session);
+  const auto& frames = session.frames();
+  const float* xyz = session.cloud().xyz.data();
+  Mask keep(session.pointCount(), 0);
+  const std::uint8_t* act = active ? active->data() : nullptr;
+  tbb::parallel_for(std::size_t(0), frames.size(), [&](std::size_t f) {
     std::vector<Mate> mates;
-    for (const TeamMatePose& m : team.mates) {
+    for (const TeamMatePose& m : team[f].mates) {
       const RobotBody& b = session.robots[std::size_t(m.robot)].body;
       const Eigen::Matrix2d cxy = m.covariance.topLeftCorner<2, 2>();
       const double lmax = std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cxy,
@@ -42,18 +84,13 @@ Mask BodyFilter::runOn(const Session& session, const Mask* active, Progress* pro
       mt.mz1 = b.topOfMast() + b.beaconHeight + params.margin;
       mates.push_back(mt);
     }
-    return [mates = std::move(mates)](const float* p) {
-      bool keepIt = true;
-      for (const Mate& m : mates) {
-        const float dx = p[0] - m.x, dy = p[1] - m.y;
-        const float lx = std::abs(m.c * dx + m.s * dy), ly = std::abs(-m.s * dx + m.c * dy);
-        const float z = p[2];
-        const bool inBody = (lx <= m.hx) & (ly <= m.hy) & (z >= m.z0) & (z <= m.z1);
-        const bool inMast = (lx <= m.mhx) & (ly <= m.mhy) & (z >= m.z0) & (z <= m.mz1);
-        keepIt &= !(inBody | inMast);
-      }
-      return keepIt;
-    };
+    const Frame& fr = frames[f];
+    for (std::size_t i = fr.offset; i < fr.offset + fr.count; i += kBlock) {
+      const std::size_t m = std::min(kBlock, fr.offset + fr.count - i);
+      keepOutsideBodies(xyz + 3 * i, m, mates.data(), mates.size(), keep.data() + i);
+      if (act)
+        for (std::size_t j = i; j < i + m; ++j) keep[j] &= act[j];
+    }
   });
   reportProgress(progress, 1.0);
   return keep;
