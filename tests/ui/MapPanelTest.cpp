@@ -1,6 +1,6 @@
 // The Map tab: the cross-section it shows is CrossSection's for the band and cell size set
 // in the tab (a known session, cells computed by hand), the image drawn lights exactly
-// those cells, the depth map keeps each cell's highest point, and the score surface of a
+// those cells, the depth map keeps each cell's highest point under the band, and the score surface of a
 // scan is searchDistribution's (the plain exhaustive loop agrees).
 #include <gtest/gtest.h>
 
@@ -82,10 +82,14 @@ TEST(MapPanel, TheSectionImageLightsExactlyTheOccupiedCells) {
 
 TEST(MapPanel, TheDepthMapKeepsEachCellsHighestPointAndPosesFollowTheFrames) {
   const Session s = guitest::teamSession();
-  const MapLayers L = buildMapLayers(s, HeightBand{0.05, 0.35}, 0.25);
-  // Cell (4, 4) holds the floor (z 0) and robot 0's ghosts up to z 0.3: its top is 0.3.
+  // Cell (4, 4) holds the floor (z 0) and robot 0's ghosts at z 0.1 .. 0.3: under a band
+  // from 0.35 its top is 0.3; under a band from 0.22 it is 0.2 (points in or above the
+  // band are not the depth map's).
+  const MapLayers L = buildMapLayers(s, HeightBand{0.35, 0.5}, 0.25);
   const int ix = 4 - L.depthOriginX, iy = 4 - L.depthOriginY;
   EXPECT_NEAR(L.depthTop[std::size_t(iy * L.depthWidth + ix)], 0.3f, 1e-6f);
+  const MapLayers low = buildMapLayers(s, HeightBand{0.22, 0.5}, 0.25);
+  EXPECT_NEAR(low.depthTop[std::size_t(iy * low.depthWidth + ix)], 0.2f, 1e-6f);
   ASSERT_EQ(L.poses.size(), 2u);
   ASSERT_EQ(L.poses[1].size(), 4u);
   EXPECT_DOUBLE_EQ(L.poses[1][3].x, 3.0);

@@ -30,17 +30,13 @@ MapLayers buildMapLayers(const Session& s, const HeightBand& band, double r) {
   out.depthTop.assign(std::size_t(out.depthWidth) * std::size_t(out.depthHeight), std::numeric_limits<float>::quiet_NaN());
   for (std::size_t i = 0; i < c.size(); ++i) {
     const auto p = c.point(i);
+    if (p.z() >= band.zMin) continue;  // under the band: the clutter, not the ceiling
     const int ix = cellIndex(p.x(), r) - out.depthOriginX, iy = cellIndex(p.y(), r) - out.depthOriginY;
     float& top = out.depthTop[std::size_t(iy) * std::size_t(out.depthWidth) + std::size_t(ix)];
     if (std::isnan(top) || p.z() > top) top = p.z();
   }
-  if (s.room) {
-    out.zLow = 0.0f;
-    out.zHigh = s.room->size.z();
-  } else {
-    out.zLow = b.min().z();
-    out.zHigh = std::max(b.max().z(), b.min().z() + 0.01f);
-  }
+  out.zLow = s.room ? 0.0f : b.min().z();
+  out.zHigh = std::max(float(band.zMin), out.zLow + 0.01f);
   out.extent.extend(Eigen::Vector2d(out.depthOriginX * r, out.depthOriginY * r));
   out.extent.extend(Eigen::Vector2d((out.depthOriginX + out.depthWidth) * r, (out.depthOriginY + out.depthHeight) * r));
   for (const auto& track : out.poses)

@@ -24,11 +24,11 @@ namespace ghostlab::ui {
 struct MapLayers {
   /// Occupied cells of the fused cloud whose height lies in the band (global cells).
   CrossSectionGrid section;
-  /// Overhead depth map: the highest point of each cell (NaN = no point), over the cloud's
-  /// x-y extent; local cell (0, 0) is global cell (depthOriginX, depthOriginY).
+  /// Overhead depth map: the highest point of each cell under the band (NaN = none), over
+  /// the cloud's x-y extent; local cell (0, 0) is global cell (depthOriginX, depthOriginY).
   int depthOriginX = 0, depthOriginY = 0, depthWidth = 0, depthHeight = 0;
   std::vector<float> depthTop;  // row-major
-  float zLow = 0, zHigh = 1;    // height range the colours span
+  float zLow = 0, zHigh = 1;    // height range the colours span (floor to the band)
   /// Each robot's estimated body positions, frame by frame (its trajectory).
   std::vector<std::vector<Pose2>> poses;
   /// World x-y extent of everything above.
