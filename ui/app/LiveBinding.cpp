@@ -1,5 +1,7 @@
 #include "ui/app/LiveBinding.h"
 
+#include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 #ifdef GHOSTLAB_WITH_ROS
@@ -15,7 +17,11 @@ struct LiveBinding::Impl {
   std::string sessionName;  // the viewer source the frames stream into
 };
 
-LiveBinding::LiveBinding() : impl_(std::make_unique<Impl>()) {}
+LiveBinding::LiveBinding() : impl_(std::make_unique<Impl>()) {
+  // The master the shell points at, as roscpp itself would pick it.
+  if (const char* env = std::getenv("ROS_MASTER_URI"); env && *env)
+    std::snprintf(tab.masterUri, sizeof tab.masterUri, "%s", env);
+}
 LiveBinding::~LiveBinding() { disconnect(); }
 
 bool LiveBinding::available() {

@@ -96,6 +96,7 @@ struct Viewer::Impl {
   EditorBinding editors{options.synchronousJobs};
   MapBinding map;
   LiveBinding live;  // the Connect tab's ROS source (builds with ROS)
+  std::size_t liveFramedAt = 0;  // points when the view last framed the streaming cloud
   std::uint64_t editorViewKey = 0;
 
   // The job runner goes last: its destructor joins workers that may hold the session.
@@ -192,6 +193,7 @@ void Viewer::show(std::shared_ptr<Session> s, std::string src) {
   m.planeBefore.reset();
   m.editors.sessionChanged();
   m.map.sessionChanged();
+  m.liveFramedAt = 0;
   m.editorViewKey = 0;
   m.visibleDirty = m.colourDirty = m.contextDirty = true;
   m.bound = Impl::Bound::None;
@@ -328,12 +330,17 @@ void Viewer::afterEditorPanels(double dt) {
                 Impl& mm = *impl_;
                 const bool atEnd = mm.player.time() >= mm.cut.end() - 1e-9;
                 mm.scene->refreshPoints();
+                // The view follows the growing cloud: re-framed each time it doubled (a few times in all).
+                if (!mm.state.camera && !mm.dragging && mm.session->pointCount() > 2 * mm.liveFramedAt) {
+                  applyView(mm.state.view);
+                  mm.liveFramedAt = mm.session->pointCount();
+                }
                 mm.cut = TimelineCut(mm.session->frames());
                 mm.player.setRange(mm.cut.start(), mm.cut.end());
                 if (atEnd) mm.player.seek(mm.cut.end());
                 mm.state.time = mm.player.time();
                 if (mm.state.robotShown.size() < mm.session->robots.size()) mm.state.robotShown.resize(mm.session->robots.size(), 1);
-                if (mm.session->hasTruth() && !mm.truthCounts) mm.truthCounts = countLabels(mm.session->truth().codes, mm.session->robots.size());
+                if (mm.session->hasTruth()) mm.truthCounts = countLabels(mm.session->truth().codes, mm.session->robots.size());
                 mm.visibleDirty = mm.colourDirty = mm.contextDirty = true;
                 mm.bound = Impl::Bound::None;
               }};

@@ -22,7 +22,7 @@ struct ConnectRow {
 };
 
 struct ConnectTab {
-  char masterUri[256] = "http://127.0.0.1:11311";
+  char masterUri[256] = "http://127.0.0.1:11311";  // $ROS_MASTER_URI when set
   bool connected = false;   // a live source is open
   bool masterUp = false;
   std::string masterShown;  // the URI the source talks to
