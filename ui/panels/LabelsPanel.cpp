@@ -18,17 +18,28 @@ namespace ghostlab::ui {
 
 namespace {
 void toolRow(AppState& s) {
+  // Radio buttons that wrap to the next line when the panel is narrow.
+  auto wrap = [](const char* next) {
+    const ImGuiStyle& st = ImGui::GetStyle();
+    const float w = ImGui::CalcTextSize(next).x + ImGui::GetFrameHeight() + st.ItemInnerSpacing.x;
+    const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+    if (ImGui::GetItemRectMax().x + st.ItemSpacing.x + w <= right) ImGui::SameLine();
+  };
+  bool first = true;
   for (ViewTool t : {ViewTool::Orbit, ViewTool::Rectangle, ViewTool::Lasso, ViewTool::Brush, ViewTool::Box}) {
+    if (!first) wrap(toString(t));
+    first = false;
     if (ImGui::RadioButton(toString(t), s.tools.tool == toString(t))) s.tools.tool = toString(t);
-    ImGui::SameLine();
   }
-  ImGui::NewLine();
+  first = true;
   for (auto m : {select::SelectMode::Replace, select::SelectMode::Add, select::SelectMode::Subtract}) {
+    if (!first) wrap(toString(m));
+    first = false;
     if (ImGui::RadioButton(toString(m), s.tools.mode == toString(m))) s.tools.mode = toString(m);
-    ImGui::SameLine();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("For one gesture: Shift adds, Ctrl subtracts");
   }
-  ImGui::TextDisabled("(Shift adds, Ctrl subtracts)");
-  ImGui::Checkbox("Visible points only (else through the cloud)", &s.tools.visibleOnly);
+  ImGui::Checkbox("Visible points only", &s.tools.visibleOnly);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Depth-tested: points hidden behind nearer ones are not selected (else through the cloud)");
   ImGui::SliderFloat("Brush radius", &s.tools.brushRadius, 1, 400, "%.0f px", ImGuiSliderFlags_Logarithmic);
 }
 
@@ -85,8 +96,7 @@ void assignSection(PanelContext& ctx, LabelingTools& lt) {
   ImGui::BeginDisabled(!h.canRedo());
   if (ImGui::Button("Redo")) lt.redo();
   ImGui::EndDisabled();
-  ImGui::SameLine();
-  ImGui::TextDisabled("%zu undo, %zu redo, %.1f KiB of %.0f MiB", h.undoCount(), h.redoCount(),
+  ImGui::TextDisabled("history: %zu undo, %zu redo, %.1f KiB of %.0f MiB", h.undoCount(), h.redoCount(),
                       double(h.memoryBytes()) / 1024.0, double(h.budget()) / 1048576.0);
   if (h.canUndo()) ImGui::TextDisabled("undo: %s", h.undoDescription().c_str());
 }
@@ -183,7 +193,6 @@ void filesSection(LabelingTools& lt) {
   if (ImGui::Button("Import")) lt.importLabels(path);
   ImGui::SameLine();
   if (ImGui::Button("Export")) lt.exportLabels(path);
-  ImGui::SameLine();
   ImGui::TextDisabled(".label (SemanticKITTI) or .pcd (label field)");
 }
 }  // namespace

@@ -52,8 +52,9 @@ void toolStrip(PanelContext& ctx, const PanelRect& c) {
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", b.tip);
       ImGui::SameLine();
     }
-    if (ctx.state.tools.tool == "orbit") ImGui::TextDisabled("| orbit: drag, pan: right drag, zoom: wheel");
-    else ImGui::TextDisabled("| %s: left drag, %s mode%s | pan: right drag", ctx.state.tools.tool.c_str(),
+    ImGui::NewLine();  // the hint on a line of its own keeps the strip inside the view
+    if (ctx.state.tools.tool == "orbit") ImGui::TextDisabled("orbit: drag, pan: right drag, zoom: wheel");
+    else ImGui::TextDisabled("%s: left drag, %s mode%s | pan: right drag", ctx.state.tools.tool.c_str(),
                              ctx.state.tools.mode.c_str(), ctx.state.tools.visibleOnly ? ", visible only" : "");
   }
   ImGui::End();

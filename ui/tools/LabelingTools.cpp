@@ -47,6 +47,7 @@ LabelingTools::LabelingTools(Session& session, std::string source, Options optio
   if (state.selectedBox) selection_.combine(select::selectInBox(select::PointSet::of(session_.cloud()),
                                                                 select::SelectionBox::fromAligned(*state.selectedBox)),
                                             select::SelectMode::Add);
+  if (state.selectedBox) lastBox_ = state.selectedBox;  // drawn with the selection it made
   brushRadius_ = state.tools.brushRadius;
   parseViewTool(state.tools.tool, active_);
   updateConfusion();
