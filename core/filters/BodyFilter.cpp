@@ -5,9 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <tbb/parallel_for.h>
-
-#include "core/filters/TeamPoses.h"
+#include "core/filters/RobotFrameLoop.h"
 
 namespace ghostlab {
 
@@ -19,14 +17,13 @@ struct Mate {
   float mhx, mhy, mz1;   // mast half sizes (inflated) and top (it starts at z1)
 };
 
-constexpr std::size_t kBlock = 256;
 
 // keep[j] = 0 for the points of one block inside any mate's body or mast box: the block is
 // de-interleaved so the per-mate loop vectorises; built for AVX2 as well as the baseline.
 __attribute__((target_clones("avx2", "default")))
 void keepOutsideBodies(const float* xyz, std::size_t n, const Mate* mates, std::size_t nm, std::uint8_t* keep) {
-  alignas(64) float px[kBlock], py[kBlock], pz[kBlock];
-  alignas(64) std::uint8_t out[kBlock];
+  alignas(64) float px[kFrameBlock], py[kFrameBlock], pz[kFrameBlock];
+  alignas(64) std::uint8_t out[kFrameBlock];
   for (std::size_t j = 0; j < n; ++j) {
     px[j] = xyz[3 * j];
     py[j] = xyz[3 * j + 1];
@@ -54,14 +51,9 @@ Mask BodyFilter::runOn(const Session& session, const Mask* active, Progress* pro
   if (!(params.k >= 0.0f)) throw std::invalid_argument("body: k must be >= 0");
   if (!(params.margin >= 0.0f)) throw std::invalid_argument("body: margin must be >= 0");
   if (!(params.floorGap >= 0.0f)) throw std::invalid_argument("body: floor_gap must be >= 0");
-  const std::vector<FrameTeam> team = teamPosesByFrame(session);
-  const auto& frames = session.frames();
-  const float* xyz = session.cloud().xyz.data();
-  Mask keep(session.pointCount(), 0);
-  const std::uint8_t* act = active ? active->data() : nullptr;
-  tbb::parallel_for(std::size_t(0), frames.size(), [&](std::size_t f) {
+  Mask keep = runPerFrameBlocks(session, active, [&](std::size_t, const FrameTeam& team) {
     std::vector<Mate> mates;
-    for (const TeamMatePose& m : team[f].mates) {
+    for (const TeamMatePose& m : team.mates) {
       const RobotBody& b = session.robots[std::size_t(m.robot)].body;
       const Eigen::Matrix2d cxy = m.covariance.topLeftCorner<2, 2>();
       const double lmax = std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cxy,
@@ -84,14 +76,8 @@ Mask BodyFilter::runOn(const Session& session, const Mask* active, Progress* pro
       mt.mz1 = b.topOfMast() + b.beaconHeight + params.margin;
       mates.push_back(mt);
     }
-    const Frame& fr = frames[f];
-    for (std::size_t i = fr.offset; i < fr.offset + fr.count; i += kBlock) {
-      const std::size_t m = std::min(kBlock, fr.offset + fr.count - i);
-      keepOutsideBodies(xyz + 3 * i, m, mates.data(), mates.size(), keep.data() + i);
-      if (act)
-        for (std::size_t j = i; j < i + m; ++j) keep[j] &= act[j];
-    }
-  });
+    return mates;
+  }, keepOutsideBodies);
   reportProgress(progress, 1.0);
   return keep;
 }

@@ -6,13 +6,40 @@
 
 namespace ghostlab {
 
+namespace {
+
+struct Sphere {
+  float x, y, z, r2;
+};
+
+// keep[j] = 0 for the points of one block inside any sphere: de-interleaved so the
+// per-sphere loop vectorises; built for AVX2 as well as the baseline.
+__attribute__((target_clones("avx2", "default")))
+void keepOutsideSpheres(const float* xyz, std::size_t n, const Sphere* spheres, std::size_t ns, std::uint8_t* keep) {
+  alignas(64) float px[kFrameBlock], py[kFrameBlock], pz[kFrameBlock];
+  alignas(64) std::uint8_t out[kFrameBlock];
+  for (std::size_t j = 0; j < n; ++j) {
+    px[j] = xyz[3 * j];
+    py[j] = xyz[3 * j + 1];
+    pz[j] = xyz[3 * j + 2];
+    out[j] = 1;
+  }
+  for (std::size_t k = 0; k < ns; ++k) {
+    const Sphere s = spheres[k];
+    for (std::size_t j = 0; j < n; ++j) {
+      const float dx = px[j] - s.x, dy = py[j] - s.y, dz = pz[j] - s.z;
+      out[j] &= std::uint8_t(dx * dx + dy * dy + dz * dz >= s.r2);
+    }
+  }
+  for (std::size_t j = 0; j < n; ++j) keep[j] = out[j];
+}
+
+}  // namespace
+
 Mask PositionFilter::runOn(const Session& session, const Mask* active, Progress* progress) const {
   if (!(params.k > 0.0f)) throw std::invalid_argument("position: k must be > 0");
   if (!(params.sigma >= 0.0f)) throw std::invalid_argument("position: sigma must be >= 0");
-  struct Sphere {
-    float x, y, z, r2;
-  };
-  Mask keep = runPerFrame(session, active, [&](std::size_t, const FrameTeam& team) {
+  Mask keep = runPerFrameBlocks(session, active, [&](std::size_t, const FrameTeam& team) {
     std::vector<Sphere> spheres;
     for (const TeamMatePose& m : team.mates) {
       const RobotBody& b = session.robots[std::size_t(m.robot)].body;
@@ -20,15 +47,8 @@ Mask PositionFilter::runOn(const Session& session, const Mask* active, Progress*
       const float r = params.k * sigma;
       spheres.push_back({float(m.pose.x), float(m.pose.y), 0.5f * (b.topOfMast() + b.beaconHeight), r * r});
     }
-    return [spheres = std::move(spheres)](const float* p) {
-      bool keepIt = true;
-      for (const Sphere& s : spheres) {
-        const float dx = p[0] - s.x, dy = p[1] - s.y, dz = p[2] - s.z;
-        keepIt &= dx * dx + dy * dy + dz * dz >= s.r2;
-      }
-      return keepIt;
-    };
-  });
+    return spheres;
+  }, keepOutsideSpheres);
   reportProgress(progress, 1.0);
   return keep;
 }

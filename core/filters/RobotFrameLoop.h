@@ -1,6 +1,10 @@
 #pragma once
 // The loop the robot-based filters share: for every frame (in parallel), a per-frame setup
-// from the frame's team, then a per-point keep test over the frame's points.
+// from the frame's team (its shapes: spheres, cones, boxes), then a block test over the
+// frame's points that vectorises.
+#include <algorithm>
+#include <vector>
+
 #include <tbb/parallel_for.h>
 
 #include "core/filters/TeamPoses.h"
@@ -9,21 +13,28 @@
 
 namespace ghostlab {
 
-/// makeTest(frameIndex, const FrameTeam&) returns a callable keep(const float* p) -> bool.
-template <class MakeTest>
-Mask runPerFrame(const Session& session, const Mask* active, MakeTest&& makeTest) {
+/// Points per call of a block test.
+inline constexpr std::size_t kFrameBlock = 256;
+
+/// makeShapes(frameIndex, const FrameTeam&)
+/// returns a std::vector of the frame's shapes, and testBlock(xyz, n, shapes, count, keep)
+/// writes keep[0, n) for n <= kFrameBlock points (xyz interleaved).
+template <class MakeShapes, class TestBlock>
+Mask runPerFrameBlocks(const Session& session, const Mask* active, MakeShapes&& makeShapes, TestBlock&& testBlock) {
   const std::vector<FrameTeam> team = teamPosesByFrame(session);
   const auto& frames = session.frames();
   const float* xyz = session.cloud().xyz.data();
   Mask keep(session.pointCount(), 0);
   const std::uint8_t* act = active ? active->data() : nullptr;
   tbb::parallel_for(std::size_t(0), frames.size(), [&](std::size_t f) {
+    const auto shapes = makeShapes(f, team[f]);
     const Frame& fr = frames[f];
-    const auto test = makeTest(f, team[f]);
     const std::size_t end = fr.offset + fr.count;
-    for (std::size_t i = fr.offset; i < end; ++i) {
-      const std::uint8_t k = test(xyz + 3 * i);
-      keep[i] = act ? std::uint8_t(k & act[i]) : k;
+    for (std::size_t i = fr.offset; i < end; i += kFrameBlock) {
+      const std::size_t m = std::min(kFrameBlock, end - i);
+      testBlock(xyz + 3 * i, m, shapes.data(), shapes.size(), keep.data() + i);
+      if (act)
+        for (std::size_t j = i; j < i + m; ++j) keep[j] &= act[j];
     }
   });
   return keep;
