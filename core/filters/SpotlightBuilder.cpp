@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <tbb/parallel_for.h>
+
 #include "core/filters/DenseGrid.h"
 
 namespace ghostlab {
@@ -106,10 +108,11 @@ std::vector<Eigen::AlignedBox3f> buildSpotlights(const Session& session, const S
   };
   // One slice: its box, and in the trace its points, distant points and box.
   auto slice = [&](std::vector<Candidate>& c, int axis, SpotlightSlice::Kind kind, int robot, std::size_t frame,
-                   int index, const Eigen::Vector3f& centre, std::vector<AxisBox>& boxes) {
+                   int index, const Eigen::Vector3f& centre, std::vector<AxisBox>& boxes,
+                   std::vector<SpotlightSlice>* records) {
     SpotlightSlice* rec = nullptr;
-    if (trace) {
-      rec = &trace->slices.emplace_back();
+    if (records) {
+      rec = &records->emplace_back();
       rec->kind = kind;
       rec->robot = robot;
       rec->frame = frame;
@@ -126,11 +129,14 @@ std::vector<Eigen::AlignedBox3f> buildSpotlights(const Session& session, const S
     }
   };
 
-  const float h = 0.5f * params.sliceAngleDeg * float(M_PI) / 180.0f;
-  const float cosH = std::cos(h);
-  const float halfW = 0.5f * params.thickness;
-  std::vector<AxisBox> boxes;
-  std::vector<Candidate> down, up, wedge;
+  // The slices to take: n per robot pose, each a horizontal wedge and a vertical slab.
+  struct Task {
+    int robot;
+    std::size_t frame;
+    int index;
+    Eigen::Vector3f centre;
+  };
+  std::vector<Task> tasks;
   for (const Robot& robot : session.robots) {
     std::vector<std::size_t> mine;
     for (std::size_t f = 0; f < session.frames().size(); ++f)
@@ -140,35 +146,64 @@ std::vector<Eigen::AlignedBox3f> buildSpotlights(const Session& session, const S
     for (std::size_t k = 0; k < poses; ++k) {
       const std::size_t f = mine[(k * mine.size()) / poses];
       const Eigen::Vector3f c = session.frames()[f].meta.sensorPose.translation().cast<float>();
-      for (int i = 0; i < params.slices; ++i) {
-        // Horizontal slice: wedge at azimuth 2 pi i / n, thickness w about the sensor height.
-        const float az = 2.0f * float(M_PI) * float(i) / float(params.slices);
-        const Eigen::Vector2f u(std::cos(az), std::sin(az));
-        wedge.clear();
-        for (std::size_t j = 0; j < sample.size(); ++j) {
-          const Eigen::Vector3f& p = sample[j];
-          const Eigen::Vector3f v = p - c;
-          const float rxy = v.head<2>().norm();
-          if (std::abs(v.z()) <= halfW && v.head<2>().dot(u) >= rxy * cosH) wedge.push_back({rxy, p, sampleIndex[j]});
-        }
-        slice(wedge, -1, SpotlightSlice::Kind::Horizontal, robot.id, f, i, c, boxes);
-        // Vertical slice: slab through the robot at azimuth pi i / n, its downward and upward wedges.
-        const float vaz = float(M_PI) * float(i) / float(params.slices);
-        const Eigen::Vector2f m(-std::sin(vaz), std::cos(vaz));
-        down.clear();
-        up.clear();
-        for (std::size_t j = 0; j < sample.size(); ++j) {
-          const Eigen::Vector3f& p = sample[j];
-          const Eigen::Vector3f v = p - c;
-          if (std::abs(v.head<2>().dot(m)) > halfW) continue;
-          const float r = v.norm();
-          if (-v.z() >= r * cosH) down.push_back({r, p, sampleIndex[j]});
-          else if (v.z() >= r * cosH) up.push_back({r, p, sampleIndex[j]});
-        }
-        slice(down, 2, SpotlightSlice::Kind::Down, robot.id, f, i, c, boxes);
-        slice(up, 2, SpotlightSlice::Kind::Up, robot.id, f, i, c, boxes);
-      }
+      for (int i = 0; i < params.slices; ++i) tasks.push_back({robot.id, f, i, c});
     }
+  }
+
+  // Every slice in parallel (each over the whole sample), results kept in task order. The
+  // wedge tests compare squares, so only the points taken pay a square root.
+  const float h = 0.5f * params.sliceAngleDeg * float(M_PI) / 180.0f;
+  const float cosH = std::cos(h);
+  const float cos2 = cosH * cosH;
+  const float halfW = 0.5f * params.thickness;
+  struct TaskOut {
+    std::vector<AxisBox> boxes;
+    std::vector<SpotlightSlice> records;
+  };
+  std::vector<TaskOut> outs(tasks.size());
+  tbb::parallel_for(std::size_t(0), tasks.size(), [&](std::size_t t) {
+    const Task& task = tasks[t];
+    const Eigen::Vector3f& c = task.centre;
+    const int i = task.index;
+    TaskOut& out = outs[t];
+    std::vector<SpotlightSlice>* records = trace ? &out.records : nullptr;
+    std::vector<Candidate> down, up, wedge;
+    // Horizontal slice: wedge at azimuth 2 pi i / n, thickness w about the sensor height.
+    const float az = 2.0f * float(M_PI) * float(i) / float(params.slices);
+    const float ux = std::cos(az), uy = std::sin(az);
+    for (std::size_t j = 0; j < sample.size(); ++j) {
+      const Eigen::Vector3f& p = sample[j];
+      if (std::abs(p.z() - c.z()) > halfW) continue;  // the thin test first: it rejects most
+      const float vx = p.x() - c.x(), vy = p.y() - c.y();
+      const float r2 = vx * vx + vy * vy, dot = vx * ux + vy * uy;
+      // dot >= |v_xy| cos h, i.e. (cos h >= 0) dot >= 0 and dot^2 >= r2 cos^2 h; else dot^2 <= r2 cos^2 h.
+      const bool inWedge = cosH >= 0.0f ? dot >= 0.0f && dot * dot >= r2 * cos2 : dot >= 0.0f || dot * dot <= r2 * cos2;
+      if (inWedge) wedge.push_back({std::sqrt(r2), p, sampleIndex[j]});
+    }
+    slice(wedge, -1, SpotlightSlice::Kind::Horizontal, task.robot, task.frame, i, c, out.boxes, records);
+    // Vertical slice: slab through the robot at azimuth pi i / n, its downward and upward wedges.
+    const float vaz = float(M_PI) * float(i) / float(params.slices);
+    const float mx = -std::sin(vaz), my = std::cos(vaz);
+    for (std::size_t j = 0; j < sample.size(); ++j) {
+      const Eigen::Vector3f& p = sample[j];
+      const float vx = p.x() - c.x(), vy = p.y() - c.y(), vz = p.z() - c.z();
+      if (std::abs(vx * mx + vy * my) > halfW) continue;
+      const float r2 = vx * vx + vy * vy + vz * vz;
+      // +-v.z >= r cos h, as for the wedge.
+      const bool steep = cosH >= 0.0f ? vz * vz >= r2 * cos2 : vz * vz <= r2 * cos2;
+      if (cosH >= 0.0f ? !steep : false) continue;
+      const float r = std::sqrt(r2);
+      if (-vz >= r * cosH) down.push_back({r, p, sampleIndex[j]});
+      else if (vz >= r * cosH) up.push_back({r, p, sampleIndex[j]});
+    }
+    slice(down, 2, SpotlightSlice::Kind::Down, task.robot, task.frame, i, c, out.boxes, records);
+    slice(up, 2, SpotlightSlice::Kind::Up, task.robot, task.frame, i, c, out.boxes, records);
+  });
+  std::vector<AxisBox> boxes;
+  for (TaskOut& o : outs) {
+    boxes.insert(boxes.end(), o.boxes.begin(), o.boxes.end());
+    if (trace)
+      for (SpotlightSlice& r : o.records) trace->slices.push_back(std::move(r));
   }
 
   // Merge boxes on the same axis whose thin ranges overlap.
