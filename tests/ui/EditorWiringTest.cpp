@@ -10,6 +10,7 @@
 #include "core/filters/VfaFilter.h"
 #include "ui/app/EditorBinding.h"
 #include "ui/app/Viewer.h"
+#include "ui/jobs/JobRunner.h"
 #include "ui/render/RenderBackend.h"
 #include "ui/scene/SpotlightBoxes.h"
 
@@ -167,4 +168,51 @@ TEST(EditorWiring, SceneBoxesShowTheSelectedBoxWithItsHandles) {
   EXPECT_TRUE(boxes[2].box.contains(BoxHandle::face(0, false).position(set.box(1))));
   EXPECT_NEAR(boxes[2].box.sizes().x(), 0.1f, 1e-6f);
   EXPECT_EQ(spotlightSceneBoxes(set, -1, 0.1f).size(), 2u);
+}
+
+TEST(EditorWiring, AColourBlockEditReRunsAfterThePauseAndShowsTheResult) {
+  auto session = std::make_shared<Session>(guitest::teamSession());
+  EditorBinding b(/*deterministic=*/true);
+  editOneBox(b);
+  JobRunner jobs;
+  LogBook log;
+  std::optional<Mask> shown;
+  std::optional<MetricsRow> row;
+  EditorHost host{jobs, session, log, true, [&](Mask k, std::optional<MetricsRow> r) {
+                    shown = std::move(k);
+                    row = std::move(r);
+                  }};
+  b.tabs()->colourBlockEvents.changed = true;  // as the Colour blocks tab reports an edit
+  b.afterPanels(0.1, host);
+  EXPECT_TRUE(b.scheduler().pending());
+  for (int i = 0; i < 3; ++i) b.afterPanels(0.1, host);  // 0.3 s: still inside the pause
+  EXPECT_EQ(b.scheduler().started(), 0u);
+  b.afterPanels(0.15, host);  // past 0.4 s: the run starts
+  EXPECT_EQ(b.scheduler().started(), 1u);
+  jobs.waitAll();
+  ASSERT_TRUE(shown);
+  EXPECT_EQ(*shown, VfaFilter(b.editor.params()).run(*session));
+  ASSERT_TRUE(row);
+  EXPECT_EQ(row->filter, "vfa");
+  EXPECT_EQ(b.history.size(), 1u);
+  ASSERT_EQ(b.spotlightsInUse().size(), 1u);
+  EXPECT_TRUE(b.spotlightsInUse()[0].isApprox(kStartBox, 0.0f));
+}
+
+TEST(EditorWiring, TheRemovedPointsOfTheSelectedBlockAreHighlightedOnlyWithItsTabOpen) {
+  EditorBinding b(true);
+  b.colourBlocks.highlight = true;
+  b.colourBlocks.highlightMask = Mask{0, 1, 0, 1};
+  Colouring c;
+  c.rgb.assign(12, 10);
+  b.overlay(c, /*spotlightsTab=*/false, /*colourTab=*/false);
+  EXPECT_EQ(c.rgb, std::vector<std::uint8_t>(12, 10));
+  b.overlay(c, false, true);
+  const std::vector<std::uint8_t> want{10, 10, 10, 255, 0, 255, 10, 10, 10, 255, 0, 255};
+  EXPECT_EQ(c.rgb, want);
+  // The view key changes with the mask, so the viewer recolours.
+  const auto k1 = b.viewKey(false, true);
+  b.colourBlocks.highlightMask = Mask{1, 1, 0, 1};
+  b.colourBlocks.highlightCount = 3;
+  EXPECT_NE(b.viewKey(false, true), k1);
 }

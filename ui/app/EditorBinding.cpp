@@ -264,7 +264,12 @@ std::uint64_t EditorBinding::viewKey(bool spotlightsTab, bool colourTab) const {
   if (colourTab) {
     mixv(colourBlocks.highlight);
     mixv(colourBlocks.highlightMask.size());
-    if (!colourBlocks.highlightMask.empty()) mix(colourBlocks.highlightMask.data(), colourBlocks.highlightMask.size());
+    mixv(colourBlocks.highlightCount);
+    mixv(colourBlocks.highlightOf);
+    // What the mask was computed for (the panel recomputes it when this changes): cheaper
+    // than hashing one byte a point every frame.
+    if (!colourBlocks.highlightKey.empty())
+      mix(colourBlocks.highlightKey.data(), colourBlocks.highlightKey.size() * sizeof(float));
   }
   return h;
 }

@@ -31,7 +31,7 @@ std::vector<SceneBox> spotlightSceneBoxes(const SpotlightSet& set, int selected,
 
 std::vector<SceneBox> stepSceneBoxes(const SpotlightSlice& step) {
   if (!step.hasBox) return {};
-  return {SceneBox{step.box, spotlightColours::kStepBox, 0.25f}};
+  return {SceneBox{step.box, spotlightColours::kStepBox, 0.1f}};  // faint: its points show through
 }
 
 Ray pickRay(const Eigen::Matrix4d& worldToClip, int width, int height, double x, double y) {
