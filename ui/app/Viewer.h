@@ -65,6 +65,8 @@ class Viewer : private ViewerCommands {
   void waitForJobs();
 
   bool quitRequested() const;
+  /// Quits as Ctrl+Q does (the window's close button): asks first when labels are unsaved.
+  void requestQuit() { quit(); }
   bool busy() const;
   std::uint64_t frameNumber() const;
   AppState& state();

@@ -67,7 +67,12 @@ int runWindow(ViewerOptions vo, const WindowRunOptions& run) {
     auto last = Clock::now();
     int counted = 0;
     std::uint64_t frame = 0;
-    while (!backend->shouldClose() && !viewer.quitRequested()) {
+    while (!viewer.quitRequested()) {
+      if (backend->shouldClose()) {  // the close button: the viewer may ask about unsaved labels first
+        glfwSetWindowShouldClose(win, GLFW_FALSE);
+        viewer.requestQuit();
+        if (viewer.quitRequested()) break;
+      }
       if (animating(viewer, viewer) || !queue.empty() || frame < 3 || run.frames > 0) glfwPollEvents();
       else glfwWaitEventsTimeout(0.25);  // idle: no busy loop, wake on input
       const auto now = Clock::now();
