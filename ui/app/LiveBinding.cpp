@@ -15,6 +15,7 @@ struct LiveBinding::Impl {
   std::unique_ptr<io::RosLiveSource> source;
 #endif
   std::string sessionName;  // the viewer source the frames stream into
+  bool disconnectPending = false;
 };
 
 LiveBinding::LiveBinding() : impl_(std::make_unique<Impl>()) {
@@ -48,7 +49,9 @@ void LiveBinding::disconnect() {
 void LiveBinding::afterPanels(LiveHost& host) {
 #ifdef GHOSTLAB_WITH_ROS
   Impl& m = *impl_;
-  if (tab.disconnectRequested && m.source) {
+  if (tab.disconnectRequested) m.disconnectPending = true;
+  if (m.disconnectPending && m.source && !host.sessionInUse) {  // else: once the jobs end
+    m.disconnectPending = false;
     if (host.session && host.source == m.sessionName) {
       m.source->close();  // the frames still in the reorder window come out now
       const std::size_t n = pump(*m.source, *host.session);
@@ -79,7 +82,7 @@ void LiveBinding::afterPanels(LiveHost& host) {
     }
   }
   if (!m.source) return;
-  if (host.session && host.source == m.sessionName) {
+  if (host.session && host.source == m.sessionName && !host.sessionInUse) {
     try {
       const std::size_t n = pump(*m.source, *host.session);
       if (n && host.grew) host.grew(n);

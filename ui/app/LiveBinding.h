@@ -19,6 +19,8 @@ struct LiveHost {
   LogBook& log;
   std::shared_ptr<Session> session;  // what the viewer shows
   std::string source;                // its name ("live:URI" while connected)
+  /// A job reads the session: frames wait in the source (nothing is lost) until it ends.
+  bool sessionInUse = false;
   /// Shows a new, empty session named `source` for the frames to stream into.
   std::function<void(std::shared_ptr<Session>, std::string source)> show;
   /// Frames were appended to the shown session (refresh the scene incrementally).

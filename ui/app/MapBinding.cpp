@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/mapping/BeaconDetector.h"
 #include "core/mapping/CooperativeLocalizer.h"
@@ -39,6 +40,7 @@ ScoreSurface scoreSurfaceOf(const Session& s, std::size_t frame, const HeightBan
 }
 
 void MapBinding::sessionChanged() {
+  pending_.reset();
   tab.surface.reset();
   tab.sightings.clear();
   tab.sightingObservers.clear();
@@ -48,7 +50,24 @@ void MapBinding::sessionChanged() {
   ++sessionEpoch_;
 }
 
+void MapBinding::applyPending(MapHost& host) {
+  if (!pending_ || !host.session || host.jobs.busy()) return;
+  LocalizationReport report = std::move(*pending_);
+  pending_.reset();
+  applyLocalization(*host.session, report);  // on the UI thread, no job reading: the scene shares the xyz
+  char b[160];
+  std::snprintf(b, sizeof b, "localization applied to %zu scans (%s)%s", report.scans.size(), toString(report.mode),
+                report.hasTruth ? "" : ", no truth to compare");
+  tab.message = b;
+  host.log.info(tab.message);
+  tab.report = std::move(report);
+  ++tab.epoch;  // the layers follow the moved cloud
+  tab.surface.reset();
+  if (host.reregistered) host.reregistered();
+}
+
 void MapBinding::afterPanels(MapHost& host) {
+  applyPending(host);
   const bool ask = tab.surfaceRequested || tab.sightingsRequested || tab.localizeRequested;
   if (!ask) return;
   auto session = host.session;
@@ -96,20 +115,12 @@ void MapBinding::afterPanels(MapHost& host) {
     params.band = tab.band();
     params.resolution = tab.resolution;
     host.jobs.start(std::string("localize (") + toString(params.mode) + ")",
-                    [this, session, params, epoch, &log = host.log, done = host.reregistered](Progress& p) -> JobRunner::Apply {
+                    [this, session, params, epoch](Progress& p) -> JobRunner::Apply {
                       auto report = localize(*session, params, &p);
-                      return [this, session, report = std::move(report), epoch, &log, done]() mutable {
+                      return [this, report = std::move(report), epoch]() mutable {
                         if (epoch != sessionEpoch_) return;
-                        applyLocalization(*session, report);  // on the UI thread: the scene shares the xyz
-                        char b[160];
-                        std::snprintf(b, sizeof b, "localization applied to %zu scans (%s)%s", report.scans.size(),
-                                      toString(report.mode), report.hasTruth ? "" : ", no truth to compare");
-                        tab.message = b;
-                        log.info(tab.message);
-                        tab.report = std::move(report);
-                        ++tab.epoch;  // the layers follow the moved cloud
-                        tab.surface.reset();
-                        if (done) done();
+                        pending_ = std::move(report);  // applied once no job reads the session
+                        tab.message = "localized; applying when the running jobs end";
                       };
                     });
   }

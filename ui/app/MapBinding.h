@@ -2,10 +2,11 @@
 // The viewer's side of the Map tab: the tab's state, and the background jobs it asks for -
 // the match-score surface of a scan (searchDistribution of the scan's cross-section against
 // the other scans' map), the beacon sightings of every frame, and localization (localize in
-// a job; applyLocalization on the UI thread, then the viewer re-registers the scene and
-// the view follows).
+// a job; applyLocalization on the UI thread once no other job reads the session, then the
+// viewer re-registers the scene and the view follows).
 #include <functional>
 #include <memory>
+#include <optional>
 
 #include "core/model/Session.h"
 #include "ui/app/LogBook.h"
@@ -38,6 +39,9 @@ class MapBinding {
   void afterPanels(MapHost& host);
 
  private:
+  /// Moves the frames to a finished localization once no job reads the session.
+  void applyPending(MapHost& host);
+  std::optional<LocalizationReport> pending_;
   std::uint64_t sessionEpoch_ = 0;
 };
 

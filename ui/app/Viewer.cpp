@@ -325,7 +325,7 @@ void Viewer::afterEditorPanels(double dt) {
                mm.state.camera.reset();
              }};
   m.map.afterPanels(mh);
-  LiveHost lh{m.log, session, m.source, [this](std::shared_ptr<Session> s, std::string src) { show(std::move(s), std::move(src)); },
+  LiveHost lh{m.log, session, m.source, m.jobs.busy(), [this](std::shared_ptr<Session> s, std::string src) { show(std::move(s), std::move(src)); },
               [this](std::size_t) {  // frames streamed in: refresh the scene incrementally
                 Impl& mm = *impl_;
                 const bool atEnd = mm.player.time() >= mm.cut.end() - 1e-9;
