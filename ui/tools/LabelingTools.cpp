@@ -96,12 +96,15 @@ bool LabelingTools::pointer(const ViewPointer& p, const select::Camera& camera, 
     }
     if (!gesture_) return false;
     // The drag spans the box's footprint on the floor; the box reaches the cloud's top.
-    const Eigen::AlignedBox3f bounds = session_.cloud().size() ? [&] {
+    if (!bounds_ || boundsPoints_ != session_.pointCount()) {
       Eigen::AlignedBox3f b;
       const auto& c = session_.cloud();
       for (std::size_t i = 0; i < c.size(); ++i) b.extend(c.point(i));
-      return b;
-    }() : Eigen::AlignedBox3f(Eigen::Vector3f::Zero(), Eigen::Vector3f::Ones());
+      if (b.isEmpty()) b = Eigen::AlignedBox3f(Eigen::Vector3f::Zero(), Eigen::Vector3f::Ones());
+      bounds_ = b;
+      boundsPoints_ = c.size();
+    }
+    const Eigen::AlignedBox3f& bounds = *bounds_;
     Eigen::AlignedBox3f box;
     const Eigen::Vector2f corners[4] = {boxStart_, {at.x(), boxStart_.y()}, at, {boxStart_.x(), at.y()}};
     for (const auto& c : corners) {

@@ -166,6 +166,8 @@ class LabelingTools {
   bool gesture_ = false;  // a press over the view started a gesture
   Eigen::Vector2f boxStart_ = Eigen::Vector2f::Zero();
   std::optional<Eigen::AlignedBox3f> boxDraft_, lastBox_;
+  std::optional<Eigen::AlignedBox3f> bounds_;  // the cloud's, for the box tool (a live cloud grows)
+  std::size_t boundsPoints_ = 0;
   select::ScreenPolygon outline_;
   ViewTool outlineTool_ = ViewTool::Orbit;
   float brushRadius_ = 20;
