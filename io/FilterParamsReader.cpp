@@ -61,6 +61,9 @@ class Parser {
       num(obj, path, "miss", p->params.miss, -1e3, Bound::None, 0, keys);
       num(obj, path, "threshold", p->params.threshold, -1e6, Bound::None, 1e6, keys);
       num(obj, path, "clearance", p->params.clearance, 0, Bound::Closed, 10, keys);
+      integer(obj, path, "min_frames", p->params.minFrames, 1, 1000000, keys);
+      num(obj, path, "pose_sigmas", p->params.poseSigmas, 0, Bound::Closed, 100, keys);
+      num(obj, path, "max_stop", p->params.maxStop, 0, Bound::Closed, 100, keys);
     } else if (auto* p = dynamic_cast<VfaFilter*>(f.get())) {
       vfa(obj, path, p->params, keys);
     } else if (auto* p = dynamic_cast<FilterPipeline*>(f.get())) {

@@ -54,6 +54,9 @@ json filterParamsToJson(const Filter& filter) {
     j["miss"] = f->params.miss;
     j["threshold"] = f->params.threshold;
     j["clearance"] = f->params.clearance;
+    j["min_frames"] = f->params.minFrames;
+    j["pose_sigmas"] = f->params.poseSigmas;
+    j["max_stop"] = f->params.maxStop;
   } else if (auto* f = dynamic_cast<const VfaFilter*>(&filter)) {
     const VfaParams& p = f->params;
     if (p.autoSpotlights) {

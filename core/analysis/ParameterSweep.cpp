@@ -66,6 +66,8 @@ ParameterSetter parameterSetter(const Filter& filter, const std::string& key) {
     if (key == "miss") return fieldSetter<OccupancyFilter>(&OccupancyParams::miss);
     if (key == "threshold") return fieldSetter<OccupancyFilter>(&OccupancyParams::threshold);
     if (key == "clearance") return fieldSetter<OccupancyFilter>(&OccupancyParams::clearance);
+    if (key == "pose_sigmas") return fieldSetter<OccupancyFilter>(&OccupancyParams::poseSigmas);
+    if (key == "max_stop") return fieldSetter<OccupancyFilter>(&OccupancyParams::maxStop);
   } else if (dynamic_cast<const VfaFilter*>(&filter)) {
     if (key == "colour_fit.k")
       return [](Filter& f, double v) { dynamic_cast<VfaFilter&>(f).params.colour.k = float(v); };

@@ -5,6 +5,7 @@
 #include "core/filters/DirectionFilter.h"
 #include "core/filters/FilterPipeline.h"
 #include "core/filters/FrequencyFilter.h"
+#include "core/filters/OccupancyFilter.h"
 #include "core/filters/VfaFilter.h"
 #include "io/FilterParamsReader.h"
 #include "io/FilterParamsWriter.h"
@@ -93,4 +94,23 @@ TEST(FilterParams, PresetsInAssetsAllParse) {
   for (const char* name : {"paper-fd", "body-and-occupancy", "vfa-paper", "visibility-band"})
     EXPECT_NO_THROW(io::filterFromSpec(name)) << name;
   EXPECT_THROW(io::filterFromSpec("no-such-filter"), std::invalid_argument);
+}
+
+TEST(FilterParams, OccupancyCarvingSettingsReadAndWrite) {
+  auto f = io::parseFilterParams(
+      json::parse(R"({"filter": "occupancy", "min_frames": 3, "pose_sigmas": 1.5, "max_stop": 0.4})"), "p.json");
+  auto* occ = dynamic_cast<OccupancyFilter*>(f.get());
+  ASSERT_NE(occ, nullptr);
+  EXPECT_EQ(occ->params.minFrames, 3);
+  EXPECT_FLOAT_EQ(occ->params.poseSigmas, 1.5f);
+  EXPECT_FLOAT_EQ(occ->params.maxStop, 0.4f);
+  const json j = io::filterParamsToJson(*f);
+  EXPECT_EQ(j["min_frames"], 3);
+  EXPECT_EQ(io::filterParamsToJson(*io::parseFilterParams(j, "round.json")), j);
+  try {
+    io::parseFilterParams(json::parse(R"({"filter": "occupancy", "min_frames": 0})"), "p.json");
+    FAIL() << "min_frames 0 accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("min_frames"), std::string::npos) << e.what();
+  }
 }
