@@ -202,3 +202,28 @@ TEST(LabelingFiles, ExportImportRoundTripsAndAWrongCountIsRefused) {
   EXPECT_EQ(v.log().errorCount(), errors + 1);
   EXPECT_EQ(v.session()->handLabels().codes, labeled.codes);
 }
+
+TEST(LabelingFiles, OpeningAnotherSessionStartsWithNoSelectionAndAsksAboutUnsavedLabels) {
+  const auto dir = labeltest::freshDir("reopen");
+  auto backend = makeBackend("osmesa", 640, 480);
+  Viewer v(*backend, labeltest::options(dir));
+  v.open("sim:lap-laser:1");
+  v.labeling()->selectInBox(Eigen::AlignedBox3f(Eigen::Vector3f(0, 0, -1), Eigen::Vector3f(1, 1, 3)),
+                            select::SelectMode::Replace, v.state());
+  ASSERT_GT(v.state().selectedPoints.size(), 0u);
+  v.open("sim:lap-laser:2");  // nothing labeled: no question asked
+  v.frame({}, 1.0 / 30);
+  EXPECT_EQ(v.labeling()->selection().count(), 0u);
+  EXPECT_TRUE(v.state().selectedPoints.empty());
+  // With unsaved labels, opening asks first and keeps the session until answered.
+  v.labeling()->selectInBox(Eigen::AlignedBox3f(Eigen::Vector3f(0, 0, -1), Eigen::Vector3f(1, 1, 3)),
+                            select::SelectMode::Replace, v.state());
+  ASSERT_TRUE(v.labeling()->assign(label::kStatic));
+  const Session* before = v.session();
+  v.open("sim:lap-laser:1");
+  EXPECT_EQ(v.session(), before);
+  EXPECT_EQ(v.labeling()->prompt(), LabelPrompt::UnsavedBeforeLeaving);
+  auto resume = v.labeling()->answerLeaving(true);
+  ASSERT_TRUE(resume);
+  EXPECT_EQ(*resume, "sim:lap-laser:1");
+}

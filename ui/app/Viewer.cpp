@@ -163,7 +163,11 @@ void Viewer::open(const std::string& requested) {
 
 void Viewer::show(std::shared_ptr<Session> s, std::string src) {
   Impl& m = *impl_;
-  if (m.labeling) m.labeling->waitForAutosave();
+  if (m.labeling) {  // another session replaces the shown one: its selection goes with it
+    m.labeling->waitForAutosave();
+    m.state.selectedPoints.clear();
+    m.state.selectedBox.reset();
+  }
   m.labeling.reset();
   m.scene.reset();
   m.session = std::move(s);
