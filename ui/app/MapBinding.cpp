@@ -95,7 +95,14 @@ void MapBinding::afterPanels(MapHost& host) {
       std::vector<Pose2> observers;
       const std::size_t n = session->frames().size();
       for (std::size_t i = 0; i < n; ++i) {
-        for (Sighting& s : detectBeacons(*session, i)) {
+        // Named after the team-mate believed nearest the beacon (within 1 m), as the localizer does.
+        const FrameMeta& meta = session->frames()[i].meta;
+        std::vector<Pose2> positions(session->robots.size(), Pose2{1e9, 1e9, 0});
+        for (std::size_t r = 0; r < positions.size(); ++r)
+          if (int(r) != meta.robot) session->estimatedPoseAt(int(r), meta.stamp, positions[r]);
+        std::vector<Sighting> found = detectBeacons(*session, i);
+        associateTargets(found, meta.estimate, positions, 1.0);
+        for (Sighting& s : found) {
           all.push_back(s);
           observers.push_back(session->frames()[i].meta.estimate);
         }

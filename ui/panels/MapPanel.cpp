@@ -143,8 +143,11 @@ void mapView(PanelContext& ctx, MapTab& tab, const MapLayers& L) {
                 IM_COL32(255, 60, 60, 255));
   }
   ImGui::Dummy(size);
-  ImGui::TextDisabled("%zu cross-section cells, %dx%d depth cells, %zu sightings", L.section.occupiedCount(),
-                      L.depthWidth, L.depthHeight, tab.sightings.size());
+  const auto named = std::count_if(tab.sightings.begin(), tab.sightings.end(), [](const Sighting& s) { return s.target >= 0; });
+  ImGui::TextDisabled("%zu cross-section cells, %dx%d depth cells", L.section.occupiedCount(), L.depthWidth, L.depthHeight);
+  if (!tab.sightings.empty())
+    ImGui::TextDisabled("%zu sightings: %td of a team-mate (cyan), %td unexplained (orange)", tab.sightings.size(), named,
+                        std::ptrdiff_t(tab.sightings.size()) - named);
 }
 
 void surfaceView(const ScoreSurface& sf) {

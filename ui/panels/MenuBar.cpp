@@ -1,6 +1,8 @@
 // The main menu: File, Edit, View, Filters, Help.
 #include <imgui.h>
 
+#include <utility>
+
 #include "core/filters/FilterRegistry.h"
 #include "ui/panels/Panels.h"
 #include "ui/tools/LabelingTools.h"
@@ -101,6 +103,23 @@ void drawMenuBar(PanelContext& ctx) {
     ImGui::MenuItem("Legend", nullptr, &s.panels.legend);
     ImGui::MenuItem("Tool strip", nullptr, &s.panels.toolStrip);
     ImGui::MenuItem("Status bar", nullptr, &s.panels.statusBar);
+    // The right panel's editor, map and live tabs, opened from here too.
+    if (ImGui::BeginMenu("Right panel tab")) {
+      const std::pair<const char*, RightTab> tabs[] = {{"Spotlights", RightTab::Spotlights},
+                                                       {"Colour blocks", RightTab::ColourBlocks},
+                                                       {"Runs", RightTab::Runs},
+                                                       {"Map", RightTab::Map},
+                                                       {"Connect (live robots)", RightTab::Connect}};
+      for (const auto& [label, t] : tabs) {
+        if (t == RightTab::Connect && !ctx.connectTab) continue;  // a build without ROS
+        if (ImGui::MenuItem(label, nullptr, s.panels.right && s.rightTab == t)) {
+          s.panels.right = true;
+          s.rightTab = t;
+          ctx.selectTab = true;  // the panel (drawn after the menu) opens it this frame
+        }
+      }
+      ImGui::EndMenu();
+    }
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Filters", ctx.session != nullptr)) {
