@@ -184,3 +184,42 @@ TEST(LabelingView, AUiStateWithAToolAndASelectionRendersOffscreen) {
   // 3-D box is outlined in cyan.
   EXPECT_GT(pixelsOf(img, 255, 255, 255, 270, 19, 950, 694), 500u);
 }
+
+TEST(LabelingView, AGrowingCloudKeepsTheToolsWorking) {
+  // A live source appends frames to the shown session: the selection, labels and a stale
+  // filter mask follow without an exception.
+  const auto dir = labeltest::freshDir("growing");
+  auto backend = makeBackend("osmesa", 640, 480);
+  Viewer v(*backend, labeltest::options(dir), topDown());
+  auto session = std::make_shared<Session>(io::loadSession("sim:lap-laser:1"));
+  v.show(session, "sim:lap-laser:1");
+  LabelingTools& lt = *v.labeling();
+  lt.selectInBox(Eigen::AlignedBox3f(Eigen::Vector3f(0, 0, -1), Eigen::Vector3f(1, 1, 3)), select::SelectMode::Replace,
+                 v.state());
+  ASSERT_TRUE(lt.assign(label::kStatic));
+  const std::size_t before = session->pointCount(), staticBefore = v.session()->handLabels().codes.size();
+  Mask staleKeep(before, 1);
+  FrameData fd;
+  fd.meta.robot = 0;
+  fd.meta.stamp = session->endTime() + 0.1;
+  fd.meta.estimate = Pose2{2.0, 2.0, 0.0};
+  fd.meta.sensorPose = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < 10; ++i) fd.points.xyz.insert(fd.points.xyz.end(), {0.1f * float(i), 0.2f, 0.3f});
+  fd.truth.assign(10, label::kStatic);
+  session->append(std::move(fd), PoseSource::AsGiven);
+  ASSERT_EQ(session->pointCount(), before + 10);
+  EXPECT_EQ(staticBefore, before);
+  v.frame({}, 1.0 / 30);
+  lt.invertSelection(v.state());
+  EXPECT_EQ(lt.selection().size(), before + 10);
+  ASSERT_TRUE(lt.assign(label::ghostOf(1)));
+  EXPECT_EQ(session->handLabels().size(), before + 10);
+  const std::size_t errors = v.log().errorCount();
+  lt.propose(staleKeep);  // refused with a message
+  EXPECT_EQ(v.log().errorCount(), errors + 1);
+  EXPECT_FALSE(lt.labeling().hasProposals());
+  ASSERT_TRUE(lt.undo());
+  ASSERT_TRUE(lt.undo());
+  EXPECT_EQ(std::count(session->handLabels().codes.begin(), session->handLabels().codes.end(), label::kUnknown),
+            std::ptrdiff_t(before + 10));
+}

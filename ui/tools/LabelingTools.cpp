@@ -69,7 +69,12 @@ select::SelectionTool& LabelingTools::toolFor(select::ToolKind kind) {
   return tools_[kind == select::ToolKind::Rectangle ? 0 : kind == select::ToolKind::Lasso ? 1 : 2];
 }
 
+void LabelingTools::fitToCloud() {
+  if (selection_.size() != session_.pointCount()) selection_.resize(session_.pointCount());
+}
+
 bool LabelingTools::pointer(const ViewPointer& p, const select::Camera& camera, AppState& state) {
+  fitToCloud();
   ViewTool tool = ViewTool::Orbit;
   parseViewTool(state.tools.tool, tool);
   if (tool != active_) {  // switched tools: drop a gesture in flight
@@ -173,6 +178,7 @@ bool LabelingTools::pointer(const ViewPointer& p, const select::Camera& camera, 
 }
 
 void LabelingTools::selectInBox(const Eigen::AlignedBox3f& box, select::SelectMode mode, AppState& state) {
+  fitToCloud();
   const select::Selection hits = select::selectInBox(pointSet(), select::SelectionBox::fromAligned(box));
   selection_.combine(hits, mode);
   selectionChanged(state);
@@ -180,6 +186,7 @@ void LabelingTools::selectInBox(const Eigen::AlignedBox3f& box, select::SelectMo
 }
 
 void LabelingTools::invertSelection(AppState& state) {
+  fitToCloud();
   selection_.invert(shown_.empty() ? nullptr : shown_.data());
   selectionChanged(state);
 }
@@ -191,6 +198,7 @@ void LabelingTools::clearSelection(AppState& state) {
 }
 
 std::size_t LabelingTools::growSelection(float radius, AppState& state) {
+  fitToCloud();
   const std::size_t added = select::growSelection(pointSet(), selection_, radius);
   selectionChanged(state);
   log_.info("selection: grown by " + std::to_string(added) + " points (radius " + std::to_string(radius) + " m)");
@@ -204,6 +212,7 @@ void LabelingTools::selectionChanged(AppState& state) {
 }
 
 bool LabelingTools::assign(LabelCode code) {
+  fitToCloud();
   if (selection_.empty()) {
     log_.warning("labels: select points first");
     return false;
@@ -233,7 +242,12 @@ bool LabelingTools::redo() {
 }
 
 void LabelingTools::propose(const Mask& keep) {
-  labeling_->propose(keep);
+  try {
+    labeling_->propose(keep);
+  } catch (const std::exception& e) {  // a mask of another size (the live cloud grew since the filter ran)
+    log_.error(std::string("labels: cannot pre-label: ") + e.what());
+    return;
+  }
   recountProposals();
   changes_.colours = true;
   log_.info("labels: proposed " + std::to_string(proposedGhosts_) + " ghosts and " + std::to_string(proposedStatic_) +
@@ -242,6 +256,12 @@ void LabelingTools::propose(const Mask& keep) {
 
 bool LabelingTools::confirmProposals(bool selectionOnly) {
   if (!labeling_->hasProposals()) return false;
+  fitToCloud();
+  if (labeling_->proposed().size() != session_.pointCount()) {  // the live cloud grew since
+    log_.warning("labels: the cloud grew since the proposals were made: pre-label again");
+    clearProposals();
+    return false;
+  }
   const bool changed = labeling_->confirm(selectionOnly ? &selection_ : nullptr);
   if (changed) {
     log_.info("labels: " + labeling_->history().undoDescription());
@@ -295,6 +315,7 @@ void LabelingTools::setViewFilter(const labels::ViewFilter& f) {
 }
 
 void LabelingTools::restrictDrawn(std::vector<std::uint32_t>& drawn) {
+  fitToCloud();
   const std::size_t n = session_.pointCount();
   if (!filter_.showsEverything()) {
     const Mask shown = labels::shownPoints(session_, labeling_->labels(), filter_);

@@ -144,6 +144,8 @@ class LabelingTools {
   const std::optional<labels::LabelConfusion>& confusion() const { return confusion_; }
 
  private:
+  /// A live session grows: the selection follows (new points unselected).
+  void fitToCloud();
   void selectionChanged(AppState& state);
   void labelsChanged();
   void recountProposals();
