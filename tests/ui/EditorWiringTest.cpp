@@ -7,6 +7,8 @@
 #include <algorithm>
 
 #include "GuiTestSession.h"
+#include "core/analysis/ParameterSweep.h"
+#include "core/filters/FilterRegistry.h"
 #include "core/filters/VfaFilter.h"
 #include "ui/app/EditorBinding.h"
 #include "ui/app/Viewer.h"
@@ -215,4 +217,41 @@ TEST(EditorWiring, TheRemovedPointsOfTheSelectedBlockAreHighlightedOnlyWithItsTa
   b.colourBlocks.highlightMask = Mask{1, 1, 0, 1};
   b.colourBlocks.highlightCount = 3;
   EXPECT_NE(b.viewKey(false, true), k1);
+}
+
+TEST(EditorWiring, TheRunsTabsSweepAndReRunGoThroughJobs) {
+  auto session = std::make_shared<Session>(guitest::teamSession());
+  EditorBinding b(true);
+  JobRunner jobs;
+  LogBook log;
+  std::size_t shownRuns = 0;
+  EditorHost host{jobs, session, log, true, [&](Mask, std::optional<MetricsRow>) { ++shownRuns; }};
+  b.runs.sweepFilter = "frequency";
+  b.runs.sweepKey = "k";
+  b.runs.sweepFrom = 0.5f;
+  b.runs.sweepTo = 1.5f;
+  b.runs.sweepCount = 3;
+  b.tabs()->runEvents.sweepRequested = true;
+  b.afterPanels(0.1, host);
+  jobs.waitAll();
+  const auto direct = sweepParameter(*session, *makeFilter("frequency"), "k", sweepValues(b.runs), session->truth());
+  ASSERT_EQ(b.runs.sweep.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_DOUBLE_EQ(b.runs.sweep[i].value, direct[i].value);
+    EXPECT_EQ(b.runs.sweep[i].counts.ghostsRemoved, direct[i].counts.ghostsRemoved);
+    EXPECT_EQ(b.runs.sweep[i].counts.othersRemoved, direct[i].counts.othersRemoved);
+  }
+  // Re-running a run of the history adds a run with the same parameters and result.
+  editOneBox(b);
+  b.changed();
+  b.afterPanels(0.5, host);
+  jobs.waitAll();
+  ASSERT_EQ(b.history.size(), 1u);
+  b.tabs()->runEvents.rerun = b.history.runs()[0].id;
+  b.afterPanels(0.1, host);
+  jobs.waitAll();
+  ASSERT_EQ(b.history.size(), 2u);
+  EXPECT_EQ(b.history.runs()[1].filter, "vfa");
+  EXPECT_EQ(b.history.runs()[1].eval.counts.ghostsRemoved, b.history.runs()[0].eval.counts.ghostsRemoved);
+  EXPECT_EQ(shownRuns, 2u);
 }
