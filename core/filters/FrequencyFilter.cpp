@@ -58,18 +58,7 @@ Mask FrequencyFilter::runOn(const Session& session, const Mask* active, Progress
                     [&](const tbb::blocked_range<std::size_t>& r) {
                       for (std::size_t k = r.begin(); k < r.end(); ++k) keepCell[k] = counts[k] >= least;
                     });
-  const std::uint32_t* keys = vc.keys.get();
-  const std::uint8_t* kc = keepCell.data();
-  const std::uint8_t* act = active ? active->data() : nullptr;
-  std::uint8_t* out = keep.data();
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1 << 15),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                      if (act) {
-                        for (std::size_t i = r.begin(); i < r.end(); ++i) out[i] = std::uint8_t(kc[keys[i]] & act[i]);
-                      } else {
-                        for (std::size_t i = r.begin(); i < r.end(); ++i) out[i] = kc[keys[i]];
-                      }
-                    });
+  keepByCell(vc, keepCell, active, keep);
   reportProgress(progress, 1.0);
   return keep;
 }

@@ -96,4 +96,19 @@ std::vector<std::uint32_t> countVoxels(const DenseGrid& grid, const FusedCloud& 
   return countVoxelsWithKeys(grid, cloud, active).counts;
 }
 
+void keepByCell(const VoxelCounts& vc, const std::vector<std::uint8_t>& keepCell, const Mask* active, Mask& keep) {
+  const std::uint32_t* keys = vc.keys.get();
+  const std::uint8_t* kc = keepCell.data();
+  const std::uint8_t* act = active ? active->data() : nullptr;
+  std::uint8_t* out = keep.data();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, keep.size(), 1 << 15),
+                    [&](const tbb::blocked_range<std::size_t>& r) {
+                      if (act) {
+                        for (std::size_t i = r.begin(); i < r.end(); ++i) out[i] = std::uint8_t(kc[keys[i]] & act[i]);
+                      } else {
+                        for (std::size_t i = r.begin(); i < r.end(); ++i) out[i] = kc[keys[i]];
+                      }
+                    });
+}
+
 }  // namespace ghostlab

@@ -25,6 +25,10 @@ void voxelKeys(const DenseGrid& grid, const float* xyz, std::size_t n, std::uint
 /// Throws std::invalid_argument when the grid has 2^32 cells or more.
 VoxelCounts countVoxelsWithKeys(const DenseGrid& grid, const FusedCloud& cloud, const Mask* active);
 
+/// keep[i] = keepCell[keys[i]] for every point (0 where active[i] == 0): a per-voxel
+/// decision turned into the per-point mask, in parallel.
+void keepByCell(const VoxelCounts& vc, const std::vector<std::uint8_t>& keepCell, const Mask* active, Mask& keep);
+
 /// counts[grid.index(p)] for every active point p of the cloud.
 std::vector<std::uint32_t> countVoxels(const DenseGrid& grid, const FusedCloud& cloud,
                                        const Mask* active);
