@@ -186,6 +186,7 @@ void Viewer::show(std::shared_ptr<Session> s, std::string src) {
   lo.scratchDir = m.options.labelsDir;
   lo.autosaveInterval = std::chrono::milliseconds(std::int64_t(m.options.autosaveSeconds * 1000));
   m.labeling = std::make_unique<LabelingTools>(*m.session, src, lo, m.state, m.log);
+  m.selectTab = true;  // tabs that need a session (Labels, Map) exist now: open the state's
   m.state.selectedPoints = m.labeling->selection().indices();
   m.state.selectedBox.reset();
   m.truthCounts.reset();

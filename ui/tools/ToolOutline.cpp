@@ -14,18 +14,24 @@ constexpr ImU32 kOutline = IM_COL32(255, 230, 60, 255);
 constexpr ImU32 kFill = IM_COL32(255, 230, 60, 40);
 constexpr ImU32 kBox = IM_COL32(80, 220, 255, 255);
 
+// A box corner on screen, whatever the camera's depth range (the box may reach beyond the
+// clipping range fitted to the scene); false behind the eye.
+bool onScreen(const select::Camera& camera, const Eigen::Vector3f& p, ImVec2& out) {
+  const Eigen::Vector4f clip = camera.viewProjection() * p.homogeneous();
+  if (clip.w() <= 1e-6f) return false;
+  const auto vp = camera.viewport();
+  out = ImVec2((clip.x() / clip.w() + 1.0f) * 0.5f * float(vp.width), (1.0f - clip.y() / clip.w()) * 0.5f * float(vp.height));
+  return true;
+}
+
 void drawBox(ImDrawList* dl, const select::Camera& camera, const Eigen::AlignedBox3f& box, ImU32 colour) {
   ImVec2 corner[8];
-  for (int k = 0; k < 8; ++k) {
-    select::ScreenPoint sp;
-    const Eigen::Vector3f c = box.corner(Eigen::AlignedBox3f::CornerType(k));
-    if (!camera.project(c, sp)) return;  // a corner behind the camera: leave it out
-    corner[k] = ImVec2(sp.pixel.x(), sp.pixel.y());
-  }
+  bool seen[8];
+  for (int k = 0; k < 8; ++k) seen[k] = onScreen(camera, box.corner(Eigen::AlignedBox3f::CornerType(k)), corner[k]);
   // Eigen's corner bits: 1 = x, 2 = y, 4 = z; an edge joins corners one bit apart.
   for (int a = 0; a < 8; ++a)
     for (int bit : {1, 2, 4})
-      if (!(a & bit)) dl->AddLine(corner[a], corner[a | bit], colour, 1.5f);
+      if (!(a & bit) && seen[a] && seen[a | bit]) dl->AddLine(corner[a], corner[a | bit], colour, 1.5f);
 }
 }  // namespace
 
