@@ -183,6 +183,13 @@ TEST(LabelingView, AUiStateWithAToolAndASelectionRendersOffscreen) {
   // The box's points are selected and painted white (the left wall, x < 1.5 m), and the
   // 3-D box is outlined in cyan.
   EXPECT_GT(pixelsOf(img, 255, 255, 255, 270, 19, 950, 694), 500u);
+  std::size_t cyan = 0;  // the box's edges (80, 220, 255), antialiased
+  for (int y = 19; y < 694; ++y)
+    for (int x = 270; x < 950; ++x) {
+      const std::size_t i = 4 * (std::size_t(y) * std::size_t(img.width) + std::size_t(x));
+      cyan += img.pixels[i] < 150 && img.pixels[i + 1] > 150 && img.pixels[i + 2] > 190;
+    }
+  EXPECT_GT(cyan, 400u);
 }
 
 TEST(LabelingView, AGrowingCloudKeepsTheToolsWorking) {

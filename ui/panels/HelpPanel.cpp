@@ -24,6 +24,13 @@ void drawHelpPanel(PanelContext& ctx) {
         ImGui::TableNextColumn();
         ImGui::TextUnformatted(g.description.c_str());
       }
+      for (const auto& [input, description] : labelGestures()) {
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(input.c_str());
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(description.c_str());
+      }
       for (const auto& s : shortcuts()) {
         ImGui::TableNextRow();
         ImGui::TableNextColumn();

@@ -34,6 +34,16 @@ const std::vector<LabelShortcut>& labelShortcuts() {
   return table;
 }
 
+const std::vector<std::pair<std::string, std::string>>& labelGestures() {
+  static const std::vector<std::pair<std::string, std::string>> table{
+      {"Left drag (a selection tool)", "Select: rectangle, lasso path, brush strokes, box footprint"},
+      {"Shift + left drag", "Add to the selection (this gesture)"},
+      {"Ctrl + left drag", "Subtract from the selection (this gesture)"},
+      {"Wheel (brush tool)", "Brush radius"},
+  };
+  return table;
+}
+
 bool runLabelShortcut(int key, int mods, LabelingTools& tools, AppState& state) {
   const int relevant = mods & (input::kCtrl | input::kShift | input::kAlt);
   for (const auto& s : labelShortcuts()) {

@@ -4,6 +4,7 @@
 // single letters as in point_labeler and CloudCompare's segmentation (Esc back to orbit,
 // I inverts), and Ctrl+1..9 give the selection the ghost class of robot 0..8.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ui/app/AppState.h"
@@ -27,6 +28,9 @@ struct LabelShortcut {
 };
 
 const std::vector<LabelShortcut>& labelShortcuts();
+
+/// The selection tools' mouse gestures, for the Help panel: {input, description}.
+const std::vector<std::pair<std::string, std::string>>& labelGestures();
 
 /// Runs the shortcut for `key` with modifiers `mods` (input::k* bits), if there is one.
 /// True when a shortcut ran.
