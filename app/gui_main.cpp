@@ -50,6 +50,15 @@ ui::ViewerOptions viewerOptions() {
   return v;
 }
 
+// The window keeps the hand labels of simulated teams (which have no folder of their own)
+// under $XDG_DATA_HOME/ghostlab/labels (~/.local/share/ghostlab/labels); offscreen runs keep
+// none, so their images never depend on labels saved by an earlier session.
+std::string windowLabelsDir() {
+  if (const char* x = std::getenv("XDG_DATA_HOME"); x && *x) return std::string(x) + "/ghostlab/labels";
+  if (const char* h = std::getenv("HOME"); h && *h) return std::string(h) + "/.local/share/ghostlab/labels";
+  return "";
+}
+
 std::string readText(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   if (!f) throw std::invalid_argument(path + ": cannot open the UI state file");
@@ -143,7 +152,9 @@ std::function<int()> setupDefault(CLI::App& cli) {
       run.state = state;
       run.stateJson = stateJson;
       try {
-        return ui::runWindow(viewerOptions(), run);
+        ui::ViewerOptions vo = viewerOptions();
+        vo.labelsDir = windowLabelsDir();
+        return ui::runWindow(vo, run);
       } catch (const std::runtime_error& e) {
         std::fprintf(stderr, "ghostlab: no window (%s): running the headless demo\n", e.what());
       }

@@ -110,7 +110,7 @@ TEST(LabelingFiles, ANewerRecoveryFileIsOfferedAndRecovered) {
     ASSERT_TRUE(v.labeling()->assign(label::ghostOf(0)));
     v.labeling()->tick(io::LabelAutosave::Clock::now() + std::chrono::hours(1));
     v.labeling()->waitForAutosave();
-    EXPECT_EQ(v.labeling()->autosave().writes(), 1u);
+    EXPECT_EQ(v.labeling()->autosave()->writes(), 1u);
     autosaved = v.session()->handLabels();
     ASSERT_NE(autosaved.codes, saved.codes);
     v.labeling()->answerLeaving(true);  // leave without saving
@@ -226,4 +226,24 @@ TEST(LabelingFiles, OpeningAnotherSessionStartsWithNoSelectionAndAsksAboutUnsave
   auto resume = v.labeling()->answerLeaving(true);
   ASSERT_TRUE(resume);
   EXPECT_EQ(*resume, "sim:lap-laser:1");
+}
+
+TEST(LabelingFiles, WithoutALabelsFolderASimulatedTeamKeepsNoFiles) {
+  // Offscreen runs (render --ui, replays) pass no labels folder: nothing is read or written
+  // for a simulated team, so no saved labels leak into their images.
+  const fs::path dir = labeltest::freshDir("no-folder");
+  ViewerOptions o = labeltest::options(dir);
+  o.labelsDir.clear();
+  auto backend = makeBackend("osmesa", 640, 480);
+  Viewer v(*backend, o);
+  v.open("sim:lap-laser:1");
+  EXPECT_TRUE(v.labeling()->paths().saved.empty());
+  EXPECT_EQ(v.labeling()->autosave(), nullptr);
+  labelCorner(v, label::kStatic, input::k0);
+  const std::size_t warnings = v.log().entries().size();
+  EXPECT_FALSE(v.labeling()->save());
+  EXPECT_GT(v.log().entries().size(), warnings);
+  v.labeling()->tick(io::LabelAutosave::Clock::now() + std::chrono::hours(1));
+  EXPECT_TRUE(fs::is_empty(dir));
+  EXPECT_TRUE(v.labeling()->modified());
 }

@@ -42,7 +42,9 @@ struct ViewerOptions {
   double targetFrameMs = 85;  // LOD: frame time aimed at while the camera moves
   std::size_t minLodPoints = 20000;  // LOD: never fewer points than this while moving
   double autosaveSeconds = 60;       // hand labels autosaved to <session>.recovery.label
-  std::string labelsDir = ".";       // where the labels of simulated teams are kept
+  /// Where the labels of simulated teams are kept ("" = nowhere: they can be exported
+  /// only, and offscreen renders never pick up labels saved by someone's session).
+  std::string labelsDir;
 };
 
 class Viewer : private ViewerCommands {

@@ -184,10 +184,11 @@ void countsSection(PanelContext& ctx) {
 }
 
 void filesSection(LabelingTools& lt) {
-  ImGui::TextWrapped("Saved in %s%s", lt.paths().saved.string().c_str(), lt.modified() ? " (unsaved changes)" : "");
+  if (lt.paths().saved.empty()) ImGui::TextWrapped("A simulated team: export its labels to keep them.");
+  else ImGui::TextWrapped("Saved in %s%s", lt.paths().saved.string().c_str(), lt.modified() ? " (unsaved changes)" : "");
   if (ImGui::Button("Save labels (Ctrl+S)")) lt.save();
   static char path[512] = "";
-  if (path[0] == 0) std::snprintf(path, sizeof path, "%s.labels.label", lt.paths().home.string().c_str());
+  if (path[0] == 0) std::snprintf(path, sizeof path, "%s.labels.label", lt.exportStem().c_str());
   ImGui::SetNextItemWidth(-1);
   ImGui::InputText("##path", path, sizeof path);
   if (ImGui::Button("Import")) lt.importLabels(path);

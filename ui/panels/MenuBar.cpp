@@ -23,7 +23,7 @@ void drawMenuBar(PanelContext& ctx) {
     ImGui::Separator();
     if (LabelingTools* lt = ctx.labeling) {
       if (ImGui::MenuItem("Save labels", "Ctrl+S", false, !lt->labeling().labels().empty())) lt->save();
-      const std::string home = lt->paths().home.string();
+      const std::string home = lt->exportStem();
       if (ImGui::BeginMenu("Export labels")) {
         if (ImGui::MenuItem("SemanticKITTI .label")) lt->exportLabels(home + ".labels.label");
         if (ImGui::MenuItem("PCD with a label field")) lt->exportLabels(home + ".labels.pcd");

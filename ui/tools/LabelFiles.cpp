@@ -23,6 +23,7 @@ LabelPaths labelPathsFor(const std::string& source, const fs::path& scratchDir) 
   LabelPaths p;
   std::error_code ec;
   if (source.rfind("sim:", 0) == 0 || source.empty()) {
+    if (scratchDir.empty()) return p;
     p.home = scratchDir / fileSafe(source.empty() ? "demo" : source);
   } else {
     p.home = fs::path(source);

@@ -19,7 +19,8 @@ struct LabelPaths {
   bool sessionDirectory = false;
 };
 
-/// `scratchDir` holds the labels of sources that are no file ("sim:NAME[:SEED]").
+/// `scratchDir` holds the labels of sources that are no file ("sim:NAME[:SEED]"); with an
+/// empty one such sources have no paths (home and saved empty).
 LabelPaths labelPathsFor(const std::string& source, const std::filesystem::path& scratchDir);
 
 /// Saves `labels` (one per point of `session`) atomically; a session directory's manifest

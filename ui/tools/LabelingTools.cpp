@@ -26,7 +26,7 @@ select::ToolKind kindAt(std::size_t i) {
 LabelingTools::LabelingTools(Session& session, std::string source, Options options, const AppState& state, LogBook& log)
     : session_(session), source_(std::move(source)), options_(std::move(options)), log_(log) {
   paths_ = labelPathsFor(source_, options_.scratchDir);
-  if (!session_.hasHandLabels()) {
+  if (!session_.hasHandLabels() && !paths_.saved.empty()) {
     try {
       if (auto saved = readSavedLabels(paths_, session_.pointCount())) {
         session_.setHandLabels(std::move(*saved));
@@ -37,7 +37,7 @@ LabelingTools::LabelingTools(Session& session, std::string source, Options optio
     }
   }
   labeling_ = std::make_unique<labels::HandLabeling>(session_);
-  autosave_ = std::make_unique<io::LabelAutosave>(paths_.home, options_.autosaveInterval);
+  if (!paths_.home.empty()) autosave_ = std::make_unique<io::LabelAutosave>(paths_.home, options_.autosaveInterval);
   for (std::size_t i = 0; i < 3; ++i) tools_.emplace_back(kindAt(i));
   const std::size_t n = session_.pointCount();
   std::vector<std::uint32_t> picked;
@@ -51,7 +51,7 @@ LabelingTools::LabelingTools(Session& session, std::string source, Options optio
   brushRadius_ = state.tools.brushRadius;
   parseViewTool(state.tools.tool, active_);
   updateConfusion();
-  try {
+  if (!paths_.home.empty()) try {
     offer_ = io::findRecovery(paths_.home, paths_.saved);
     if (offer_) log_.warning("labels: autosaved labels newer than the saved ones: " + offer_->file.string());
   } catch (const std::exception& e) {
@@ -361,11 +361,15 @@ bool LabelingTools::save() {
     log_.warning("labels: nothing to save (no hand labels yet)");
     return false;
   }
+  if (paths_.saved.empty()) {
+    log_.warning("labels: a simulated team has no labels folder here: export the labels (File > Export labels)");
+    return false;
+  }
   try {
     waitForAutosave();
     saveHandLabels(paths_, labeling_->labels());
     labeling_->markSaved();
-    autosave_->savedAt(labeling_->revision());
+    if (autosave_) autosave_->savedAt(labeling_->revision());
     offer_.reset();
     log_.info("labels: saved " + paths_.saved.string());
     return true;
@@ -401,12 +405,15 @@ bool LabelingTools::exportLabels(const std::filesystem::path& file) {
 }
 
 void LabelingTools::tick(io::LabelAutosave::Clock::time_point now) {
-  if (labeling_->labels().empty() || !labeling_->modified()) return;
+  if (!autosave_ || labeling_->labels().empty() || !labeling_->modified()) return;
+  std::error_code ec;
+  if (paths_.home.has_parent_path() && !std::filesystem::is_directory(paths_.home.parent_path(), ec))
+    std::filesystem::create_directories(paths_.home.parent_path(), ec);  // the labels folder, on first need
   autosave_->tick(now, labeling_->revision(), labeling_->labels());
 }
 
 void LabelingTools::waitForAutosave() {
-  if (!autosave_->wait()) log_.error("labels: autosave failed: " + autosave_->lastError());
+  if (autosave_ && !autosave_->wait()) log_.error("labels: autosave failed: " + autosave_->lastError());
 }
 
 LabelPrompt LabelingTools::prompt() const {

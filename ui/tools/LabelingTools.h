@@ -112,6 +112,8 @@ class LabelingTools {
 
   // --- files ------------------------------------------------------------------------
   const LabelPaths& paths() const { return paths_; }
+  /// Where exports go by default: beside the session (its home), else the working folder.
+  std::string exportStem() const { return paths_.home.empty() ? std::string("ghostlab-labels") : paths_.home.string(); }
   /// Saves the hand labels (atomically); false with a logged error when it failed.
   bool save();
   bool importLabels(const std::filesystem::path& file);
@@ -120,7 +122,8 @@ class LabelingTools {
   void tick(io::LabelAutosave::Clock::time_point now);
   /// Waits for an autosave in flight.
   void waitForAutosave();
-  io::LabelAutosave& autosave() { return *autosave_; }
+  /// Null when the source has no place for labels (a simulated team without a labels dir).
+  io::LabelAutosave* autosave() { return autosave_.get(); }
 
   // --- prompts ----------------------------------------------------------------------
   LabelPrompt prompt() const;
