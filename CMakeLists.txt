@@ -21,6 +21,11 @@ option(GHOSTLAB_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GHOSTLAB_BUILD_BENCH "Build the Google Benchmark suite behind `ghostlab bench`" ON)
 
 add_compile_options(-Wall -Wextra)
+# GCC 12 reports a false -Wrestrict inside libstdc++'s char_traits for string concatenation
+# at -O3 (GCC bug 105329); it names no line of ours.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
