@@ -15,7 +15,9 @@ void drawRightPanel(PanelContext& ctx, const PanelRect& r) {
     ImGui::End();
     return;
   }
-  if (ImGui::BeginTabBar("tabs")) {
+  // Eight tabs do not fit the panel at readable widths: keep full labels, scroll the bar
+  // and offer the list of tabs in a pop-up.
+  if (ImGui::BeginTabBar("tabs", ImGuiTabBarFlags_FittingPolicyScroll | ImGuiTabBarFlags_TabListPopupButton)) {
     AppState& s = ctx.state;
     const ImGuiTabItemFlags fFlags = s.rightTab == RightTab::Filters ? ImGuiTabItemFlags_SetSelected : 0;
     const ImGuiTabItemFlags mFlags = s.rightTab == RightTab::Metrics ? ImGuiTabItemFlags_SetSelected : 0;
