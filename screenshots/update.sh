@@ -20,3 +20,8 @@ render laser-position-filter.png sim:lap-laser:1 --view top --filter position --
 render stereo-frequency-filter.png sim:lap-stereo:1 --view iso --filter frequency --point-size 1
 # Inside the room with the rotating-mirror team: what robot 0's scanner faces, by height.
 render mirror-team-height.png sim:mirror-team:1 --view robot:0@3 --color-by height --point-size 2
+# The whole window, rendered offscreen: the labeling tools at work (box tool, selection,
+# Labels tab) from a UI state, and the Metrics panel after a replayed filter run.
+render_ui() { out=$1; shift; "$bin" render "$@" --ui -o "$here/$out" --size 1280x800 --backend osmesa; echo "wrote screenshots/$out"; }
+render_ui labeling-tools.png sim:lap-laser:1 --ui-state "$here/labeling-tools.ui-state.json"
+render_ui metrics-panel.png sim:lap-laser:1 --play "$here/metrics-panel.jsonl"
