@@ -9,6 +9,7 @@
 #include "app/CommandRegistry.h"
 #include "core/filters/FilterRegistry.h"
 #include "core/metrics/FilterEvaluation.h"
+#include "io/EvaluationJson.h"
 #include "io/FilterParamsReader.h"
 #include "io/SessionSource.h"
 
@@ -32,17 +33,6 @@ std::vector<std::string> splitList(const std::string& s) {
   while (std::getline(ss, item, ','))
     if (!item.empty()) out.push_back(item);
   return out;
-}
-
-nlohmann::json planeJson(const FloorPlaneStats& p) {
-  return {{"found", p.found},
-          {"normal", {p.plane.normal.x(), p.plane.normal.y(), p.plane.normal.z()}},
-          {"offset_m", p.plane.offset},
-          {"mean_error_mm", p.meanErrorMm},
-          {"mean_abs_error_mm", p.meanAbsErrorMm},
-          {"inliers", p.inliers},
-          {"inliers_pct", p.inlierPct},
-          {"ghost_inliers_pct", p.ghostInlierPct}};
 }
 
 int run(const EvalOptions& o) {
@@ -89,24 +79,9 @@ int run(const EvalOptions& o) {
                       {"sign", "error = a x + b y + c z - d with (a, b, c) pointing up: positive above the plane"}};
     j["filters"] = nlohmann::json::array();
     for (const auto& e : evs) {
-      const GhostCounts& c = e.counts;
-      j["filters"].push_back({{"name", e.name},
-                              {"ghosts_removed_pct", c.ghostsRemovedPct()},
-                              {"other_removed_pct", c.otherRemovedPct()},
-                              {"filtered_pct", c.filteredPct()},
-                              {"ghosts_removed", c.ghostsRemoved},
-                              {"other_removed", c.othersRemoved},
-                              {"removed", c.removed},
-                              {"sa", c.sa()},
-                              {"da", c.da()},
-                              {"aa", c.aa()},
-                              {"ha", c.ha()},
-                              {"plane_error_improvement_pct", e.planeErrorImprovementPct},
-                              {"plane_abs_error_improvement_pct", e.planeAbsErrorImprovementPct},
-                              {"plane_inlier_improvement_pct", e.planeInlierImprovementPct},
-                              {"plane", {{"before", planeJson(e.before)}, {"after", planeJson(e.after)}}},
-                              {"seconds", e.seconds},
-                              {"points_per_second", e.pointsPerSecond}});
+      nlohmann::json f = io::evaluationJson(e);
+      f["name"] = e.name;
+      j["filters"].push_back(std::move(f));
     }
     std::cout << j.dump(2) << "\n";
     return kOk;

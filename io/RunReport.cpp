@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "io/AtomicFile.h"
+#include "io/EvaluationJson.h"
 #include "io/FilterParamsWriter.h"
 
 namespace ghostlab::io {
@@ -32,17 +33,6 @@ std::string csvQuoted(const std::string& s) {
   return out + "\"";
 }
 
-json planeJson(const FloorPlaneStats& p) {
-  return {{"found", p.found},
-          {"normal", {p.plane.normal.x(), p.plane.normal.y(), p.plane.normal.z()}},
-          {"offset_m", p.plane.offset},
-          {"mean_error_mm", p.meanErrorMm},
-          {"mean_abs_error_mm", p.meanAbsErrorMm},
-          {"inliers", p.inliers},
-          {"inliers_pct", p.inlierPct},
-          {"ghost_inliers_pct", p.ghostInlierPct}};
-}
-
 }  // namespace
 
 std::string runHistoryCsv(const RunHistory& history) {
@@ -67,31 +57,12 @@ json runHistoryJson(const RunHistory& history) {
   json j;
   j["runs"] = json::array();
   for (const RunRecord& r : history.runs()) {
-    const GhostCounts& c = r.eval.counts;
-    const FilterEvaluation& e = r.eval;
-    j["runs"].push_back({{"id", r.id},
-                         {"name", r.filter},
-                         {"labels", r.labels},
-                         {"params", r.params ? filterParamsToJson(*r.params) : json::object()},
-                         {"points", c.points},
-                         {"removed", c.removed},
-                         {"ghost_points", c.ghosts},
-                         {"ghosts_removed", c.ghostsRemoved},
-                         {"static_points", c.others},
-                         {"other_removed", c.othersRemoved},
-                         {"ghosts_removed_pct", c.ghostsRemovedPct()},
-                         {"other_removed_pct", c.otherRemovedPct()},
-                         {"filtered_pct", c.filteredPct()},
-                         {"sa", c.sa()},
-                         {"da", c.da()},
-                         {"aa", c.aa()},
-                         {"ha", c.ha()},
-                         {"plane_error_improvement_pct", e.planeErrorImprovementPct},
-                         {"plane_abs_error_improvement_pct", e.planeAbsErrorImprovementPct},
-                         {"plane_inlier_improvement_pct", e.planeInlierImprovementPct},
-                         {"plane", {{"before", planeJson(e.before)}, {"after", planeJson(e.after)}}},
-                         {"seconds", e.seconds},
-                         {"points_per_second", e.pointsPerSecond}});
+    json run = evaluationJson(r.eval);
+    run["id"] = r.id;
+    run["name"] = r.filter;
+    run["labels"] = r.labels;
+    run["params"] = r.params ? filterParamsToJson(*r.params) : json::object();
+    j["runs"].push_back(std::move(run));
   }
   const RunRecord* best = history.bestByAa();
   j["best_by_aa"] = best ? json(best->id) : json(nullptr);
