@@ -55,8 +55,11 @@ TEST(GuiViewer, OpensInTheBackgroundAndDrawsEveryPoint) {
   const RgbaImage img = v.capture();
   ASSERT_EQ(img.width, 800);
   ASSERT_EQ(img.height, 600);
-  for (const auto& e : truth.legend.entries)
-    if (e.label.find("ghost") != std::string::npos) EXPECT_GT(countColour(img, e.colour), 0u) << e.label;
+  for (const auto& e : truth.legend.entries) {
+    if (e.label.find("ghost") != std::string::npos) {
+      EXPECT_GT(countColour(img, e.colour), 0u) << e.label;
+    }
+  }
 }
 
 TEST(GuiViewer, TimelineAndVisibilityChooseTheDrawnPoints) {
