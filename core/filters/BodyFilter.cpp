@@ -24,12 +24,7 @@ __attribute__((target_clones("avx2", "default")))
 void keepOutsideBodies(const float* xyz, std::size_t n, const Mate* mates, std::size_t nm, std::uint8_t* keep) {
   alignas(64) float px[kFrameBlock], py[kFrameBlock], pz[kFrameBlock];
   alignas(64) std::uint8_t out[kFrameBlock];
-  for (std::size_t j = 0; j < n; ++j) {
-    px[j] = xyz[3 * j];
-    py[j] = xyz[3 * j + 1];
-    pz[j] = xyz[3 * j + 2];
-    out[j] = 1;
-  }
+  splitBlock(xyz, n, px, py, pz, out);
   for (std::size_t k = 0; k < nm; ++k) {
     const Mate m = mates[k];
     for (std::size_t j = 0; j < n; ++j) {

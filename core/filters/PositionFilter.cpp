@@ -18,12 +18,7 @@ __attribute__((target_clones("avx2", "default")))
 void keepOutsideSpheres(const float* xyz, std::size_t n, const Sphere* spheres, std::size_t ns, std::uint8_t* keep) {
   alignas(64) float px[kFrameBlock], py[kFrameBlock], pz[kFrameBlock];
   alignas(64) std::uint8_t out[kFrameBlock];
-  for (std::size_t j = 0; j < n; ++j) {
-    px[j] = xyz[3 * j];
-    py[j] = xyz[3 * j + 1];
-    pz[j] = xyz[3 * j + 2];
-    out[j] = 1;
-  }
+  splitBlock(xyz, n, px, py, pz, out);
   for (std::size_t k = 0; k < ns; ++k) {
     const Sphere s = spheres[k];
     for (std::size_t j = 0; j < n; ++j) {

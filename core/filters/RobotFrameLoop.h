@@ -3,6 +3,7 @@
 // from the frame's team (its shapes: spheres, cones, boxes), then a block test over the
 // frame's points that vectorises.
 #include <algorithm>
+#include <cstdint>
 #include <vector>
 
 #include <tbb/parallel_for.h>
@@ -15,6 +16,19 @@ namespace ghostlab {
 
 /// Points per call of a block test.
 inline constexpr std::size_t kFrameBlock = 256;
+
+/// The start of every block test: a block's interleaved xyz split into px, py, pz (so the
+/// per-shape loops vectorise) and out[] set to keep. Always inlined, so it is compiled for
+/// each target_clones variant of the block test that calls it.
+[[gnu::always_inline]] inline void splitBlock(const float* xyz, std::size_t n, float* px, float* py, float* pz,
+                                              std::uint8_t* out) {
+  for (std::size_t j = 0; j < n; ++j) {
+    px[j] = xyz[3 * j];
+    py[j] = xyz[3 * j + 1];
+    pz[j] = xyz[3 * j + 2];
+    out[j] = 1;
+  }
+}
 
 /// makeShapes(frameIndex, const FrameTeam&)
 /// returns a std::vector of the frame's shapes, and testBlock(xyz, n, shapes, count, keep)
