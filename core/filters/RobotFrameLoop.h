@@ -41,9 +41,11 @@ Mask runPerFrameBlocks(const Session& session, const Mask* active, MakeShapes&& 
   Mask keep(session.pointCount(), 0);
   const std::uint8_t* act = active ? active->data() : nullptr;
   tbb::parallel_for(std::size_t(0), frames.size(), [&](std::size_t f) {
-    const auto shapes = makeShapes(f, team[f]);
     const Frame& fr = frames[f];
     const std::size_t end = fr.offset + fr.count;
+    // A frame with no active point stays all-removed (incremental runs: core/analysis/LiveFilter).
+    if (act && std::none_of(act + fr.offset, act + end, [](std::uint8_t v) { return v != 0; })) return;
+    const auto shapes = makeShapes(f, team[f]);
     for (std::size_t i = fr.offset; i < end; i += kFrameBlock) {
       const std::size_t m = std::min(kFrameBlock, end - i);
       testBlock(xyz + 3 * i, m, shapes.data(), shapes.size(), keep.data() + i);
