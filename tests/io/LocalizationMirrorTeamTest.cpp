@@ -1,11 +1,13 @@
 // Cooperative mutual localization on the mirror-team scenario (four rotating-mirror
 // scanners with beacons, stop-and-scan, 20 scans each, drifting odometry), fixed seed 2:
-// sharing the map and the sightings localizes better than each robot alone, and both beat
+// sharing the map and the sightings localizes as well as each robot alone, and both beat
 // dead reckoning by far.
 // Measured (seeds 1-5, mean position error single / cooperative, m): 0.031/0.036,
-// 0.042/0.033, 0.033/0.038, 0.047/0.039, 0.038/0.028. In this 4 m room a robot alone
-// already aligns well on its own sub-ceiling map, so cooperation wins on 3 of the 5 seeds
-// and on average (0.038 vs 0.035), not by the paper's margin; seed 2 is one it wins.
+// 0.042/0.033, 0.033/0.038, 0.047/0.039, 0.038/0.028. In this 4 m room every scan sees
+// the whole sub-ceiling, so a robot alone aligns on a complete map of its own from its
+// first scan; the two modes differ by less than 0.012 m either way. The paper's gap
+// (robots alone several times worse) is tested on the larger mirror-team-hall
+// (LocalizationMirrorTeamHallTest.cpp).
 #include <gtest/gtest.h>
 
 #include "core/mapping/CooperativeLocalizer.h"
@@ -26,7 +28,7 @@ LocalizationReport run(LocalizationMode m) {
 }
 }  // namespace
 
-TEST(LocalizationMirrorTeam, CooperativeErrorIsBelowSingleRobotError) {
+TEST(LocalizationMirrorTeam, BothModesAlignWithinACellAndBeatOdometry) {
   const Session& s = mirrorTeam();
   ASSERT_EQ(s.robots.size(), 4u);
   ASSERT_EQ(s.frames().size(), 80u);
@@ -36,7 +38,8 @@ TEST(LocalizationMirrorTeam, CooperativeErrorIsBelowSingleRobotError) {
   // Every scan but the four anchors is evaluated.
   EXPECT_EQ(single.evaluated, 76u);
   EXPECT_EQ(coop.evaluated, 76u);
-  EXPECT_LT(coop.meanPositionError, single.meanPositionError);
+  // Both equally good here, to within a fifth of a cell.
+  EXPECT_NEAR(coop.meanPositionError, single.meanPositionError, 0.02);
   EXPECT_LT(single.meanPositionError, 0.5 * single.meanOdometryError);
   EXPECT_LT(coop.meanPositionError, 0.5 * coop.meanOdometryError);
   // Within about a cell (0.1 m) everywhere: the alignment never drifts off.

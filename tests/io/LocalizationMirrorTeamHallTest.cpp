@@ -1,0 +1,65 @@
+// The paper's headline result in shape (seed 2, Sec. V: cooperative mean error about
+// 0.1 m against 0.35 m for robots alone) on mirror-team-hall: a 20 x 12 m building, a hall
+// with pillars and a 1.5 m corridor with side rooms whose doors sit under a continuous
+// sub-ceiling wall. The observer (mirror-a) edges along the hall's axis facing the corridor
+// while the three mapping robots drive down it and into the rooms, as the paper's framework
+// lets observers stay put while the others map around them.
+// A robot alone matches each scan against its own partial map: in the corridor the
+// cross-section is two parallel lines, and the coincident-cell count is highest when the
+// scan slides back onto the part already mapped, so it lags and carries that offset into
+// the rooms. Cooperating, the sightings place it along the corridor and the shared map is
+// already built where it goes.
+// Measured, first 10 stops of each robot (36 evaluated scans), mean position error
+// single / cooperative (m): seed 1 0.372 / 0.127, seed 2 0.558 / 0.078, seed 3 0.475 / 0.150
+// (seeds 4 and 5: 0.442 / 0.128, 0.552 / 0.114); the full 20 stops over seeds 1-5 give
+// single 0.43-0.68 and cooperative 0.11-0.18. A factor of 2 and 0.2 m leave room for
+// seeds and numerics; each seed's run takes a few seconds.
+#include <gtest/gtest.h>
+
+#include "core/mapping/CooperativeLocalizer.h"
+#include "core/sim/TeamSimulator.h"
+#include "io/ScenarioReader.h"
+
+using namespace ghostlab;
+
+namespace {
+
+Session hallSession(std::uint64_t seed) {
+  sim::ScenarioSpec spec = io::loadScenario("mirror-team-hall");
+  spec.maxFramesPerRobot = 10;  // the corridor and the first room stops: what tells the modes apart
+  return sim::simulate(spec, seed);
+}
+
+LocalizationReport run(const Session& s, LocalizationMode m) {
+  LocalizationParams p;
+  p.mode = m;
+  return localize(s, p);
+}
+
+class LocalizationMirrorTeamHall : public ::testing::TestWithParam<int> {};
+
+}  // namespace
+
+TEST_P(LocalizationMirrorTeamHall, CooperatingHalvesTheErrorOfRobotsAlone) {
+  const Session s = hallSession(std::uint64_t(GetParam()));
+  ASSERT_EQ(s.robots.size(), 4u);
+  ASSERT_EQ(s.frames().size(), 40u);
+  const LocalizationReport single = run(s, LocalizationMode::Single);
+  const LocalizationReport coop = run(s, LocalizationMode::Cooperative);
+  ASSERT_TRUE(single.hasTruth);
+  EXPECT_EQ(single.evaluated, 36u);
+  EXPECT_EQ(coop.evaluated, 36u);
+  // The paper's shape: about 0.1 m cooperating, several times that alone.
+  EXPECT_LT(coop.meanPositionError, 0.5 * single.meanPositionError);
+  EXPECT_LT(coop.meanPositionError, 0.2);
+  EXPECT_GT(single.meanPositionError, 0.25);
+  // Single mode is robots alone: no sightings. Cooperating, some scans are placed by them.
+  EXPECT_EQ(single.sightings, 0u);
+  std::size_t bySighting = 0;
+  for (const auto& sc : coop.scans)
+    bySighting += sc.fix == PoseFix::Mutual || sc.fix == PoseFix::SeenBy || sc.fix == PoseFix::Seeing;
+  EXPECT_GT(bySighting, 0u);
+  EXPECT_GT(coop.mutualDetections, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, LocalizationMirrorTeamHall, ::testing::Values(1, 2, 3));
