@@ -7,6 +7,8 @@
 #include "core/filters/FilterRegistry.h"
 #include "core/filters/SpotlightBuilder.h"
 #include "core/metrics/FilterEvaluation.h"
+#include "io/FilterParamsReader.h"
+#include "io/FilterParamsWriter.h"
 #include "ui/scene/SpotlightBoxes.h"
 
 namespace ghostlab::ui {
@@ -62,7 +64,7 @@ EditorBinding::EditorBinding(bool deterministic, double pauseSeconds)
              pauseSeconds) {}
 
 EditorTabs* EditorBinding::tabs() {
-  tabs_.emplace(EditorTabs{editor, spotlights, colourBlocks, runs, history, inUse_, {}, {}, {}});
+  tabs_.emplace(EditorTabs{editor, spotlights, colourBlocks, runs, history, inUse_, {}, {}, {}, form, filters, {}});
   return &*tabs_;
 }
 
@@ -83,16 +85,108 @@ void EditorBinding::sessionChanged() {
   ++sessionEpoch_;
 }
 
-void EditorBinding::changed() { rerun_.changed(); }
+void EditorBinding::changed() {
+  rerunOf_ = RerunOf::Vfa;
+  rerun_.changed();
+}
+
+void EditorBinding::mirrorVfa() {
+  if (auto* f = dynamic_cast<VfaFilter*>(form.filterNamed("vfa"))) f->params = editor.params();
+}
+
+void EditorBinding::beforePanels(AppState& state, LogBook& log) {
+  if (state.filterParamsJson != stateParams_) {
+    stateParams_ = state.filterParamsJson;
+    if (!stateParams_.empty()) {
+      try {
+        auto f = io::parseFilterParams(nlohmann::json::parse(stateParams_), "UI state filter_params");
+        if (auto* v = dynamic_cast<const VfaFilter*>(f.get())) editor = VfaEditor::fromParams(v->params);
+        form.adopt(std::move(f));
+        formRevision_ = form.revision();  // the state's parameters, not an edit: no re-run
+        stateName_ = form.selected();
+      } catch (const std::exception& e) {
+        log.error(std::string("filter parameters: ") + e.what());
+      }
+    }
+  }
+  followState(state, false);
+}
+
+void EditorBinding::followState(AppState& state, bool paramsChanged) {
+  // A filter picked elsewhere (the Filters menu, a UI state) is picked in the form too.
+  if (!state.filterName.empty() && state.filterName != stateName_) form.select(state.filterName);
+  mirrorVfa();
+  if (!paramsChanged && stateName_ == form.selected() && state.filterName == stateName_) return;
+  stateName_ = state.filterName = form.selected();
+  state.filterParamsJson = stateParams_ = io::filterParamsToJson(form.filter()).dump();
+}
+
+std::unique_ptr<Filter> EditorBinding::formFilter(const std::string& name) {
+  mirrorVfa();
+  const Filter* f = form.filterNamed(name);
+  return f ? f->clone() : nullptr;
+}
+
+void EditorBinding::saveParams(LogBook& log) {
+  const std::string path = filters.paramsPath;
+  mirrorVfa();
+  try {
+    if (path.empty()) throw std::runtime_error("no file named");
+    io::writeFilterParams(path, form.filter());
+    filters.message = "saved " + form.selected() + " to " + path;
+    filters.messageIsError = false;
+    log.info("filter parameters: " + filters.message);
+  } catch (const std::exception& e) {
+    filters.message = std::string("save failed: ") + e.what();
+    filters.messageIsError = true;
+    log.error("filter parameters: " + filters.message);
+  }
+}
+
+void EditorBinding::loadParams(LogBook& log) {
+  const std::string path = filters.paramsPath;
+  try {
+    if (path.empty()) throw std::runtime_error("no file named");
+    auto f = io::readFilterParams(path);  // throws naming the file and the key; the form is untouched
+    if (auto* v = dynamic_cast<const VfaFilter*>(f.get())) {
+      editor = VfaEditor::fromParams(v->params);
+      if (spotlights.selected >= int(editor.spotlights.size())) spotlights.selected = -1;
+    }
+    form.adopt(std::move(f));
+    filters.message = "loaded " + form.selected() + " from " + path;
+    filters.messageIsError = false;
+    log.info("filter parameters: " + filters.message);
+  } catch (const std::exception& e) {
+    filters.message = std::string("load failed: ") + e.what();
+    filters.messageIsError = true;
+    log.error("filter parameters: " + filters.message);
+  }
+}
 
 void EditorBinding::afterPanels(double dt, EditorHost& host) {
   frameClock_.advance(dt);
   if (tabs_) {
-    if (tabs_->spotlightEvents.changed || tabs_->colourBlockEvents.changed) rerun_.changed();
+    if (tabs_->spotlightEvents.changed || tabs_->colourBlockEvents.changed) changed();
+    if (tabs_->filterEvents.save) saveParams(host.log);
+    if (tabs_->filterEvents.load) loadParams(host.log);
     if (tabs_->runEvents.sweepRequested) startSweep(host);
     if (tabs_->runEvents.rerun) startHistoryRerun(*tabs_->runEvents.rerun, host);
     tabs_.reset();
   }
+  bool paramsChanged = false;
+  if (form.revision() != formRevision_) {  // a value of the form changed (edit, reset, load)
+    formRevision_ = form.revision();
+    if (auto* v = dynamic_cast<const VfaFilter*>(&form.filter())) {  // the editor owns the VFA
+      editor.construction = v->params.spotlight;
+      editor.colourFit = v->params.colour;
+      rerunOf_ = RerunOf::Vfa;
+    } else {
+      rerunOf_ = RerunOf::Form;
+    }
+    rerun_.changed();
+    paramsChanged = true;
+  }
+  if (host.state) followState(*host.state, paramsChanged);
   if (!host.session || host.session->pointCount() == 0) return;
   if (auto ticket = rerun_.poll()) startRerun(*ticket, host);
 }
@@ -100,30 +194,38 @@ void EditorBinding::afterPanels(double dt, EditorHost& host) {
 void EditorBinding::startRerun(const RerunTicket& ticket, EditorHost& host) {
   auto session = host.session;
   auto plane = plane_;
-  const VfaEditor ed = editor;  // the parameters as they are now
+  // The parameters as they are now.
+  std::shared_ptr<const Filter> filter;
+  std::optional<VfaEditor> ed;
+  if (rerunOf_ == RerunOf::Vfa) {
+    ed = editor;
+    filter = std::make_shared<VfaFilter>(editor.filter());
+  } else {
+    filter = form.filter().clone();
+  }
+  const std::string name = filter->name();
   const std::uint64_t epoch = sessionEpoch_;
-  host.jobs.start("re-run vfa", [this, session, plane, ed, ticket, epoch, show = host.show, &log = host.log,
-                                  det = host.deterministic](Progress&) -> JobRunner::Apply {
+  host.jobs.start("re-run " + name, [this, session, plane, filter, ed, name, ticket, epoch, show = host.show,
+                                     &log = host.log, det = host.deterministic](Progress&) -> JobRunner::Apply {
     const auto t0 = Steady::now();
-    const VfaFilter filter = ed.filter();
-    std::vector<Eigen::AlignedBox3f> boxes =
-        ed.autoSpotlights ? buildSpotlights(*session, ed.construction) : ed.spotlights.boxes();
-    Mask keep = filter.run(*session, ticket.progress.get());
+    std::optional<std::vector<Eigen::AlignedBox3f>> boxes;  // the spotlights a VFA used
+    if (ed) boxes = ed->autoSpotlights ? buildSpotlights(*session, ed->construction) : ed->spotlights.boxes();
+    Mask keep = filter->run(*session, ticket.progress.get());
     const double seconds = std::chrono::duration<double>(Steady::now() - t0).count();
     std::optional<FloorPlaneStats> p = *plane;
-    std::optional<MetricsRow> row = measure(*session, "vfa", keep, seconds, p);
-    return [this, session, plane, p, filter, boxes = std::move(boxes), keep = std::move(keep), row, ticket, epoch,
-            show, &log, det, seconds]() mutable {
+    std::optional<MetricsRow> row = measure(*session, name, keep, seconds, p);
+    return [this, session, plane, p, filter, name, boxes = std::move(boxes), keep = std::move(keep), row, ticket,
+            epoch, show, &log, det, seconds]() mutable {
       if (!rerun_.finish(ticket) || epoch != sessionEpoch_) return;  // stale: a newer change or session
       if (p) *plane = p;
-      inUse_ = std::move(boxes);
+      if (boxes) inUse_ = std::move(*boxes);
       const std::size_t removed = std::size_t(std::count(keep.begin(), keep.end(), std::uint8_t(0)));
-      log.info("re-run vfa: removed " + std::to_string(removed) + " of " + std::to_string(keep.size()) + " points" +
-               took(seconds, det));
+      log.info("re-run " + name + ": removed " + std::to_string(removed) + " of " + std::to_string(keep.size()) +
+               " points" + took(seconds, det));
       if (row) {
         std::string labels;
         labelsOf(*session, labels);
-        history.add(filter, row->eval, labels);
+        history.add(*filter, row->eval, labels);
       }
       lastMask_ = keep;
       show(std::move(keep), row);

@@ -1,9 +1,13 @@
 #pragma once
-// The viewer's side of the analyst's editors (issue 7): it keeps the VFA editor, the three
-// tabs' states, the run history and the debounced re-run, and
-//   - after the panels: schedules a re-run when a tab changed something, starts the VFA
-//     job when the pause has passed (RerunScheduler), runs the Runs tab's sweeps and
-//     re-runs, and hands finished results to the viewer (keep mask + metrics row);
+// The viewer's side of the analyst's editors (issue 7): it keeps the VFA editor, the Filters
+// tab's parameter form, the tabs' states, the run history and the debounced re-run, and
+//   - before the panels: takes a parameter set the UI state names (filter_params) into the
+//     form, and mirrors the VFA editor into the form's "vfa" (the editor owns the boxes);
+//   - after the panels: schedules a re-run when a tab changed something (a VFA tab: the
+//     VFA; the form: its picked filter), starts that job when the pause has passed (one
+//     RerunScheduler for both), saves or loads the form's parameter file, runs the Runs
+//     tab's sweeps and re-runs, and hands finished results to the viewer (keep mask +
+//     metrics row) and the run history;
 //   - in the 3-D view: the spotlight boxes to draw (translucent, the selected one with
 //     handles, or the traced construction step), the colours laid over the cloud (a
 //     block's removed points, a step's slice and distant points), and box drags: a press
@@ -17,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "core/analysis/FilterParamsForm.h"
 #include "core/analysis/RerunScheduler.h"
 #include "core/analysis/RunHistory.h"
 #include "core/analysis/VfaEditor.h"
@@ -50,6 +55,9 @@ struct EditorHost {
   bool deterministic = false;        // leave wall-clock times out of messages
   /// Shows a finished run: its keep mask and (with labels) its metrics row. UI thread.
   std::function<void(Mask keep, std::optional<MetricsRow> row)> show;
+  /// The window's state: the form's filter and parameters are written to filterName and
+  /// filterParamsJson (so a saved UI state pins them). Null: not written.
+  AppState* state = nullptr;
 };
 
 class EditorBinding {
@@ -61,13 +69,23 @@ class EditorBinding {
   ColourBlockPanelState colourBlocks;
   RunHistoryPanelState runs;
   RunHistory history;
+  FilterParamsForm form;       // the Filters tab's parameters
+  FiltersTabState filters;
 
   /// The tabs' view of this binding for PanelContext (events cleared).
   EditorTabs* tabs();
   /// A new session is shown: the traced steps, highlights and cached planes refer to the old one.
   void sessionChanged();
+  /// Before the panels are drawn: a new `state.filterParamsJson` (a UI state file's) is
+  /// taken into the form (errors to the log), without a re-run; a filter the state names
+  /// (the menu's pick) is picked; the form's VFA mirrors the editor. The form's pick and
+  /// parameters are written back to the state (filterName, filterParamsJson).
+  void beforePanels(AppState& state, LogBook& log);
   /// After the panels were drawn: acts on the tabs' events, starts due re-runs.
   void afterPanels(double dt, EditorHost& host);
+  /// A copy of the form's filter called `name` with its parameters (VFA: the editor's),
+  /// null when the form has none: what the Run button runs.
+  std::unique_ptr<Filter> formFilter(const std::string& name);
   /// Schedules a re-run (the editor was changed outside the tabs).
   void changed();
 
@@ -92,6 +110,10 @@ class EditorBinding {
 
  private:
   void startRerun(const RerunTicket& ticket, EditorHost& host);
+  void saveParams(LogBook& log);
+  void loadParams(LogBook& log);
+  void mirrorVfa();
+  void followState(AppState& state, bool paramsChanged);
   void startSweep(EditorHost& host);
   void startHistoryRerun(std::uint64_t id, EditorHost& host);
 
@@ -107,6 +129,11 @@ class EditorBinding {
   bool wasDown_ = false;
   std::shared_ptr<std::optional<FloorPlaneStats>> plane_ = std::make_shared<std::optional<FloorPlaneStats>>();
   std::uint64_t sessionEpoch_ = 0;
+  // What the scheduled re-run runs: the VFA editor's filter, or the form's picked filter.
+  enum class RerunOf { Vfa, Form } rerunOf_ = RerunOf::Vfa;
+  std::uint64_t formRevision_ = 0;  // the form's revision last acted on
+  std::string stateParams_;         // the state's filterParamsJson last taken or written
+  std::string stateName_;           // the form's filter last written to the state
 };
 
 }  // namespace ghostlab::ui

@@ -221,9 +221,9 @@ void Viewer::runFilter(const std::string& name) {
     m.log.warning("filter " + name + ": no points to filter");
     return;
   }
-  std::shared_ptr<Filter> filter;
+  std::shared_ptr<Filter> filter = m.editors.formFilter(name);  // the Filters tab's parameters
   try {
-    filter = makeFilter(name);
+    if (!filter) filter = makeFilter(name);
   } catch (const std::exception& e) {
     m.log.error(e.what());
     return;
@@ -245,7 +245,7 @@ void Viewer::runFilter(const std::string& name) {
       row->eval.seconds = seconds;
       row->eval.pointsPerSecond = seconds > 0 ? double(session->pointCount()) / seconds : 0;
     }
-    return [this, session, keep = std::move(keep), row, b, name, seconds]() mutable {
+    return [this, session, filter, keep = std::move(keep), row, b, name, seconds]() mutable {
       Impl& mm = *impl_;
       if (session != mm.session) return;  // another session was opened meanwhile
       std::size_t removed = std::size_t(std::count(keep.begin(), keep.end(), std::uint8_t(0)));
@@ -253,7 +253,10 @@ void Viewer::runFilter(const std::string& name) {
                   " points" + took(seconds, mm.options.synchronousJobs));
       mm.lastMask = std::move(keep);
       if (b) mm.planeBefore = b;
-      if (row) mm.metrics.push_back(std::move(*row));
+      if (row) {
+        mm.editors.history.add(*filter, row->eval, session->hasTruth() ? "truth" : "hand");
+        mm.metrics.push_back(std::move(*row));
+      }
       mm.state.colourMode = "outcome";
       mm.colourDirty = true;
     };
@@ -318,7 +321,8 @@ void Viewer::afterEditorPanels(double dt) {
                   if (row) mm.metrics.push_back(std::move(*row));
                   mm.state.colourMode = "outcome";
                   mm.colourDirty = true;
-                }};
+                },
+                &m.state};
   m.editors.afterPanels(dt, eh);
   MapHost mh{m.jobs, session, m.log, [this] {
                Impl& mm = *impl_;
@@ -436,6 +440,7 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
   ctx.labeling = m.labeling.get();
   ctx.lastFilterMask = m.lastMask ? &*m.lastMask : nullptr;
   if (m.labeling) ctx.selected = m.labeling->selection().count();
+  m.editors.beforePanels(m.state, m.log);
   ctx.editorTabs = m.editors.tabs();
   ctx.mapTab = m.map.tabForPanel();
   ctx.connectTab = m.live.tabForPanel();
