@@ -16,6 +16,12 @@
 
 namespace ghostlab {
 
+/// The cell of a coordinate in cell units on an axis of n cells, clamped into the grid.
+/// Truncation, not std::floor: they differ only below 0, where the clamp gives 0 either way,
+/// and without SSE4.1 (the x86-64 baseline) std::floor is a slow sequence, not one
+/// instruction: it was about a tenth of the occupancy filter's time.
+inline int cellOf(float u, int n) { return std::clamp(int(u), 0, n - 1); }
+
 /// `from` and `to` are world points inside the grid's box. Returns the cells visited.
 template <class Visit>
 int walkGridRay(const DenseGrid& g, const Eigen::Vector3f& from, const Eigen::Vector3f& to, float stopShort,
@@ -23,10 +29,8 @@ int walkGridRay(const DenseGrid& g, const Eigen::Vector3f& from, const Eigen::Ve
   // Cell units, relative to the grid origin.
   const Eigen::Vector3f o = (from - g.origin) * g.inv;
   const Eigen::Vector3f e = (to - g.origin) * g.inv;
-  const int oc[3] = {std::clamp(int(std::floor(o.x())), 0, g.nx - 1), std::clamp(int(std::floor(o.y())), 0, g.ny - 1),
-                     std::clamp(int(std::floor(o.z())), 0, g.nz - 1)};
-  const int ec[3] = {std::clamp(int(std::floor(e.x())), 0, g.nx - 1), std::clamp(int(std::floor(e.y())), 0, g.ny - 1),
-                     std::clamp(int(std::floor(e.z())), 0, g.nz - 1)};
+  const int oc[3] = {cellOf(o.x(), g.nx), cellOf(o.y(), g.ny), cellOf(o.z(), g.nz)};
+  const int ec[3] = {cellOf(e.x(), g.nx), cellOf(e.y(), g.ny), cellOf(e.z(), g.nz)};
   const Eigen::Vector3f d = e - o;
   const float lengthCells = d.norm();
   if (!(lengthCells > 0.0f)) return 0;
@@ -101,8 +105,8 @@ int walkOccupiedOnRay(const DenseGrid& g, const EmptySpace& empty, const Eigen::
   if (!(tStop > 0.0f)) return 0;
   constexpr float kInf = std::numeric_limits<float>::infinity();
   for (int a = 0; a < 3; ++a) {
-    c[a] = std::clamp(int(std::floor(o[a])), 0, n[a] - 1);
-    ec[a] = std::clamp(int(std::floor(e[a])), 0, n[a] - 1);
+    c[a] = cellOf(o[a], n[a]);
+    ec[a] = cellOf(e[a], n[a]);
     left[a] = std::abs(ec[a] - c[a]);
     if (left[a] == 0 || d[a] == 0.0f) {
       left[a] = 0;
@@ -136,7 +140,7 @@ int walkOccupiedOnRay(const DenseGrid& g, const EmptySpace& empty, const Eigen::
   };
   auto relocate = [](Axis& A, bool exitAxis, int D, float tExit) {
     if (A.left == 0) return;
-    int ca = exitAxis ? A.c + A.step * D : int(std::floor(A.o + tExit * A.d));
+    int ca = exitAxis ? A.c + A.step * D : int(A.o + tExit * A.d);  // truncation: clamped just below
     ca = A.step > 0 ? std::clamp(ca, A.c, A.ec) : std::clamp(ca, A.ec, A.c);
     A.c = ca;
     A.left = std::abs(A.ec - ca);

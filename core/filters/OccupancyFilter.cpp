@@ -164,7 +164,7 @@ Mask OccupancyFilter::runOn(const Session& session, const Mask* active, Progress
       const Eigen::Vector3f& nrm = normal[key[i]];
       float stop = std::min(params.clearance + poseError, maxStop);
       if (nrm.squaredNorm() > 0.5f) {
-        const float base = params.clearance + poseError * std::hypot(nrm.x(), nrm.y());
+        const float base = params.clearance + poseError * std::sqrt(nrm.x() * nrm.x() + nrm.y() * nrm.y());
         const float c = std::abs(nrm.dot(d)) / len;
         stop = c * maxStop > base ? base / c : maxStop;
       }
