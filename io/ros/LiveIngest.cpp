@@ -36,6 +36,7 @@ void LiveIngest::seen(Slot& s, double now) {
     ++faults_.reconnects;
     s.lastReleased.reset();  // a restarted robot may begin again at earlier stamps
     s.maxArrived.reset();
+    s.latency.restart();
   }
   s.lastSeen = std::max(s.lastSeen, now);
 }
@@ -75,9 +76,7 @@ void LiveIngest::onCloud(int slot, double stamp, const std::string& frameId, con
     ++s.counts.malformed;
     return;
   }
-  s.latency = now - stamp;
-  s.latencySum += s.latency;
-  ++s.latencyCount;
+  s.latency.observe(stamp, now);
   if (s.lastReleased && stamp < *s.lastReleased) {
     ++s.counts.late;
     ++faults_.late;
@@ -226,8 +225,9 @@ std::vector<RobotLiveStatus> LiveIngest::status(double now) const {
     st.joined = s.robot >= 0;
     st.stale = s.stale;
     st.pending = s.pending.size();
-    st.latency = s.latency;
-    st.meanLatency = s.latencyCount ? s.latencySum / double(s.latencyCount) : 0.0;
+    st.latency = s.latency.last();
+    st.meanLatency = s.latency.mean();
+    st.age = s.latency.age();
     st.lastSeenAgo = s.lastSeen < 0 ? -1.0 : now - s.lastSeen;
     std::size_t n = 0;
     for (double a : s.arrivals)

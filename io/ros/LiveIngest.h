@@ -27,6 +27,7 @@
 #include "io/ros/PointCloudDecoder.h"
 #include "io/ros/PoseTrack.h"
 #include "io/ros/RosTeamInfo.h"
+#include "io/ros/TransportLatency.h"
 #include "io/ros/TransformTree.h"
 
 namespace ghostlab::io {
@@ -44,8 +45,9 @@ struct RobotLiveStatus {
   std::size_t frames = 0;          // released into the session
   std::size_t points = 0;
   double rateHz = 0;               // cloud messages per second, recent
-  double latency = 0;              // s, arrival - header stamp of the last cloud
+  double latency = 0;              // s, transport latency of the last cloud (io/ros/TransportLatency)
   double meanLatency = 0;
+  double age = 0;                  // s, arrival - header stamp of the last cloud (clocks agreeing)
   double lastSeenAgo = -1;         // s since the last message (-1: never)
   std::size_t pending = 0;         // waiting in the reorder window
   std::size_t reordered = 0, late = 0, malformed = 0, staleEvents = 0, reconnects = 0;
@@ -113,8 +115,7 @@ class LiveIngest {
     double lastSeen = -1;
     bool stale = false;
     std::deque<double> arrivals;
-    double latency = 0, latencySum = 0;
-    std::size_t latencyCount = 0;
+    TransportLatency latency;
     RobotLiveStatus counts;
   };
   void seen(Slot& s, double now);
