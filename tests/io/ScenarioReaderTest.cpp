@@ -36,7 +36,7 @@ const char* kMinimal = R"({"robots": [{"sensor": {"kind": "down-laser"}}]})";
 
 TEST(ScenarioReader, ListsTheNamedScenarios) {
   const std::vector<std::string> names = io::scenarioNames();
-  for (const char* n : {"fig8-laser", "lap-laser", "lap-stereo", "lap-stereo-large", "mirror-team"})
+  for (const char* n : {"fig8-laser", "lap-laser", "lap-stereo", "lap-stereo-large", "mirror-team", "mirror-team-hall"})
     EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
 }
 
@@ -107,6 +107,35 @@ TEST(ScenarioReader, MirrorTeamIsFourScannersStoppingTwentyTimes) {
       EXPECT_TRUE(label::isGhost(s.truth().codes[i]));
     }
   EXPECT_GT(bright, 0u);
+}
+
+TEST(ScenarioReader, MirrorTeamHallRobotsDriveClearOfTheWallsAndOfEachOther) {
+  const sim::ScenarioSpec spec = io::loadScenario("mirror-team-hall");
+  ASSERT_EQ(spec.robots.size(), 4u);
+  ASSERT_EQ(spec.track.kind, sim::TrackKind::Waypoints);
+  // Anything lower than the robot (beacon top 0.8 m) is in its way; lintels over doors are not.
+  const float reach = 0.36f;  // half the 0.5 m body's diagonal
+  for (const sim::RobotSpec& r : spec.robots) {
+    ASSERT_EQ(r.waypoints.size(), 20u) << r.name;
+    for (std::size_t k = 1; k < r.waypoints.size(); ++k)
+      for (int i = 0; i <= 20; ++i) {
+        const Eigen::Vector2d p = r.waypoints[k - 1] + (r.waypoints[k] - r.waypoints[k - 1]) * (i / 20.0);
+        EXPECT_TRUE(p.x() > reach && p.y() > reach && p.x() < spec.room.size.x() - reach &&
+                    p.y() < spec.room.size.y() - reach) << r.name << " leg " << k;
+        for (const sim::ObstacleSpec& o : spec.room.obstacles) {
+          if (o.box.min().z() > 0.8f) continue;
+          const Eigen::Vector2f q = p.cast<float>();
+          const Eigen::Vector2f lo = o.box.min().head<2>(), hi = o.box.max().head<2>();
+          const Eigen::Vector2f d = (lo - q).cwiseMax(q - hi).cwiseMax(Eigen::Vector2f::Zero());
+          EXPECT_GT(d.norm(), reach) << r.name << " leg " << k << " hits " << o.name;
+        }
+      }
+  }
+  // At every stop the robots stand a metre or more apart.
+  for (std::size_t k = 0; k < 20; ++k)
+    for (std::size_t a = 0; a < 4; ++a)
+      for (std::size_t b = a + 1; b < 4; ++b)
+        EXPECT_GE((spec.robots[a].waypoints[k] - spec.robots[b].waypoints[k]).norm(), 1.0) << "stop " << k;
 }
 
 TEST(ScenarioReader, UnknownNameListsTheKnownOnes) {
