@@ -1,5 +1,11 @@
 // ghostlab live: subscribe to a robot team through a ROS 1 master, fuse frames as they
-// arrive, report per-robot status and faults, optionally record the session log.
+// arrive, report per-robot status and faults, optionally record the session log. With
+// --filter/--params a filter runs continuously as the frames come (core/analysis/LiveFilter:
+// per-frame filters incrementally, the others as throttled whole-cloud runs, on this
+// thread between drains: the source keeps buffering meanwhile, nothing is lost); the
+// kept/removed and ghost counts per robot go into the status and the report, and the final
+// mask is recorded beside the session (DIR/filter/mask.label + params.json, the form
+// `ghostlab filter -o` writes).
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -10,11 +16,16 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <filesystem>
 #include <thread>
 
 #include <nlohmann/json.hpp>
 
+#include "core/analysis/LiveFilter.h"
+#include "io/FilterParamsReader.h"
+#include "io/FilterParamsWriter.h"
 #include "io/FrameSource.h"
+#include "io/LabelFile.h"
 #include "io/SessionWriter.h"
 #include "io/ros/RosLiveSource.h"
 #endif
@@ -23,7 +34,8 @@ namespace ghostlab::app {
 namespace {
 
 struct LiveOptions {
-  std::string master, config, record;
+  std::string master, config, record, filter, params;
+  double filterInterval = 0.5;
   double duration = 0;
   std::size_t expectFrames = 0;
   bool json = false;
@@ -36,7 +48,8 @@ void onSignal(int) { gStop = true; }
 nlohmann::json statusJson(const io::RobotLiveStatus& s) {
   return {{"name", s.name},           {"joined", s.joined},         {"stale", s.stale},
           {"frames", s.frames},       {"points", s.points},         {"rate_hz", s.rateHz},
-          {"latency_s", s.latency},   {"mean_latency_s", s.meanLatency}, {"last_seen_s", s.lastSeenAgo},
+          {"latency_s", s.latency},   {"mean_latency_s", s.meanLatency}, {"age_s", s.age},
+          {"last_seen_s", s.lastSeenAgo},
           {"pending", s.pending},     {"reordered", s.reordered},   {"late", s.late},
           {"malformed", s.malformed}, {"stale_events", s.staleEvents}, {"reconnects", s.reconnects},
           {"dropped_invalid", s.droppedInvalid}, {"clamped_poses", s.clampedPoses}};
@@ -48,6 +61,45 @@ nlohmann::json faultsJson(const io::LiveFaults& f) {
   return {{"malformed", m},          {"malformed_total", f.totalMalformed()}, {"reordered", f.reordered},
           {"late", f.late},          {"stale_events", f.staleEvents},        {"reconnects", f.reconnects},
           {"master_lost", f.masterLost}, {"master_reconnects", f.masterReconnects}};
+}
+
+double steadySeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+nlohmann::json filterJson(const LiveFilter& lf, const Session& s) {
+  const Mask keep = lf.maskFor(s.pointCount());
+  const auto counts = countByRobot(s, keep);
+  nlohmann::json robots = nlohmann::json::array();
+  RobotFilterCounts all;
+  for (std::size_t r = 0; r < counts.size(); ++r) {
+    const auto& c = counts[r];
+    nlohmann::json j{{"name", s.robots[r].name}, {"kept", c.kept}, {"removed", c.removed}};
+    if (s.hasTruth()) j["ghosts"] = c.ghosts, j["ghosts_removed"] = c.ghostsRemoved;
+    robots.push_back(j);
+    all.kept += c.kept, all.removed += c.removed, all.ghosts += c.ghosts, all.ghostsRemoved += c.ghostsRemoved;
+  }
+  nlohmann::json j{{"name", lf.filter().name()},        {"incremental", lf.incremental()},
+                   {"runs", lf.runs()},                 {"run_seconds_total", lf.totalRunSeconds()},
+                   {"last_run_s", lf.lastRunSeconds()}, {"computed_points", lf.computedPoints()},
+                   {"frames_covered", lf.coveredFrames()}, {"kept", all.kept},
+                   {"removed", all.removed},            {"robots", robots}};
+  if (s.hasTruth()) j["ghosts"] = all.ghosts, j["ghosts_removed"] = all.ghostsRemoved;
+  return j;
+}
+
+void printFilterTable(const LiveFilter& lf, const Session& s) {
+  std::fprintf(stderr, "filter %s (%s): %zu runs, last %.3f s, %zu of %zu frames covered\n", lf.filter().name().c_str(),
+               lf.incremental() ? "incremental" : "whole cloud, throttled", lf.runs(), lf.lastRunSeconds(),
+               lf.coveredFrames(), s.frames().size());
+  std::fprintf(stderr, "  %-16s %10s %10s %16s\n", "robot", "kept", "removed", "ghosts removed");
+  const auto counts = countByRobot(s, lf.maskFor(s.pointCount()));
+  for (std::size_t r = 0; r < counts.size(); ++r) {
+    const auto& c = counts[r];
+    char ghosts[48] = "-";
+    if (s.hasTruth()) std::snprintf(ghosts, sizeof ghosts, "%zu / %zu", c.ghostsRemoved, c.ghosts);
+    std::fprintf(stderr, "  %-16s %10zu %10zu %16s\n", s.robots[r].name.c_str(), c.kept, c.removed, ghosts);
+  }
 }
 
 void printStatusTable(const io::RosLiveSource& src, const Session& s) {
@@ -68,6 +120,20 @@ int runLive(const LiveOptions& o) {
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ghostlab: %s\n", e.what());
     return kBadInput;
+  }
+  std::unique_ptr<LiveFilter> liveFilter;
+  if (!o.filter.empty() || !o.params.empty()) {
+    if (!o.filter.empty() && !o.params.empty()) {
+      std::fprintf(stderr, "ghostlab live: give at most one of --filter NAME and --params FILE\n");
+      return kBadInput;
+    }
+    try {
+      liveFilter = std::make_unique<LiveFilter>(o.params.empty() ? io::filterFromSpec(o.filter) : io::readFilterParams(o.params),
+                                                LiveFilterOptions{o.filterInterval, 1.0});
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "ghostlab: %s\n", e.what());
+      return kBadInput;
+    }
   }
   std::unique_ptr<io::RosLiveSource> src;
   try {
@@ -97,20 +163,26 @@ int runLive(const LiveOptions& o) {
       lastAppend = Clock::now();
     }
   };
+  auto filterIfDue = [&] {
+    if (liveFilter && liveFilter->due(session, steadySeconds())) liveFilter->runNow(session, steadySeconds());
+  };
   for (;;) {
     drain();
+    filterIfDue();
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
     if (gStop) break;
     if (o.expectFrames > 0 && session.frames().size() >= o.expectFrames) break;
     if (o.duration > 0 && elapsed >= o.duration) break;
     if (!o.json && Clock::now() - lastReport >= std::chrono::seconds(1)) {
       printStatusTable(*src, session);
+      if (liveFilter) printFilterTable(*liveFilter, session);
       lastReport = Clock::now();
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   src->close();  // what is still in the reorder window is released, not lost
   drain();
+  if (liveFilter && !liveFilter->upToDate(session)) liveFilter->runNow(session, steadySeconds());  // the final run
   const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
   double ingestSpan = 0, ingestRate = 0;
   if (firstAppend && lastAppend && *lastAppend > *firstAppend) {
@@ -122,6 +194,13 @@ int runLive(const LiveOptions& o) {
   if (!o.record.empty()) {
     try {
       io::writeSession(session, o.record);
+      if (liveFilter) {
+        const std::filesystem::path dir = std::filesystem::path(o.record) / "filter";
+        std::filesystem::create_directories(dir);
+        const Mask keep = liveFilter->maskFor(session.pointCount());
+        io::writeLabelValues(dir / "mask.label", std::vector<std::uint32_t>(keep.begin(), keep.end()));
+        io::writeFilterParams(dir / "params.json", liveFilter->filter());
+      }
       recorded = o.record;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "ghostlab: %s\n", e.what());
@@ -146,16 +225,26 @@ int runLive(const LiveOptions& o) {
     j["robots"] = nlohmann::json::array();
     for (const auto& r : src->status()) j["robots"].push_back(statusJson(r));
     j["faults"] = faultsJson(src->faults());
+    if (liveFilter) j["filter"] = filterJson(*liveFilter, session);
     if (!recorded.empty()) j["recorded"] = recorded;
     std::printf("%s\n", j.dump(2).c_str());
   } else {
     printStatusTable(*src, session);
+    if (liveFilter) printFilterTable(*liveFilter, session);
     const auto f = src->faults();
     std::printf("live: %zu frames, %zu points in %.1f s (ingest %.0f points/s); faults: %zu malformed, %zu reordered, "
                 "%zu late, %zu stale, %zu reconnects, master lost %zu / back %zu%s%s\n",
                 session.frames().size(), session.pointCount(), elapsed, ingestRate, f.totalMalformed(), f.reordered,
                 f.late, f.staleEvents, f.reconnects, f.masterLost, f.masterReconnects,
                 recorded.empty() ? "" : "; recorded to ", recorded.c_str());
+    if (liveFilter) {
+      const auto counts = countByRobot(session, liveFilter->maskFor(session.pointCount()));
+      RobotFilterCounts all;
+      for (const auto& c : counts) all.kept += c.kept, all.removed += c.removed, all.ghosts += c.ghosts, all.ghostsRemoved += c.ghostsRemoved;
+      std::printf("filter %s: kept %zu, removed %zu", liveFilter->filter().name().c_str(), all.kept, all.removed);
+      if (session.hasTruth()) std::printf(", ghosts removed %zu of %zu", all.ghostsRemoved, all.ghosts);
+      std::printf(" (%zu runs, %s)\n", liveFilter->runs(), liveFilter->incremental() ? "incremental" : "whole cloud");
+    }
   }
   return code;
 }
@@ -174,6 +263,9 @@ RegisterCommand reg("live", 70, [](CLI::App& parent) -> std::function<int()> {
   c->add_option("--record", opts->record, "Write the fused session log to this directory at the end");
   c->add_option("--duration", opts->duration, "Stop after this many seconds (0: until Ctrl-C or --expect-frames)");
   c->add_option("--expect-frames", opts->expectFrames, "Stop once this many frames are fused; fail if fewer arrive");
+  c->add_option("--filter", opts->filter, "Run this filter (or preset) continuously on the fused frames (position, direction, body: incremental; the others: throttled whole-cloud runs)");
+  c->add_option("--params", opts->params, "Same, from a filter parameter file (as `ghostlab filter --params`)");
+  c->add_option("--filter-interval", opts->filterInterval, "Seconds at least between continuous filter runs (default 0.5)");
   c->add_flag("--json", opts->json, "Print the final report as JSON on stdout");
   return [opts] { return runLive(*opts); };
 });

@@ -42,17 +42,14 @@ bool LiveFilter::perFrame(const Filter& f) {
 }
 
 bool LiveFilter::upToDate(const Session& s) const {
-  if (coveredFrames_ != s.frames().size()) return false;
-  if (!incremental_) return true;
-  return std::all_of(settled_.begin(), settled_.end(), [](std::uint8_t v) { return v != 0; });
+  // The session only grows, so the same frame count is the same session: the last run read
+  // it as it is (an incremental run computed every frame not proven final on it).
+  return !running_ && runs_ > 0 && coveredFrames_ == s.frames().size() && mask_.size() == s.pointCount();
 }
 
 bool LiveFilter::due(const Session& s, double now) const {
-  if (running_ || now < nextAllowed_) return false;
-  if (s.frames().size() > coveredFrames_) return true;
-  // Nothing new: an incremental filter may still settle frames a late mate now brackets,
-  // but that needs a new frame too, so there is nothing to do.
-  return false;
+  if (running_ || now < nextAllowed_ || s.frames().empty()) return false;
+  return s.frames().size() > coveredFrames_ || runs_ == 0;  // new frames (a settling mate comes with one)
 }
 
 LiveFilterRun LiveFilter::plan(const Session& s, double now) {

@@ -65,7 +65,7 @@ class LiveFilter {
   /// A run should start now: none is running, the throttle has passed and `session` has
   /// frames the mask does not cover finally.
   bool due(const Session& session, double now) const;
-  /// The mask is final for `session` (nothing left to compute).
+  /// The last run read `session` as it is now: the mask is that of one run on it.
   bool upToDate(const Session& session) const;
 
   /// Plans a run over `session` as it is now and marks it running.
