@@ -2,7 +2,15 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <mutex>
+#include <optional>
 #include <stdexcept>
+
+#include "core/analysis/LiveFilter.h"
+#include "core/analysis/RerunScheduler.h"
+#include "core/analysis/SessionReplica.h"
+#include "core/filters/FilterRegistry.h"
+#include "ui/jobs/JobRunner.h"
 
 #ifdef GHOSTLAB_WITH_ROS
 #include "io/ros/RosLiveSource.h"
@@ -10,18 +18,51 @@
 
 namespace ghostlab::ui {
 
+namespace {
+/// What a filter run hands back to the UI thread. The worker fills it as its last act, so
+/// once `finished` the replica is the UI's again (whether the job's apply has run or not).
+struct RunMailbox {
+  std::mutex mutex;
+  bool finished = false, ok = false;
+  Mask mask;
+  std::string error;
+};
+}  // namespace
+
 struct LiveBinding::Impl {
 #ifdef GHOSTLAB_WITH_ROS
-  std::unique_ptr<io::RosLiveSource> source;
+  std::unique_ptr<io::RosLiveSource> ros;
 #endif
+  std::unique_ptr<io::FrameSource> attached;
+  std::string attachedName;
+  bool attachPending = false;
   std::string sessionName;  // the viewer source the frames stream into
   bool disconnectPending = false;
+
+  // Continuous filtering.
+  std::unique_ptr<LiveFilter> filter;
+  std::string filterName;
+  const Session* filteredSession = nullptr;
+  std::shared_ptr<Session> replica;  // the runs' copy of the streamed session
+  std::optional<LiveFilterRun> run;  // planned and running
+  std::shared_ptr<RunMailbox> mailbox;
+  std::uint64_t jobId = 0;
+  SteadyClock clock;
+
+  io::FrameSource* source() {
+#ifdef GHOSTLAB_WITH_ROS
+    if (ros) return ros.get();
+#endif
+    return attached.get();
+  }
 };
 
 LiveBinding::LiveBinding() : impl_(std::make_unique<Impl>()) {
   // The master the shell points at, as roscpp itself would pick it.
   if (const char* env = std::getenv("ROS_MASTER_URI"); env && *env)
     std::snprintf(tab.masterUri, sizeof tab.masterUri, "%s", env);
+  for (const std::string& n : filterNames())
+    if (n != "pipeline") tab.filterChoices.push_back(n);  // an empty pipeline filters nothing
 }
 LiveBinding::~LiveBinding() { disconnect(); }
 
@@ -40,74 +81,205 @@ std::size_t LiveBinding::pump(io::FrameSource& source, Session& session) {
 
 void LiveBinding::disconnect() {
 #ifdef GHOSTLAB_WITH_ROS
-  if (impl_->source) impl_->source->close();
-  impl_->source.reset();
+  if (impl_->ros) impl_->ros->close();
+  impl_->ros.reset();
 #endif
+  impl_->attached.reset();
   tab.connected = false;
 }
 
+void LiveBinding::attach(std::unique_ptr<io::FrameSource> source, std::string name) {
+  disconnect();
+  impl_->attached = std::move(source);
+  impl_->attachedName = std::move(name);
+  impl_->attachPending = true;
+}
+
+bool LiveBinding::ownsJob(std::uint64_t id) const { return id != 0 && id == impl_->jobId; }
+std::size_t LiveBinding::filterRuns() const { return impl_->filter ? impl_->filter->runs() : 0; }
+std::size_t LiveBinding::filteredFrames() const { return impl_->filter ? impl_->filter->coveredFrames() : 0; }
+
 void LiveBinding::afterPanels(LiveHost& host) {
-#ifdef GHOSTLAB_WITH_ROS
   Impl& m = *impl_;
   if (tab.disconnectRequested) m.disconnectPending = true;
-  if (m.disconnectPending && m.source && !host.sessionInUse) {  // else: once the jobs end
+  io::FrameSource* src = m.source();
+  if (m.disconnectPending && src && !host.sessionInUse) {  // else: once the jobs end
     m.disconnectPending = false;
+#ifdef GHOSTLAB_WITH_ROS
+    if (m.ros) m.ros->close();  // the frames still in the reorder window come out now
+#endif
     if (host.session && host.source == m.sessionName) {
-      m.source->close();  // the frames still in the reorder window come out now
-      const std::size_t n = pump(*m.source, *host.session);
+      const std::size_t n = pump(*src, *host.session);
       if (n && host.grew) host.grew(n);
     }
-    m.source.reset();
-    tab.connected = false;
-    host.log.info("live: disconnected from " + tab.masterShown);
+    disconnect();
+    host.log.info("live: disconnected from " + (tab.masterShown.empty() ? m.sessionName : tab.masterShown));
+  } else if (m.disconnectPending && !src) {
+    m.disconnectPending = false;
   }
-  if (tab.connectRequested && !m.source) {
+  auto showNew = [&](const std::string& name) {
+    m.sessionName = name;
+    auto s = std::make_shared<Session>();
+    s->name = "live";
+    host.show(s, m.sessionName);
+    host.session = s;
+    host.source = m.sessionName;
+  };
+#ifdef GHOSTLAB_WITH_ROS
+  if (tab.connectRequested && !m.source()) {
     io::RosLiveOptions o;
     o.masterUri = tab.masterUri;
     try {
-      m.source = std::make_unique<io::RosLiveSource>(o);
+      m.ros = std::make_unique<io::RosLiveSource>(o);
       tab.error.clear();
       tab.connected = true;
-      tab.masterShown = m.source->master().uri;
-      m.sessionName = "live:" + tab.masterShown;
-      auto s = std::make_shared<Session>();
-      s->name = "live";
-      host.show(s, m.sessionName);
-      host.session = s;
-      host.source = m.sessionName;
+      tab.masterShown = m.ros->master().uri;
+      showNew("live:" + tab.masterShown);
       host.log.info("live: listening through " + tab.masterShown);
     } catch (const std::exception& e) {
       tab.error = e.what();
       host.log.error(std::string("live: ") + e.what());
     }
   }
-  if (!m.source) return;
-  if (host.session && host.source == m.sessionName && !host.sessionInUse) {
+#endif
+  if (m.attachPending) {
+    m.attachPending = false;
+    tab.connected = true;
+    tab.masterShown.clear();
+    showNew(m.attachedName);
+    host.log.info("live: streaming " + m.attachedName);
+  }
+  src = m.source();
+  if (src && host.session && host.source == m.sessionName && !host.sessionInUse) {
     try {
-      const std::size_t n = pump(*m.source, *host.session);
+      const std::size_t n = pump(*src, *host.session);
       if (n && host.grew) host.grew(n);
     } catch (const std::exception& e) {
       tab.error = e.what();
     }
   }
-  const auto master = m.source->master();
-  tab.masterUp = master.up;
-  tab.masterShown = master.uri;
-  tab.robots.clear();
-  for (const io::RobotLiveStatus& r : m.source->status())
-    tab.robots.push_back({r.name, r.joined, r.stale, r.frames, r.points, r.rateHz, r.latency, r.lastSeenAgo, r.malformed,
-                          r.late, r.reordered, r.reconnects});
-  const auto f = m.source->faults();
-  tab.masterLost = f.masterLost;
-  tab.masterReconnects = f.masterReconnects;
-  if (host.session && host.source == m.sessionName) {
+#ifdef GHOSTLAB_WITH_ROS
+  if (m.ros) {
+    const auto master = m.ros->master();
+    tab.masterUp = master.up;
+    tab.masterShown = master.uri;
+    tab.robots.clear();
+    for (const io::RobotLiveStatus& r : m.ros->status())
+      tab.robots.push_back({r.name, r.joined, r.stale, r.frames, r.points, r.rateHz, r.latency, r.lastSeenAgo,
+                            r.malformed, r.late, r.reordered, r.reconnects});
+    const auto f = m.ros->faults();
+    tab.masterLost = f.masterLost;
+    tab.masterReconnects = f.masterReconnects;
+  }
+#endif
+  if (src && host.session && host.source == m.sessionName) {
     tab.frames = host.session->frames().size();
     tab.points = host.session->pointCount();
   }
-#else
-  (void)host;
-#endif
+  keepFiltering(host);
   tab.connectRequested = tab.disconnectRequested = false;
+}
+
+void LiveBinding::keepFiltering(LiveHost& host) {
+  Impl& m = *impl_;
+  const bool streamed = host.session && !m.sessionName.empty() && host.source == m.sessionName;
+  const bool want = tab.filterContinuously && streamed;
+  if (m.filter && (!want || m.filterName != tab.filterName || m.filteredSession != host.session.get())) {
+    if (m.jobId && host.jobs) host.jobs->cancel(m.jobId);  // its result would be for another filter
+    m.filter.reset();
+    m.replica.reset();  // the cancelled job keeps its own reference until it ends
+    m.run.reset();
+    m.mailbox.reset();
+    m.jobId = 0;
+    tab.filterState.clear();
+    tab.filterRows.clear();
+  }
+  if (!want) return;
+  if (!m.filter) {
+    try {
+      LiveFilterOptions o;
+      if (host.deterministic) o = {0.0, 0.0};
+      m.filter = std::make_unique<LiveFilter>(makeFilter(tab.filterName), o);
+    } catch (const std::exception& e) {
+      tab.filterState = e.what();
+      tab.filterContinuously = false;
+      return;
+    }
+    m.filterName = tab.filterName;
+    m.filteredSession = host.session.get();
+    m.replica = std::make_shared<Session>();
+    host.log.info("live: filtering continuously with " + m.filterName +
+                  (m.filter->incremental() ? " (incremental)" : " (whole cloud, throttled)"));
+  }
+  LiveFilter& lf = *m.filter;
+  if (m.run && m.mailbox) {  // a run in flight: taken once its worker has finished
+    std::unique_lock lock(m.mailbox->mutex);
+    if (m.mailbox->finished) {
+      const bool ok = m.mailbox->ok;
+      Mask mask = std::move(m.mailbox->mask);
+      const std::string error = m.mailbox->error;
+      lock.unlock();
+      if (ok) {
+        lf.merge(*m.run, mask, m.clock.now());
+        if (host.filtered) host.filtered(lf.maskFor(host.session->pointCount()));
+        tab.filterHasTruth = m.replica->hasTruth();
+        tab.filterRows.clear();  // counted once a run, over what it covered
+        const auto counts = countByRobot(*m.replica, lf.mask());
+        for (std::size_t r = 0; r < counts.size(); ++r)
+          tab.filterRows.push_back({m.replica->robots[r].name, counts[r].kept, counts[r].removed, counts[r].ghosts,
+                                    counts[r].ghostsRemoved});
+      } else {
+        lf.abandon(m.clock.now());
+        if (!error.empty()) host.log.error("live filter " + m.filterName + ": " + error);
+      }
+      m.run.reset();
+      m.mailbox.reset();
+      m.jobId = 0;
+    }
+  }
+  if (!m.run) {
+    catchUpReplica(*host.session, *m.replica);  // nothing reads the replica now
+    if (lf.due(*m.replica, m.clock.now())) {
+      m.run = lf.plan(*m.replica, m.clock.now());
+      m.mailbox = std::make_shared<RunMailbox>();
+      auto work = [filter = std::shared_ptr<Filter>(lf.filter().clone()), replica = m.replica, run = *m.run,
+                   box = m.mailbox](Progress& p) -> JobRunner::Apply {
+        Mask mask;
+        std::string error;
+        bool ok = false;
+        try {
+          mask = LiveFilter::compute(*filter, *replica, run, &p);
+          ok = true;
+        } catch (const Cancelled&) {
+        } catch (const std::exception& e) {
+          error = e.what();
+        }
+        std::lock_guard lock(box->mutex);
+        box->mask = std::move(mask);
+        box->ok = ok;
+        box->error = error;
+        box->finished = true;
+        return {};  // the UI takes the result from the mailbox (keepFiltering)
+      };
+      if (host.jobs) {
+        m.jobId = host.jobs->start("live filter " + m.filterName, std::move(work));
+      } else {
+        Progress p;
+        work(p);
+        keepFiltering(host);  // take it now
+        return;
+      }
+    }
+  }
+  char b[200];
+  std::snprintf(b, sizeof b, "%s, %s: %zu runs, last %.0f ms; %zu of %zu frames filtered%s", m.filterName.c_str(),
+                lf.incremental() ? "incremental" : "whole cloud every run", lf.runs(), lf.lastRunSeconds() * 1000.0,
+                lf.coveredFrames(), host.session->frames().size(), m.run ? " (running)" : "");
+  tab.filterState = b;
+}
+
+bool LiveBinding::streaming(const std::string& source) const {
+  return !impl_->sessionName.empty() && source == impl_->sessionName && impl_->source() != nullptr;
 }
 
 }  // namespace ghostlab::ui

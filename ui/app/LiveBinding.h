@@ -1,13 +1,22 @@
 #pragma once
 // The viewer's side of the Connect tab: the live ROS source (io/ros/RosLiveSource) opened
-// and closed on the tab's request, its frames appended to the session the viewer shows as
-// they arrive (each frame of the window: what is ready, never waiting), and the per-robot
-// status table filled from the source. Without ROS (GHOSTLAB_WITH_ROS unset) the tab is
-// not offered and nothing here connects.
+// and closed on the tab's request (or a source attached by a benchmark or a test), its
+// frames appended to the session the viewer shows as they arrive (each frame of the window:
+// what is ready, never waiting), the per-robot status table filled from the source, and
+// continuous filtering as the paper's map server does it (core/analysis/LiveFilter):
+//   - the filter runs as a job of the viewer's JobRunner on a replica of the streamed
+//     session (core/analysis/SessionReplica), brought up to date on the UI thread between
+//     runs, so intake never waits for a run and a run never reads what the UI appends;
+//   - runs are throttled (per-frame filters incremental, the others whole-cloud runs that
+//     leave the core idle as long as they took), and each result becomes the view's mask
+//     (outcome colours), padded with "kept" for frames that arrived since.
+// Without ROS (GHOSTLAB_WITH_ROS unset) the tab is not offered and nothing here connects.
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
 
+#include "core/model/Labels.h"
 #include "core/model/Session.h"
 #include "io/FrameSource.h"
 #include "ui/app/LogBook.h"
@@ -15,16 +24,26 @@
 
 namespace ghostlab::ui {
 
+class JobRunner;
+
 struct LiveHost {
   LogBook& log;
   std::shared_ptr<Session> session;  // what the viewer shows
   std::string source;                // its name ("live:URI" while connected)
   /// A job reads the session: frames wait in the source (nothing is lost) until it ends.
+  /// (The viewer leaves out the jobs that do not: this binding's filter runs, and filter
+  /// runs on a copy.)
   bool sessionInUse = false;
   /// Shows a new, empty session named `source` for the frames to stream into.
   std::function<void(std::shared_ptr<Session>, std::string source)> show;
   /// Frames were appended to the shown session (refresh the scene incrementally).
   std::function<void(std::size_t frames)> grew;
+  /// Where continuous filter runs go (null: they run here, on the UI thread).
+  JobRunner* jobs = nullptr;
+  /// The continuous filter's mask for the shown session as it is now (one byte a point).
+  std::function<void(Mask)> filtered = nullptr;
+  /// Replays and tests: no throttle, so the same events give the same runs.
+  bool deterministic = false;
 };
 
 class LiveBinding {
@@ -40,15 +59,27 @@ class LiveBinding {
   /// The tab for PanelContext (null without ROS).
   ConnectTab* tabForPanel() { return available() ? &tab : nullptr; }
 
-  /// After the panels: connect / disconnect as asked, then stream what is ready.
+  /// After the panels: connect / disconnect as asked, then stream what is ready and keep
+  /// the continuous filter going.
   void afterPanels(LiveHost& host);
   void disconnect();
+  /// Streams `source` as if connected (benchmarks, tests: no master); the next afterPanels
+  /// shows a new session named `name` for it. Replaces a connection.
+  void attach(std::unique_ptr<io::FrameSource> source, std::string name);
+  /// A job of this binding (the viewer does not count it as holding the shown session).
+  bool ownsJob(std::uint64_t id) const;
+  /// Frames stream into the viewer source named `source` now.
+  bool streaming(const std::string& source) const;
+  /// Continuous filter runs so far (with the current filter), and the frames its mask covers.
+  std::size_t filterRuns() const;
+  std::size_t filteredFrames() const;
 
   /// Appends every frame `source` has ready to `session` (robots the source added join
   /// the session first); returns the frames appended. What afterPanels streams with.
   static std::size_t pump(io::FrameSource& source, Session& session);
 
  private:
+  void keepFiltering(LiveHost& host);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -95,7 +95,8 @@ struct Viewer::Impl {
   // The editor tabs (spotlights, colour blocks, runs) and the map tab, with their jobs.
   EditorBinding editors{options.synchronousJobs};
   MapBinding map;
-  LiveBinding live;  // the Connect tab's ROS source (builds with ROS)
+  LiveBinding live;  // the Connect tab's ROS source (builds with ROS) and continuous filter
+  std::vector<std::uint64_t> jobsOnCopies;  // filter runs on a copy of a streaming session
   std::size_t liveFramedAt = 0;  // points when the view last framed the streaming cloud
   std::uint64_t editorViewKey = 0;
 
@@ -106,6 +107,18 @@ struct Viewer::Impl {
       : backend(b), options(std::move(o)), state(std::move(s)), recent(options.recentFile) {}
 
   bool tabOpen(RightTab t) const { return state.panels.right && state.rightTab == t; }
+  /// A running job reads the shown session (appending to it now would race): every job but
+  /// the live filter's runs and filter runs on a copy.
+  bool sessionInUse() {
+    bool inUse = false;
+    std::vector<std::uint64_t> stillRunning;
+    for (const JobView& j : jobs.active()) {
+      if (std::find(jobsOnCopies.begin(), jobsOnCopies.end(), j.id) != jobsOnCopies.end()) stillRunning.push_back(j.id);
+      else if (!live.ownsJob(j.id)) inUse = true;
+    }
+    jobsOnCopies = std::move(stillRunning);
+    return inUse;
+  }
 
   std::size_t budget() const { return cost.budget(options.targetFrameMs, options.minLodPoints); }
   std::size_t selectedCount() const {
@@ -128,6 +141,7 @@ Viewer::Viewer(RenderBackend& backend, ViewerOptions options, AppState initial)
     Impl& mm = *impl_;
     if (o.status == JobStatus::Failed) mm.log.error(o.title + ": " + o.error);
     else if (o.status == JobStatus::Cancelled) mm.log.warning(o.title + ": cancelled");
+    else if (o.title.rfind("live filter", 0) == 0) return;  // twice a second: the Connect tab shows them
     else mm.log.info(o.title + ": done" + took(o.seconds, mm.options.synchronousJobs));
   });
   // An empty session until the first one loads, so the frame loop is the same throughout.
@@ -228,9 +242,13 @@ void Viewer::runFilter(const std::string& name) {
     m.log.error(e.what());
     return;
   }
-  auto session = m.session;
-  std::optional<FloorPlaneStats> before = m.planeBefore;
-  m.jobs.start("filter " + name, [this, session, filter, before, name](Progress& p) -> JobRunner::Apply {
+  // A streaming session keeps growing on this thread: the run reads a copy of it as it is
+  // now (live intake goes on), and its mask covers that prefix.
+  const bool onCopy = m.live.streaming(m.source);
+  auto shown = m.session;
+  auto session = onCopy ? std::make_shared<Session>(*m.session) : m.session;
+  std::optional<FloorPlaneStats> before = onCopy ? std::nullopt : m.planeBefore;
+  const std::uint64_t jobId = m.jobs.start("filter " + name, [this, shown, session, filter, before, name](Progress& p) -> JobRunner::Apply {
     const auto t0 = Clock::now();
     Mask keep = filter->run(*session, &p);
     const double seconds = msSince(t0) / 1000.0;
@@ -245,9 +263,10 @@ void Viewer::runFilter(const std::string& name) {
       row->eval.seconds = seconds;
       row->eval.pointsPerSecond = seconds > 0 ? double(session->pointCount()) / seconds : 0;
     }
-    return [this, session, filter, keep = std::move(keep), row, b, name, seconds]() mutable {
+    return [this, shown, session, filter, keep = std::move(keep), row, b, name, seconds]() mutable {
       Impl& mm = *impl_;
-      if (session != mm.session) return;  // another session was opened meanwhile
+      if (shown != mm.session) return;  // another session was opened meanwhile
+      keep.resize(mm.session->pointCount(), 1);  // frames streamed in since (a run on a copy): not filtered
       std::size_t removed = std::size_t(std::count(keep.begin(), keep.end(), std::uint8_t(0)));
       mm.log.info("filter " + name + ": removed " + std::to_string(removed) + " of " + std::to_string(keep.size()) +
                   " points" + took(seconds, mm.options.synchronousJobs));
@@ -261,6 +280,7 @@ void Viewer::runFilter(const std::string& name) {
       mm.colourDirty = true;
     };
   });
+  if (onCopy) m.jobsOnCopies.push_back(jobId);
   if (m.options.synchronousJobs) m.jobs.waitAll();
 }
 
@@ -334,7 +354,7 @@ void Viewer::afterEditorPanels(double dt) {
                mm.state.camera.reset();
              }};
   m.map.afterPanels(mh);
-  LiveHost lh{m.log, session, m.source, m.jobs.busy(), [this](std::shared_ptr<Session> s, std::string src) { show(std::move(s), std::move(src)); },
+  LiveHost lh{m.log, session, m.source, m.sessionInUse(), [this](std::shared_ptr<Session> s, std::string src) { show(std::move(s), std::move(src)); },
               [this](std::size_t) {  // frames streamed in: refresh the scene incrementally
                 Impl& mm = *impl_;
                 const bool atEnd = mm.player.time() >= mm.cut.end() - 1e-9;
@@ -350,9 +370,18 @@ void Viewer::afterEditorPanels(double dt) {
                 mm.state.time = mm.player.time();
                 if (mm.state.robotShown.size() < mm.session->robots.size()) mm.state.robotShown.resize(mm.session->robots.size(), 1);
                 if (mm.session->hasTruth()) mm.truthCounts = countLabels(mm.session->truth().codes, mm.session->robots.size());
+                if (mm.lastMask) mm.lastMask->resize(mm.session->pointCount(), 1);  // new frames: not filtered yet
                 mm.visibleDirty = mm.colourDirty = mm.contextDirty = true;
                 mm.bound = Impl::Bound::None;
               }};
+  lh.jobs = &m.jobs;
+  lh.deterministic = m.options.synchronousJobs;
+  lh.filtered = [this](Mask keep) {  // the continuous filter's latest mask: outcome colours follow
+    Impl& mm = *impl_;
+    mm.lastMask = std::move(keep);
+    mm.state.colourMode = "outcome";
+    mm.colourDirty = true;
+  };
   m.live.afterPanels(lh);
 }
 
@@ -638,6 +667,8 @@ void Viewer::simulateMotion(bool moving) { impl_->forceMotion = moving; }
 LabelingTools* Viewer::labeling() { return impl_->labeling.get(); }
 EditorBinding& Viewer::editors() { return impl_->editors; }
 MapBinding& Viewer::map() { return impl_->map; }
+LiveBinding& Viewer::live() { return impl_->live; }
+const Mask* Viewer::filterMask() const { return impl_->lastMask ? &*impl_->lastMask : nullptr; }
 Eigen::Matrix4d Viewer::worldToClip() const {
   return impl_->scene->worldToClip(impl_->backend.width(), impl_->backend.height());
 }

@@ -26,6 +26,7 @@ class RenderBackend;
 class LabelingTools;
 class EditorBinding;
 class MapBinding;
+class LiveBinding;
 
 /// Loads a source ("sim:NAME[:SEED]", a session or benchmark folder, a PCD, a PLY) on a
 /// worker thread; throws with a one-line message naming the file and the problem.
@@ -90,6 +91,10 @@ class Viewer : private ViewerCommands {
   /// the map tab, as the panels edit them.
   EditorBinding& editors();
   MapBinding& map();
+  /// The Connect tab's live source and continuous filter.
+  LiveBinding& live();
+  /// The keep mask the outcome colours show (the last filter run, one-shot or continuous).
+  const Mask* filterMask() const;
   /// World -> clip matrix of the 3-D view as drawn now (picking, tests of box drags).
   Eigen::Matrix4d worldToClip() const;
 

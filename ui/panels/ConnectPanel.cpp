@@ -13,6 +13,43 @@ std::string lastSeenText(double ago) {
   return b;
 }
 
+namespace {
+void drawContinuousFilter(ConnectTab& tab) {
+  ImGui::Separator();
+  ImGui::Checkbox("filter continuously", &tab.filterContinuously);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(130);
+  if (ImGui::BeginCombo("##live-filter", tab.filterName.c_str())) {
+    for (const std::string& n : tab.filterChoices)
+      if (ImGui::Selectable(n.c_str(), n == tab.filterName)) tab.filterName = n;
+    ImGui::EndCombo();
+  }
+  if (!tab.filterState.empty()) ImGui::TextWrapped("%s", tab.filterState.c_str());
+  if (tab.filterRows.empty()) return;
+  const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit;
+  if (!ImGui::BeginTable("live-filter-robots", tab.filterHasTruth ? 4 : 3, flags)) return;
+  ImGui::TableSetupColumn("robot");
+  ImGui::TableSetupColumn("kept");
+  ImGui::TableSetupColumn("removed");
+  if (tab.filterHasTruth) ImGui::TableSetupColumn("ghosts removed");
+  ImGui::TableHeadersRow();
+  for (const ConnectFilterRow& r : tab.filterRows) {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(r.name.c_str());
+    ImGui::TableNextColumn();
+    ImGui::Text("%zu", r.kept);
+    ImGui::TableNextColumn();
+    ImGui::Text("%zu", r.removed);
+    if (tab.filterHasTruth) {
+      ImGui::TableNextColumn();
+      ImGui::Text("%zu of %zu", r.ghostsRemoved, r.ghosts);
+    }
+  }
+  ImGui::EndTable();
+}
+}  // namespace
+
 void drawConnectPanel(PanelContext&, ConnectTab& tab) {
   tab.connectRequested = tab.disconnectRequested = false;
   ImGui::BeginDisabled(tab.connected);
@@ -33,31 +70,33 @@ void drawConnectPanel(PanelContext&, ConnectTab& tab) {
   ImGui::Text("%zu frames, %zu points streamed; master lost %zu, back %zu", tab.frames, tab.points, tab.masterLost,
               tab.masterReconnects);
   const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit;
-  if (!ImGui::BeginTable("robots", 8, flags)) return;
-  for (const char* h : {"robot", "frames", "points", "msg/s", "latency", "last seen", "state", "faults"})
-    ImGui::TableSetupColumn(h);
-  ImGui::TableHeadersRow();
-  for (const ConnectRow& r : tab.robots) {
-    ImGui::TableNextRow();
-    ImGui::TableNextColumn();
-    ImGui::TextUnformatted(r.name.c_str());
-    ImGui::TableNextColumn();
-    ImGui::Text("%zu", r.frames);
-    ImGui::TableNextColumn();
-    ImGui::Text("%zu", r.points);
-    ImGui::TableNextColumn();
-    ImGui::Text("%.1f", r.rateHz);
-    ImGui::TableNextColumn();
-    ImGui::Text("%.0f ms", r.latency * 1000.0);
-    ImGui::TableNextColumn();
-    ImGui::TextUnformatted(lastSeenText(r.lastSeenAgo).c_str());
-    ImGui::TableNextColumn();
-    if (r.stale) ImGui::TextColored(ImVec4(1, 0.5f, 0.3f, 1), "stale");
-    else ImGui::TextUnformatted(r.joined ? "live" : "waiting");
-    ImGui::TableNextColumn();
-    ImGui::Text("%zu bad, %zu late, %zu reord, %zu reconn", r.malformed, r.late, r.reordered, r.reconnects);
+  if (ImGui::BeginTable("robots", 8, flags)) {
+    for (const char* h : {"robot", "frames", "points", "msg/s", "latency", "last seen", "state", "faults"})
+      ImGui::TableSetupColumn(h);
+    ImGui::TableHeadersRow();
+    for (const ConnectRow& r : tab.robots) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(r.name.c_str());
+      ImGui::TableNextColumn();
+      ImGui::Text("%zu", r.frames);
+      ImGui::TableNextColumn();
+      ImGui::Text("%zu", r.points);
+      ImGui::TableNextColumn();
+      ImGui::Text("%.1f", r.rateHz);
+      ImGui::TableNextColumn();
+      ImGui::Text("%.0f ms", r.latency * 1000.0);
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(lastSeenText(r.lastSeenAgo).c_str());
+      ImGui::TableNextColumn();
+      if (r.stale) ImGui::TextColored(ImVec4(1, 0.5f, 0.3f, 1), "stale");
+      else ImGui::TextUnformatted(r.joined ? "live" : "waiting");
+      ImGui::TableNextColumn();
+      ImGui::Text("%zu bad, %zu late, %zu reord, %zu reconn", r.malformed, r.late, r.reordered, r.reconnects);
+    }
+    ImGui::EndTable();
   }
-  ImGui::EndTable();
+  drawContinuousFilter(tab);
 }
 
 }  // namespace ghostlab::ui

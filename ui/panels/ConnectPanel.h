@@ -1,9 +1,11 @@
 #pragma once
 // Connect tab (issue 9, live robots): the ROS master URI, connect / disconnect, the master's
 // state and a per-robot status table (frames, points, message rate, latency, last seen,
-// stale, faults). The viewer's live binding (ui/app/LiveBinding) owns the connection and
-// fills the table; the tab asks for connect / disconnect through its events. Offered only
-// in builds with ROS (GHOSTLAB_WITH_ROS).
+// stale, faults), and continuous filtering: a filter kept running on the frames as they
+// arrive, the view's outcome colours following (ui/app/LiveBinding, core/analysis/LiveFilter).
+// The viewer's live binding owns the connection and the filter and fills the tables; the tab
+// asks for connect / disconnect through its events. Offered only in builds with ROS
+// (GHOSTLAB_WITH_ROS).
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -11,6 +13,12 @@
 #include "ui/panels/PanelContext.h"
 
 namespace ghostlab::ui {
+
+/// One robot's line of the continuous filter's table (session robots, joining order).
+struct ConnectFilterRow {
+  std::string name;
+  std::size_t kept = 0, removed = 0, ghosts = 0, ghostsRemoved = 0;
+};
 
 /// One robot's line of the status table.
 struct ConnectRow {
@@ -30,6 +38,13 @@ struct ConnectTab {
   std::size_t frames = 0, points = 0;  // appended to the viewer's session
   std::size_t masterLost = 0, masterReconnects = 0;
   std::string error;
+  // Continuous filtering: asked for with the checkbox, the filter by name.
+  bool filterContinuously = false;
+  std::string filterName = "position";
+  std::vector<std::string> filterChoices;  // filled by the binding (the registry's names)
+  std::string filterState;                 // "position, incremental: 12 runs, last 8 ms, ..."
+  bool filterHasTruth = false;             // the ghost column means something
+  std::vector<ConnectFilterRow> filterRows;
   // Events for the viewer, set by the tab this frame.
   bool connectRequested = false, disconnectRequested = false;
 };
