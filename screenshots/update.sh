@@ -25,3 +25,6 @@ render mirror-team-height.png sim:mirror-team:1 --view robot:0@3 --color-by heig
 render_ui() { out=$1; shift; "$bin" render "$@" --ui -o "$here/$out" --size 1280x800 --backend osmesa; echo "wrote screenshots/$out"; }
 render_ui labeling-tools.png sim:lap-laser:1 --ui-state "$here/labeling-tools.ui-state.json"
 render_ui metrics-panel.png sim:lap-laser:1 --play "$here/metrics-panel.jsonl"
+# The Filters tab's parameter form: fd tuned from a UI state (changed values in colour),
+# then Run pressed: the outcome of those parameters, as `ghostlab filter --params` gives it.
+render_ui filters-panel.png sim:lap-laser:1 --play "$here/filters-panel.jsonl"

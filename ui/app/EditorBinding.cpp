@@ -211,7 +211,8 @@ void EditorBinding::startRerun(const RerunTicket& ticket, EditorHost& host) {
     std::optional<std::vector<Eigen::AlignedBox3f>> boxes;  // the spotlights a VFA used
     if (ed) boxes = ed->autoSpotlights ? buildSpotlights(*session, ed->construction) : ed->spotlights.boxes();
     Mask keep = filter->run(*session, ticket.progress.get());
-    const double seconds = std::chrono::duration<double>(Steady::now() - t0).count();
+    // A deterministic binding (replays, tests) leaves wall-clock times out of what it shows.
+    const double seconds = det ? 0.0 : std::chrono::duration<double>(Steady::now() - t0).count();
     std::optional<FloorPlaneStats> p = *plane;
     std::optional<MetricsRow> row = measure(*session, name, keep, seconds, p);
     return [this, session, plane, p, filter, name, boxes = std::move(boxes), keep = std::move(keep), row, ticket,
@@ -276,7 +277,7 @@ void EditorBinding::startHistoryRerun(std::uint64_t id, EditorHost& host) {
                   [this, session, plane, filter, name, epoch, show = host.show](Progress& pr) -> JobRunner::Apply {
                     const auto t0 = Steady::now();
                     Mask keep = filter->run(*session, &pr);
-                    const double seconds = std::chrono::duration<double>(Steady::now() - t0).count();
+                    const double seconds = deterministic_ ? 0.0 : std::chrono::duration<double>(Steady::now() - t0).count();
                     std::optional<FloorPlaneStats> p = *plane;
                     auto row = measure(*session, name, keep, seconds, p);
                     return [this, session, plane, p, filter, keep = std::move(keep), row, epoch, show]() mutable {

@@ -251,7 +251,8 @@ void Viewer::runFilter(const std::string& name) {
   const std::uint64_t jobId = m.jobs.start("filter " + name, [this, shown, session, filter, before, name](Progress& p) -> JobRunner::Apply {
     const auto t0 = Clock::now();
     Mask keep = filter->run(*session, &p);
-    const double seconds = msSince(t0) / 1000.0;
+    // A deterministic viewer (replays, tests) leaves wall-clock times out of what it shows.
+    const double seconds = impl_->options.synchronousJobs ? 0.0 : msSince(t0) / 1000.0;
     const LabelLayer* truth = session->hasTruth() ? &session->truth()
                               : session->hasHandLabels() ? &session->handLabels() : nullptr;
     std::optional<MetricsRow> row;
