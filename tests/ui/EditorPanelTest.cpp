@@ -8,9 +8,13 @@
 #include <cstdio>
 #include <functional>
 
+#include "core/analysis/FilterParamsForm.h"
 #include "core/analysis/RunHistory.h"
+#include "core/filters/BodyFilter.h"
 #include "core/filters/FrequencyFilter.h"
 #include "ui/panels/ColourBlockPanel.h"
+#include "ui/panels/EditorTabs.h"
+#include "ui/panels/Panels.h"
 #include "ui/panels/RunHistoryPanel.h"
 #include "ui/panels/SpotlightPanel.h"
 
@@ -171,4 +175,39 @@ TEST(EditorPanel, RunHistoryTabListsRunsAndRequestsASweep) {
   EXPECT_FALSE(ev.sweepRequested);
   EXPECT_EQ(sweepValues(ps), (std::vector<double>{0, 0.25, 0.5, 0.75, 1, 1.25, 1.5, 1.75, 2}));
   EXPECT_EQ(history.size(), 1u);
+}
+
+TEST(EditorPanel, FiltersTabPicksAFilterResetsItsFormAndRequestsSaveAndLoad) {
+  Harness h;
+  Fixture f;
+  VfaEditor ed;
+  SpotlightPanelState sp;
+  ColourBlockPanelState cb;
+  RunHistoryPanelState rp;
+  RunHistory history;
+  std::vector<Eigen::AlignedBox3f> inUse;
+  FilterParamsForm form;
+  FiltersTabState fs;
+  EditorTabs tabs{ed, sp, cb, rp, history, inUse, {}, {}, {}, form, fs, {}};
+  f.ctx.editorTabs = &tabs;
+  auto draw = [&] { drawFiltersTab(f.ctx); };
+  for (int i = 0; i < 3; ++i) h.frame(-1, -1, false, draw);
+  EXPECT_EQ(form.revision(), 0u);  // drawing the form edits nothing
+  EXPECT_FALSE(tabs.filterEvents.save || tabs.filterEvents.load);
+  ASSERT_TRUE(h.click("body", draw));  // the radio button
+  EXPECT_EQ(form.selected(), "body");
+  EXPECT_EQ(f.state.filterName, "body");
+  // Reset is offered once a value is off its default, and restores it.
+  form.set("margin", 0.25);
+  const auto r = form.revision();
+  ASSERT_TRUE(h.click("Reset to defaults", draw));
+  EXPECT_EQ(form.revision(), r + 1);
+  EXPECT_FLOAT_EQ(dynamic_cast<const BodyFilter&>(form.filter()).params.margin, BodyParams{}.margin);
+  h.click("Reset to defaults", draw);  // disabled at the defaults
+  EXPECT_EQ(form.revision(), r + 1);
+  ASSERT_TRUE(h.click("Save parameters...", draw));
+  EXPECT_TRUE(tabs.filterEvents.save);
+  EXPECT_FALSE(tabs.filterEvents.load);
+  ASSERT_TRUE(h.click("Load parameters...", draw));
+  EXPECT_TRUE(tabs.filterEvents.load);
 }
