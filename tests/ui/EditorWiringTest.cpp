@@ -127,6 +127,55 @@ TEST(EditorWiring, DraggingABoxFaceMovesItsBoundAndTheVfaMaskFollows) {
   EXPECT_EQ(v.editors().history.runs()[0].filter, "vfa");
 }
 
+TEST(EditorWiring, DraggingABoxCornerMovesItsThreeFacesAndTheVfaMaskFollows) {
+  auto backend = makeBackend("osmesa", 1280, 800);
+  AppState st;
+  st.view = "top";
+  st.rightTab = RightTab::Spotlights;
+  Viewer v(*backend, testOptions(), st);
+  v.open("team");
+  editOneBox(v.editors());
+  v.frame({}, 0.1);
+  v.frame({}, 0.1);
+  ASSERT_NE(v.session(), nullptr);
+  const Session& s = *v.session();
+
+  // The top (+x, +y, +z) corner on screen, dragged right and up.
+  const Eigen::Matrix4d w2c = v.worldToClip();
+  const BoxHandle corner = BoxHandle::corner(true, true, true);
+  const Eigen::Vector3f handle = corner.position(kStartBox);
+  ASSERT_EQ(handle, kStartBox.max());
+  const auto px = toPixel(w2c, 1280, 800, handle);
+  ASSERT_TRUE(px);
+  ASSERT_GT(px->x(), 300);
+  ASSERT_LT(px->x(), 900);
+  const Drag d{*px, *px + Eigen::Vector2d(90, -60)};
+  dragInViewer(v, d);
+
+  // The corner follows the pointer on the plane through it facing the viewer (the ray at
+  // the press), computed here independently of BoxDrag.
+  const Ray grab = pickRay(w2c, 1280, 800, d.from.x(), d.from.y());
+  const Ray last = pickRay(w2c, 1280, 800, d.to.x(), d.to.y());
+  const Eigen::Vector3f n = grab.direction.normalized();
+  const float t = (handle - last.origin).dot(n) / last.direction.dot(n);
+  const Eigen::Vector3f want = last.origin + t * last.direction;
+  const Eigen::AlignedBox3f moved = v.editors().editor.spotlights.box(0);
+  EXPECT_NEAR(moved.max().x(), want.x(), 0.01f);
+  EXPECT_NEAR(moved.max().y(), want.y(), 0.01f);
+  EXPECT_NEAR(moved.max().z(), want.z(), 0.01f);
+  EXPECT_GT(std::abs(moved.max().x() - kStartBox.max().x()), 0.2f);  // two faces moved a lot
+  EXPECT_GT(std::abs(moved.max().y() - kStartBox.max().y()), 0.2f);
+  EXPECT_EQ(moved.min(), kStartBox.min());  // the opposite corner stays
+
+  for (int i = 0; i < 6; ++i) v.frame({}, 0.1);
+  EXPECT_EQ(v.editors().scheduler().started(), 1u);
+  ASSERT_TRUE(v.editors().lastMask());
+  const Mask& keep = *v.editors().lastMask();
+  for (std::size_t i = 0; i < s.pointCount(); ++i)
+    ASSERT_EQ(keep[i] != 0, moved.contains(s.cloud().point(i))) << "point " << i;
+  EXPECT_NE(insideCount(s, moved), insideCount(s, kStartBox));  // the drag changed what is kept
+}
+
 TEST(EditorWiring, APressAwayFromTheHandlesOrbitsTheCameraAndLeavesTheBox) {
   auto backend = makeBackend("osmesa", 1280, 800);
   AppState st;

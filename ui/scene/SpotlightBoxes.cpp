@@ -9,6 +9,9 @@ std::vector<BoxHandle> widgetHandles() {
   for (int axis = 0; axis < 3; ++axis)
     for (bool maxSide : {false, true}) out.push_back(BoxHandle::face(axis, maxSide));
   out.push_back(BoxHandle::centre());
+  for (bool z : {false, true})
+    for (bool y : {false, true})
+      for (bool x : {false, true}) out.push_back(BoxHandle::corner(x, y, z));
   return out;
 }
 

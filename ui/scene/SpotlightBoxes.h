@@ -1,6 +1,6 @@
 #pragma once
 // The spotlight (SPF) boxes as the 3-D view shows and grabs them: translucent boxes (the
-// selected one brighter, with its face and centre handles as small solid cubes), the
+// selected one brighter, with its face, corner and centre handles as small solid cubes), the
 // construction step being traced, and the screen geometry of the box widget - the pick ray
 // under a pixel and the handle nearest a pixel - from the scene's world -> clip matrix.
 // Pure maths and SceneBox lists: Scene::setBoxes draws them.
@@ -24,7 +24,8 @@ inline constexpr Rgb8 kStepPoint{255, 230, 40};
 inline constexpr Rgb8 kStepDistant{255, 40, 200};
 }  // namespace spotlightColours
 
-/// The handles the view offers on a box: its 6 faces and its centre.
+/// The handles the view offers on a box: its 6 faces, its centre, then its 8 corners (a
+/// corner moves the three faces meeting there, core BoxDrag).
 std::vector<BoxHandle> widgetHandles();
 
 /// Boxes for the scene: every spotlight translucent, the selected one (or none: -1) with
