@@ -9,7 +9,7 @@ else()
   list(REMOVE_ITEM GHOSTLAB_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cmd_bench.cpp)
 endif()
 # Files that need the render layer are left out of a build without the UI.
-set(GHOSTLAB_APP_UI_ONLY cmd_render.cpp bench/UiBench.cpp bench/RenderBench.cpp)
+set(GHOSTLAB_APP_UI_ONLY cmd_render.cpp bench/UiBench.cpp bench/RenderBench.cpp bench/LiveUiBench.cpp)
 if(NOT GHOSTLAB_WITH_UI)
   foreach(f ${GHOSTLAB_APP_UI_ONLY})
     list(REMOVE_ITEM GHOSTLAB_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${f})

@@ -164,6 +164,7 @@ TEST(ConnectLiveFilter, FramesKeepStreamingWhileTheFilterRunsInTheBackground) {
   v.live().attach(std::move(feed), "live:test");
   v.live().tab.filterContinuously = true;
   v.live().tab.filterName = "occupancy";
+  v.live().intakeInterval = 0;  // every window frame takes what is ready (no batching)
   v.frame({}, 1.0 / 30);
   std::size_t whileRunning = 0;
   while (src.release(1)) {
@@ -186,4 +187,26 @@ TEST(ConnectLiveFilter, FramesKeepStreamingWhileTheFilterRunsInTheBackground) {
   }
   ASSERT_NE(v.filterMask(), nullptr);
   EXPECT_EQ(*v.filterMask(), once);
+}
+
+TEST(ConnectLiveFilter, IntakeIsBatchedAtTheIntakeInterval) {
+  const Session full = guitest::teamSession();
+  auto backend = makeBackend("osmesa", 320, 240);
+  ViewerOptions o = options();
+  o.synchronousJobs = false;  // a window: intake batched by the wall clock
+  Viewer v(*backend, o);
+  auto feed = std::make_unique<FeedSource>(full);
+  FeedSource& src = *feed;
+  v.live().attach(std::move(feed), "live:test");
+  v.live().intakeInterval = 0.3;
+  src.release(2);
+  v.frame({}, 1.0 / 30);
+  ASSERT_NE(v.session(), nullptr);
+  EXPECT_EQ(v.session()->frames().size(), 2u);  // the first intake is at once
+  src.release(2);
+  v.frame({}, 1.0 / 30);
+  EXPECT_EQ(v.session()->frames().size(), 2u);  // waits in the source, not lost
+  std::this_thread::sleep_for(std::chrono::milliseconds(320));
+  v.frame({}, 1.0 / 30);
+  EXPECT_EQ(v.session()->frames().size(), 4u);
 }

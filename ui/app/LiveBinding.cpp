@@ -48,6 +48,7 @@ struct LiveBinding::Impl {
   std::shared_ptr<RunMailbox> mailbox;
   std::uint64_t jobId = 0;
   SteadyClock clock;
+  double lastIntake = -1e300;
 
   io::FrameSource* source() {
 #ifdef GHOSTLAB_WITH_ROS
@@ -150,7 +151,10 @@ void LiveBinding::afterPanels(LiveHost& host) {
     host.log.info("live: streaming " + m.attachedName);
   }
   src = m.source();
-  if (src && host.session && host.source == m.sessionName && !host.sessionInUse) {
+  const double now = m.clock.now();
+  const bool intakeDue = host.deterministic || now - m.lastIntake >= intakeInterval;
+  if (src && intakeDue && host.session && host.source == m.sessionName && !host.sessionInUse) {
+    m.lastIntake = now;
     try {
       const std::size_t n = pump(*src, *host.session);
       if (n && host.grew) host.grew(n);

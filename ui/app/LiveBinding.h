@@ -42,8 +42,9 @@ struct LiveHost {
   JobRunner* jobs = nullptr;
   /// The continuous filter's mask for the shown session as it is now (one byte a point).
   std::function<void(Mask)> filtered = nullptr;
-  /// Replays and tests: no throttle, so the same events give the same runs.
+  /// Replays and tests: no throttle, so the same events give the same runs and frames.
   bool deterministic = false;
+
 };
 
 class LiveBinding {
@@ -56,6 +57,10 @@ class LiveBinding {
   /// Built with ROS: the Connect tab is offered.
   static bool available();
   ConnectTab tab;
+  /// Frames are taken from the source at most this often (s; deterministic viewers: every
+  /// frame): each intake refreshes the scene over the whole cloud (colours, drawn points,
+  /// GPU buffers), so batching them keeps window frames short at millions of points a second.
+  double intakeInterval = 0.1;
   /// The tab for PanelContext (null without ROS).
   ConnectTab* tabForPanel() { return available() ? &tab : nullptr; }
 
