@@ -146,7 +146,8 @@ void LiveBinding::afterPanels(LiveHost& host) {
   if (m.attachPending) {
     m.attachPending = false;
     tab.connected = true;
-    tab.masterShown.clear();
+    tab.masterUp = true;  // no master: the source was attached in-process
+    tab.masterShown = "(none: " + m.attachedName + ")";
     showNew(m.attachedName);
     host.log.info("live: streaming " + m.attachedName);
   }
