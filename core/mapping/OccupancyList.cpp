@@ -32,8 +32,8 @@ void OccupancyList::insertScan(const Eigen::Vector3f& origin, const float* xyz, 
 }
 
 float OccupancyList::logOdds(const VoxelKey& k) const {
-  const auto it = cells_.find(k);
-  return it == cells_.end() ? 0.0f : it->second;
+  const float* v = cells_.find(k);
+  return v ? *v : 0.0f;
 }
 
 float OccupancyList::probability(const VoxelKey& k) const {
@@ -48,8 +48,9 @@ std::vector<VoxelKey> OccupancyList::occupiedCells() const {
 }
 
 std::size_t OccupancyList::occupiedCount() const {
-  return std::size_t(std::count_if(cells_.begin(), cells_.end(),
-                                   [&](const auto& kv) { return kv.second > update_.occupiedAbove; }));
+  std::size_t n = 0;
+  for (const auto& [k, v] : cells_) n += v > update_.occupiedAbove;
+  return n;
 }
 
 }  // namespace ghostlab

@@ -6,9 +6,9 @@
 // same result as the Bayesian update with constant sensor model).
 #include <Eigen/Core>
 #include <cstddef>
-#include <unordered_map>
 #include <vector>
 
+#include "core/mapping/VoxelMap.h"
 #include "core/mapping/VoxelRay.h"
 
 namespace ghostlab {
@@ -47,7 +47,8 @@ class OccupancyList {
   /// Cells likely occupied (log-odds above the threshold), in unspecified order.
   std::vector<VoxelKey> occupiedCells() const;
   std::size_t occupiedCount() const;
-  const std::unordered_map<VoxelKey, float, VoxelKeyHash>& cells() const { return cells_; }
+  /// Every touched cell with its log-odds: iterate as `for (const auto& [key, logOdds] : cells())`.
+  const VoxelMap& cells() const { return cells_; }
   void clear() { cells_.clear(); }
 
  private:
@@ -55,7 +56,7 @@ class OccupancyList {
 
   float resolution_;
   OccupancyUpdate update_;
-  std::unordered_map<VoxelKey, float, VoxelKeyHash> cells_;
+  VoxelMap cells_;
 };
 
 }  // namespace ghostlab

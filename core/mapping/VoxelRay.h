@@ -15,16 +15,6 @@ struct VoxelKey {
   bool operator==(const VoxelKey&) const = default;
 };
 
-struct VoxelKeyHash {
-  std::size_t operator()(const VoxelKey& k) const noexcept {
-    // Three large odd multipliers (Teschner et al.), mixed so nearby keys spread.
-    const std::uint64_t h = std::uint64_t(std::uint32_t(k.x)) * 73856093ull ^
-                            std::uint64_t(std::uint32_t(k.y)) * 19349663ull ^
-                            std::uint64_t(std::uint32_t(k.z)) * 83492791ull;
-    return std::size_t(h ^ (h >> 29));
-  }
-};
-
 inline VoxelKey voxelOf(const Eigen::Vector3f& p, float resolution) {
   const float inv = 1.0f / resolution;
   return {std::int32_t(std::floor(p.x() * inv)), std::int32_t(std::floor(p.y() * inv)),
