@@ -10,6 +10,7 @@
 #include "ui/app/InputEvent.h"
 #include "ui/app/InputRecording.h"
 #include "ui/app/Viewer.h"
+#include "ui/panels/WindowLayout.h"
 
 namespace ghostlab::ui::labeltest {
 
@@ -27,6 +28,19 @@ inline ViewerOptions options(const std::filesystem::path& labelsDir) {
   o.synchronousJobs = true;
   o.labelsDir = labelsDir.string();
   return o;
+}
+
+/// Where the 3-D view sits in a width x height window with the default panels (the
+/// selection camera's viewport, its pixels offset by the rect's corner).
+struct ViewRegion {
+  float x, y;     // top-left corner in the window
+  int w, h;       // size in pixels
+  Eigen::Vector2f local(Eigen::Vector2f windowPixel) const { return windowPixel - Eigen::Vector2f(x, y); }
+  Eigen::Vector2f centre() const { return {x + 0.5f * float(w), y + 0.5f * float(h)}; }
+};
+inline ViewRegion viewRegion(int width, int height, const PanelsOpen& panels = {}) {
+  const PanelRect c = layoutWindow(panels, float(width), float(height)).centre;
+  return {c.x, c.y, int(c.w), int(c.h)};
 }
 
 /// Events at frames, one gesture step a frame (ImGui sees one mouse state a frame).

@@ -32,13 +32,23 @@ AppState topDown() {
   return s;
 }
 
-// The same camera as core/select builds it, independently of VTK.
+// The 3-D view's region of the window (beside the panels): the selection camera's viewport.
+const labeltest::ViewRegion kView = labeltest::viewRegion(kW, kH);
+
+// The same camera as core/select builds it, independently of VTK: the view region's pixels.
 select::Camera topDownCamera() {
-  return select::Camera::perspective({2.0f, 2.0f, 9.0f}, {2.0f, 2.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, 30.0f, {kW, kH});
+  return select::Camera::perspective({2.0f, 2.0f, 9.0f}, {2.0f, 2.0f, 0.0f}, {0.0f, 1.0f, 0.0f}, 30.0f, {kView.w, kView.h});
 }
 
-// Over the room's right half and its wall; pressed inside the 3-D view (x 270..950).
+// Over the room's right half and its wall, in window pixels; pressed inside the 3-D view
+// (x 270..950), it runs on under the right panel, where nothing is drawn or selected.
 const select::ScreenPolygon kLasso = {{520, 300}, {1100, 250}, {1150, 650}, {700, 690}, {480, 560}};
+
+select::ScreenPolygon inView(const select::ScreenPolygon& windowPolygon) {
+  select::ScreenPolygon out;
+  for (const auto& p : windowPolygon) out.push_back(kView.local(p));
+  return out;
+}
 
 std::size_t countCode(const LabelLayer& l, LabelCode c) { return std::size_t(std::count(l.codes.begin(), l.codes.end(), c)); }
 
@@ -70,7 +80,7 @@ TEST(LabelingTool, LassoAssignUndoRedoThroughTheViewer) {
   // What core/select gives for this lasso through this camera.
   const select::Camera cam = topDownCamera();
   const select::Selection expected = select::selectOnScreen(select::PointSet::of(s.cloud()), cam,
-                                                            select::ScreenMask::polygon(kLasso, cam.viewport()),
+                                                            select::ScreenMask::polygon(inView(kLasso), cam.viewport()),
                                                             select::DepthTest::Through);
   ASSERT_GT(expected.count(), 1000u);
   ASSERT_LT(expected.count(), s.pointCount());
@@ -124,7 +134,7 @@ TEST(LabelingTool, RectangleModesAndVisibleOnly) {
   const select::Camera cam = topDownCamera();
   const select::PointSet all = select::PointSet::of(s.cloud());
   auto rect = [&](Eigen::Vector2f a, Eigen::Vector2f b, select::DepthTest d = select::DepthTest::Through) {
-    return select::selectOnScreen(all, cam, select::ScreenMask::rectangle(a, b, cam.viewport()), d);
+    return select::selectOnScreen(all, cam, select::ScreenMask::rectangle(kView.local(a), kView.local(b), cam.viewport()), d);
   };
   auto drag = [&](Eigen::Vector2f a, Eigen::Vector2f b, int mods) {
     labeltest::Script sc;
@@ -157,7 +167,7 @@ TEST(LabelingTool, RectangleModesAndVisibleOnly) {
   drag(a0, b0, 0);
   select::VisibilityOptions vis;
   vis.splatPixels = int(v.state().pointSize + 0.5f);
-  const select::Selection visible = select::selectOnScreen(all, cam, select::ScreenMask::rectangle(a0, b0, cam.viewport()),
+  const select::Selection visible = select::selectOnScreen(all, cam, select::ScreenMask::rectangle(kView.local(a0), kView.local(b0), cam.viewport()),
                                                            select::DepthTest::VisibleOnly, vis);
   EXPECT_TRUE(v.labeling()->selection() == visible);
   EXPECT_LE(visible.count(), rect(a0, b0).count());
@@ -171,10 +181,12 @@ TEST(LabelingTool, BoxToolSelectsTheDraggedFootprint) {
   const Session& s = *v.session();
   labeltest::Script sc;
   sc.key(0, input::letter('x'));
-  // Window centre (640, 400) is the room centre (2, 2); 800 px span 2 * 9 tan 15 deg metres.
-  sc.at(2, InputEvent::move(640, 400));
+  // The view's centre is the room centre (2, 2); its height (kView.h px) spans
+  // 2 * 9 tan 15 deg metres.
+  const Eigen::Vector2f c = kView.centre();
+  sc.at(2, InputEvent::move(c.x(), c.y()));
   sc.at(3, InputEvent::button(input::kLeft, input::kPress));
-  sc.at(4, InputEvent::move(800, 250));
+  sc.at(4, InputEvent::move(c.x() + 160, c.y() - 150));
   sc.at(5, InputEvent::button(input::kLeft, input::kRelease));
   labeltest::play(v, sc.recording());
   ASSERT_TRUE(v.labeling()->lastBox());
@@ -182,7 +194,7 @@ TEST(LabelingTool, BoxToolSelectsTheDraggedFootprint) {
   Eigen::AlignedBox3f bounds;
   for (std::size_t i = 0; i < s.pointCount(); ++i) bounds.extend(s.cloud().point(i));
   // The footprint on the floor plane (z = the cloud's lowest point), the box up to its top.
-  const float zFloor = bounds.min().z(), metresPerPixel = 2.0f * (9.0f - zFloor) * std::tan(15.0f * float(M_PI) / 180.0f) / 800.0f;
+  const float zFloor = bounds.min().z(), metresPerPixel = 2.0f * (9.0f - zFloor) * std::tan(15.0f * float(M_PI) / 180.0f) / float(kView.h);
   EXPECT_NEAR(box.min().x(), 2.0f, 1e-3f);
   EXPECT_NEAR(box.max().x(), 2.0f + 160 * metresPerPixel, 1e-3f);
   EXPECT_NEAR(box.min().y(), 2.0f, 1e-3f);

@@ -116,10 +116,13 @@ TEST(LabelingView, TheWheelSizesTheBrushAndItsCircle) {
   click.at(0, InputEvent::button(input::kLeft, input::kPress));
   click.at(1, InputEvent::button(input::kLeft, input::kRelease));
   labeltest::play(v, click.recording());
-  const select::Camera cam = select::Camera::perspective({2, 2, 9}, {2, 2, 0}, {0, 1, 0}, 30, {kW, kH});
+  // The selection camera is the 3-D view's (beside the panels): its pixels, its aspect.
+  const labeltest::ViewRegion view = labeltest::viewRegion(kW, kH);
+  const select::Camera cam = select::Camera::perspective({2, 2, 9}, {2, 2, 0}, {0, 1, 0}, 30, {view.w, view.h});
   const select::Selection disc = select::selectOnScreen(
       select::PointSet::of(v.session()->cloud()), cam,
-      select::ScreenMask::disc({640, 400}, v.state().tools.brushRadius, cam.viewport()), select::DepthTest::Through);
+      select::ScreenMask::disc(view.local({640, 400}), v.state().tools.brushRadius, cam.viewport()),
+      select::DepthTest::Through);
   EXPECT_EQ(v.labeling()->selection().count(), disc.count());
 }
 

@@ -51,6 +51,10 @@ std::string took(double seconds, bool deterministic) {
 }
 
 bool inside(const PanelRect& r, double x, double y) { return x >= r.x && y >= r.y && x < r.x + r.w && y < r.y + r.h; }
+ViewRect viewRectOf(const PanelRect& r) {
+  const int x0 = int(std::lround(r.x)), y0 = int(std::lround(r.y));
+  return {x0, y0, int(std::lround(r.x + r.w)) - x0, int(std::lround(r.y + r.h)) - y0};
+}
 }  // namespace
 
 struct Viewer::Impl {
@@ -443,7 +447,7 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
     m.stats.frameMs = ms;
     m.stats.fps = ms > 0 ? 1000.0 / ms : 0;
     // Only frames whose cost was the cloud's (not a recolour or a load) teach the model.
-    if (!m.options.synchronousJobs) m.cost.observe(ms, m.stats.drawnPoints);
+    if (!m.options.synchronousJobs) m.cost.observe(ms, m.scene->pointsDrawnLastRender());
   }
   m.lastFrameStart = t0;
   m.log.setFrame(m.frameNo);
@@ -462,6 +466,8 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
 
   // --- panels -----------------------------------------------------------------------
   const WindowLayout layout = layoutWindow(m.state.panels, float(w), float(h));
+  // The 3-D view fills the centre the panels leave free; picking maps through the same rect.
+  m.scene->setViewport(viewRectOf(layout.centre));
   PanelContext ctx{m.state, *this, m.hasSession ? m.session.get() : nullptr, m.source, m.log, m.jobs.active(),
                    m.legend ? &*m.legend : nullptr, m.metrics, m.truthCounts ? &*m.truthCounts : nullptr,
                    m.handCounts ? &*m.handCounts : nullptr, m.player, m.stats, m.recent.items(), m.backend.name(),
@@ -509,7 +515,8 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
   bool toolUsed = false;
   if (m.labeling && m.hasSession) {
     ViewPointer vp;
-    vp.x = float(ptr.x), vp.y = float(ptr.y);
+    const Eigen::Vector2f origin = viewOrigin(*m.scene, w, h);  // the tools work in the view's pixels
+    vp.x = float(ptr.x) - origin.x(), vp.y = float(ptr.y) - origin.y();
     vp.leftDown = ptr.down[0];
     vp.overView = !ptr.imguiWantsMouse && inside(layout.centre, ptr.x, ptr.y);
     vp.shift = ptr.mods & input::kShift;
@@ -613,6 +620,15 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
       m.sample = stratifiedSample(m.visible, m.budget());  // the budget moved with the measured frames
     if (want == Impl::Bound::Visible && m.visible.size() == m.session->pointCount()) m.scene->drawAllPoints();
     else m.scene->setDrawnPoints(want == Impl::Bound::Sample ? m.sample : m.visible);
+    // At rest, a cloud too big for one frame is drawn progressively: the LOD subsample
+    // first, then budget-sized steps, so no frame blocks the UI thread for long.
+    const std::size_t step = m.budget();
+    if (want == Impl::Bound::Visible && m.options.progressive && m.visible.size() > step) {
+      if (m.sample.size() != std::min(m.visible.size(), step)) m.sample = stratifiedSample(m.visible, step);
+      m.scene->setProgressive(step, m.sample);
+    } else {
+      m.scene->setProgressive(0, {});
+    }
     m.bound = want;
   }
   m.stats.drawnPoints = coarse ? m.sample.size() : m.visible.size();
@@ -634,7 +650,7 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
   }
 
   // --- draw -------------------------------------------------------------------------
-  if (m.labeling && m.hasSession) drawToolOutline(*m.labeling, selectionCamera(*m.scene, w, h));
+  if (m.labeling && m.hasSession) drawToolOutline(*m.labeling, selectionCamera(*m.scene, w, h), viewOrigin(*m.scene, w, h));
   m.scene->render(m.backend);
   m.imgui->render();
   ++m.frameNo;
@@ -663,6 +679,7 @@ const Session* Viewer::session() const { return impl_->hasSession ? impl_->sessi
 const std::vector<MetricsRow>& Viewer::metrics() const { return impl_->metrics; }
 std::size_t Viewer::lodBudget() const { return impl_->budget(); }
 bool Viewer::coarse() const { return impl_->wasCoarse; }
+bool Viewer::converged() const { return impl_->scene->converged(); }
 double Viewer::lastRecolourMs() const { return impl_->recolourMs; }
 void Viewer::simulateMotion(bool moving) { impl_->forceMotion = moving; }
 LabelingTools* Viewer::labeling() { return impl_->labeling.get(); }

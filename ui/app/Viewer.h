@@ -42,6 +42,9 @@ struct ViewerOptions {
   std::string screenshotDir = ".";
   double targetFrameMs = 85;  // LOD: frame time aimed at while the camera moves
   std::size_t minLodPoints = 20000;  // LOD: never fewer points than this while moving
+  /// At rest, a cloud over the LOD budget is drawn over several frames (the subsample,
+  /// then budget-sized steps) instead of in one long frame.
+  bool progressive = true;
   double autosaveSeconds = 60;       // hand labels autosaved to <session>.recovery.label
   /// Where the labels of simulated teams are kept ("" = nowhere: they can be exported
   /// only, and offscreen renders never pick up labels saved by someone's session).
@@ -81,6 +84,8 @@ class Viewer : private ViewerCommands {
   std::size_t lodBudget() const;
   /// The camera is moving this frame (LOD subsample drawn).
   bool coarse() const;
+  /// The last frame showed every drawn point (false while a progressive draw is under way).
+  bool converged() const;
   /// Milliseconds the last recolouring took.
   double lastRecolourMs() const;
   /// Forces the next frames to draw the subsample (benchmarks of motion).

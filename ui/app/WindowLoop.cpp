@@ -38,7 +38,15 @@ void printResident(const Viewer& v) {
   if (rss && n) std::printf("resident: %.1f MB for %zu points (%.1f bytes per point)\n", double(rss) / 1e6, n, double(rss) / double(n));
 }
 
-bool animating(const Viewer& v, Viewer& mv) { return v.busy() || mv.state().playing || v.coarse(); }
+bool animating(const Viewer& v, Viewer& mv) { return v.busy() || mv.state().playing || v.coarse() || !v.converged(); }
+
+/// Frames with no input until the progressive draw (if any) has every point in.
+void drawUntilConverged(Viewer& v, RenderBackend& backend) {
+  for (int i = 0; i < 10000 && !v.converged(); ++i) {
+    backend.present();
+    v.frame({}, 1.0 / 30.0);
+  }
+}
 }  // namespace
 
 int runWindow(ViewerOptions vo, const WindowRunOptions& run) {
@@ -86,7 +94,7 @@ int runWindow(ViewerOptions vo, const WindowRunOptions& run) {
       }
       viewer.frame(events, dt);
       ++frame;
-      if (run.frames > 0 && !viewer.busy() && viewer.session() && ++counted >= run.frames) {
+      if (run.frames > 0 && !viewer.busy() && viewer.session() && ++counted >= run.frames && viewer.converged()) {
         if (!run.screenshot.empty()) {
           writePng(run.screenshot, viewer.capture());
           std::printf("screenshot: %s (%dx%d, %llu frames)\n", run.screenshot.c_str(), backend->width(),
@@ -132,6 +140,7 @@ RgbaImage renderWindowOffscreen(ViewerOptions vo, const OffscreenRunOptions& run
   else viewer.open(run.source);
   viewer.waitForJobs();
   for (int i = 0; i < std::max(1, run.frames); ++i) viewer.frame({}, 1.0 / 30.0);
+  drawUntilConverged(viewer, *backend);
   RgbaImage img = viewer.capture();
   printResident(viewer);
   backend->present();
@@ -157,6 +166,7 @@ RgbaImage replayOffscreen(ViewerOptions vo, const InputRecording& rec, const std
     viewer.frame({}, 1.0 / 30.0);
     if (i + 1 < extraFrames) backend->present();
   }
+  drawUntilConverged(viewer, *backend);
   RgbaImage img = viewer.capture();
   backend->present();
   return img;

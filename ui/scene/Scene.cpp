@@ -1,5 +1,7 @@
 #include "ui/scene/Scene.h"
 
+#include <vtk_glew.h>  // GL enums for the framebuffer copies (VTK's own GL loader)
+
 #include <vtkActor.h>
 #include <vtkActor2D.h>
 #include <vtkCoordinate.h>
@@ -14,7 +16,9 @@
 #include <vtkFloatArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkLegendBoxActor.h>
+#include <vtkMath.h>
 #include <vtkMatrix4x4.h>
+#include <vtkOpenGLFramebufferObject.h>
 #include <vtkNew.h>
 #include <vtkOpenGLState.h>
 #include <vtkPlaneSource.h>
@@ -22,6 +26,8 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
+#include <vtkProp.h>
+#include <vtkPropCollection.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
@@ -121,7 +127,8 @@ struct Scene::Impl {
   const Session& session;
   RenderBackend* backend = nullptr;  // the one this scene draws through
   vtkNew<vtkGenericOpenGLRenderWindow> window;
-  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkRenderer> backdrop;   // layer 0, whole surface: the background beside the view
+  vtkNew<vtkRenderer> renderer;   // layer 0, the view rect: the 3-D scene
   vtkNew<vtkRenderer> panelLayer;  // layer 1: the legend's dark panel, over the points
   vtkNew<vtkRenderer> overlay;     // layer 2: the legend, over its panel
   bool initialised = false;
@@ -137,9 +144,34 @@ struct Scene::Impl {
   vtkNew<vtkActor> cloudActor;
   std::vector<std::uint8_t> rgb;      // 3 per point
   std::vector<std::int32_t> drawn;    // point ids drawn
-  std::int32_t offsets[2] = {0, 0};   // one poly-vertex cell over `drawn`
+  std::int32_t offsets[2] = {0, 0};   // one poly-vertex cell over a range of ids
   bool drawingAll = true;
   std::size_t boundPoints = 0;
+  const std::int32_t* cellIds = nullptr;  // what the cell holds now (all of `drawn`, or a step)
+  std::size_t cellSize = 0;
+  bool cellIsDrawn = false;
+  std::optional<Eigen::AlignedBox3d> drawnBox;  // bounds of `drawn` (the clipping range's), cached
+
+  // Progressive drawing (setProgressive): `accum` keeps the cloud drawn so far (colour and
+  // depth of VTK's render framebuffer, whole surface).
+  struct ViewKey {
+    CameraPose pose;
+    int w = 0, h = 0;
+    ViewRect rect;
+    bool operator==(const ViewKey& o) const {
+      return pose.position == o.pose.position && pose.focalPoint == o.pose.focalPoint && pose.viewUp == o.pose.viewUp &&
+             pose.viewAngleDeg == o.pose.viewAngleDeg && w == o.w && h == o.h && rect.x == o.rect.x &&
+             rect.y == o.rect.y && rect.width == o.rect.width && rect.height == o.rect.height;
+    }
+  };
+  std::size_t stepPoints = 0;  // 0 = one pass
+  std::vector<std::int32_t> preview;
+  std::size_t stepsDone = 0;
+  bool restart = true;  // something changed: the next render starts over
+  std::optional<ViewKey> stepKey;
+  vtkNew<vtkOpenGLFramebufferObject> accum;
+  int accumW = 0, accumH = 0;
+  std::size_t lastDrawn = 0;
 
   std::vector<vtkSmartPointer<vtkActor>> robotActors, trajectoryActors, boxActors;
   vtkSmartPointer<vtkActor> floorActor;
@@ -152,8 +184,9 @@ struct Scene::Impl {
   Legend legendData;
   bool legendShown = true;
 
-  std::optional<ViewSpec> pendingView;  // resolved at render time, for the backend's aspect
+  std::optional<ViewSpec> pendingView;  // resolved at render time, for the view's aspect
   double lastAspect = 4.0 / 3.0;
+  ViewRect viewRect;  // empty = the whole surface
 
   vtkNew<vtkCallbackCommand> errorObserver;
 
@@ -166,6 +199,10 @@ struct Scene::Impl {
     window->SetReadyForRendering(true);
     window->SetMapped(1);
     window->SetNumberOfLayers(3);
+    backdrop->InteractiveOff();
+    backdrop->SetBackground(0.08, 0.08, 0.10);
+    backdrop->SetBackgroundAlpha(1.0);
+    window->AddRenderer(backdrop);  // before the scene's renderer: it clears, the scene draws over
     window->AddRenderer(renderer);
     panelLayer->SetLayer(1);
     panelLayer->InteractiveOff();
@@ -189,6 +226,7 @@ struct Scene::Impl {
     cloudMapper->SetColorModeToDirectScalars();
     cloudMapper->ScalarVisibilityOn();
     cloudActor->SetMapper(cloudMapper);
+    cloudActor->UseBoundsOff();  // the clipping range takes the drawn points' bounds (resetClipping)
     cloudActor->GetProperty()->LightingOff();  // the colour modes' colours, exactly
     cloudActor->GetProperty()->SetPointSize(2);
     renderer->AddActor(cloudActor);
@@ -239,14 +277,169 @@ struct Scene::Impl {
     bindVerts();
   }
 
+  /// The drawn set changed.
   void bindVerts() {
+    bindCell(drawn.data(), drawn.size());
+    cellIsDrawn = true;
+    drawnBox.reset();
+    restart = true;
+  }
+
+  /// Points the one poly-vertex cell to ids[0, n) (no copy).
+  void bindCell(const std::int32_t* ids, std::size_t n) {
+    cellIsDrawn = false;
+    if (ids == cellIds && n == cellSize) return;
+    cellIds = ids;
+    cellSize = n;
     offsets[0] = 0;
-    offsets[1] = std::int32_t(drawn.size());
-    vertOffsets->SetArray(offsets, drawn.empty() ? 1 : 2, 1);
-    vertIds->SetArray(drawn.data(), vtkIdType(drawn.size()), 1);
+    offsets[1] = std::int32_t(n);
+    vertOffsets->SetArray(offsets, n == 0 ? 1 : 2, 1);
+    vertIds->SetArray(const_cast<std::int32_t*>(ids), vtkIdType(n), 1);  // VTK reads it only
     verts->SetData(vertOffsets, vertIds);
     verts->Modified();
     cloud->Modified();
+  }
+
+  /// The camera's clipping range from the bounds of every drawn point (not of the cell's:
+  /// a progressive step holds a part) and of the other visible props, so that the depth
+  /// mapping stays the same through a progression and equals the one-pass render's.
+  void resetClipping() {
+    if (!drawnBox) {
+      Eigen::AlignedBox3d box;
+      const float* xyzData = session.cloud().xyz.data();
+      for (std::int32_t i : drawn) box.extend(Eigen::Vector3f(xyzData + 3 * std::size_t(i)).cast<double>());
+      drawnBox = box;
+    }
+    double b[6];
+    renderer->ComputeVisiblePropBounds(b);  // the cloud's UseBounds is off: the context's only
+    if (!drawnBox->isEmpty()) {
+      const bool others = vtkMath::AreBoundsInitialized(b);
+      for (int k = 0; k < 3; ++k) {
+        b[2 * k] = others ? std::min(b[2 * k], drawnBox->min()[k]) : drawnBox->min()[k];
+        b[2 * k + 1] = others ? std::max(b[2 * k + 1], drawnBox->max()[k]) : drawnBox->max()[k];
+      }
+    }
+    if (vtkMath::AreBoundsInitialized(b)) renderer->ResetCameraClippingRange(b);
+  }
+
+  ViewKey viewKey(int w, int h) const { return ViewKey{camera(), w, h, rectIn(w, h)}; }
+
+  std::size_t progressSteps() const {
+    const std::size_t chunks = stepPoints ? (drawn.size() + stepPoints - 1) / stepPoints : 0;
+    return std::max<std::size_t>(1, (preview.empty() ? 0 : 1) + chunks);
+  }
+
+  /// Copies colour and depth of the whole surface between two framebuffers.
+  void copyFramebuffer(vtkOpenGLFramebufferObject* from, vtkOpenGLFramebufferObject* to, int w, int h) {
+    vtkOpenGLState* st = window->GetState();
+    st->PushFramebufferBindings();
+    from->Bind(GL_READ_FRAMEBUFFER);
+    from->ActivateReadBuffer(0);
+    to->Bind(GL_DRAW_FRAMEBUFFER);
+    to->ActivateDrawBuffer(0);
+    vtkOpenGLState::ScopedglEnableDisable scissor(st, GL_SCISSOR_TEST);
+    st->vtkglDisable(GL_SCISSOR_TEST);
+    st->vtkglBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    st->PopFramebufferBindings();
+  }
+
+  /// The accumulation buffer in the render framebuffer's formats (one RGBA8 colour
+  /// attachment, 32-bit depth, no multisampling: the blits need equal formats).
+  void ensureAccum(int w, int h) {
+    if (accumW == w && accumH == h) return;
+    vtkOpenGLState* st = window->GetState();
+    st->PushFramebufferBindings();
+    if (accumW == 0) {
+      accum->SetContext(window);
+      accum->PopulateFramebuffer(w, h, true, 1, VTK_UNSIGNED_CHAR, true, 32, 0, false);
+    } else {
+      accum->Resize(w, h);
+    }
+    st->PopFramebufferBindings();
+    accumW = w;
+    accumH = h;
+  }
+
+  /// Renders with only the cloud (the context hidden, the legend layers off), into VTK's
+  /// render framebuffer, without presenting it; `clear` starts a new image.
+  void cloudPass(bool clear) {
+    std::vector<std::pair<vtkProp*, int>> shown;
+    vtkPropCollection* props = renderer->GetViewProps();
+    props->InitTraversal();
+    for (vtkProp* p = props->GetNextProp(); p; p = props->GetNextProp())
+      if (p != cloudActor.Get() && p->GetVisibility()) {
+        shown.emplace_back(p, 1);
+        p->VisibilityOff();
+      }
+    backdrop->SetDraw(clear);
+    panelLayer->DrawOff();
+    overlay->DrawOff();
+    renderer->SetPreserveColorBuffer(!clear);
+    renderer->SetPreserveDepthBuffer(!clear);
+    window->SwapBuffersOff();
+    window->Render();
+    window->SwapBuffersOn();
+    for (auto& [p, v] : shown) p->SetVisibility(v);
+    backdrop->DrawOn();
+    panelLayer->DrawOn();
+    overlay->DrawOn();
+    renderer->SetPreserveColorBuffer(0);
+    renderer->SetPreserveDepthBuffer(0);
+  }
+
+  /// Renders the context over the cloud already in the render framebuffer (its depth
+  /// tested against the cloud's) and presents the result to the current framebuffer.
+  void contextPass() {
+    cloudActor->VisibilityOff();
+    backdrop->DrawOff();
+    renderer->SetPreserveColorBuffer(1);
+    renderer->SetPreserveDepthBuffer(1);
+    window->Render();
+    cloudActor->VisibilityOn();
+    backdrop->DrawOn();
+    renderer->SetPreserveColorBuffer(0);
+    renderer->SetPreserveDepthBuffer(0);
+  }
+
+  void renderProgressive(int w, int h) {
+    const ViewKey key = viewKey(w, h);
+    if (restart || !stepKey || !(key == *stepKey)) {
+      stepsDone = 0;
+      restart = false;
+      stepKey = key;
+    }
+    if (stepsDone > 0) ensureAccum(w, h);  // (on a first render, after VTK set the context up)
+    vtkOpenGLFramebufferObject* target = window->GetRenderFramebuffer();
+    const std::size_t steps = progressSteps();
+    if (stepsDone < steps) {
+      const bool hasPreview = !preview.empty();
+      if (hasPreview && stepsDone == 0) {
+        bindCell(preview.data(), preview.size());
+      } else {
+        const std::size_t first = std::min(drawn.size(), (stepsDone - (hasPreview ? 1 : 0)) * stepPoints);
+        bindCell(drawn.data() + first, std::min(stepPoints, drawn.size() - first));
+      }
+      if (stepsDone > 0) copyFramebuffer(accum, target, w, h);
+      cloudPass(stepsDone == 0);
+      target = window->GetRenderFramebuffer();  // created by the first render
+      ensureAccum(w, h);
+      copyFramebuffer(target, accum, w, h);
+      lastDrawn = cellSize;
+      ++stepsDone;
+    } else {
+      copyFramebuffer(accum, target, w, h);
+      lastDrawn = 0;
+    }
+    contextPass();
+  }
+
+  void renderOnePass() {
+    if (!cellIsDrawn) {
+      bindCell(drawn.data(), drawn.size());
+      cellIsDrawn = true;
+    }
+    window->Render();
+    lastDrawn = drawn.size();
   }
 
   void applyLegend() {
@@ -282,7 +475,7 @@ struct Scene::Impl {
     cam->SetViewUp(p.viewUp.data());
     cam->SetViewAngle(p.viewAngleDeg);
     cam->OrthogonalizeViewUp();
-    renderer->ResetCameraClippingRange();
+    resetClipping();
   }
 
   CameraPose camera() const {
@@ -293,6 +486,40 @@ struct Scene::Impl {
     cam->GetViewUp(p.viewUp.data());
     p.viewAngleDeg = cam->GetViewAngle();
     return p;
+  }
+
+  /// The view rect clipped to a width x height surface (the whole surface when empty).
+  ViewRect rectIn(int w, int h) const {
+    if (viewRect.empty()) return {0, 0, w, h};
+    ViewRect r;
+    r.x = std::clamp(viewRect.x, 0, w);
+    r.y = std::clamp(viewRect.y, 0, h);
+    r.width = std::clamp(viewRect.x + viewRect.width, 0, w) - r.x;
+    r.height = std::clamp(viewRect.y + viewRect.height, 0, h) - r.y;
+    if (r.empty()) return {0, 0, w, h};
+    return r;
+  }
+  double aspectIn(int w, int h) const {
+    const ViewRect r = rectIn(w, h);
+    return double(r.width) / std::max(r.height, 1);
+  }
+  /// The renderers' viewports (VTK's: normalised, origin bottom-left) for a w x h surface.
+  void applyViewport(int w, int h) {
+    const ViewRect r = rectIn(w, h);
+    const double x0 = double(r.x) / w, x1 = double(r.x + r.width) / w;
+    const double y0 = 1.0 - double(r.y + r.height) / h, y1 = 1.0 - double(r.y) / h;
+    for (vtkRenderer* ren : {renderer.Get(), panelLayer.Get(), overlay.Get()}) ren->SetViewport(x0, y0, x1, y1);
+    backdrop->SetViewport(0, 0, 1, 1);
+  }
+  /// Clip space of the view rect -> clip space of the whole w x h surface.
+  Eigen::Matrix4d surfaceFromView(int w, int h) const {
+    const ViewRect r = rectIn(w, h);
+    Eigen::Matrix4d s = Eigen::Matrix4d::Identity();
+    s(0, 0) = double(r.width) / w;
+    s(1, 1) = double(r.height) / h;
+    s(0, 3) = (2.0 * r.x + r.width) / w - 1.0;
+    s(1, 3) = 1.0 - (2.0 * r.y + r.height) / h;
+    return s;
   }
 
   void clearActors(std::vector<vtkSmartPointer<vtkActor>>& actors) {
@@ -324,6 +551,7 @@ void Scene::setColouring(Colouring colouring) {
   m.cloud->Modified();
   m.legendData = std::move(colouring.legend);
   m.applyLegend();
+  m.restart = true;
 }
 
 void Scene::recolour(ColourMode mode, const ColourOptions& options) {
@@ -350,6 +578,7 @@ void Scene::editColours(const std::function<void(std::vector<std::uint8_t>& rgb)
   if (m.rgb.data() != before || m.rgb.size() != size) throw std::logic_error("scene colours: an edit may not resize the buffer");
   m.colours->Modified();
   m.cloud->Modified();
+  m.restart = true;
 }
 
 void Scene::setDrawnPoints(std::vector<std::uint32_t> indices) {
@@ -373,10 +602,14 @@ void Scene::drawAllPoints() {
 
 std::size_t Scene::drawnPointCount() const { return impl_->drawn.size(); }
 
-void Scene::setPointSize(float pixels) { impl_->cloudActor->GetProperty()->SetPointSize(std::max(1.0f, pixels)); }
+void Scene::setPointSize(float pixels) {
+  impl_->cloudActor->GetProperty()->SetPointSize(std::max(1.0f, pixels));
+  impl_->restart = true;
+}
 
 void Scene::showRobotsAt(std::optional<double> time) {
   Impl& m = *impl_;
+  m.restart = true;
   m.clearActors(m.robotActors);
   if (!time) return;
   for (const Robot& r : m.session.robots) {
@@ -406,6 +639,7 @@ void Scene::showRobotsAt(std::optional<double> time) {
 
 void Scene::showTrajectories(bool show) {
   Impl& m = *impl_;
+  m.restart = true;
   m.clearActors(m.trajectoryActors);
   if (!show) return;
   for (const Robot& r : m.session.robots) {
@@ -433,6 +667,7 @@ void Scene::showTrajectories(bool show) {
 
 void Scene::setFloorPlane(std::optional<Eigen::Vector4d> plane) {
   Impl& m = *impl_;
+  m.restart = true;
   if (m.floorActor) m.renderer->RemoveActor(m.floorActor);
   m.floorActor = nullptr;
   if (!plane) return;
@@ -459,6 +694,7 @@ void Scene::setFloorPlane(std::optional<Eigen::Vector4d> plane) {
 
 void Scene::setBoxes(const std::vector<SceneBox>& boxes) {
   Impl& m = *impl_;
+  m.restart = true;
   m.clearActors(m.boxActors);
   for (const SceneBox& sb : boxes) {
     if (sb.box.isEmpty()) continue;
@@ -482,7 +718,44 @@ void Scene::showLegend(bool show) {
   impl_->applyLegend();
 }
 
-void Scene::setBackground(Rgb8 c) { impl_->renderer->SetBackground(c.r / 255.0, c.g / 255.0, c.b / 255.0); }
+void Scene::setProgressive(std::size_t pointsPerStep, std::vector<std::uint32_t> preview) {
+  Impl& m = *impl_;
+  const std::size_t n = m.session.pointCount();
+  std::vector<std::int32_t> ids(preview.size());
+  for (std::size_t i = 0; i < preview.size(); ++i) {
+    if (preview[i] >= n)
+      throw std::invalid_argument("scene: preview point " + std::to_string(preview[i]) + " is out of range (" +
+                                  std::to_string(n) + " points)");
+    ids[i] = std::int32_t(preview[i]);
+  }
+  if (pointsPerStep == m.stepPoints && ids == m.preview) return;
+  m.stepPoints = pointsPerStep;
+  m.preview = std::move(ids);
+  m.restart = true;
+}
+
+bool Scene::progressive() const { return impl_->stepPoints > 0; }
+
+bool Scene::converged() const {
+  return impl_->stepPoints == 0 || (!impl_->restart && impl_->stepsDone >= impl_->progressSteps());
+}
+
+std::size_t Scene::progressSteps() const { return impl_->stepPoints ? impl_->progressSteps() : 1; }
+
+std::size_t Scene::progressDone() const { return impl_->stepPoints ? impl_->stepsDone : 1; }
+
+std::size_t Scene::pointsDrawnLastRender() const { return impl_->lastDrawn; }
+
+void Scene::setBackground(Rgb8 c) {
+  impl_->restart = true;
+  for (vtkRenderer* ren : {impl_->renderer.Get(), impl_->backdrop.Get()}) ren->SetBackground(c.r / 255.0, c.g / 255.0, c.b / 255.0);
+}
+
+void Scene::setViewport(ViewRect rect) { impl_->viewRect = rect; }
+
+ViewRect Scene::viewport() const { return impl_->viewRect; }
+
+ViewRect Scene::viewportIn(int width, int height) const { return impl_->rectIn(width, height); }
 
 void Scene::setView(const ViewSpec& view) {
   // Validate now (a bad robot id is the caller's error), apply at render for the aspect.
@@ -544,8 +817,7 @@ Eigen::Matrix4d Scene::worldToEye(int width, int height) const {
 
 Eigen::Matrix4d Scene::eyeToClip(int width, int height) const {
   worldToClip(width, height);
-  vtkMatrix4x4* vm =
-      impl_->renderer->GetActiveCamera()->GetProjectionTransformMatrix(double(width) / std::max(height, 1), -1, 1);
+  vtkMatrix4x4* vm = impl_->renderer->GetActiveCamera()->GetProjectionTransformMatrix(impl_->aspectIn(width, height), -1, 1);
   Eigen::Matrix4d out;
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) out(r, c) = vm->GetElement(r, c);
@@ -555,17 +827,16 @@ Eigen::Matrix4d Scene::eyeToClip(int width, int height) const {
 Eigen::Matrix4d Scene::worldToClip(int width, int height) const {
   Impl& m = *impl_;
   if (m.pendingView) {
-    m.lastAspect = double(width) / std::max(height, 1);
+    m.lastAspect = m.aspectIn(width, height);
     m.setCamera(cameraFor(m.session, *m.pendingView, m.lastAspect));
     m.pendingView.reset();
   }
-  m.renderer->ResetCameraClippingRange();
-  vtkMatrix4x4* vm =
-      m.renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(double(width) / std::max(height, 1), -1, 1);
+  m.resetClipping();
+  vtkMatrix4x4* vm = m.renderer->GetActiveCamera()->GetCompositeProjectionTransformMatrix(m.aspectIn(width, height), -1, 1);
   Eigen::Matrix4d out;
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) out(r, c) = vm->GetElement(r, c);
-  return out;
+  return m.surfaceFromView(width, height) * out;
 }
 
 void Scene::render(RenderBackend& backend) {
@@ -581,15 +852,17 @@ void Scene::render(RenderBackend& backend) {
     m.window->InitializeFromCurrentContext();
     m.initialised = true;
   }
-  m.lastAspect = double(w) / std::max(h, 1);
+  m.applyViewport(w, h);
+  m.lastAspect = m.aspectIn(w, h);
   if (m.pendingView) {
     m.setCamera(cameraFor(m.session, *m.pendingView, m.lastAspect));
     m.pendingView.reset();
   }
-  m.renderer->ResetCameraClippingRange();
+  m.resetClipping();
   // ImGui (or anything else) may have changed GL state behind VTK's cache.
   m.window->GetState()->Reset();
-  m.window->Render();
+  if (m.stepPoints) m.renderProgressive(w, h);
+  else m.renderOnePass();
   backend.makeCurrent();  // rebind the backend's framebuffer for whoever draws next
 }
 

@@ -22,6 +22,13 @@ namespace ghostlab::ui {
 
 class RenderBackend;
 
+/// A rectangle of the drawing surface in pixels, origin at the surface's top-left corner,
+/// y down (the mouse's convention): the region of the window the 3-D view occupies.
+struct ViewRect {
+  int x = 0, y = 0, width = 0, height = 0;
+  bool empty() const { return width <= 0 || height <= 0; }
+};
+
 /// A translucent axis-aligned box in the scene (a spotlight, a colour block, a selection).
 struct SceneBox {
   Eigen::AlignedBox3f box;
@@ -79,6 +86,14 @@ class Scene {
   void setBackground(Rgb8 colour);
 
   // --- camera -------------------------------------------------------------------------
+  /// Draws the 3-D view into `rect` of the backend's surface (the window's centre, left
+  /// free by the panels); the rest of the surface is cleared to the background. An empty
+  /// rect (the default) is the whole surface. The camera's aspect is the rect's.
+  void setViewport(ViewRect rect);
+  ViewRect viewport() const;
+  /// The rect as drawn on a width x height surface: clipped to it, the whole surface when
+  /// empty.
+  ViewRect viewportIn(int width, int height) const;
   /// Applies a preset (top/front/side/iso/robot) for the backend's aspect at next render.
   void setView(const ViewSpec& view);
   void resetCamera();  // the iso preset
@@ -90,13 +105,36 @@ class Scene {
   void orbit(double azimuthDeg, double elevationDeg);
   void pan(double dxFraction, double dyFraction);
   void dolly(double factor);
-  /// World -> clip matrix of the current camera for a width x height view (for selection
-  /// geometry in core: project points and test polygons without GL).
+  /// World -> clip matrix of the current camera for a width x height surface, in the
+  /// surface's clip space: the viewport rect is folded in, so NDC (-1, 1) is the surface's
+  /// top-left corner whatever the rect (window pixels, as the box handles are picked).
   Eigen::Matrix4d worldToClip(int width, int height) const;
-  /// The same camera as two matrices (OpenGL conventions), as core/select's Camera takes
-  /// them: world -> eye, and eye -> clip for a width x height view.
+  /// The camera as two matrices (OpenGL conventions), as core/select's Camera takes them,
+  /// for the view rect's own pixels (origin at its top-left corner, viewportIn's size):
+  /// world -> eye, and eye -> clip of the rect on a width x height surface.
   Eigen::Matrix4d worldToEye(int width, int height) const;
   Eigen::Matrix4d eyeToClip(int width, int height) const;
+
+  // --- progressive drawing (the window at rest on a large cloud) -----------------------
+  /// Draws the cloud over several render() calls, so that no frame blocks for long. The
+  /// first render after any change (camera, viewport, surface size, drawn points, colours,
+  /// point size, context, boxes) draws `preview` (fused indices, e.g. the LOD subsample)
+  /// on a cleared view; each further render draws the next `pointsPerStep` drawn points,
+  /// in their order, depth-tested over the image so far, which is kept in an offscreen
+  /// colour + depth buffer; the context (robots, trajectories, floor, boxes, legend) is
+  /// drawn over a copy of it every frame. Once every drawn point is in, the image is the
+  /// one-pass render's (same points, same order, same clipping range) and further renders
+  /// only composite it. pointsPerStep 0 (the default) draws everything in one pass.
+  /// Throws std::invalid_argument on a preview index out of range.
+  void setProgressive(std::size_t pointsPerStep, std::vector<std::uint32_t> preview);
+  bool progressive() const;
+  /// True when the last render() finished the cloud (always true in one-pass mode).
+  bool converged() const;
+  /// Renders of the current progression (the preview included) and how many are done.
+  std::size_t progressSteps() const;
+  std::size_t progressDone() const;
+  /// Points the last render() sent to GL (the preview or a step; 0 for a composite).
+  std::size_t pointsDrawnLastRender() const;
 
   // --- drawing ------------------------------------------------------------------------
   /// Draws the scene into backend.framebuffer() at the backend's size. Makes the

@@ -8,6 +8,8 @@ namespace ghostlab::ui {
 
 class LabelingTools;
 
-void drawToolOutline(const LabelingTools& tools, const select::Camera& camera);
+/// `camera` is the selection camera (view pixels); `origin` is the view's top-left corner
+/// in the window (where ImGui draws).
+void drawToolOutline(const LabelingTools& tools, const select::Camera& camera, Eigen::Vector2f origin = {0, 0});
 
 }  // namespace ghostlab::ui

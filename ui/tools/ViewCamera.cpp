@@ -7,8 +7,14 @@
 namespace ghostlab::ui {
 
 select::Camera selectionCamera(const Scene& scene, int width, int height) {
+  const ViewRect r = scene.viewportIn(width, height);
   return select::Camera(scene.worldToEye(width, height).cast<float>(), scene.eyeToClip(width, height).cast<float>(),
-                        select::Viewport{width, height});
+                        select::Viewport{r.width, r.height});
+}
+
+Eigen::Vector2f viewOrigin(const Scene& scene, int width, int height) {
+  const ViewRect r = scene.viewportIn(width, height);
+  return {float(r.x), float(r.y)};
 }
 
 bool pixelOnPlane(const select::Camera& camera, const Eigen::Vector2f& pixel, float height, Eigen::Vector3f& out) {

@@ -1,0 +1,109 @@
+// Progressive drawing of the scene (the window at rest on a large cloud): the cloud drawn
+// over several renders, a preview first, converges to the one-pass image on every
+// offscreen backend; a camera move or a recolour starts it over; the context (boxes,
+// robots) is drawn over the partial cloud on every frame.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <numeric>
+#include <vector>
+
+#include "core/sim/TeamSimulator.h"
+#include "io/ScenarioReader.h"
+#include "ui/render/RenderBackend.h"
+#include "ui/render/PngFile.h"
+#include "ui/scene/Scene.h"
+
+namespace ghostlab::ui {
+namespace {
+
+const Session& laserTeam() {
+  static const Session s = sim::simulate(io::loadScenario("lap-laser"), 1);
+  return s;
+}
+
+std::size_t differingPixels(const RgbaImage& a, const RgbaImage& b) {
+  if (a.width != b.width || a.height != b.height) return std::size_t(-1);
+  std::size_t n = 0;
+  for (std::size_t i = 0; i + 3 < a.pixels.size(); i += 4)
+    if (a.pixels[i] != b.pixels[i] || a.pixels[i + 1] != b.pixels[i + 1] || a.pixels[i + 2] != b.pixels[i + 2]) ++n;
+  return n;
+}
+
+std::vector<std::uint32_t> everyNth(std::size_t count, std::size_t n) {
+  std::vector<std::uint32_t> out;
+  for (std::size_t i = 0; i < count; i += n) out.push_back(std::uint32_t(i));
+  return out;
+}
+
+class ProgressiveSceneTest : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ProgressiveSceneTest, ConvergesToTheOnePassImageWithTheContextOnTop) {
+  const Session& s = laserTeam();
+  auto backend = makeBackend(GetParam(), 400, 300);
+  Scene scene(s);
+  scene.recolour(ColourMode::TruthGhosts);
+  scene.setView(parseViewSpec("iso"));
+  scene.setViewport({60, 20, 300, 260});  // a view rect inside the surface, as the window's
+  scene.showRobotsAt(5.0);
+  const Eigen::AlignedBox3f box(Eigen::Vector3f(0.5f, 0.5f, 0.0f), Eigen::Vector3f(2.0f, 2.0f, 1.0f));
+  scene.setBoxes({SceneBox{box}});
+  scene.render(*backend);
+  const RgbaImage onePass = backend->readPixels();
+  EXPECT_TRUE(scene.converged());
+
+  const std::size_t step = 9000;
+  scene.setProgressive(step, everyNth(s.pointCount(), 7));
+  EXPECT_FALSE(scene.converged());
+  const std::size_t steps = 1 + (s.pointCount() + step - 1) / step;
+  EXPECT_EQ(scene.progressSteps(), steps);
+  RgbaImage middle;
+  for (std::size_t i = 0; i < steps; ++i) {
+    EXPECT_FALSE(scene.converged()) << i;
+    scene.render(*backend);
+    EXPECT_EQ(scene.progressDone(), i + 1);
+    EXPECT_LE(scene.pointsDrawnLastRender(), i == 0 ? s.pointCount() / 7 + 1 : step);
+    if (i == steps / 2) middle = backend->readPixels();
+  }
+  EXPECT_TRUE(scene.converged());
+  const RgbaImage done = backend->readPixels();
+  EXPECT_EQ(differingPixels(done, onePass), 0u);
+  writePng(std::string("/tmp/prog-mid-") + GetParam() + ".png", middle);
+  writePng(std::string("/tmp/prog-done-") + GetParam() + ".png", done);
+  EXPECT_GT(differingPixels(middle, onePass), 100u);  // half the cloud is not in yet
+  // Further renders composite the finished image: nothing more is drawn, nothing changes.
+  scene.render(*backend);
+  EXPECT_EQ(scene.pointsDrawnLastRender(), 0u);
+  EXPECT_EQ(differingPixels(backend->readPixels(), onePass), 0u);
+}
+
+TEST_P(ProgressiveSceneTest, ACameraMoveOrARecolourStartsOver) {
+  const Session& s = laserTeam();
+  auto backend = makeBackend(GetParam(), 320, 240);
+  Scene scene(s);
+  scene.setProgressive(20000, {});
+  const std::size_t steps = (s.pointCount() + 19999) / 20000;
+  for (std::size_t i = 0; i < steps; ++i) scene.render(*backend);
+  EXPECT_TRUE(scene.converged());
+  scene.orbit(10, 0);
+  scene.render(*backend);
+  EXPECT_EQ(scene.progressDone(), 1u);
+  EXPECT_EQ(scene.pointsDrawnLastRender(), 20000u);
+  for (std::size_t i = 1; i < steps; ++i) scene.render(*backend);
+  EXPECT_TRUE(scene.converged());
+  scene.recolour(ColourMode::Height);
+  EXPECT_FALSE(scene.converged());
+  scene.render(*backend);
+  EXPECT_EQ(scene.progressDone(), 1u);
+  // Off again: one pass, every point.
+  scene.setProgressive(0, {});
+  scene.render(*backend);
+  EXPECT_TRUE(scene.converged());
+  EXPECT_EQ(scene.pointsDrawnLastRender(), s.pointCount());
+}
+
+INSTANTIATE_TEST_SUITE_P(Offscreen, ProgressiveSceneTest, ::testing::Values("osmesa", "egl"),
+                         [](const auto& info) { return std::string(info.param); });
+
+}  // namespace
+}  // namespace ghostlab::ui
