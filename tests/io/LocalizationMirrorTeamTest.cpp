@@ -40,6 +40,10 @@ TEST(LocalizationMirrorTeam, BothModesAlignWithinACellAndBeatOdometry) {
   EXPECT_EQ(coop.evaluated, 76u);
   // Both equally good here, to within a fifth of a cell.
   EXPECT_NEAR(coop.meanPositionError, single.meanPositionError, 0.02);
+  // The check on this fixed seed: cooperative below single (0.033 < 0.042 m). It is
+  // deterministic (seeded), but in this room it holds on seeds 2, 4, 5 only and by
+  // millimetres; the margin the paper reports is checked on mirror-team-hall.
+  EXPECT_LT(coop.meanPositionError, single.meanPositionError);
   EXPECT_LT(single.meanPositionError, 0.5 * single.meanOdometryError);
   EXPECT_LT(coop.meanPositionError, 0.5 * coop.meanOdometryError);
   // Within about a cell (0.1 m) everywhere: the alignment never drifts off.
