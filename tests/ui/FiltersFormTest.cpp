@@ -164,6 +164,21 @@ TEST(FiltersForm, ABodyInflationAndAPositionRadiusEditEachReRunTheirFilter) {
   EXPECT_EQ(rig.b.history.runs()[1].filter, "position");
 }
 
+TEST(FiltersForm, TheEditedFilterReRunsEvenWhenAnotherIsPickedDuringThePause) {
+  Rig rig(guitest::teamSession());
+  ASSERT_TRUE(rig.b.form.select("frequency"));
+  rig.b.form.set("k", 0.0);
+  rig.frame();
+  ASSERT_TRUE(rig.b.form.select("position"));  // picked, not edited
+  rig.frame();
+  rig.settle();
+  ASSERT_EQ(rig.shown.size(), 1u);
+  ASSERT_EQ(rig.b.history.size(), 1u);
+  EXPECT_EQ(rig.b.history.runs()[0].filter, "frequency");
+  EXPECT_EQ(rig.shown[0], FrequencyFilter(FrequencyParams{0.1f, 0.0f}).run(*rig.session));
+  EXPECT_EQ(rig.state.filterName, "position");
+}
+
 TEST(FiltersForm, TheViewerReRunsAFormEditAndItsRunButtonUsesTheFormsParameters) {
   auto backend = makeBackend("osmesa", 1280, 800);
   ViewerOptions o;

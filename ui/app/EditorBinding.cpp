@@ -182,6 +182,7 @@ void EditorBinding::afterPanels(double dt, EditorHost& host) {
       rerunOf_ = RerunOf::Vfa;
     } else {
       rerunOf_ = RerunOf::Form;
+      rerunName_ = form.selected();  // the filter edited, even if another is picked before the run
     }
     rerun_.changed();
     paramsChanged = true;
@@ -201,7 +202,8 @@ void EditorBinding::startRerun(const RerunTicket& ticket, EditorHost& host) {
     ed = editor;
     filter = std::make_shared<VfaFilter>(editor.filter());
   } else {
-    filter = form.filter().clone();
+    const Filter* f = form.filterNamed(rerunName_);
+    filter = (f ? *f : form.filter()).clone();
   }
   const std::string name = filter->name();
   const std::uint64_t epoch = sessionEpoch_;

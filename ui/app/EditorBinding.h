@@ -131,6 +131,7 @@ class EditorBinding {
   std::uint64_t sessionEpoch_ = 0;
   // What the scheduled re-run runs: the VFA editor's filter, or the form's picked filter.
   enum class RerunOf { Vfa, Form } rerunOf_ = RerunOf::Vfa;
+  std::string rerunName_;           // RerunOf::Form: the form's filter that changed
   std::uint64_t formRevision_ = 0;  // the form's revision last acted on
   std::string stateParams_;         // the state's filterParamsJson last taken or written
   std::string stateName_;           // the form's filter last written to the state

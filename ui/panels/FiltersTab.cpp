@@ -72,7 +72,8 @@ bool fieldWidget(FilterParamsForm& form, const FormField& f) {
   } else {
     float v = float(f.value);
     const double inside = std::pow(10.0, -s.decimals);
-    const float lo = s.unboundedBelow ? -FLT_MAX : float(s.minOpen ? s.min + inside : s.min);
+    // No lower bound in the file format: the widget stops at -1e6 (a drag's range must be finite).
+    const float lo = s.unboundedBelow ? -1e6f : float(s.minOpen ? s.min + inside : s.min);
     const float hi = float(s.maxOpen ? s.max - inside : s.max);
     char format[16];
     std::snprintf(format, sizeof format, "%%.%df", s.decimals);
