@@ -10,6 +10,8 @@
 // (FilterRegistry), but an unknown key, a wrong type, an out-of-range value or a box or
 // block without its "min"/"max" is an error: std::runtime_error "<file>: key 'stages[1].k' ...".
 // The keys of each filter are the snake_case names of its parameter struct's fields.
+// The GUI's parameter form describes the same keys and ranges (core/filters/FilterParameters;
+// tests/io/FilterParametersTest fails when a key or a range here is not described there).
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
