@@ -155,20 +155,20 @@ void BM_LiveIntoWindow(benchmark::State& st, double rate, bool moving, const cha
   if (filter) st.counters["filter_runs"] = runs;
 }
 
-BENCHMARK_CAPTURE(BM_LiveIntoWindow, paced_motion, 1.2e6, true, nullptr)
-    ->Name("ui/live/fed-LiveIngest-1.2M-pts-s/motion-lod/osmesa/lap-stereo-large")
+BENCHMARK_CAPTURE(BM_LiveIntoWindow, paced_motion, 1.5e6, true, nullptr)
+    ->Name("ui/live/fed-LiveIngest-1.5M-pts-s/motion-lod/osmesa/lap-stereo-large")
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
-BENCHMARK_CAPTURE(BM_LiveIntoWindow, paced_rest, 1.2e6, false, nullptr)
-    ->Name("ui/live/fed-LiveIngest-1.2M-pts-s/rest-full/osmesa/lap-stereo-large")
+BENCHMARK_CAPTURE(BM_LiveIntoWindow, paced_rest, 1.5e6, false, nullptr)
+    ->Name("ui/live/fed-LiveIngest-1.5M-pts-s/rest-full/osmesa/lap-stereo-large")
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK_CAPTURE(BM_LiveIntoWindow, unpaced_motion, 0.0, true, nullptr)
     ->Name("ui/live/fed-LiveIngest-max-rate/motion-lod/osmesa/lap-stereo-large")
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
-BENCHMARK_CAPTURE(BM_LiveIntoWindow, paced_motion_position, 1.2e6, true, "position")
-    ->Name("ui/live/fed-LiveIngest-1.2M-pts-s+filter-position/motion-lod/osmesa/lap-stereo-large")
+BENCHMARK_CAPTURE(BM_LiveIntoWindow, paced_motion_position, 1.5e6, true, "position")
+    ->Name("ui/live/fed-LiveIngest-1.5M-pts-s+filter-position/motion-lod/osmesa/lap-stereo-large")
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
-BENCHMARK_CAPTURE(BM_LiveIntoWindow, paced_motion_frequency, 1.2e6, true, "frequency")
-    ->Name("ui/live/fed-LiveIngest-1.2M-pts-s+filter-frequency/motion-lod/osmesa/lap-stereo-large")
+BENCHMARK_CAPTURE(BM_LiveIntoWindow, paced_motion_frequency, 1.5e6, true, "frequency")
+    ->Name("ui/live/fed-LiveIngest-1.5M-pts-s+filter-frequency/motion-lod/osmesa/lap-stereo-large")
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace
