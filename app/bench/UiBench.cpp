@@ -1,12 +1,19 @@
 // The whole window (panels + scene) on lap-stereo-large (about 2.3 M points) at 1280x800,
 // offscreen: frames while the camera moves (the LOD subsample) against frames at rest (every
-// point), and recolouring through the window's own path (the C key). Issue 4's targets:
-// >= 10 frames/s in motion, recolour <= 50 ms. Names start with "ui/": `bench --ui`.
+// point in one pass), the progressive draw at rest (the subsample, then budget-sized steps:
+// its worst frame is what blocks the UI thread), recolouring through the window's own path
+// (the C key), and the process's memory with the cloud shown. Issue 4's targets: >= 10
+// frames/s in motion, no UI-thread block over 100 ms, recolour <= 50 ms, < 60 bytes per
+// point resident. Names start with "ui/": `bench --ui`.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <memory>
 
 #include "app/bench/BenchData.h"
+#include "app/bench/ProcessMemory.h"
+#include "io/SessionSource.h"
 #include "ui/app/Viewer.h"
 #include "ui/render/RenderBackend.h"
 
@@ -26,7 +33,9 @@ ui::ViewerOptions benchOptions() {
 
 void BM_WindowFrame(benchmark::State& st, const char* backendName, bool moving) {
   auto backend = ui::makeBackend(backendName, 1280, 800);
-  ui::Viewer v(*backend, benchOptions());
+  ui::ViewerOptions o = benchOptions();
+  o.progressive = false;  // at rest: the whole cloud in one frame (what the progressive draw avoids)
+  ui::Viewer v(*backend, std::move(o));
   v.show(sharedLarge(), "sim:lap-stereo-large");
   v.simulateMotion(moving);
   for (int i = 0; i < 3; ++i) {  // first frames: shaders, buffers, the LOD model settles
@@ -51,6 +60,115 @@ BENCHMARK_CAPTURE(BM_WindowFrame, egl_motion, "egl", true)
     ->Name("ui/window/motion-lod/egl/lap-stereo-large")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(20);
 BENCHMARK_CAPTURE(BM_WindowFrame, egl_rest, "egl", false)
     ->Name("ui/window/rest-full/egl/lap-stereo-large")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+// The progressive draw at rest: each iteration moves the camera for a frame (the LOD
+// subsample), then draws frames with no input until every point is in. The worst of those
+// frames is the longest the UI thread is blocked; converge_ms is the time to full detail.
+void BM_WindowConverge(benchmark::State& st, const char* backendName) {
+  using Clock = std::chrono::steady_clock;
+  auto backend = ui::makeBackend(backendName, 1280, 800);
+  ui::Viewer v(*backend, benchOptions());
+  v.show(sharedLarge(), "sim:lap-stereo-large");
+  auto timed = [&](bool moving) {
+    v.simulateMotion(moving);
+    const auto t0 = Clock::now();
+    v.frame({}, 1.0 / 30);
+    backend->present();  // offscreen: glFinish, llvmpipe's rasterising included
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  };
+  for (int i = 0; i < 3; ++i) timed(true);  // shaders, buffers, the cost model settles
+  while (v.coarse() || !v.converged()) timed(false);
+  double worst = 0, first = 0, converge = 0, composite = 0, moving = 0;
+  std::size_t steps = 0, runs = 0;
+  for (auto _ : st) {
+    moving += timed(true);
+    double total = 0, w = 0;
+    std::size_t n = 0;
+    // The LOD switch keeps the subsample for a couple of still frames, then the
+    // progression runs until every point is in.
+    for (int guard = 0; guard < 1000 && (n == 0 || v.coarse() || !v.converged()); ++guard) {
+      const double ms = timed(false);
+      if (n == 0) first += ms;
+      total += ms;
+      w = std::max(w, ms);
+      ++n;
+    }
+    composite += timed(false);  // converged: the accumulated image composited, no points drawn
+    worst = std::max(worst, w);
+    converge += total;
+    steps += n;
+    ++runs;
+  }
+  const double r = double(std::max<std::size_t>(runs, 1));
+  st.counters["worst_frame_ms"] = worst;
+  st.counters["converge_ms"] = converge / r;
+  st.counters["frames_to_full"] = double(steps) / r;
+  st.counters["first_rest_ms"] = first / r;
+  st.counters["composite_ms"] = composite / r;
+  st.counters["moving_ms"] = moving / r;
+  st.counters["lod_points"] = double(v.lodBudget());
+}
+BENCHMARK_CAPTURE(BM_WindowConverge, osmesa, "osmesa")
+    ->Name("ui/window/rest-progressive/osmesa/lap-stereo-large")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK_CAPTURE(BM_WindowConverge, egl, "egl")
+    ->Name("ui/window/rest-progressive/egl/lap-stereo-large")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+// Resident memory with lap-stereo-large shown, loaded as the window loads it (simulated on
+// a job thread), measured at each stage. The bytes-per-point figures are the whole
+// process's: run this row alone (`bench --ui --filter ui/memory`) or the rows before it
+// (their shared copies of the session) are counted too. MB counters: base = before loading
+// (libraries, of which base_file is file-backed, shared with other processes), load = the
+// session and the scene's CPU side, arena_free = what malloc held free after loading,
+// trimmed = what malloc_trim returned, draw = the first frames (VTK's buffers and
+// llvmpipe's copies of them: software GL keeps its "GPU" memory in RAM), lod = one
+// frame in motion after that.
+void BM_WindowMemory(benchmark::State& st) {
+  using bench::processMemory;
+  const double mb = 1e6;
+  for (auto _ : st) {
+    bench::trimMalloc();
+    const bench::ProcessMemory base = processMemory();
+    auto backend = ui::makeBackend("osmesa", 1280, 800);
+    ui::ViewerOptions o = benchOptions();
+    o.synchronousJobs = true;  // loaded on the job thread, waited for
+    o.loader = [](const std::string& source, Progress& p) { return io::loadSession(source, &p); };
+    ui::Viewer v(*backend, std::move(o));
+    v.open("sim:lap-stereo-large:1");
+    v.waitForJobs();
+    v.frame({}, 1.0 / 30);  // applies the loaded session
+    const bench::ProcessMemory loaded = processMemory();
+    const double n = double(v.session() ? v.session()->pointCount() : 1);
+    bench::trimMalloc();
+    const bench::ProcessMemory trimmed = processMemory();
+    for (int i = 0; i < 1000 && !v.converged(); ++i) {
+      backend->present();
+      v.frame({}, 1.0 / 30);
+    }
+    backend->present();
+    const bench::ProcessMemory drawn = processMemory();
+    v.simulateMotion(true);
+    v.frame({}, 1.0 / 30);
+    backend->present();
+    v.simulateMotion(false);
+    const bench::ProcessMemory moved = processMemory();
+    st.counters["rss_B_per_pt"] = double(moved.rss) / n;
+    st.counters["pss_B_per_pt"] = double(moved.pss) / n;
+    st.counters["anon_B_per_pt"] = double(moved.anonymous) / n;
+    st.counters["variable_B_per_pt"] = double(moved.rss - std::min(moved.rss, base.rss)) / n;
+    st.counters["base_MB"] = double(base.rss) / mb;
+    st.counters["base_file_MB"] = double(base.fileRss) / mb;
+    st.counters["base_file_pss_MB"] = double(base.filePss) / mb;
+    st.counters["load_MB"] = (double(loaded.rss) - double(base.rss)) / mb;
+    st.counters["arena_free_MB"] = double(loaded.mallocFree) / mb;
+    st.counters["trimmed_MB"] = (double(loaded.rss) - double(trimmed.rss)) / mb;
+    st.counters["draw_MB"] = (double(drawn.rss) - double(trimmed.rss)) / mb;
+    st.counters["lod_MB"] = (double(moved.rss) - double(drawn.rss)) / mb;
+    st.counters["malloc_in_use_MB"] = double(moved.mallocInUse) / mb;
+    st.counters["points"] = n;
+  }
+}
+BENCHMARK(BM_WindowMemory)->Name("ui/memory/window/osmesa/lap-stereo-large")->Unit(benchmark::kMillisecond)
+    ->UseRealTime()->Iterations(1);
 
 // Recolouring as the window does it (colour mode cycled with the C key), during motion so
 // the frame itself stays cheap; the counter is the recolour alone.

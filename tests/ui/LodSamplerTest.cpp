@@ -73,6 +73,8 @@ TEST(FrameCostModel, ObservationMovesPerPointCost) {
   const double before = m.usPerPoint();
   m.observe(500, 1000);  // too few points to say anything
   EXPECT_EQ(m.usPerPoint(), before);
+  m.observe(30 + 100000 * 10 * before * 1e-3, 100000);  // a frame ten times off: a load spike
+  EXPECT_NEAR(m.usPerPoint(), 1.1 * before, 1e-12);
 }
 
 TEST(LodSwitch, CoarseWhileMovingFullAtRest) {

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include <imgui.h>
+#include <malloc.h>
 
 #include "core/filters/FilterRegistry.h"
 #include "core/metrics/FilterEvaluation.h"
@@ -81,7 +82,9 @@ struct Viewer::Impl {
   std::optional<FloorPlaneStats> planeBefore;
   std::optional<LabelCounts> truthCounts, handCounts;
 
-  FrameCostModel cost;
+  FrameCostModel cost;      // one-pass frames (the LOD subsample in motion, small clouds at rest)
+  FrameCostModel stepCost;  // progressive steps (contiguous runs of points: their own per-point cost)
+  bool lastFrameStep = false;  // the last frame drew a progressive step
   LodSwitch lod;
   std::vector<std::uint32_t> visible, sample;
   enum class Bound { None, Visible, Sample } bound = Bound::None;
@@ -231,6 +234,9 @@ void Viewer::show(std::shared_ptr<Session> s, std::string src) {
              std::to_string(m.session->frames().size()) + " frames, " + std::to_string(m.session->robots.size()) +
              " robots");
   if (m.session->pointCount() == 0) m.log.warning(src + ": the session has no points");
+  // The loader's temporaries (a simulation, a file's parse) were freed on a job thread:
+  // glibc keeps that arena's free pages resident until asked to give them back.
+  malloc_trim(0);
 }
 
 void Viewer::runFilter(const std::string& name) {
@@ -447,7 +453,7 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
     m.stats.frameMs = ms;
     m.stats.fps = ms > 0 ? 1000.0 / ms : 0;
     // Only frames whose cost was the cloud's (not a recolour or a load) teach the model.
-    if (!m.options.synchronousJobs) m.cost.observe(ms, m.scene->pointsDrawnLastRender());
+    if (!m.options.synchronousJobs) (m.lastFrameStep ? m.stepCost : m.cost).observe(ms, m.scene->pointsDrawnLastRender());
   }
   m.lastFrameStart = t0;
   m.log.setFrame(m.frameNo);
@@ -622,9 +628,11 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
     else m.scene->setDrawnPoints(want == Impl::Bound::Sample ? m.sample : m.visible);
     // At rest, a cloud too big for one frame is drawn progressively: the LOD subsample
     // first, then budget-sized steps, so no frame blocks the UI thread for long.
-    const std::size_t step = m.budget();
+    const std::size_t step = m.stepCost.budget(m.options.stepFrameMs, m.options.minLodPoints);
     if (want == Impl::Bound::Visible && m.options.progressive && m.visible.size() > step) {
-      if (m.sample.size() != std::min(m.visible.size(), step)) m.sample = stratifiedSample(m.visible, step);
+      // The preview is the LOD subsample when it fits in a step's time, else a sparser one.
+      const std::size_t previewSize = std::min(step, m.budget());
+      if (m.sample.size() != previewSize) m.sample = stratifiedSample(m.visible, previewSize);
       m.scene->setProgressive(step, m.sample);
     } else {
       m.scene->setProgressive(0, {});
@@ -652,6 +660,7 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
   // --- draw -------------------------------------------------------------------------
   if (m.labeling && m.hasSession) drawToolOutline(*m.labeling, selectionCamera(*m.scene, w, h), viewOrigin(*m.scene, w, h));
   m.scene->render(m.backend);
+  m.lastFrameStep = m.scene->progressive() && m.scene->pointsDrawnLastRender() > 0;
   m.imgui->render();
   ++m.frameNo;
 

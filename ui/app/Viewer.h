@@ -45,6 +45,7 @@ struct ViewerOptions {
   /// At rest, a cloud over the LOD budget is drawn over several frames (the subsample,
   /// then budget-sized steps) instead of in one long frame.
   bool progressive = true;
+  double stepFrameMs = 50;  // progressive: frame time aimed at by each step (under the 100 ms block limit)
   double autosaveSeconds = 60;       // hand labels autosaved to <session>.recovery.label
   /// Where the labels of simulated teams are kept ("" = nowhere: they can be exported
   /// only, and offscreen renders never pick up labels saved by someone's session).

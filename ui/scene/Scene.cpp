@@ -288,7 +288,6 @@ struct Scene::Impl {
   /// Points the one poly-vertex cell to ids[0, n) (no copy).
   void bindCell(const std::int32_t* ids, std::size_t n) {
     cellIsDrawn = false;
-    if (ids == cellIds && n == cellSize) return;
     cellIds = ids;
     cellSize = n;
     offsets[0] = 0;
@@ -596,8 +595,16 @@ void Scene::setDrawnPoints(std::vector<std::uint32_t> indices) {
 }
 
 void Scene::drawAllPoints() {
-  impl_->drawingAll = true;
-  impl_->bindPoints();
+  Impl& m = *impl_;
+  m.drawingAll = true;
+  if (m.boundPoints != m.session.pointCount()) {
+    m.bindPoints();
+    return;
+  }
+  // Only the index list changes: the xyz and colour arrays stay as VTK uploaded them.
+  m.drawn.resize(m.boundPoints);
+  std::iota(m.drawn.begin(), m.drawn.end(), 0);
+  m.bindVerts();
 }
 
 std::size_t Scene::drawnPointCount() const { return impl_->drawn.size(); }
