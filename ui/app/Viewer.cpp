@@ -83,7 +83,9 @@ struct Viewer::Impl {
   std::optional<LabelCounts> truthCounts, handCounts;
 
   FrameCostModel cost;      // one-pass frames (the LOD subsample in motion, small clouds at rest)
-  FrameCostModel stepCost;  // progressive steps (contiguous runs of points: their own per-point cost)
+  // Progressive steps: contiguous runs of points, cheaper per point than a subsample spread
+  // over the cloud (measured on llvmpipe: about 0.06 us against 0.1-0.2 us a point).
+  FrameCostModel stepCost{30.0, 0.1};
   bool lastFrameStep = false;  // the last frame drew a progressive step
   LodSwitch lod;
   std::vector<std::uint32_t> visible, sample;

@@ -14,10 +14,9 @@ void FrameCostModel::observe(double frameMs, std::size_t points) {
   if (points < 20000 || frameMs <= baseMs_) return;
   const double measured = (frameMs - baseMs_) * 1000.0 / double(points);
   const double ratio = measured / usPerPoint_;
-  // A frame far off the model is most often the machine busy with something else (a
-  // shared machine's builds): it nudges the model, it does not swing it.
+  // A frame far slower than the model is most often the machine busy with something else
+  // (a shared machine's builds): it nudges the model, it does not swing it.
   if (ratio > 2.0) usPerPoint_ *= 1.1;
-  else if (ratio < 0.5) usPerPoint_ *= 0.9;
   else usPerPoint_ = 0.7 * usPerPoint_ + 0.3 * measured;
 }
 

@@ -23,7 +23,7 @@ class FrameCostModel {
   std::size_t budget(double targetMs, std::size_t minPoints = 1000) const;
   /// Folds one measured frame into the per-point cost (exponential average, base kept:
   /// frames with few points say little about the per-point cost and are ignored; one more
-  /// than twice off the model moves it by 10 % only, so load spikes do not swing it).
+  /// than twice slower than the model moves it by 10 % only, so load spikes do not swing it).
   void observe(double frameMs, std::size_t points);
 
  private:
