@@ -113,7 +113,7 @@ class LabelingTools {
   // --- files ------------------------------------------------------------------------
   const LabelPaths& paths() const { return paths_; }
   /// Where exports go by default: beside the session (its home), else the working folder.
-  std::string exportStem() const { return paths_.home.empty() ? std::string("ghostlab-labels") : paths_.home.string(); }
+  std::string exportStem() const { return paths_.home.empty() ? std::string("ghostlab") : paths_.home.string(); }
   /// Saves the hand labels (atomically); false with a logged error when it failed.
   bool save();
   bool importLabels(const std::filesystem::path& file);
