@@ -2,13 +2,12 @@
 // duplicated, a block added and typed) saved as the GUI saves it, run by
 // `ghostlab filter SESSION --params FILE -o OUT`, gives the mask the editor's filter gives.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
-#include <random>
 #include <string>
 
+#include "FilterCliRun.h"
 #include "core/analysis/VfaEditor.h"
 #include "core/filters/FrequencyFilter.h"
 #include "io/FilterParamsWriter.h"
@@ -20,26 +19,8 @@ using Eigen::Vector3f;
 
 namespace {
 
-struct Scratch {
-  std::filesystem::path dir;
-  Scratch() {
-    dir = std::filesystem::temp_directory_path() /
-          ("ghostlab-editor-cli-" + std::to_string(::getpid()) + "-" + std::to_string(std::random_device{}()));
-    std::filesystem::create_directories(dir);
-  }
-  ~Scratch() {
-    std::error_code ec;
-    std::filesystem::remove_all(dir, ec);
-  }
-};
-
-Mask cliMask(const std::string& session, const std::filesystem::path& params, const std::filesystem::path& out) {
-  const std::string cmd = std::string(GHOSTLAB_BINARY) + " filter " + session + " --params " + params.string() +
-                          " -o " + out.string() + " > " + (out.parent_path() / "cli.log").string() + " 2>&1";
-  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  const std::vector<std::uint32_t> v = io::readLabelValues(out / "mask.label");
-  return Mask(v.begin(), v.end());
-}
+using ui::clitest::cliMask;
+using Scratch = ui::clitest::Scratch;
 
 }  // namespace
 
@@ -60,7 +41,7 @@ TEST(EditorPanelParamsCli, EditedVfaReRunsHeadlessWithTheIdenticalMask) {
   const std::size_t b = ed.colourBlocks.add(ColourBlock{{200, 0, 0}, {255, 90, 90}});
   ed.colourBlocks.setBound(b, 1, true, 77);
   const VfaFilter edited = ed.filter();
-  Scratch tmp;
+  Scratch tmp("editor-cli");
   io::writeFilterParams(tmp.dir / "vfa.json", edited);
   const Mask headless = cliMask(source, tmp.dir / "vfa.json", tmp.dir / "out");
   const Mask inGui = edited.run(s);
@@ -79,7 +60,7 @@ TEST(EditorPanelParamsCli, TunedFrequencyReRunsHeadlessWithTheIdenticalMask) {
   FrequencyFilter f;
   f.params.k = 0.37f;
   f.params.resolution = 0.083f;
-  Scratch tmp;
+  Scratch tmp("editor-cli");
   io::writeFilterParams(tmp.dir / "freq.json", f);
   EXPECT_EQ(cliMask(source, tmp.dir / "freq.json", tmp.dir / "out"), f.run(s));
 }

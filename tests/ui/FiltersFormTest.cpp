@@ -4,13 +4,12 @@
 // form's saved parameter file run by `ghostlab filter --params` gives the GUI's mask; a bad
 // file leaves the form as it was and names the key in the log and the panel.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <random>
 
+#include "FilterCliRun.h"
 #include "GuiTestSession.h"
 #include "core/filters/BodyFilter.h"
 #include "core/filters/DirectionFilter.h"
@@ -31,26 +30,8 @@ using namespace ghostlab::ui;
 
 namespace {
 
-struct Scratch {
-  std::filesystem::path dir;
-  Scratch() {
-    dir = std::filesystem::temp_directory_path() /
-          ("ghostlab-filters-form-" + std::to_string(::getpid()) + "-" + std::to_string(std::random_device{}()));
-    std::filesystem::create_directories(dir);
-  }
-  ~Scratch() {
-    std::error_code ec;
-    std::filesystem::remove_all(dir, ec);
-  }
-};
-
-Mask cliMask(const std::string& session, const std::filesystem::path& params, const std::filesystem::path& out) {
-  const std::string cmd = std::string(GHOSTLAB_BINARY) + " filter " + session + " --params " + params.string() +
-                          " -o " + out.string() + " > " + (out.parent_path() / "cli.log").string() + " 2>&1";
-  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  const std::vector<std::uint32_t> v = io::readLabelValues(out / "mask.label");
-  return Mask(v.begin(), v.end());
-}
+using clitest::cliMask;
+using Scratch = clitest::Scratch;
 
 /// A binding with its host: what the viewer gives it each frame.
 struct Rig {
@@ -241,7 +222,7 @@ TEST(FiltersFormCli, TheSavedFormReRunsHeadlessWithTheGuisMask) {
   const std::string source = "sim:lap-laser:2";
   Rig rig(io::loadSession(source));
   ASSERT_GT(rig.session->pointCount(), 10000u);
-  Scratch tmp;
+  Scratch tmp("filters-form");
   // fd in sequence, both stages tuned; then position with its radius and sigma.
   struct Case {
     std::string filter;
@@ -277,7 +258,7 @@ TEST(FiltersFormCli, TheSavedFormReRunsHeadlessWithTheGuisMask) {
 
 TEST(FiltersForm, LoadingABadFileLeavesTheFormAsItWasAndNamesTheKey) {
   Rig rig(guitest::teamSession());
-  Scratch tmp;
+  Scratch tmp("filters-form");
   ASSERT_TRUE(rig.b.form.select("fd"));
   rig.b.form.set("stages[0].k", 0.75);
   rig.frame();

@@ -1,16 +1,13 @@
 // The two label prompts (recover the autosave; unsaved labels before quitting) answered the
 // way a user answers them: by moving the pointer onto a button of the modal and clicking it,
-// through Viewer::frame. The buttons are found by ImGui's own hover test along the modal's
-// button row (no coordinates written into the test), so a change of wording or layout moves
-// the click with the button.
+// through Viewer::frame (ViewerClicks.h: found by ImGui's own hover test along the modal's
+// button row).
 #include <gtest/gtest.h>
-
-#include <imgui.h>
-#include <imgui_internal.h>
 
 #include <algorithm>
 
 #include "LabelingTestSupport.h"
+#include "ViewerClicks.h"
 #include "io/LabelAutosave.h"
 #include "io/LabelFile.h"
 #include "io/SessionWriter.h"
@@ -22,7 +19,7 @@ using namespace ghostlab::ui;
 namespace fs = std::filesystem;
 
 namespace {
-constexpr double kDt = 1.0 / 30;
+using clicks::kDt;
 const char* const kRecoverTitle = "Recover labels?";
 const char* const kUnsavedTitle = "Unsaved labels";
 
@@ -32,33 +29,21 @@ fs::path sessionFolder(const fs::path& dir) {
   return folder;
 }
 
-// Sweeps the pointer along the bottom row of the modal `title` (where its buttons sit) until
-// ImGui reports the button `label` hovered, then presses and releases the left button there.
-// Returns false when the modal is not shown or has no such button. (ImGui::Window::Active is
-// this frame's state once the frame is over; WasActive would be the frame before's.)
+// Clicks the button `label` in the bottom row of the modal `title` (where its buttons sit).
+// False when the modal is not shown or has no such button.
 bool clickModalButton(Viewer& v, const char* title, const char* label) {
   v.frame({}, kDt);  // twice: an auto-sized window takes its size on its second frame
   v.frame({}, kDt);
-  const ImGuiWindow* w = ImGui::FindWindowByName(title);
-  if (!w || !w->Active) return false;
-  const ImGuiID id = ImHashStr(label, 0, w->ID);
+  const ImGuiWindow* w = clicks::shownWindow(title);
+  if (!w) return false;
   const ImGuiStyle& st = ImGui::GetStyle();
   const float y = w->Pos.y + w->Size.y - st.WindowPadding.y - st.FramePadding.y - 0.5f * ImGui::GetFontSize();
-  for (float x = w->Pos.x + st.WindowPadding.x; x < w->Pos.x + w->Size.x; x += 3.0f) {
-    v.frame({InputEvent::move(x, y)}, kDt);
-    if (ImGui::GetCurrentContext()->HoveredId != id) continue;
-    v.frame({InputEvent::button(input::kLeft, input::kPress)}, kDt);
-    v.frame({InputEvent::button(input::kLeft, input::kRelease)}, kDt);
-    v.frame({}, kDt);
-    return true;
-  }
-  return false;
+  return clicks::clickHovered(v, *w, {clicks::buttonId(*w, label)}, y, {0.0f}, 3.0f);
 }
 
 bool modalShown(Viewer& v, const char* title) {
   v.frame({}, kDt);
-  const ImGuiWindow* w = ImGui::FindWindowByName(title);
-  return w && w->Active;
+  return clicks::shownWindow(title) != nullptr;
 }
 
 // A recovery file (every point static) newer than the saved labels (none).

@@ -8,14 +8,13 @@
 // error, under 0.08 m, points moved over 0.05 m, over 2 % of the pixels) leave room for the
 // renderer and the numerics without passing a no-op.
 #include <gtest/gtest.h>
-#include <imgui.h>
-#include <imgui_internal.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <vector>
 
+#include "ViewerClicks.h"
 #include "core/mapping/CooperativeLocalizer.h"
 #include "core/sim/TeamSimulator.h"
 #include "io/ScenarioReader.h"
@@ -52,34 +51,13 @@ std::vector<double> meanErrorPerRobot(const Session& s) {
   return sum;
 }
 
-/// The ids a button `label` has at the top level of each tab item (BeginTabItem pushes
-/// the tab's id), read from the viewer's ImGui context after a frame.
-std::vector<ImGuiID> buttonIdsInTabs(const char* label) {
-  std::vector<ImGuiID> out;
-  ImGuiContext& g = *GImGui;
-  for (int i = 0; i < g.TabBars.GetMapSize(); ++i)
-    if (ImGuiTabBar* bar = g.TabBars.TryGetMapData(i))
-      for (const ImGuiTabItem& t : bar->Tabs) out.push_back(ImHashStr(label, 0, t.ID));
-  return out;
-}
-
-/// Hovers along the last row drawn in the right panel (where the Map tab ends with its
-/// localization row) until ImGui reports the button hovered, then clicks it.
+/// Clicks the button `label` on the last row drawn in the right panel (where the Map tab
+/// ends with its localization row).
 bool clickLastRowButton(Viewer& v, const char* label) {
-  ImGuiWindow* w = ImGui::FindWindowByName("##right");
+  const ImGuiWindow* w = ImGui::FindWindowByName("##right");
   if (!w) return false;
-  const std::vector<ImGuiID> ids = buttonIdsInTabs(label);
   const float rowY = w->DC.CursorMaxPos.y - 0.5f * ImGui::GetFrameHeight();
-  for (float dy : {0.0f, -6.0f, 6.0f, -12.0f, 12.0f})
-    for (float x = w->Pos.x + 8; x < w->Pos.x + w->Size.x; x += 12) {
-      v.frame({InputEvent::move(x, rowY + dy)}, 0.1);
-      v.frame({}, 0.1);  // hover settles a frame after the move
-      if (std::find(ids.begin(), ids.end(), GImGui->HoveredIdPreviousFrame) == ids.end()) continue;
-      v.frame({InputEvent::button(input::kLeft, input::kPress)}, 0.1);
-      v.frame({InputEvent::button(input::kLeft, input::kRelease)}, 0.1);
-      return true;
-    }
-  return false;
+  return clicks::clickHovered(v, *w, clicks::buttonIdsInTabs(label), rowY, {0.0f, -6.0f, 6.0f, -12.0f, 12.0f}, 12.0f);
 }
 
 std::size_t differingPixels(const RgbaImage& a, const RgbaImage& b) {
