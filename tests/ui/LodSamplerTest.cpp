@@ -77,6 +77,17 @@ TEST(FrameCostModel, ObservationMovesPerPointCost) {
   EXPECT_NEAR(m.usPerPoint(), 1.1 * before, 1e-12);
 }
 
+TEST(NextStepPoints, AimsAtTheTargetWithinLimits) {
+  // 100 k points in 30 + 40 ms: 50 ms is half the spare time, so half the points.
+  EXPECT_EQ(nextStepPoints(100000, 70, 30, 50, 1000), 50000u);
+  // A frame far too slow shrinks the step by three quarters at most.
+  EXPECT_EQ(nextStepPoints(100000, 1000, 30, 50, 1000), 25000u);
+  // A fast frame grows it by a fifth at most, also when the frame cost no more than its base.
+  EXPECT_EQ(nextStepPoints(100000, 35, 30, 50, 1000), 120000u);
+  EXPECT_EQ(nextStepPoints(100000, 20, 30, 50, 1000), 120000u);
+  EXPECT_EQ(nextStepPoints(2000, 1000, 30, 50, 1000), 1000u);  // never below the floor
+}
+
 TEST(LodSwitch, CoarseWhileMovingFullAtRest) {
   LodSwitch s(2);
   EXPECT_FALSE(s.coarse());  // at rest at start

@@ -102,6 +102,28 @@ TEST_P(ProgressiveSceneTest, ACameraMoveOrARecolourStartsOver) {
   EXPECT_EQ(scene.pointsDrawnLastRender(), s.pointCount());
 }
 
+TEST_P(ProgressiveSceneTest, ANewStepSizeGoesOnWithTheSameImage) {
+  const Session& s = laserTeam();
+  auto backend = makeBackend(GetParam(), 320, 240);
+  Scene scene(s);
+  scene.render(*backend);
+  const RgbaImage onePass = backend->readPixels();
+  const std::vector<std::uint32_t> preview = everyNth(s.pointCount(), 9);
+  scene.setProgressive(5000, preview);
+  scene.render(*backend);  // the preview
+  scene.render(*backend);  // points [0, 5000)
+  EXPECT_EQ(scene.progressDone(), 2u);
+  scene.setProgressive(12000, preview);  // same preview, larger steps: no restart
+  EXPECT_FALSE(scene.converged());
+  EXPECT_EQ(scene.progressSteps(), 2 + (s.pointCount() - 5000 + 11999) / 12000);
+  scene.render(*backend);
+  EXPECT_EQ(scene.progressDone(), 3u);
+  EXPECT_EQ(scene.pointsDrawnLastRender(), std::min<std::size_t>(12000, s.pointCount() - 5000));
+  for (int guard = 0; guard < 1000 && !scene.converged(); ++guard) scene.render(*backend);
+  EXPECT_TRUE(scene.converged());
+  EXPECT_EQ(differingPixels(backend->readPixels(), onePass), 0u);
+}
+
 INSTANTIATE_TEST_SUITE_P(Offscreen, ProgressiveSceneTest, ::testing::Values("osmesa", "egl"),
                          [](const auto& info) { return std::string(info.param); });
 

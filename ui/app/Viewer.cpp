@@ -86,7 +86,12 @@ struct Viewer::Impl {
   // Progressive steps: contiguous runs of points, cheaper per point than a subsample spread
   // over the cloud (measured on llvmpipe: about 0.06 us against 0.1-0.2 us a point).
   FrameCostModel stepCost{30.0, 0.1};
-  bool lastFrameStep = false;  // the last frame drew a progressive step
+  bool lastFrameStep = false;  // the last frame drew a progressive step (not its preview)
+  // The step size in use. On llvmpipe a step's cost per point grows with its size (measured:
+  // about 0.17 us a point at 90 k points, 0.5 us at 400 k), so the linear model gives only
+  // the first guess: each step's frame then sizes the next one, during the progression too.
+  std::size_t stepPoints = 0;     // 0 = no step measured yet
+  std::size_t sceneStep = 0;      // the step size the scene's progression was given
   LodSwitch lod;
   std::vector<std::uint32_t> visible, sample;
   enum class Bound { None, Visible, Sample } bound = Bound::None;
@@ -456,6 +461,9 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
     m.stats.fps = ms > 0 ? 1000.0 / ms : 0;
     // Only frames whose cost was the cloud's (not a recolour or a load) teach the model.
     if (!m.options.synchronousJobs) (m.lastFrameStep ? m.stepCost : m.cost).observe(ms, m.scene->pointsDrawnLastRender());
+    if (!m.options.synchronousJobs && m.lastFrameStep)
+      m.stepPoints = nextStepPoints(m.scene->pointsDrawnLastRender(), ms, m.stepCost.baseMs(), m.options.stepFrameMs,
+                                    m.options.minLodPoints);
   }
   m.lastFrameStart = t0;
   m.log.setFrame(m.frameNo);
@@ -630,16 +638,22 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
     else m.scene->setDrawnPoints(want == Impl::Bound::Sample ? m.sample : m.visible);
     // At rest, a cloud too big for one frame is drawn progressively: the LOD subsample
     // first, then budget-sized steps, so no frame blocks the UI thread for long.
-    const std::size_t step = m.stepCost.budget(m.options.stepFrameMs, m.options.minLodPoints);
+    const std::size_t step = m.stepPoints ? m.stepPoints : m.stepCost.budget(m.options.stepFrameMs, m.options.minLodPoints);
     if (want == Impl::Bound::Visible && m.options.progressive && m.visible.size() > step) {
-      // The preview is the LOD subsample when it fits in a step's time, else a sparser one.
-      const std::size_t previewSize = std::min(step, m.budget());
+      // The preview is a subsample spread over the cloud, dearer per point than a step's
+      // contiguous run: it is sized by the subsample's own cost model for a step's time.
+      const std::size_t previewSize = std::min(step, m.cost.budget(m.options.stepFrameMs, m.options.minLodPoints));
       if (m.sample.size() != previewSize) m.sample = stratifiedSample(m.visible, previewSize);
       m.scene->setProgressive(step, m.sample);
+      m.sceneStep = step;
     } else {
       m.scene->setProgressive(0, {});
+      m.sceneStep = 0;
     }
     m.bound = want;
+  } else if (m.sceneStep && m.stepPoints && m.stepPoints != m.sceneStep && !m.scene->converged()) {
+    m.scene->setProgressive(m.stepPoints, m.sample);  // the progression goes on with the new size
+    m.sceneStep = m.stepPoints;
   }
   m.stats.drawnPoints = coarse ? m.sample.size() : m.visible.size();
   m.stats.coarse = coarse;
@@ -662,7 +676,8 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
   // --- draw -------------------------------------------------------------------------
   if (m.labeling && m.hasSession) drawToolOutline(*m.labeling, selectionCamera(*m.scene, w, h), viewOrigin(*m.scene, w, h));
   m.scene->render(m.backend);
-  m.lastFrameStep = m.scene->progressive() && m.scene->pointsDrawnLastRender() > 0;
+  // The preview is a subsample like the LOD's: its frame teaches the LOD's model.
+  m.lastFrameStep = m.scene->progressive() && m.scene->pointsDrawnLastRender() > 0 && !m.scene->lastRenderWasPreview();
   m.imgui->render();
   ++m.frameNo;
 

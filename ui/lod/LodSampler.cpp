@@ -20,6 +20,13 @@ void FrameCostModel::observe(double frameMs, std::size_t points) {
   else usPerPoint_ = 0.7 * usPerPoint_ + 0.3 * measured;
 }
 
+std::size_t nextStepPoints(std::size_t points, double frameMs, double baseMs, double targetMs, std::size_t minPoints) {
+  const double n = double(std::max<std::size_t>(points, 1));
+  const double spare = targetMs - baseMs, spent = frameMs - baseMs;
+  const double wanted = spent > 0 && spare > 0 ? n * spare / spent : 1.2 * n;
+  return std::max(minPoints, std::size_t(std::clamp(wanted, 0.25 * n, 1.2 * n)));
+}
+
 namespace {
 // splitmix64 finaliser: a well-mixed hash of the stratum index.
 std::uint64_t mix(std::uint64_t x) {

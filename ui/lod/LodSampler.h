@@ -30,6 +30,13 @@ class FrameCostModel {
   double baseMs_, usPerPoint_;
 };
 
+/// The next progressive step's size from the last one's: `points` drawn in a frame of
+/// `frameMs`, of which `baseMs` is the frame's own cost. Aims at `targetMs` assuming a cost
+/// linear in points, but grows by at most a fifth a step (a step's cost per point rises
+/// with its size on llvmpipe, so a guess far above what was measured overshoots) and
+/// shrinks by at most three quarters; never below `minPoints`.
+std::size_t nextStepPoints(std::size_t points, double frameMs, double baseMs, double targetMs, std::size_t minPoints);
+
 /// A deterministic stratified subsample of `drawn`: the list is cut into `budget` equal
 /// strata and one element is picked from each at a hashed offset. Same input, same output
 /// (no flicker between frames), no regular stride that could alias with scan lines, order

@@ -142,7 +142,11 @@ struct Scene::Impl {
   vtkNew<vtkTypeInt32Array> vertOffsets, vertIds;
   vtkNew<vtkPolyDataMapper> cloudMapper;
   vtkNew<vtkActor> cloudActor;
-  std::vector<std::uint8_t> rgb;      // 3 per point
+  std::vector<std::uint8_t> rgb;      // 3 per point (the colour modes' layout)
+  // What VTK draws: RGBA, 4 per point. VTK's mapper re-maps its scalars whenever the poly
+  // data changes (each progressive step changes the cell): 3-component colours are then
+  // converted and re-uploaded for every point, RGBA ones are used as they are.
+  std::vector<std::uint8_t> rgba;
   std::vector<std::int32_t> drawn;    // point ids drawn
   std::int32_t offsets[2] = {0, 0};   // one poly-vertex cell over a range of ids
   bool drawingAll = true;
@@ -167,11 +171,13 @@ struct Scene::Impl {
   std::size_t stepPoints = 0;  // 0 = one pass
   std::vector<std::int32_t> preview;
   std::size_t stepsDone = 0;
+  std::size_t pointsDone = 0;  // of `drawn`, in the accumulated image (the preview not counted)
   bool restart = true;  // something changed: the next render starts over
   std::optional<ViewKey> stepKey;
   vtkNew<vtkOpenGLFramebufferObject> accum;
   int accumW = 0, accumH = 0;
   std::size_t lastDrawn = 0;
+  bool lastWasPreview = false;
 
   std::vector<vtkSmartPointer<vtkActor>> robotActors, trajectoryActors, boxActors;
   vtkSmartPointer<vtkActor> floorActor;
@@ -216,7 +222,7 @@ struct Scene::Impl {
 
     xyz->SetNumberOfComponents(3);
     points->SetData(xyz);
-    colours->SetNumberOfComponents(3);
+    colours->SetNumberOfComponents(4);
     colours->SetName("colours");
     cloud->SetPoints(points);
     cloud->GetPointData()->SetScalars(colours);
@@ -267,14 +273,29 @@ struct Scene::Impl {
     xyz->Modified();
     points->Modified();
     if (rgb.size() != 3 * n) rgb.resize(3 * n, 128);
-    colours->SetArray(rgb.data(), vtkIdType(3 * n), 1);
-    colours->Modified();
+    syncColours();
     boundPoints = n;
     if (drawingAll) {
       drawn.resize(n);
       std::iota(drawn.begin(), drawn.end(), 0);
     }
     bindVerts();
+  }
+
+  /// Copies `rgb` into the RGBA buffer VTK draws.
+  void syncColours() {
+    const std::size_t n = rgb.size() / 3;
+    rgba.resize(4 * n);
+    const std::uint8_t* from = rgb.data();
+    std::uint8_t* to = rgba.data();
+    for (std::size_t i = 0; i < n; ++i, from += 3, to += 4) {
+      to[0] = from[0];
+      to[1] = from[1];
+      to[2] = from[2];
+      to[3] = 255;
+    }
+    colours->SetArray(rgba.data(), vtkIdType(rgba.size()), 1);
+    colours->Modified();
   }
 
   /// The drawn set changed.
@@ -323,9 +344,12 @@ struct Scene::Impl {
 
   ViewKey viewKey(int w, int h) const { return ViewKey{camera(), w, h, rectIn(w, h)}; }
 
+  /// Renders done plus those still to come at the current step size.
   std::size_t progressSteps() const {
-    const std::size_t chunks = stepPoints ? (drawn.size() + stepPoints - 1) / stepPoints : 0;
-    return std::max<std::size_t>(1, (preview.empty() ? 0 : 1) + chunks);
+    const bool previewDue = !preview.empty() && stepsDone == 0;
+    const std::size_t left = drawn.size() - std::min(pointsDone, drawn.size());
+    const std::size_t chunks = stepPoints ? (left + stepPoints - 1) / stepPoints : 0;
+    return std::max<std::size_t>(1, stepsDone + (previewDue ? 1 : 0) + chunks);
   }
 
   /// Copies colour and depth of the whole surface between two framebuffers.
@@ -404,6 +428,7 @@ struct Scene::Impl {
     const ViewKey key = viewKey(w, h);
     if (restart || !stepKey || !(key == *stepKey)) {
       stepsDone = 0;
+      pointsDone = 0;
       restart = false;
       stepKey = key;
     }
@@ -412,11 +437,13 @@ struct Scene::Impl {
     const std::size_t steps = progressSteps();
     if (stepsDone < steps) {
       const bool hasPreview = !preview.empty();
-      if (hasPreview && stepsDone == 0) {
+      lastWasPreview = hasPreview && stepsDone == 0;
+      if (lastWasPreview) {
         bindCell(preview.data(), preview.size());
       } else {
-        const std::size_t first = std::min(drawn.size(), (stepsDone - (hasPreview ? 1 : 0)) * stepPoints);
+        const std::size_t first = std::min(drawn.size(), pointsDone);
         bindCell(drawn.data() + first, std::min(stepPoints, drawn.size() - first));
+        pointsDone = first + cellSize;
       }
       if (stepsDone > 0) copyFramebuffer(accum, target, w, h);
       cloudPass(stepsDone == 0);
@@ -428,6 +455,7 @@ struct Scene::Impl {
     } else {
       copyFramebuffer(accum, target, w, h);
       lastDrawn = 0;
+      lastWasPreview = false;
     }
     contextPass();
   }
@@ -439,6 +467,7 @@ struct Scene::Impl {
     }
     window->Render();
     lastDrawn = drawn.size();
+    lastWasPreview = false;
   }
 
   void applyLegend() {
@@ -545,8 +574,7 @@ void Scene::setColouring(Colouring colouring) {
                                 std::to_string(m.session.pointCount()) + " points (3 a point expected)");
   if (m.boundPoints != m.session.pointCount()) m.bindPoints();
   m.rgb = std::move(colouring.rgb);
-  m.colours->SetArray(m.rgb.data(), vtkIdType(m.rgb.size()), 1);
-  m.colours->Modified();
+  m.syncColours();
   m.cloud->Modified();
   m.legendData = std::move(colouring.legend);
   m.applyLegend();
@@ -575,7 +603,7 @@ void Scene::editColours(const std::function<void(std::vector<std::uint8_t>& rgb)
   const std::size_t size = m.rgb.size();
   edit(m.rgb);
   if (m.rgb.data() != before || m.rgb.size() != size) throw std::logic_error("scene colours: an edit may not resize the buffer");
-  m.colours->Modified();
+  m.syncColours();
   m.cloud->Modified();
   m.restart = true;
 }
@@ -736,7 +764,11 @@ void Scene::setProgressive(std::size_t pointsPerStep, std::vector<std::uint32_t>
     ids[i] = std::int32_t(preview[i]);
   }
   if (pointsPerStep == m.stepPoints && ids == m.preview) return;
+  // A new step size alone goes on with the progression under way (the image does not
+  // depend on how the points are cut into steps).
+  const bool sameRun = ids == m.preview && pointsPerStep > 0 && m.stepPoints > 0;
   m.stepPoints = pointsPerStep;
+  if (sameRun) return;
   m.preview = std::move(ids);
   m.restart = true;
 }
@@ -752,6 +784,8 @@ std::size_t Scene::progressSteps() const { return impl_->stepPoints ? impl_->pro
 std::size_t Scene::progressDone() const { return impl_->stepPoints ? impl_->stepsDone : 1; }
 
 std::size_t Scene::pointsDrawnLastRender() const { return impl_->lastDrawn; }
+
+bool Scene::lastRenderWasPreview() const { return impl_->lastWasPreview; }
 
 void Scene::setBackground(Rgb8 c) {
   impl_->restart = true;

@@ -125,6 +125,8 @@ class Scene {
   /// drawn over a copy of it every frame. Once every drawn point is in, the image is the
   /// one-pass render's (same points, same order, same clipping range) and further renders
   /// only composite it. pointsPerStep 0 (the default) draws everything in one pass.
+  /// Called again with the same preview and only another (non-zero) pointsPerStep, the
+  /// progression under way goes on with steps of the new size (the image is the same).
   /// Throws std::invalid_argument on a preview index out of range.
   void setProgressive(std::size_t pointsPerStep, std::vector<std::uint32_t> preview);
   bool progressive() const;
@@ -135,6 +137,8 @@ class Scene {
   std::size_t progressDone() const;
   /// Points the last render() sent to GL (the preview or a step; 0 for a composite).
   std::size_t pointsDrawnLastRender() const;
+  /// The last render() drew the preview.
+  bool lastRenderWasPreview() const;
 
   // --- drawing ------------------------------------------------------------------------
   /// Draws the scene into backend.framebuffer() at the backend's size. Makes the
