@@ -629,17 +629,20 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
     m.bound = Impl::Bound::None;
   }
   m.lod.frame(moving);
-  const bool coarse = m.lod.coarse() && m.sample.size() < m.visible.size();
+  // At rest, a cloud too big for one frame is drawn progressively: the preview, then
+  // budget-sized steps, so no frame blocks the UI thread for long. It starts on the first
+  // still frame: redrawing the subsample while the LOD switch waits out its rest frames
+  // would cost a frame at the motion budget, the preview costs no more than a step.
+  const std::size_t step = m.stepPoints ? m.stepPoints : m.stepCost.budget(m.options.stepFrameMs, m.options.minLodPoints);
+  const bool progressiveRest = m.options.progressive && m.visible.size() > step;
+  const bool coarse = m.lod.coarse() && m.sample.size() < m.visible.size() && (moving || !progressiveRest);
   const Impl::Bound want = coarse ? Impl::Bound::Sample : Impl::Bound::Visible;
   if (m.bound != want) {
     if (want == Impl::Bound::Sample && m.sample.size() != std::min(m.visible.size(), m.budget()))
       m.sample = stratifiedSample(m.visible, m.budget());  // the budget moved with the measured frames
     if (want == Impl::Bound::Visible && m.visible.size() == m.session->pointCount()) m.scene->drawAllPoints();
     else m.scene->setDrawnPoints(want == Impl::Bound::Sample ? m.sample : m.visible);
-    // At rest, a cloud too big for one frame is drawn progressively: the LOD subsample
-    // first, then budget-sized steps, so no frame blocks the UI thread for long.
-    const std::size_t step = m.stepPoints ? m.stepPoints : m.stepCost.budget(m.options.stepFrameMs, m.options.minLodPoints);
-    if (want == Impl::Bound::Visible && m.options.progressive && m.visible.size() > step) {
+    if (want == Impl::Bound::Visible && progressiveRest) {
       // The preview is a subsample spread over the cloud, dearer per point than a step's
       // contiguous run: it is sized by the subsample's own cost model for a step's time.
       const std::size_t previewSize = std::min(step, m.cost.budget(m.options.stepFrameMs, m.options.minLodPoints));
