@@ -9,6 +9,7 @@
 #include <deque>
 #include <thread>
 
+#include "core/analysis/RerunScheduler.h"
 #include "core/filters/FilterRegistry.h"
 #include "core/metrics/GhostCounts.h"
 #include "GuiTestSession.h"
@@ -20,6 +21,12 @@ using namespace ghostlab;
 using namespace ghostlab::ui;
 
 namespace {
+
+// A clock the test steps by hand.
+struct SteppedClock : Clock {
+  double t = 100.0;
+  double now() const override { return t; }
+};
 
 /// Serves the frames of a finished session, `release(n)` at a time, as a live source does.
 class FeedSource : public io::FrameSource {
@@ -193,20 +200,23 @@ TEST(ConnectLiveFilter, IntakeIsBatchedAtTheIntakeInterval) {
   const Session full = guitest::teamSession();
   auto backend = makeBackend("osmesa", 320, 240);
   ViewerOptions o = options();
-  o.synchronousJobs = false;  // a window: intake batched by the wall clock
+  o.synchronousJobs = false;  // a window: intake batched by the clock
+  SteppedClock clock;         // the interval in clock time, however long a frame takes here
   Viewer v(*backend, o);
   auto feed = std::make_unique<FeedSource>(full);
   FeedSource& src = *feed;
   v.live().attach(std::move(feed), "live:test");
   v.live().intakeInterval = 0.3;
+  v.live().useClock(&clock);
   src.release(2);
   v.frame({}, 1.0 / 30);
   ASSERT_NE(v.session(), nullptr);
   EXPECT_EQ(v.session()->frames().size(), 2u);  // the first intake is at once
   src.release(2);
+  clock.t += 0.2;
   v.frame({}, 1.0 / 30);
   EXPECT_EQ(v.session()->frames().size(), 2u);  // waits in the source, not lost
-  std::this_thread::sleep_for(std::chrono::milliseconds(320));
+  clock.t += 0.11;
   v.frame({}, 1.0 / 30);
   EXPECT_EQ(v.session()->frames().size(), 4u);
 }

@@ -47,7 +47,8 @@ struct LiveBinding::Impl {
   std::optional<LiveFilterRun> run;  // planned and running
   std::shared_ptr<RunMailbox> mailbox;
   std::uint64_t jobId = 0;
-  SteadyClock clock;
+  SteadyClock steady;
+  const Clock* clock = &steady;  // tests set their own (LiveBinding::useClock)
   double lastIntake = -1e300;
 
   io::FrameSource* source() {
@@ -95,6 +96,8 @@ void LiveBinding::attach(std::unique_ptr<io::FrameSource> source, std::string na
   impl_->attachedName = std::move(name);
   impl_->attachPending = true;
 }
+
+void LiveBinding::useClock(const Clock* clock) { impl_->clock = clock ? clock : &impl_->steady; }
 
 bool LiveBinding::ownsJob(std::uint64_t id) const { return id != 0 && id == impl_->jobId; }
 std::size_t LiveBinding::filterRuns() const { return impl_->filter ? impl_->filter->runs() : 0; }
@@ -152,7 +155,7 @@ void LiveBinding::afterPanels(LiveHost& host) {
     host.log.info("live: streaming " + m.attachedName);
   }
   src = m.source();
-  const double now = m.clock.now();
+  const double now = m.clock->now();
   const bool intakeDue = host.deterministic || now - m.lastIntake >= intakeInterval;
   if (src && intakeDue && host.session && host.source == m.sessionName && !host.sessionInUse) {
     m.lastIntake = now;
@@ -225,7 +228,7 @@ void LiveBinding::keepFiltering(LiveHost& host) {
       const std::string error = m.mailbox->error;
       lock.unlock();
       if (ok) {
-        lf.merge(*m.run, mask, m.clock.now());
+        lf.merge(*m.run, mask, m.clock->now());
         if (host.filtered) host.filtered(lf.maskFor(host.session->pointCount()));
         tab.filterHasTruth = m.replica->hasTruth();
         tab.filterRows.clear();  // counted once a run, over what it covered
@@ -234,7 +237,7 @@ void LiveBinding::keepFiltering(LiveHost& host) {
           tab.filterRows.push_back({m.replica->robots[r].name, counts[r].kept, counts[r].removed, counts[r].ghosts,
                                     counts[r].ghostsRemoved});
       } else {
-        lf.abandon(m.clock.now());
+        lf.abandon(m.clock->now());
         if (!error.empty()) host.log.error("live filter " + m.filterName + ": " + error);
       }
       m.run.reset();
@@ -244,8 +247,8 @@ void LiveBinding::keepFiltering(LiveHost& host) {
   }
   if (!m.run) {
     catchUpReplica(*host.session, *m.replica);  // nothing reads the replica now
-    if (lf.due(*m.replica, m.clock.now())) {
-      m.run = lf.plan(*m.replica, m.clock.now());
+    if (lf.due(*m.replica, m.clock->now())) {
+      m.run = lf.plan(*m.replica, m.clock->now());
       m.mailbox = std::make_shared<RunMailbox>();
       auto work = [filter = std::shared_ptr<Filter>(lf.filter().clone()), replica = m.replica, run = *m.run,
                    box = m.mailbox](Progress& p) -> JobRunner::Apply {

@@ -22,6 +22,10 @@
 #include "ui/app/LogBook.h"
 #include "ui/panels/ConnectPanel.h"
 
+namespace ghostlab {
+class Clock;
+}
+
 namespace ghostlab::ui {
 
 class JobRunner;
@@ -61,6 +65,9 @@ class LiveBinding {
   /// frame): each intake refreshes the scene over the whole cloud (colours, drawn points,
   /// GPU buffers), so batching them keeps window frames short at millions of points a second.
   double intakeInterval = 0.1;
+  /// The clock of the intake interval and the filter's throttle (tests: a clock they step;
+  /// it must outlive the binding). Null: the steady clock.
+  void useClock(const Clock* clock);
   /// The tab for PanelContext (null without ROS).
   ConnectTab* tabForPanel() { return available() ? &tab : nullptr; }
 
