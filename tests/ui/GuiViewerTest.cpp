@@ -117,3 +117,33 @@ TEST(GuiViewer, BadFileIsAnErrorInTheLogNotACrash) {
   EXPECT_TRUE(v.log().pendingError().empty());
   EXPECT_EQ(v.log().errorCount(), 1u);
 }
+
+TEST(GuiViewer, TheStatusCountsTheRendersOfAProgressiveDrawUntilItIsComplete) {
+  auto backend = makeBackend("osmesa", 640, 480);
+  ViewerOptions o = testOptions();
+  o.stepFrameMs = 1e-6;  // every step at the floor: 100 of the 840 points
+  o.minLodPoints = 100;
+  Viewer v(*backend, o);
+  v.open("team");
+  std::vector<std::pair<std::size_t, std::size_t>> seen;  // (render, of renders) per frame
+  for (int i = 0; i < 40 && (i == 0 || !v.converged()); ++i) {
+    frames(v, 1);
+    seen.emplace_back(v.stats().fillStep, v.stats().fillSteps);
+  }
+  ASSERT_TRUE(v.converged());
+  ASSERT_GE(seen.size(), 3u);
+  // Counted while filling in: the render number climbs by one a frame up to the total ...
+  std::size_t last = 0;
+  for (std::size_t i = 0; i + 1 < seen.size(); ++i) {
+    if (seen[i].second == 0) continue;
+    EXPECT_LE(seen[i].first, seen[i].second);
+    EXPECT_GT(seen[i].first, last);
+    last = seen[i].first;
+  }
+  EXPECT_GE(last, 8u);  // 840 points in steps of about 100
+  // ... and gone once the image is complete.
+  frames(v, 1);
+  EXPECT_EQ(v.stats().fillSteps, 0u);
+  EXPECT_EQ(v.stats().fillStep, 0u);
+  EXPECT_EQ(v.stats().drawnPoints, 840u);
+}

@@ -660,6 +660,9 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
   }
   m.stats.drawnPoints = coarse ? m.sample.size() : m.visible.size();
   m.stats.coarse = coarse;
+  const bool filling = !coarse && m.sceneStep && !m.scene->converged();
+  m.stats.fillSteps = filling ? m.scene->progressSteps() : 0;
+  m.stats.fillStep = filling ? std::min(m.scene->progressDone() + 1, m.stats.fillSteps) : 0;
   m.wasCoarse = coarse;
   if (m.contextDirty) {
     m.scene->setPointSize(m.state.pointSize);

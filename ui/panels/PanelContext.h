@@ -35,6 +35,9 @@ struct FrameStats {
   double lastRecolourMs = 0;
   std::size_t drawnPoints = 0;
   bool coarse = false;  // the LOD subsample was drawn
+  // While the cloud is drawn progressively at rest: the render under way and how many the
+  // progression takes (0 when it is complete or not progressive).
+  std::size_t fillStep = 0, fillSteps = 0;
 };
 
 /// Requests from panels; the viewer carries them out (in the same frame, or as a job).

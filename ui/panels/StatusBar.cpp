@@ -1,4 +1,6 @@
 // Bottom line: points, drawn, selected, labeled, fps, LOD and the backend.
+#include <cstdio>
+
 #include <imgui.h>
 
 #include "ui/panels/PanelWindow.h"
@@ -17,9 +19,13 @@ void drawStatusBar(PanelContext& ctx, const PanelRect& r) {
   const std::size_t total = ctx.session ? ctx.session->pointCount() : 0;
   std::size_t labeled = 0;
   if (ctx.handCounts) labeled = ctx.handCounts->ghosts + ctx.handCounts->staticPts;
+  char detail[48] = "";
+  if (ctx.stats.coarse) std::snprintf(detail, sizeof detail, " (LOD)");
+  else if (ctx.stats.fillSteps)
+    std::snprintf(detail, sizeof detail, " (filling in %zu/%zu)", ctx.stats.fillStep, ctx.stats.fillSteps);
   ImGui::Text("points %zu | drawn %zu%s | selected %zu | labeled %zu | %.1f fps (%.0f ms) | recolour %.1f ms | %s",
-              total, ctx.stats.drawnPoints, ctx.stats.coarse ? " (LOD)" : "", ctx.selected, labeled, ctx.stats.fps,
-              ctx.stats.frameMs, ctx.stats.lastRecolourMs, ctx.backend.c_str());
+              total, ctx.stats.drawnPoints, detail, ctx.selected, labeled, ctx.stats.fps, ctx.stats.frameMs,
+              ctx.stats.lastRecolourMs, ctx.backend.c_str());
   ImGui::End();
 }
 
