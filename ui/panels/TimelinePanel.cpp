@@ -29,7 +29,10 @@ void drawTimelinePanel(PanelContext& ctx, const PanelRect& r) {
   ImGui::SameLine();
   float speed = float(p.speed());
   ImGui::SetNextItemWidth(90);
-  if (ImGui::SliderFloat("speed", &speed, 0.25f, 16.0f, "%.2fx", ImGuiSliderFlags_Logarithmic)) p.setSpeed(speed);
+  // A drag field, not a slider: a slider's grab sat over the value's decimal point at 90 px.
+  if (ImGui::DragFloat("speed", &speed, 0.02f, 0.25f, 16.0f, "%.2fx",
+                       ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp))
+    p.setSpeed(speed);
   ImGui::SameLine();
   bool loop = p.looping();
   if (ImGui::Checkbox("loop", &loop)) p.setLooping(loop);
