@@ -12,6 +12,9 @@ namespace {
 
 bool constructionControls(SpotlightParams& p) {
   bool changed = false;
+  // Sliders as wide as leaves room for the longest label beside them.
+  const float label = ImGui::CalcTextSize("d: most distant (%)").x + ImGui::GetStyle().ItemInnerSpacing.x;
+  ImGui::PushItemWidth(std::max(80.0f, ImGui::GetContentRegionAvail().x - label));
   changed |= ImGui::SliderInt("slices n", &p.slices, 1, 12);
   changed |= ImGui::SliderFloat("slice angle (deg)", &p.sliceAngleDeg, 5.0f, 90.0f, "%.0f");
   changed |= ImGui::SliderFloat("thickness w (m)", &p.thickness, 0.02f, 1.0f, "%.2f");
@@ -22,6 +25,7 @@ bool constructionControls(SpotlightParams& p) {
   }
   changed |= ImGui::SliderFloat("padding (m)", &p.padding, 0.0f, 0.3f, "%.2f");
   changed |= ImGui::SliderInt("poses per robot", &p.posesPerRobot, 1, 32);
+  ImGui::PopItemWidth();
   return changed;
 }
 
