@@ -24,19 +24,6 @@ using namespace ghostlab;
 using ghostlab::test::ChildProcess;
 using ghostlab::test::TempDir;
 
-namespace {
-bool masterUp(int port) {
-  int s = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  a.sin_port = htons(std::uint16_t(port));
-  const bool ok = ::connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
-  ::close(s);
-  return ok;
-}
-}  // namespace
-
 TEST(RosLiveFilterCommand, RecordedMaskEqualsOneRunOnTheRecordedSession) {
   if (!test::toolExists("rosmaster") || !test::toolExists("rosbag")) GTEST_SKIP() << "rosmaster/rosbag not installed";
   TempDir dir;
@@ -52,8 +39,8 @@ TEST(RosLiveFilterCommand, RecordedMaskEqualsOneRunOnTheRecordedSession) {
   const std::vector<std::string> env{"ROS_MASTER_URI=" + uri, "ROS_IP=127.0.0.1",
                                      "ROS_HOME=" + (dir / "roshome").string(), "PYTHONUNBUFFERED=1"};
   ChildProcess master({"rosmaster", "--core", "-p", std::to_string(port)}, env, (dir / "master.log").string());
-  for (int i = 0; i < 400 && !masterUp(port); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  ASSERT_TRUE(masterUp(port)) << test::readText((dir / "master.log").string());
+  for (int i = 0; i < 400 && !test::loopbackPortOpen(port); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_TRUE(test::loopbackPortOpen(port)) << test::readText((dir / "master.log").string());
 
   for (const std::string name : {"position", "frequency"}) {
     SCOPED_TRACE(name);

@@ -49,16 +49,6 @@ Session streamSession(int framesPerRobot) {
   return s;
 }
 
-bool portOpen(int port) {
-  int s = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  a.sin_port = htons(std::uint16_t(port));
-  const bool ok = ::connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
-  ::close(s);
-  return ok;
-}
 
 bool waitFor(const std::function<bool()>& cond, double seconds) {
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
@@ -88,7 +78,7 @@ TEST(RosLiveMaster, EveryPlayedFrameIsFusedAndAMasterRestartIsSurvived) {
     return ChildProcess({"rosmaster", "--core", "-p", std::to_string(port)}, env, (dir / "master.log").string());
   };
   ChildProcess master = startMaster();
-  ASSERT_TRUE(waitFor([&] { return portOpen(port); }, 20)) << test::readText((dir / "master.log").string());
+  ASSERT_TRUE(waitFor([&] { return test::loopbackPortOpen(port); }, 20)) << test::readText((dir / "master.log").string());
 
   // roscpp writes its logs under $ROS_HOME (default ~/.ros): keep them in the temp dir.
   ::setenv("ROS_HOME", (dir / "roshome").c_str(), 1);
@@ -129,7 +119,7 @@ TEST(RosLiveMaster, EveryPlayedFrameIsFusedAndAMasterRestartIsSurvived) {
   master.stop();
   ASSERT_TRUE(waitFor([&] { return !live.master().up; }, 10));
   master = startMaster();
-  ASSERT_TRUE(waitFor([&] { return portOpen(port); }, 20));
+  ASSERT_TRUE(waitFor([&] { return test::loopbackPortOpen(port); }, 20));
   ASSERT_TRUE(waitFor([&] { return live.faults().masterReconnects == 1; }, 10));
   EXPECT_EQ(live.faults().masterLost, 1u);
   {

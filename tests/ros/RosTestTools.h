@@ -46,6 +46,18 @@ inline int runCommand(const std::string& cmd, std::string* output = nullptr) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+/// Something listens on 127.0.0.1:port (a master that came up).
+inline bool loopbackPortOpen(int port) {
+  int s = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_port = htons(std::uint16_t(port));
+  const bool ok = ::connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
+  ::close(s);
+  return ok;
+}
+
 /// A free TCP port on 127.0.0.1 (bound, read, released).
 inline int freeLoopbackPort() {
   int s = ::socket(AF_INET, SOCK_STREAM, 0);

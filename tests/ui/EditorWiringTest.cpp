@@ -20,13 +20,7 @@ using namespace ghostlab;
 using namespace ghostlab::ui;
 
 namespace {
-ViewerOptions testOptions() {
-  ViewerOptions o;
-  o.loader = [](const std::string&, Progress&) { return guitest::teamSession(); };
-  o.recentFile = "-";
-  o.synchronousJobs = true;
-  return o;
-}
+ViewerOptions testOptions() { return guitest::teamViewerOptions(); }
 
 const Eigen::AlignedBox3f kStartBox(Eigen::Vector3f(0.5f, 1.0f, -0.1f), Eigen::Vector3f(2.0f, 3.0f, 0.5f));
 

@@ -162,10 +162,7 @@ TEST(FiltersForm, TheEditedFilterReRunsEvenWhenAnotherIsPickedDuringThePause) {
 
 TEST(FiltersForm, TheViewerReRunsAFormEditAndItsRunButtonUsesTheFormsParameters) {
   auto backend = makeBackend("osmesa", 1280, 800);
-  ViewerOptions o;
-  o.loader = [](const std::string&, Progress&) { return guitest::teamSession(); };
-  o.recentFile = "-";
-  o.synchronousJobs = true;
+  ViewerOptions o = guitest::teamViewerOptions();
   AppState st;
   st.rightTab = RightTab::Filters;
   Viewer v(*backend, o, st);

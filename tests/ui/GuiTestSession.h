@@ -3,6 +3,7 @@
 // each holding a 10 x 10 grid of floor points (static) and 5 points on the other robot
 // (ghosts of it). 8 frames x 105 points = 840 points, 40 of them ghosts.
 #include "core/model/Session.h"
+#include "ui/app/Viewer.h"
 
 namespace ghostlab::ui::guitest {
 
@@ -39,6 +40,16 @@ inline Session teamSession() {
       s.append(std::move(fd), PoseSource::AsGiven);
     }
   return s;
+}
+
+/// A Viewer's options for the tests: every source opens teamSession(), jobs run in the
+/// calling thread, no recent-files file is read or written.
+inline ViewerOptions teamViewerOptions() {
+  ViewerOptions o;
+  o.loader = [](const std::string&, Progress&) { return teamSession(); };
+  o.recentFile = "-";
+  o.synchronousJobs = true;
+  return o;
 }
 
 }  // namespace ghostlab::ui::guitest

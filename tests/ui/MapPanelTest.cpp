@@ -36,10 +36,7 @@ std::set<std::pair<int, int>> asSet(const std::vector<Eigen::Vector2i>& cells) {
 
 TEST(MapPanel, TheCrossSectionShownIsCrossSectionsForTheTabsBand) {
   auto backend = makeBackend("osmesa", 1280, 800);
-  ViewerOptions o;
-  o.loader = [](const std::string&, Progress&) { return guitest::teamSession(); };
-  o.recentFile = "-";
-  o.synchronousJobs = true;
+  ViewerOptions o = guitest::teamViewerOptions();
   AppState st;
   st.rightTab = RightTab::Map;
   Viewer v(*backend, o, st);

@@ -18,9 +18,8 @@ using namespace ghostlab::ui;
 
 namespace {
 ViewerOptions testOptions() {
-  ViewerOptions o;
-  o.loader = [](const std::string&, Progress&) { return guitest::teamSession(); };
-  o.recentFile = "-";
+  ViewerOptions o = guitest::teamViewerOptions();
+  o.synchronousJobs = false;  // as in the window
   return o;
 }
 
