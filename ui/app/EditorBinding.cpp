@@ -14,6 +14,14 @@
 namespace ghostlab::ui {
 
 namespace {
+// The Filters tab's line under Save/Load parameters, and the same line in the Log.
+void reportParams(FiltersTabState& tab, LogBook& log, std::string message, bool error) {
+  tab.message = std::move(message);
+  tab.messageIsError = error;
+  if (error) log.error("filter parameters: " + tab.message);
+  else log.info("filter parameters: " + tab.message);
+}
+
 using Steady = std::chrono::steady_clock;
 
 const LabelLayer* labelsOf(const Session& s, std::string& name) {
@@ -133,13 +141,9 @@ void EditorBinding::saveParams(LogBook& log) {
   try {
     if (path.empty()) throw std::runtime_error("no file named");
     io::writeFilterParams(path, form.filter());
-    filters.message = "saved " + form.selected() + " to " + path;
-    filters.messageIsError = false;
-    log.info("filter parameters: " + filters.message);
+    reportParams(filters, log, "saved " + form.selected() + " to " + path, false);
   } catch (const std::exception& e) {
-    filters.message = std::string("save failed: ") + e.what();
-    filters.messageIsError = true;
-    log.error("filter parameters: " + filters.message);
+    reportParams(filters, log, std::string("save failed: ") + e.what(), true);
   }
 }
 
@@ -153,13 +157,9 @@ void EditorBinding::loadParams(LogBook& log) {
       if (spotlights.selected >= int(editor.spotlights.size())) spotlights.selected = -1;
     }
     form.adopt(std::move(f));
-    filters.message = "loaded " + form.selected() + " from " + path;
-    filters.messageIsError = false;
-    log.info("filter parameters: " + filters.message);
+    reportParams(filters, log, "loaded " + form.selected() + " from " + path, false);
   } catch (const std::exception& e) {
-    filters.message = std::string("load failed: ") + e.what();
-    filters.messageIsError = true;
-    log.error("filter parameters: " + filters.message);
+    reportParams(filters, log, std::string("load failed: ") + e.what(), true);
   }
 }
 
