@@ -6,13 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <deque>
 #include <thread>
 
 #include "core/analysis/RerunScheduler.h"
 #include "core/filters/FilterRegistry.h"
 #include "core/metrics/GhostCounts.h"
 #include "GuiTestSession.h"
+#include "QueuedLiveSource.h"
 #include "ui/app/LiveBinding.h"
 #include "ui/app/Viewer.h"
 #include "ui/render/RenderBackend.h"
@@ -29,19 +29,10 @@ struct SteppedClock : Clock {
 };
 
 /// Serves the frames of a finished session, `release(n)` at a time, as a live source does.
-class FeedSource : public io::FrameSource {
+class FeedSource : public livetest::QueuedLiveSource {
  public:
   explicit FeedSource(const Session& s) : full_(s) {}
   std::string name() const override { return "feed"; }
-  const std::vector<Robot>& robots() const override { return robots_; }
-  bool done() const override { return false; }
-  bool next(FrameData& out, PoseSource& how) override {
-    if (ready_.empty()) return false;
-    out = std::move(ready_.front());
-    ready_.pop_front();
-    how = PoseSource::AsGiven;
-    return true;
-  }
   /// Makes the next n frames ready; false once all were.
   bool release(std::size_t n) {
     for (; n > 0 && next_ < full_.frames().size(); --n, ++next_) {
@@ -59,8 +50,6 @@ class FeedSource : public io::FrameSource {
 
  private:
   const Session& full_;
-  std::vector<Robot> robots_;
-  std::deque<FrameData> ready_;
   std::size_t next_ = 0;
 };
 

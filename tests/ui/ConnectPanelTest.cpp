@@ -3,8 +3,7 @@
 // status table's texts.
 #include <gtest/gtest.h>
 
-#include <deque>
-
+#include "QueuedLiveSource.h"
 #include "ui/app/LiveBinding.h"
 #include "ui/panels/ConnectPanel.h"
 
@@ -13,19 +12,9 @@ using namespace ghostlab::ui;
 
 namespace {
 /// A live source fed by the test: robots and frames appear between pumps.
-class ScriptedLiveSource : public io::FrameSource {
+class ScriptedLiveSource : public livetest::QueuedLiveSource {
  public:
   std::string name() const override { return "scripted-live"; }
-  const std::vector<Robot>& robots() const override { return robots_; }
-  bool next(FrameData& out, PoseSource& how) override {
-    if (ready_.empty()) return false;
-    out = std::move(ready_.front());
-    ready_.pop_front();
-    how = PoseSource::AsGiven;
-    return true;
-  }
-  bool done() const override { return false; }  // live: more may come
-
   void addRobot(const std::string& n) {
     Robot r;
     r.id = int(robots_.size());
@@ -41,10 +30,6 @@ class ScriptedLiveSource : public io::FrameSource {
     for (std::size_t i = 0; i < points; ++i) f.points.xyz.insert(f.points.xyz.end(), {float(i), 0.0f, 1.0f});
     ready_.push_back(std::move(f));
   }
-
- private:
-  std::vector<Robot> robots_;
-  std::deque<FrameData> ready_;
 };
 }  // namespace
 

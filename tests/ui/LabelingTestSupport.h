@@ -21,6 +21,18 @@ inline std::filesystem::path freshDir(const std::string& name) {
   return dir;
 }
 
+/// Straight down on the 4 m x 4 m room from 9 m: the whole room in view.
+inline AppState topDown() {
+  AppState s;
+  CameraPose c;
+  c.position = {2.0, 2.0, 9.0};
+  c.focalPoint = {2.0, 2.0, 0.0};
+  c.viewUp = {0.0, 1.0, 0.0};
+  c.viewAngleDeg = 30;
+  s.camera = c;
+  return s;
+}
+
 inline ViewerOptions options(const std::filesystem::path& labelsDir) {
   ViewerOptions o;
   o.loader = [](const std::string& source, Progress& p) { return io::loadSession(source, &p); };

@@ -20,17 +20,7 @@ using namespace ghostlab::ui;
 namespace {
 constexpr int kW = 1280, kH = 800;
 
-// Straight down on the 4 m x 4 m room from 9 m: the whole room in view.
-AppState topDown() {
-  AppState s;
-  CameraPose c;
-  c.position = {2.0, 2.0, 9.0};
-  c.focalPoint = {2.0, 2.0, 0.0};
-  c.viewUp = {0.0, 1.0, 0.0};
-  c.viewAngleDeg = 30;
-  s.camera = c;
-  return s;
-}
+using labeltest::topDown;
 
 // The 3-D view's region of the window (beside the panels): the selection camera's viewport.
 const labeltest::ViewRegion kView = labeltest::viewRegion(kW, kH);

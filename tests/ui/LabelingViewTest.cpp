@@ -22,15 +22,7 @@ using namespace ghostlab::ui;
 namespace {
 constexpr int kW = 1280, kH = 800;
 
-AppState topDown() {
-  AppState s;
-  CameraPose c;
-  c.position = {2.0, 2.0, 9.0};
-  c.focalPoint = {2.0, 2.0, 0.0};
-  c.viewUp = {0.0, 1.0, 0.0};
-  s.camera = c;
-  return s;
-}
+using labeltest::topDown;
 
 std::size_t pixelsOf(const RgbaImage& img, std::uint8_t r, std::uint8_t g, std::uint8_t b, int x0 = 0, int y0 = 0,
                      int x1 = kW, int y1 = kH) {
