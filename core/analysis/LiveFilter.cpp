@@ -145,16 +145,17 @@ std::size_t LiveFilter::settledFrames() const {
 
 std::vector<RobotFilterCounts> countByRobot(const Session& s, const Mask& keep) {
   std::vector<RobotFilterCounts> out(s.robots.size());
-  const auto& frameOf = s.cloud().frame;
   const bool truth = s.hasTruth();
   const std::size_t n = std::min(keep.size(), s.pointCount());
-  for (std::size_t i = 0; i < n; ++i) {
-    RobotFilterCounts& c = out.at(std::size_t(s.frames()[frameOf[i]].meta.robot));
-    const bool kept = keep[i] != 0;
-    (kept ? c.kept : c.removed)++;
-    if (truth && label::isGhost(s.truth().codes[i])) {
-      ++c.ghosts;
-      if (!kept) ++c.ghostsRemoved;
+  for (const Frame& f : s.frames()) {  // a frame's points are one run of one robot's
+    RobotFilterCounts& c = out.at(std::size_t(f.meta.robot));
+    for (std::size_t i = f.offset; i < std::min(f.offset + f.count, n); ++i) {
+      const bool kept = keep[i] != 0;
+      (kept ? c.kept : c.removed)++;
+      if (truth && label::isGhost(s.truth().codes[i])) {
+        ++c.ghosts;
+        if (!kept) ++c.ghostsRemoved;
+      }
     }
   }
   return out;
