@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "app/CommandRegistry.h"
+#include "app/HugePages.h"
 
 namespace ghostlab::app {
 std::vector<CommandEntry>& commandRegistry() {
@@ -18,6 +19,7 @@ std::function<int()> setupDefault(CLI::App& cli);
 
 int main(int argc, char** argv) {
   using namespace ghostlab::app;
+  reexecWithHugePages(argv);
   CLI::App cli{"GhostLab: find, label and filter mutual views (ghosts) in point clouds fused from robot teams"};
   cli.set_version_flag("--version", "ghostlab 0.1.0");
   cli.require_subcommand(0, 1);

@@ -1,0 +1,22 @@
+#include "app/HugePages.h"
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+namespace ghostlab::app {
+
+void reexecWithHugePages(char** argv) {
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  if (tunables && std::strstr(tunables, "glibc.malloc.hugetlb")) return;  // set already (or opted out)
+  std::string value = "glibc.malloc.hugetlb=1";
+  if (tunables && *tunables) value = std::string(tunables) + ":" + value;
+  if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) return;
+  execv("/proc/self/exe", argv);
+  // Still here: the exec failed (no /proc, say). Run on as we are; a child process of ours
+  // would carry the tunable, which is harmless.
+}
+
+}  // namespace ghostlab::app
