@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
+#include <utility>
 
 #include <imgui.h>
 #include <malloc.h>
@@ -197,9 +198,11 @@ void Viewer::show(std::shared_ptr<Session> s, std::string src) {
     m.state.selectedBox.reset();
   }
   m.labeling.reset();
-  m.scene.reset();
-  m.session = std::move(s);
-  m.scene = std::make_unique<Scene>(*m.session);
+  // The scene (and its VTK window with the shaders it compiled) stays; the old session
+  // lives until the scene no longer points into it.
+  std::shared_ptr<Session> old = std::exchange(m.session, std::move(s));
+  m.scene->setSession(*m.session);
+  old.reset();
   m.scene->showLegend(false);
   m.source = src;
   m.hasSession = true;
@@ -364,7 +367,7 @@ void Viewer::afterEditorPanels(double dt) {
   m.editors.afterPanels(dt, eh);
   MapHost mh{m.jobs, session, m.log, [this] {
                Impl& mm = *impl_;
-               mm.scene->refreshPoints();  // the frames moved: same memory, new xyz
+               mm.scene->pointsMoved();  // the frames moved: same memory, new xyz
                mm.planeBefore.reset();
                mm.visibleDirty = mm.colourDirty = mm.contextDirty = true;
                mm.bound = Impl::Bound::None;

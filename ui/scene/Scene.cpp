@@ -44,6 +44,7 @@
 #include <stdexcept>
 
 #include "ui/render/RenderBackend.h"
+#include "ui/scene/CloudBlocks.h"
 
 namespace ghostlab::ui {
 namespace {
@@ -124,7 +125,7 @@ void reportVtkError(vtkObject*, unsigned long, void*, void* callData) {
 }  // namespace
 
 struct Scene::Impl {
-  const Session& session;
+  const Session* session;  // never null
   RenderBackend* backend = nullptr;  // the one this scene draws through
   vtkNew<vtkGenericOpenGLRenderWindow> window;
   vtkNew<vtkRenderer> backdrop;   // layer 0, whole surface: the background beside the view
@@ -133,28 +134,21 @@ struct Scene::Impl {
   vtkNew<vtkRenderer> overlay;     // layer 2: the legend, over its panel
   bool initialised = false;
 
-  // The cloud: xyz shared with the session, colours and the drawn index list owned here.
-  vtkNew<vtkPolyData> cloud;
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkFloatArray> xyz;
-  vtkNew<vtkUnsignedCharArray> colours;
-  vtkNew<vtkCellArray> verts;
-  vtkNew<vtkTypeInt32Array> vertOffsets, vertIds;
-  vtkNew<vtkPolyDataMapper> cloudMapper;
-  vtkNew<vtkActor> cloudActor;
+  // The cloud: xyz shared with the session, colours owned here, both drawn through the
+  // blocks' actors without copies (the drawn set is theirs too).
+  std::unique_ptr<CloudBlocks> blocks;
   std::vector<std::uint8_t> rgb;      // 3 per point (the colour modes' layout)
   // What VTK draws: RGBA, 4 per point. VTK's mapper re-maps its scalars whenever the poly
   // data changes (each progressive step changes the cell): 3-component colours are then
-  // converted and re-uploaded for every point, RGBA ones are used as they are.
+  // converted and re-uploaded, RGBA ones are used as they are.
   std::vector<std::uint8_t> rgba;
-  std::vector<std::int32_t> drawn;    // point ids drawn
-  std::int32_t offsets[2] = {0, 0};   // one poly-vertex cell over a range of ids
-  bool drawingAll = true;
   std::size_t boundPoints = 0;
-  const std::int32_t* cellIds = nullptr;  // what the cell holds now (all of `drawn`, or a step)
-  std::size_t cellSize = 0;
-  bool cellIsDrawn = false;
-  std::optional<Eigen::AlignedBox3d> drawnBox;  // bounds of `drawn` (the clipping range's), cached
+  const std::uint8_t* boundRgba = nullptr;
+  float pointSize = 2;
+  // A drawn set this small (not every point) is drawn from the blocks' subset copy: the
+  // LOD subsample in motion, without keeping every block uploaded.
+  static constexpr std::size_t kCopyLimit = std::size_t(1) << 19;
+  std::optional<Eigen::AlignedBox3d> drawnBox;  // bounds of the drawn set (the clipping range's), cached
 
   // Progressive drawing (setProgressive): `accum` keeps the cloud drawn so far (colour and
   // depth of VTK's render framebuffer, whole surface).
@@ -171,7 +165,7 @@ struct Scene::Impl {
   std::size_t stepPoints = 0;  // 0 = one pass
   std::vector<std::int32_t> preview;
   std::size_t stepsDone = 0;
-  std::size_t pointsDone = 0;  // of `drawn`, in the accumulated image (the preview not counted)
+  std::size_t pointsDone = 0;  // of the drawn order, in the accumulated image (the preview not counted)
   bool restart = true;  // something changed: the next render starts over
   std::optional<ViewKey> stepKey;
   vtkNew<vtkOpenGLFramebufferObject> accum;
@@ -196,7 +190,7 @@ struct Scene::Impl {
 
   vtkNew<vtkCallbackCommand> errorObserver;
 
-  explicit Impl(const Session& s) : session(s) {
+  explicit Impl(const Session& s) : session(&s) {
     errorObserver->SetCallback(reportVtkError);
     window->AddObserver(vtkCommand::ErrorEvent, errorObserver);
     window->SetMultiSamples(0);
@@ -220,22 +214,7 @@ struct Scene::Impl {
     renderer->SetBackground(0.08, 0.08, 0.10);
     renderer->SetBackgroundAlpha(1.0);
 
-    xyz->SetNumberOfComponents(3);
-    points->SetData(xyz);
-    colours->SetNumberOfComponents(4);
-    colours->SetName("colours");
-    cloud->SetPoints(points);
-    cloud->GetPointData()->SetScalars(colours);
-    cloud->SetVerts(verts);
-    cloudMapper->SetInputData(cloud);
-    cloudMapper->SetScalarModeToUsePointData();
-    cloudMapper->SetColorModeToDirectScalars();
-    cloudMapper->ScalarVisibilityOn();
-    cloudActor->SetMapper(cloudMapper);
-    cloudActor->UseBoundsOff();  // the clipping range takes the drawn points' bounds (resetClipping)
-    cloudActor->GetProperty()->LightingOff();  // the colour modes' colours, exactly
-    cloudActor->GetProperty()->SetPointSize(2);
-    renderer->AddActor(cloudActor);
+    blocks = std::make_unique<CloudBlocks>(renderer);
 
     legend->SetPosition(0.01, 0.70);
     legend->SetPosition2(0.30, 0.29);
@@ -266,24 +245,21 @@ struct Scene::Impl {
     pendingView = ViewSpec{ViewPreset::Iso};
   }
 
+  /// The session's points as they are now (it grew, or it is new): blocks whose memory
+  /// or size changed upload again when next drawn.
   void bindPoints() {
-    const std::size_t n = session.pointCount();
-    float* data = const_cast<float*>(session.cloud().xyz.data());  // VTK reads it only
-    xyz->SetArray(data, vtkIdType(3 * n), 1 /* VTK does not own it */);
-    xyz->Modified();
-    points->Modified();
+    const std::size_t n = session->pointCount();
     if (rgb.size() != 3 * n) rgb.resize(3 * n, 128);
-    syncColours();
+    syncColours(false);
+    blocks->bind(session->cloud().xyz.data(), rgba.data(), n);
     boundPoints = n;
-    if (drawingAll) {
-      drawn.resize(n);
-      std::iota(drawn.begin(), drawn.end(), 0);
-    }
-    bindVerts();
+    boundRgba = rgba.data();
+    drawnChanged();
   }
 
-  /// Copies `rgb` into the RGBA buffer VTK draws.
-  void syncColours() {
+  /// Copies `rgb` into the RGBA buffer VTK draws; `tell` tells the blocks (else the
+  /// caller binds them).
+  void syncColours(bool tell = true) {
     const std::size_t n = rgb.size() / 3;
     rgba.resize(4 * n);
     const std::uint8_t* from = rgb.data();
@@ -294,42 +270,22 @@ struct Scene::Impl {
       to[2] = from[2];
       to[3] = 255;
     }
-    colours->SetArray(rgba.data(), vtkIdType(rgba.size()), 1);
-    colours->Modified();
+    if (!tell) return;
+    if (rgba.data() != boundRgba || n != boundPoints) bindPoints();
+    else blocks->coloursChanged();
   }
 
-  /// The drawn set changed.
-  void bindVerts() {
-    bindCell(drawn.data(), drawn.size());
-    cellIsDrawn = true;
+  /// The drawn set (or the points under it) changed.
+  void drawnChanged() {
     drawnBox.reset();
     restart = true;
-  }
-
-  /// Points the one poly-vertex cell to ids[0, n) (no copy).
-  void bindCell(const std::int32_t* ids, std::size_t n) {
-    cellIsDrawn = false;
-    cellIds = ids;
-    cellSize = n;
-    offsets[0] = 0;
-    offsets[1] = std::int32_t(n);
-    vertOffsets->SetArray(offsets, n == 0 ? 1 : 2, 1);
-    vertIds->SetArray(const_cast<std::int32_t*>(ids), vtkIdType(n), 1);  // VTK reads it only
-    verts->SetData(vertOffsets, vertIds);
-    verts->Modified();
-    cloud->Modified();
   }
 
   /// The camera's clipping range from the bounds of every drawn point (not of the cell's:
   /// a progressive step holds a part) and of the other visible props, so that the depth
   /// mapping stays the same through a progression and equals the one-pass render's.
   void resetClipping() {
-    if (!drawnBox) {
-      Eigen::AlignedBox3d box;
-      const float* xyzData = session.cloud().xyz.data();
-      for (std::int32_t i : drawn) box.extend(Eigen::Vector3f(xyzData + 3 * std::size_t(i)).cast<double>());
-      drawnBox = box;
-    }
+    if (!drawnBox) drawnBox = blocks->drawnBounds();
     double b[6];
     renderer->ComputeVisiblePropBounds(b);  // the cloud's UseBounds is off: the context's only
     if (!drawnBox->isEmpty()) {
@@ -347,7 +303,8 @@ struct Scene::Impl {
   /// Renders done plus those still to come at the current step size.
   std::size_t progressSteps() const {
     const bool previewDue = !preview.empty() && stepsDone == 0;
-    const std::size_t left = drawn.size() - std::min(pointsDone, drawn.size());
+    const std::size_t count = blocks->drawnCount();
+    const std::size_t left = count - std::min(pointsDone, count);
     const std::size_t chunks = stepPoints ? (left + stepPoints - 1) / stepPoints : 0;
     return std::max<std::size_t>(1, stepsDone + (previewDue ? 1 : 0) + chunks);
   }
@@ -390,7 +347,7 @@ struct Scene::Impl {
     vtkPropCollection* props = renderer->GetViewProps();
     props->InitTraversal();
     for (vtkProp* p = props->GetNextProp(); p; p = props->GetNextProp())
-      if (p != cloudActor.Get() && p->GetVisibility()) {
+      if (!blocks->owns(p) && p->GetVisibility()) {
         shown.emplace_back(p, 1);
         p->VisibilityOff();
       }
@@ -413,12 +370,12 @@ struct Scene::Impl {
   /// Renders the context over the cloud already in the render framebuffer (its depth
   /// tested against the cloud's) and presents the result to the current framebuffer.
   void contextPass() {
-    cloudActor->VisibilityOff();
+    blocks->suspend();
     backdrop->DrawOff();
     renderer->SetPreserveColorBuffer(1);
     renderer->SetPreserveDepthBuffer(1);
     window->Render();
-    cloudActor->VisibilityOn();
+    blocks->resume();
     backdrop->DrawOn();
     renderer->SetPreserveColorBuffer(0);
     renderer->SetPreserveDepthBuffer(0);
@@ -439,18 +396,18 @@ struct Scene::Impl {
       const bool hasPreview = !preview.empty();
       lastWasPreview = hasPreview && stepsDone == 0;
       if (lastWasPreview) {
-        bindCell(preview.data(), preview.size());
+        blocks->showCopy(preview);
       } else {
-        const std::size_t first = std::min(drawn.size(), pointsDone);
-        bindCell(drawn.data() + first, std::min(stepPoints, drawn.size() - first));
-        pointsDone = first + cellSize;
+        const std::size_t count = blocks->drawnCount(), first = std::min(count, pointsDone);
+        pointsDone = first + std::min(stepPoints, count - first);
+        blocks->showDrawn(first, pointsDone);
       }
       if (stepsDone > 0) copyFramebuffer(accum, target, w, h);
       cloudPass(stepsDone == 0);
       target = window->GetRenderFramebuffer();  // created by the first render
       ensureAccum(w, h);
       copyFramebuffer(target, accum, w, h);
-      lastDrawn = cellSize;
+      lastDrawn = blocks->shownCount();
       ++stepsDone;
     } else {
       copyFramebuffer(accum, target, w, h);
@@ -461,12 +418,11 @@ struct Scene::Impl {
   }
 
   void renderOnePass() {
-    if (!cellIsDrawn) {
-      bindCell(drawn.data(), drawn.size());
-      cellIsDrawn = true;
-    }
+    const std::size_t count = blocks->drawnCount();
+    if (!blocks->drawingAll() && count <= kCopyLimit) blocks->showDrawnCopy();
+    else blocks->showDrawn(0, count);
     window->Render();
-    lastDrawn = drawn.size();
+    lastDrawn = count;
     lastWasPreview = false;
   }
 
@@ -556,26 +512,54 @@ struct Scene::Impl {
   }
 };
 
-Scene::Scene(const Session& session) : impl_(std::make_unique<Impl>(session)) {
-  impl_->bindPoints();
-  setColouring(colourByRobot(session));
-}
+Scene::Scene(const Session& session) : impl_(std::make_unique<Impl>(session)) { setSession(session); }
 
 Scene::~Scene() = default;
 
-const Session& Scene::session() const { return impl_->session; }
+const Session& Scene::session() const { return *impl_->session; }
+
+void Scene::setSession(const Session& session) {
+  Impl& m = *impl_;
+  m.session = &session;
+  m.blocks = std::make_unique<CloudBlocks>(m.renderer);  // the old blocks' GL buffers go with theirs
+  m.blocks->setPointSize(m.pointSize);
+  m.boundPoints = 0;
+  m.boundRgba = nullptr;
+  m.rgb.clear();  // (the buffers are reused: fresh memory is dear to touch)
+  m.preview.clear();
+  m.stepPoints = 0;
+  m.stepKey.reset();
+  m.clearActors(m.robotActors);
+  m.clearActors(m.trajectoryActors);
+  m.clearActors(m.boxActors);
+  if (m.floorActor) m.renderer->RemoveActor(m.floorActor);
+  m.floorActor = nullptr;
+  m.pendingView = ViewSpec{ViewPreset::Iso};
+  // Coloured first, so the colours are converted for VTK once (fresh memory is dear).
+  Colouring c = colourByRobot(session);
+  m.rgb = std::move(c.rgb);
+  m.bindPoints();
+  m.legendData = std::move(c.legend);
+  m.applyLegend();
+}
 
 void Scene::refreshPoints() { impl_->bindPoints(); }
 
+void Scene::pointsMoved() {
+  Impl& m = *impl_;
+  if (m.boundPoints != m.session->pointCount()) m.bindPoints();
+  m.blocks->pointsChanged();
+  m.drawnChanged();
+}
+
 void Scene::setColouring(Colouring colouring) {
   Impl& m = *impl_;
-  if (colouring.rgb.size() != 3 * m.session.pointCount())
+  if (colouring.rgb.size() != 3 * m.session->pointCount())
     throw std::invalid_argument("scene colours: " + std::to_string(colouring.rgb.size()) + " bytes for " +
-                                std::to_string(m.session.pointCount()) + " points (3 a point expected)");
-  if (m.boundPoints != m.session.pointCount()) m.bindPoints();
+                                std::to_string(m.session->pointCount()) + " points (3 a point expected)");
+  if (m.boundPoints != m.session->pointCount()) m.bindPoints();
   m.rgb = std::move(colouring.rgb);
   m.syncColours();
-  m.cloud->Modified();
   m.legendData = std::move(colouring.legend);
   m.applyLegend();
   m.restart = true;
@@ -586,7 +570,7 @@ void Scene::recolour(ColourMode mode, const ColourOptions& options) {
   Colouring c;
   c.rgb.swap(m.rgb);  // keep the buffer: colourInto writes over it
   try {
-    colourInto(m.session, mode, options, c);
+    colourInto(*m.session, mode, options, c);
   } catch (...) {
     m.rgb.swap(c.rgb);
     throw;
@@ -598,47 +582,40 @@ const Legend& Scene::legend() const { return impl_->legendData; }
 
 void Scene::editColours(const std::function<void(std::vector<std::uint8_t>& rgb)>& edit) {
   Impl& m = *impl_;
-  if (m.boundPoints != m.session.pointCount()) m.bindPoints();
+  if (m.boundPoints != m.session->pointCount()) m.bindPoints();
   const std::uint8_t* before = m.rgb.data();
   const std::size_t size = m.rgb.size();
   edit(m.rgb);
   if (m.rgb.data() != before || m.rgb.size() != size) throw std::logic_error("scene colours: an edit may not resize the buffer");
   m.syncColours();
-  m.cloud->Modified();
   m.restart = true;
 }
 
 void Scene::setDrawnPoints(std::vector<std::uint32_t> indices) {
   Impl& m = *impl_;
-  const std::size_t n = m.session.pointCount();
-  m.drawn.resize(indices.size());
-  for (std::size_t i = 0; i < indices.size(); ++i) {
-    if (indices[i] >= n)
-      throw std::invalid_argument("scene: drawn point " + std::to_string(indices[i]) + " is out of range (" +
+  const std::size_t n = m.session->pointCount();
+  for (std::uint32_t id : indices)
+    if (id >= n)
+      throw std::invalid_argument("scene: drawn point " + std::to_string(id) + " is out of range (" +
                                   std::to_string(n) + " points)");
-    m.drawn[i] = std::int32_t(indices[i]);
-  }
-  m.drawingAll = false;
-  m.bindVerts();
+  if (m.boundPoints != n) m.bindPoints();
+  m.blocks->setDrawn(indices);
+  m.drawnChanged();
 }
 
 void Scene::drawAllPoints() {
   Impl& m = *impl_;
-  m.drawingAll = true;
-  if (m.boundPoints != m.session.pointCount()) {
-    m.bindPoints();
-    return;
-  }
-  // Only the index list changes: the xyz and colour arrays stay as VTK uploaded them.
-  m.drawn.resize(m.boundPoints);
-  std::iota(m.drawn.begin(), m.drawn.end(), 0);
-  m.bindVerts();
+  // Only the drawn set changes: the xyz and colour arrays stay as VTK uploaded them.
+  m.blocks->drawAll();
+  if (m.boundPoints != m.session->pointCount()) m.bindPoints();
+  m.drawnChanged();
 }
 
-std::size_t Scene::drawnPointCount() const { return impl_->drawn.size(); }
+std::size_t Scene::drawnPointCount() const { return impl_->blocks->drawnCount(); }
 
 void Scene::setPointSize(float pixels) {
-  impl_->cloudActor->GetProperty()->SetPointSize(std::max(1.0f, pixels));
+  impl_->pointSize = std::max(1.0f, pixels);
+  impl_->blocks->setPointSize(impl_->pointSize);
   impl_->restart = true;
 }
 
@@ -647,9 +624,9 @@ void Scene::showRobotsAt(std::optional<double> time) {
   m.restart = true;
   m.clearActors(m.robotActors);
   if (!time) return;
-  for (const Robot& r : m.session.robots) {
+  for (const Robot& r : m.session->robots) {
     Pose2 pose;
-    if (!m.session.estimatedPoseAt(r.id, *time, pose) && !m.session.truePoseAt(r.id, *time, pose)) continue;
+    if (!m.session->estimatedPoseAt(r.id, *time, pose) && !m.session->truePoseAt(r.id, *time, pose)) continue;
     const Eigen::Isometry3d body = pose.toIsometry();
     const RobotBody& b = r.body;
     auto hull = boxActor(b.size.cast<double>(), {0, 0, b.wheelClearance + 0.5 * b.size.z()});
@@ -677,9 +654,9 @@ void Scene::showTrajectories(bool show) {
   m.restart = true;
   m.clearActors(m.trajectoryActors);
   if (!show) return;
-  for (const Robot& r : m.session.robots) {
+  for (const Robot& r : m.session->robots) {
     vtkNew<vtkPoints> pts;
-    for (const Frame& f : m.session.frames())
+    for (const Frame& f : m.session->frames())
       if (f.meta.robot == r.id) pts->InsertNextPoint(f.meta.estimate.x, f.meta.estimate.y, 0.01);
     if (pts->GetNumberOfPoints() < 2) continue;
     vtkNew<vtkCellArray> line;
@@ -708,7 +685,7 @@ void Scene::setFloorPlane(std::optional<Eigen::Vector4d> plane) {
   if (!plane) return;
   const double a = (*plane)[0], b = (*plane)[1], c = (*plane)[2], d = (*plane)[3];
   if (std::abs(c) < 1e-6) throw std::invalid_argument("scene: the floor plane is vertical (c = 0)");
-  const Eigen::AlignedBox3d box = sceneBounds(m.session);
+  const Eigen::AlignedBox3d box = sceneBounds(*m.session);
   auto at = [&](double x, double y) { return Eigen::Vector3d(x, y, (d - a * x - b * y) / c); };
   const Eigen::Vector3d o = at(box.min().x(), box.min().y()), p1 = at(box.max().x(), box.min().y()),
                         p2 = at(box.min().x(), box.max().y());
@@ -755,7 +732,7 @@ void Scene::showLegend(bool show) {
 
 void Scene::setProgressive(std::size_t pointsPerStep, std::vector<std::uint32_t> preview) {
   Impl& m = *impl_;
-  const std::size_t n = m.session.pointCount();
+  const std::size_t n = m.session->pointCount();
   std::vector<std::int32_t> ids(preview.size());
   for (std::size_t i = 0; i < preview.size(); ++i) {
     if (preview[i] >= n)
@@ -800,7 +777,7 @@ ViewRect Scene::viewportIn(int width, int height) const { return impl_->rectIn(w
 
 void Scene::setView(const ViewSpec& view) {
   // Validate now (a bad robot id is the caller's error), apply at render for the aspect.
-  cameraFor(impl_->session, view, impl_->lastAspect);
+  cameraFor(*impl_->session, view, impl_->lastAspect);
   impl_->pendingView = view;
 }
 
@@ -812,7 +789,7 @@ void Scene::focusOn(const Eigen::AlignedBox3f& box) {
 }
 
 CameraPose Scene::camera() const {
-  if (impl_->pendingView) return cameraFor(impl_->session, *impl_->pendingView, impl_->lastAspect);
+  if (impl_->pendingView) return cameraFor(*impl_->session, *impl_->pendingView, impl_->lastAspect);
   return impl_->camera();
 }
 
@@ -869,7 +846,7 @@ Eigen::Matrix4d Scene::worldToClip(int width, int height) const {
   Impl& m = *impl_;
   if (m.pendingView) {
     m.lastAspect = m.aspectIn(width, height);
-    m.setCamera(cameraFor(m.session, *m.pendingView, m.lastAspect));
+    m.setCamera(cameraFor(*m.session, *m.pendingView, m.lastAspect));
     m.pendingView.reset();
   }
   m.resetClipping();
@@ -887,7 +864,7 @@ void Scene::render(RenderBackend& backend) {
   m.backend = &backend;
   backend.makeCurrent();
   const int w = backend.width(), h = backend.height();
-  if (m.boundPoints != m.session.pointCount()) m.bindPoints();
+  if (m.boundPoints != m.session->pointCount()) m.bindPoints();
   m.window->SetSize(w, h);
   if (!m.initialised) {
     m.window->InitializeFromCurrentContext();
@@ -896,7 +873,7 @@ void Scene::render(RenderBackend& backend) {
   m.applyViewport(w, h);
   m.lastAspect = m.aspectIn(w, h);
   if (m.pendingView) {
-    m.setCamera(cameraFor(m.session, *m.pendingView, m.lastAspect));
+    m.setCamera(cameraFor(*m.session, *m.pendingView, m.lastAspect));
     m.pendingView.reset();
   }
   m.resetClipping();

@@ -1,7 +1,8 @@
 #pragma once
 // The VTK content for one Session, drawn through any RenderBackend: the fused cloud as
-// points (the session's xyz memory is shared with VTK, not copied), one RGB per point,
-// the set of drawn points as an index list (timeline cut, hidden robots/classes, LOD
+// points in blocks (CloudBlocks: the session's xyz memory is shared with VTK, not copied,
+// and VTK uploads a block at a time), one RGB per point, the set of drawn points as an
+// index list (timeline cut, hidden robots/classes, LOD
 // subsample: replace only the index list), robot bodies and sensor frusta at a time,
 // trajectories, the floor plane, translucent boxes (spotlights, colour blocks), a legend
 // and a camera. The window and the headless renderer share every line of this.
@@ -46,12 +47,21 @@ class Scene {
   Scene& operator=(const Scene&) = delete;
 
   const Session& session() const;
+  /// Shows another session (which must outlive the Scene or the next setSession): its
+  /// points, all drawn and coloured by robot, from the iso view; robots, trajectories,
+  /// floor and boxes cleared; the viewport, point size, legend and background kept. The
+  /// VTK window stays, and with it the shaders it compiled: a new Scene compiles them
+  /// again on its first render (about 100 ms on llvmpipe).
+  void setSession(const Session& session);
 
   // --- points -------------------------------------------------------------------------
   /// Call after the session gained points (live source, background load): re-binds the
   /// shared xyz memory, grows the colour array (new points grey) and, when all points were
   /// drawn, keeps drawing all.
   void refreshPoints();
+  /// Call after the session's points moved in place (frames re-registered by a new
+  /// localization): every block uploads its xyz again when next drawn.
+  void pointsMoved();
   /// One RGB triple per fused point (3 * pointCount bytes); the legend is replaced too.
   /// Throws std::invalid_argument on a wrong length.
   void setColouring(Colouring colouring);

@@ -1,0 +1,171 @@
+// The cloud drawn in blocks (ui/scene/CloudBlocks): on a cloud of several blocks, every way
+// of drawing it gives the image a fresh one-pass render gives - a progression whose steps
+// cross block boundaries, a small drawn set from the subset copy, a session that grew
+// across a block boundary, another session shown in the same scene, points moved in place.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "tests/ui/RenderTestSession.h"
+#include "ui/render/RenderBackend.h"
+#include "ui/scene/CloudBlocks.h"
+#include "ui/scene/Scene.h"
+
+namespace ghostlab::ui {
+namespace {
+
+constexpr std::size_t kBlock = CloudBlocks::kBlockPoints;
+
+/// `n` points spread through the room (deterministic), alternately robot 0's and 1's,
+/// with every fifth one a ghost of the other robot.
+std::vector<testdata::PlacedPoint> spreadPoints(std::size_t n, std::uint32_t seed) {
+  std::vector<testdata::PlacedPoint> out(n);
+  std::uint32_t x = seed;
+  auto next = [&] {
+    x = x * 1664525u + 1013904223u;
+    return float(x >> 8) / float(1u << 24);
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    out[i].xyz = {0.2f + 3.6f * next(), 0.2f + 3.6f * next(), 0.05f + 2.0f * next()};
+    out[i].robot = int(i % 2);
+    out[i].truth = i % 5 == 0 ? label::ghostOf(1 - int(i % 2)) : label::kStatic;
+  }
+  return out;
+}
+
+std::size_t differingPixels(const RgbaImage& a, const RgbaImage& b) {
+  if (a.width != b.width || a.height != b.height) return std::size_t(-1);
+  std::size_t n = 0;
+  for (std::size_t i = 0; i + 3 < a.pixels.size(); i += 4)
+    if (a.pixels[i] != b.pixels[i] || a.pixels[i + 1] != b.pixels[i + 1] || a.pixels[i + 2] != b.pixels[i + 2]) ++n;
+  return n;
+}
+
+std::vector<std::uint32_t> everyNth(std::size_t count, std::size_t n) {
+  std::vector<std::uint32_t> out;
+  for (std::size_t i = 0; i < count; i += n) out.push_back(std::uint32_t(i));
+  return out;
+}
+
+/// A fresh scene's one-pass image of `s` (truth colours, iso view).
+RgbaImage freshImage(const Session& s, RenderBackend& backend) {
+  Scene scene(s);
+  scene.recolour(ColourMode::TruthGhosts);
+  scene.setView(parseViewSpec("iso"));
+  scene.render(backend);
+  return backend.readPixels();
+}
+
+/// Renders until the progression is complete (at most `limit` renders).
+void converge(Scene& scene, RenderBackend& backend, int limit = 200) {
+  for (int i = 0; i < limit && !scene.converged(); ++i) scene.render(backend);
+}
+
+class CloudBlocksTest : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CloudBlocksTest, AProgressionAcrossBlocksEndsOnTheOnePassImage) {
+  const Session s = testdata::placedSession(spreadPoints(3 * kBlock + 20000, 7));
+  ASSERT_GT(s.pointCount(), 3 * kBlock);
+  auto backend = makeBackend(GetParam(), 320, 240);
+  const RgbaImage onePass = freshImage(s, *backend);
+
+  Scene scene(s);
+  scene.recolour(ColourMode::TruthGhosts);
+  scene.setView(parseViewSpec("iso"));
+  const std::size_t step = 50000;  // not a divisor of the block: steps straddle block ends
+  scene.setProgressive(step, everyNth(s.pointCount(), 11));
+  std::size_t renders = 0;
+  while (!scene.converged() && renders < 100) {
+    scene.render(*backend);
+    if (!scene.lastRenderWasPreview()) EXPECT_LE(scene.pointsDrawnLastRender(), step);
+    ++renders;
+  }
+  EXPECT_EQ(renders, 1 + (s.pointCount() + step - 1) / step);  // the preview and every step
+  EXPECT_EQ(differingPixels(backend->readPixels(), onePass), 0u);
+}
+
+TEST_P(CloudBlocksTest, ASmallDrawnSetLooksTheSameFromItsCopyAsFromTheBlocks) {
+  const Session s = testdata::placedSession(spreadPoints(3 * kBlock, 11));
+  auto backend = makeBackend(GetParam(), 320, 240);
+  Scene scene(s);
+  scene.recolour(ColourMode::TruthGhosts);
+  scene.setView(parseViewSpec("iso"));
+  scene.setDrawnPoints(everyNth(s.pointCount(), 3));  // 131 K points: drawn from the copy
+  scene.render(*backend);
+  EXPECT_EQ(scene.pointsDrawnLastRender(), (s.pointCount() + 2) / 3);
+  const RgbaImage fromCopy = backend->readPixels();
+
+  scene.setProgressive(20000, {});  // the same set through the blocks, step by step
+  converge(scene, *backend);
+  ASSERT_TRUE(scene.converged());
+  EXPECT_EQ(differingPixels(backend->readPixels(), fromCopy), 0u);
+  EXPECT_GT(differingPixels(fromCopy, freshImage(s, *backend)), 100u);  // two thirds are missing
+}
+
+TEST_P(CloudBlocksTest, ASessionThatGrewAcrossABlockEndIsDrawnWhole) {
+  const std::vector<testdata::PlacedPoint> all = spreadPoints(2 * kBlock + 30000, 3);
+  Session s = testdata::placedSession({all.begin(), all.begin() + 100000});
+  auto backend = makeBackend(GetParam(), 320, 240);
+  Scene scene(s);
+  scene.recolour(ColourMode::TruthGhosts);
+  scene.setView(parseViewSpec("iso"));
+  scene.render(*backend);  // uploads the first block
+
+  FrameData more;  // the rest in one frame of robot 0, as a live source appends it
+  more.meta.robot = 0;
+  more.meta.stamp = 2.0;
+  more.meta.estimate = Pose2{1.0, 1.0, 0.0};
+  for (auto it = all.begin() + 100000; it != all.end(); ++it) {
+    more.points.xyz.insert(more.points.xyz.end(), {it->xyz.x(), it->xyz.y(), it->xyz.z()});
+    more.points.rgb.insert(more.points.rgb.end(), {200, 100, 50});
+    more.truth.push_back(it->truth);
+  }
+  s.append(std::move(more), PoseSource::AsGiven);
+  ASSERT_EQ(s.pointCount(), all.size());
+  scene.refreshPoints();
+  scene.recolour(ColourMode::TruthGhosts);
+  scene.setView(parseViewSpec("iso"));
+  scene.render(*backend);
+  EXPECT_EQ(scene.pointsDrawnLastRender(), s.pointCount());
+  EXPECT_EQ(differingPixels(backend->readPixels(), freshImage(s, *backend)), 0u);
+}
+
+TEST_P(CloudBlocksTest, AnotherSessionInTheSameSceneLooksAsInAFreshScene) {
+  const Session a = testdata::placedSession(spreadPoints(2 * kBlock + 5000, 5));
+  const Session b = testdata::placedSession(spreadPoints(kBlock + 777, 9));
+  auto backend = makeBackend(GetParam(), 320, 240);
+  Scene scene(a);
+  scene.recolour(ColourMode::TruthGhosts);
+  scene.showRobotsAt(0.5);
+  scene.render(*backend);
+  scene.setSession(b);
+  EXPECT_EQ(&scene.session(), &b);
+  EXPECT_EQ(scene.drawnPointCount(), b.pointCount());
+  scene.recolour(ColourMode::TruthGhosts);
+  scene.setView(parseViewSpec("iso"));
+  scene.render(*backend);
+  EXPECT_EQ(differingPixels(backend->readPixels(), freshImage(b, *backend)), 0u);  // robots gone too
+}
+
+TEST_P(CloudBlocksTest, PointsMovedInPlaceAreDrawnWhereTheyAreNow) {
+  Session s = testdata::placedSession(spreadPoints(2 * kBlock, 13));
+  auto backend = makeBackend(GetParam(), 320, 240);
+  Scene scene(s);
+  scene.recolour(ColourMode::TruthGhosts);
+  scene.setView(parseViewSpec("iso"));
+  scene.render(*backend);
+  const RgbaImage before = backend->readPixels();
+  s.setFramePose(0, Pose2{1.4, 0.6, 0.5}, Eigen::Matrix3d::Identity() * 0.01);  // robot 0's points turn
+  scene.pointsMoved();
+  scene.setView(parseViewSpec("iso"));
+  scene.render(*backend);
+  const RgbaImage after = backend->readPixels();
+  EXPECT_GT(differingPixels(after, before), 100u);
+  EXPECT_EQ(differingPixels(after, freshImage(s, *backend)), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, CloudBlocksTest, ::testing::Values("osmesa", "egl"));
+
+}  // namespace
+}  // namespace ghostlab::ui
