@@ -113,6 +113,54 @@ BENCHMARK_CAPTURE(BM_WindowConverge, osmesa, "osmesa")
 BENCHMARK_CAPTURE(BM_WindowConverge, egl, "egl")
     ->Name("ui/window/rest-progressive/egl/lap-stereo-large")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
+// Showing a session that has just loaded, as a finished load job does on the UI thread:
+// the window has drawn a few frames already (its shaders compiled, as after start-up or
+// an earlier session), then one frame shows lap-stereo-large and draws its first image
+// (show_ms: the longest the UI thread blocks on opening it), and frames with no input
+// follow until full detail (worst_after_ms, converge_ms, frames_to_full).
+void BM_WindowShow(benchmark::State& st, const char* backendName) {
+  using Clock = std::chrono::steady_clock;
+  auto ms = [](Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); };
+  double show = 0, showWorst = 0, worst = 0, converge = 0, frames = 0;
+  sharedLarge();  // simulated once, before the clock
+  for (auto _ : st) {
+    auto backend = ui::makeBackend(backendName, 1280, 800);
+    ui::Viewer v(*backend, benchOptions());
+    for (int i = 0; i < 3; ++i) {
+      v.frame({}, 1.0 / 30);
+      backend->present();
+    }
+    const auto t0 = Clock::now();
+    v.show(sharedLarge(), "sim:lap-stereo-large");
+    v.frame({}, 1.0 / 30);
+    backend->present();
+    show += ms(t0);
+    showWorst = std::max(showWorst, ms(t0));
+    double w = 0;
+    int n = 0;
+    const auto t1 = Clock::now();
+    for (; n < 1000 && (v.coarse() || !v.converged()); ++n) {
+      const auto f0 = Clock::now();
+      v.frame({}, 1.0 / 30);
+      backend->present();
+      w = std::max(w, ms(f0));
+    }
+    converge += ms(t1);
+    worst = std::max(worst, w);
+    frames += n;
+  }
+  const double r = double(std::max<benchmark::IterationCount>(st.iterations(), 1));
+  st.counters["show_ms"] = show / r;
+  st.counters["show_worst_ms"] = showWorst;  // the first iteration: on memory never touched before
+  st.counters["worst_after_ms"] = worst;
+  st.counters["converge_ms"] = converge / r;
+  st.counters["frames_to_full"] = frames / r;
+}
+BENCHMARK_CAPTURE(BM_WindowShow, osmesa, "osmesa")
+    ->Name("ui/window/show/osmesa/lap-stereo-large")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK_CAPTURE(BM_WindowShow, egl, "egl")
+    ->Name("ui/window/show/egl/lap-stereo-large")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
 // Resident memory with lap-stereo-large shown, loaded as the window loads it (simulated on
 // a job thread), measured at each stage. The bytes-per-point figures are the whole
 // process's: run this row alone (`bench --ui --filter ui/memory`) or the rows before it

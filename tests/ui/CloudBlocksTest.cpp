@@ -1,7 +1,8 @@
 // The cloud drawn in blocks (ui/scene/CloudBlocks): on a cloud of several blocks, every way
 // of drawing it gives the image a fresh one-pass render gives - a progression whose steps
 // cross block boundaries, a small drawn set from the subset copy, a session that grew
-// across a block boundary, another session shown in the same scene, points moved in place.
+// across a block boundary, another session shown in the same scene, points moved in place;
+// and an empty scene stays background while it compiles the cloud's shader.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -163,6 +164,20 @@ TEST_P(CloudBlocksTest, PointsMovedInPlaceAreDrawnWhereTheyAreNow) {
   const RgbaImage after = backend->readPixels();
   EXPECT_GT(differingPixels(after, before), 100u);
   EXPECT_EQ(differingPixels(after, freshImage(s, *backend)), 0u);
+}
+
+TEST_P(CloudBlocksTest, AnEmptySceneIsOnlyBackgroundWhileItsPointShaderWarmsUp) {
+  const Session empty;
+  auto backend = makeBackend(GetParam(), 320, 240);
+  Scene scene(empty);
+  scene.setBackground({40, 50, 60});
+  scene.render(*backend);  // draws the one warm-up point, in the background's colour
+  EXPECT_EQ(scene.pointsDrawnLastRender(), 0u);
+  const RgbaImage img = backend->readPixels();
+  std::size_t other = 0;
+  for (std::size_t i = 0; i + 3 < img.pixels.size(); i += 4)
+    if (img.pixels[i] != 40 || img.pixels[i + 1] != 50 || img.pixels[i + 2] != 60) ++other;
+  EXPECT_EQ(other, 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, CloudBlocksTest, ::testing::Values("osmesa", "egl"));

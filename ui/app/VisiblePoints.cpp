@@ -1,5 +1,7 @@
 #include "ui/app/VisiblePoints.h"
 
+#include <numeric>
+
 namespace ghostlab::ui {
 
 std::vector<std::uint32_t> visiblePoints(const Session& session, const AppState& state, const TimelineCut& cut) {
@@ -23,14 +25,20 @@ std::vector<std::uint32_t> visiblePoints(const Session& session, const AppState&
     if (shown) total += fr.count;
   }
   std::vector<std::uint32_t> out;
-  out.reserve(allClasses ? total : total / 2);
+  if (allClasses || !labels) {  // whole frames: sized once, filled run by run
+    out.resize(total);
+    std::uint32_t* to = out.data();
+    for (std::size_t f = 0; f < frames.size(); ++f) {
+      if (!frameShown[f]) continue;
+      std::iota(to, to + frames[f].count, std::uint32_t(frames[f].offset));
+      to += frames[f].count;
+    }
+    return out;
+  }
+  out.reserve(total / 2);
   for (std::size_t f = 0; f < frames.size(); ++f) {
     if (!frameShown[f]) continue;
     const std::size_t b = frames[f].offset, e = b + frames[f].count;
-    if (allClasses || !labels) {
-      for (std::size_t i = b; i < e; ++i) out.push_back(std::uint32_t(i));
-      continue;
-    }
     const LabelCode* c = labels->codes.data();
     for (std::size_t i = b; i < e; ++i) {
       const LabelCode l = c[i];

@@ -322,6 +322,27 @@ void CloudBlocks::showCopy(const std::vector<std::int32_t>& ids) {
   m.shown = m.copyIds.size();
 }
 
+void CloudBlocks::showPoint(const float xyz[3], const std::uint8_t rgba[4]) {
+  Impl& m = *impl_;
+  CloudActor& c = *m.copy;
+  c.xyz->SetNumberOfTuples(1);
+  c.colours->SetNumberOfTuples(1);
+  std::memcpy(c.xyz->GetPointer(0), xyz, 12);
+  std::memcpy(c.colours->GetPointer(0), rgba, 4);
+  c.xyz->Modified();
+  c.points->Modified();
+  c.colours->Modified();
+  m.copyCell.assign(1, 0);
+  c.forgetCell();
+  c.setCell(m.copyCell.data(), 1);
+  m.copyIds.clear();
+  m.copyFromDrawn = false;
+  m.copyStale = true;  // the next showCopy / showDrawnCopy fills it again
+  m.hideAll();
+  c.actor->VisibilityOn();
+  m.shown = 1;
+}
+
 std::size_t CloudBlocks::shownCount() const { return impl_->shown; }
 
 void CloudBlocks::suspend() {

@@ -67,6 +67,10 @@ class CloudBlocks {
   void showDrawnCopy();
   /// Shows these fused ids (each < n) through the subset copy and hides the blocks.
   void showCopy(const std::vector<std::int32_t>& ids);
+  /// Shows one point of its own, at `xyz` in `rgba`, through the subset copy (the
+  /// blocks hidden): drawing it compiles the cloud's shader program while there is no
+  /// cloud yet (llvmpipe: about 20 ms, else paid by the frame that shows a session).
+  void showPoint(const float xyz[3], const std::uint8_t rgba[4]);
   /// Points the actors shown would draw.
   std::size_t shownCount() const;
 

@@ -145,6 +145,7 @@ struct Scene::Impl {
   std::size_t boundPoints = 0;
   const std::uint8_t* boundRgba = nullptr;
   float pointSize = 2;
+  bool pointShaderReady = false;  // a cloud point was drawn in this window
   // A drawn set this small (not every point) is drawn from the blocks' subset copy: the
   // LOD subsample in motion, without keeping every block uploaded.
   static constexpr std::size_t kCopyLimit = std::size_t(1) << 19;
@@ -419,8 +420,22 @@ struct Scene::Impl {
 
   void renderOnePass() {
     const std::size_t count = blocks->drawnCount();
-    if (!blocks->drawingAll() && count <= kCopyLimit) blocks->showDrawnCopy();
-    else blocks->showDrawn(0, count);
+    if (count == 0 && !pointShaderReady) {
+      // No cloud yet (a session still loading): one point at the focal point in the
+      // background's colour, unseen, so the cloud's shader is compiled now.
+      double bg[3], focal[3];
+      renderer->GetBackground(bg);
+      renderer->GetActiveCamera()->GetFocalPoint(focal);
+      const float at[3] = {float(focal[0]), float(focal[1]), float(focal[2])};
+      const std::uint8_t colour[4] = {std::uint8_t(std::lround(bg[0] * 255)), std::uint8_t(std::lround(bg[1] * 255)),
+                                      std::uint8_t(std::lround(bg[2] * 255)), 255};
+      blocks->showPoint(at, colour);
+    } else if (!blocks->drawingAll() && count <= kCopyLimit) {
+      blocks->showDrawnCopy();
+    } else {
+      blocks->showDrawn(0, count);
+    }
+    pointShaderReady = pointShaderReady || blocks->shownCount() > 0;
     window->Render();
     lastDrawn = count;
     lastWasPreview = false;
