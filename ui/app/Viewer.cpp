@@ -636,7 +636,12 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
   // budget-sized steps, so no frame blocks the UI thread for long. It starts on the first
   // still frame: redrawing the subsample while the LOD switch waits out its rest frames
   // would cost a frame at the motion budget, the preview costs no more than a step.
-  const std::size_t step = m.stepPoints ? m.stepPoints : m.stepCost.budget(m.options.stepFrameMs, m.options.minLodPoints);
+  // Until a step has been measured, steps are no bigger than the subsample the cost model
+  // has seen: the first ones also pay what the model cannot know (first uploads, first
+  // draws through new buffers), 80 ms for a 200 K-point first step measured.
+  const std::size_t step = m.stepPoints ? m.stepPoints
+                                        : std::min(m.stepCost.budget(m.options.stepFrameMs, m.options.minLodPoints),
+                                                   m.cost.budget(m.options.stepFrameMs, m.options.minLodPoints));
   const bool progressiveRest = m.options.progressive && m.visible.size() > step;
   const bool coarse = m.lod.coarse() && m.sample.size() < m.visible.size() && (moving || !progressiveRest);
   const Impl::Bound want = coarse ? Impl::Bound::Sample : Impl::Bound::Visible;
