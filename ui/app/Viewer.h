@@ -40,7 +40,9 @@ struct ViewerOptions {
   bool synchronousJobs = false;
   std::string recentFile;  // "" = ~/.config/ghostlab/recent.json; "-" = keep none
   std::string screenshotDir = ".";
-  double targetFrameMs = 85;  // LOD: frame time aimed at while the camera moves
+  // LOD: frame time aimed at while the camera moves. 60 ms (16 fps) leaves a live intake,
+  // a recolour or a selection about 40 ms before the frame passes the 100 ms block limit.
+  double targetFrameMs = 60;
   std::size_t minLodPoints = 20000;  // LOD: never fewer points than this while moving
   /// At rest, a cloud over the LOD budget is drawn over several frames (the subsample,
   /// then budget-sized steps) instead of in one long frame.
