@@ -30,20 +30,22 @@ LabelLayer proposeLabels(const Session& session, const Mask& keep) {
   LabelLayer out;
   out.codes.resize(n, label::kStatic);
   const auto& cloud = session.cloud();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (keep[i]) continue;
-    const auto& cand = others[cloud.frame[i]];
-    int best = 0;
-    float bestD = std::numeric_limits<float>::infinity();
-    const Eigen::Vector2f p(cloud.xyz[3 * i], cloud.xyz[3 * i + 1]);
-    for (const Seen& s : cand) {
-      const float d = (s.xy - p).squaredNorm();
-      if (d < bestD) {
-        bestD = d;
-        best = s.robot;
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    const auto& cand = others[f];
+    for (std::size_t i = frames[f].offset, e = frames[f].offset + frames[f].count; i < e; ++i) {
+      if (keep[i]) continue;
+      int best = 0;
+      float bestD = std::numeric_limits<float>::infinity();
+      const Eigen::Vector2f p(cloud.xyz[3 * i], cloud.xyz[3 * i + 1]);
+      for (const Seen& s : cand) {
+        const float d = (s.xy - p).squaredNorm();
+        if (d < bestD) {
+          bestD = d;
+          best = s.robot;
+        }
       }
+      out.codes[i] = label::ghostOf(best);
     }
-    out.codes[i] = label::ghostOf(best);
   }
   return out;
 }

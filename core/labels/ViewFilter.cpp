@@ -37,13 +37,14 @@ Mask shownPoints(const Session& session, const LabelLayer& labels, const ViewFil
     if (filter.frame && f != *filter.frame) frameShown[f] = 0;
     if (filter.robot && frames[f].meta.robot != *filter.robot) frameShown[f] = 0;
   }
-  const auto& frameOf = session.cloud().frame;
-  for (std::size_t i = 0; i < n; ++i) {
-    const LabelCode c = labels.empty() ? label::kUnknown : labels.codes[i];
-    bool on = frameShown[frameOf[i]] != 0;
-    if (filter.hideLabeled && label::isKnown(c)) on = false;
-    if (!filter.onlyClass.matches(c)) on = false;
-    shown[i] = on ? 1 : 0;
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    for (std::size_t i = frames[f].offset, e = frames[f].offset + frames[f].count; i < e; ++i) {
+      const LabelCode c = labels.empty() ? label::kUnknown : labels.codes[i];
+      bool on = frameShown[f] != 0;
+      if (filter.hideLabeled && label::isKnown(c)) on = false;
+      if (!filter.onlyClass.matches(c)) on = false;
+      shown[i] = on ? 1 : 0;
+    }
   }
   return shown;
 }

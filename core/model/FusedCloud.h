@@ -1,6 +1,7 @@
 #pragma once
-// The fused map: every frame's points in the world frame, structure-of-arrays, each point
-// knowing its frame (hence robot, sensor and time).
+// The fused map: every frame's points in the world frame, structure-of-arrays, in frame
+// order (a point's frame, hence its robot, sensor and time, is the one whose range holds
+// it: Session::frameOfPoint; loops over frames visit each frame's run).
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -14,10 +15,9 @@ struct FusedCloud {
   std::vector<float> xyz;            // 3 per point, world frame
   std::vector<std::uint8_t> rgb;     // 3 per point (grey where the sensor has no colour)
   std::vector<float> intensity;      // 1 per point (0 where the sensor has none)
-  std::vector<std::uint32_t> frame;  // frame index of each point
 
-  std::size_t size() const { return frame.size(); }
-  bool empty() const { return frame.empty(); }
+  std::size_t size() const { return xyz.size() / 3; }
+  bool empty() const { return xyz.empty(); }
   Eigen::Map<const Eigen::Vector3f> point(std::size_t i) const {
     return Eigen::Map<const Eigen::Vector3f>(xyz.data() + 3 * i);
   }

@@ -17,7 +17,6 @@ void Session::reserve(std::size_t frames, std::size_t points) {
   cloud_.xyz.reserve(3 * points);
   cloud_.rgb.reserve(3 * points);
   cloud_.intensity.reserve(points);
-  cloud_.frame.reserve(points);
   truth_.codes.reserve(points);
 }
 
@@ -71,7 +70,6 @@ std::size_t Session::append(FrameData&& data, PoseSource source) {
   } else {
     cloud_.intensity.resize(cloud_.intensity.size() + n, 0.0f);
   }
-  cloud_.frame.resize(cloud_.frame.size() + n, std::uint32_t(frameIndex));
   registerPoints(f, f.offset);
 
   if (!data.truth.empty() && !hasTruth_) {
@@ -87,6 +85,17 @@ std::size_t Session::append(FrameData&& data, PoseSource source) {
   framesOfRobot_[std::size_t(r)].push_back(frameIndex);
   frames_.push_back(std::move(f));
   return frameIndex;
+}
+
+std::size_t Session::frameOfPoint(std::size_t point) const {
+  if (point >= pointCount())
+    throw std::out_of_range("session: point " + std::to_string(point) + " of " + std::to_string(pointCount()));
+  // The last frame starting at or before the point (empty frames share its offset: skip them).
+  auto it = std::upper_bound(frames_.begin(), frames_.end(), point,
+                             [](std::size_t p, const Frame& f) { return p < f.offset; });
+  std::size_t k = std::size_t(it - frames_.begin()) - 1;
+  while (frames_[k].count == 0 || point >= frames_[k].offset + frames_[k].count) --k;
+  return k;
 }
 
 void Session::registerPoints(const Frame& f, std::size_t first) {

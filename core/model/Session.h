@@ -50,7 +50,10 @@ class Session {
   void setHandLabels(LabelLayer layer);
 
   const Robot& robotOfFrame(std::size_t frame) const { return robots.at(std::size_t(frames_.at(frame).meta.robot)); }
-  const Robot& robotOfPoint(std::size_t point) const { return robotOfFrame(cloud_.frame[point]); }
+  /// The frame holding fused point `point` (< pointCount()): a binary search over the
+  /// frames' ranges (the cloud keeps no per-point frame index).
+  std::size_t frameOfPoint(std::size_t point) const;
+  const Robot& robotOfPoint(std::size_t point) const { return robotOfFrame(frameOfPoint(point)); }
 
   /// Moves one frame to a new estimate and re-registers its points from the sensor frame.
   void setFramePose(std::size_t frame, const Pose2& estimate, const Eigen::Matrix3d& covariance);

@@ -75,7 +75,11 @@ TEST(LiveFilter, ReplicaIsAnExactCopy) {
   ASSERT_EQ(r.pointCount(), full.pointCount());
   EXPECT_EQ(r.cloud().xyz, full.cloud().xyz);
   EXPECT_EQ(r.cloud().rgb, full.cloud().rgb);
-  EXPECT_EQ(r.cloud().frame, full.cloud().frame);
+  ASSERT_EQ(r.frames().size(), full.frames().size());
+  for (std::size_t f = 0; f < full.frames().size(); ++f) {
+    EXPECT_EQ(r.frames()[f].offset, full.frames()[f].offset) << f;
+    EXPECT_EQ(r.frames()[f].count, full.frames()[f].count) << f;
+  }
   ASSERT_TRUE(r.hasTruth());
   EXPECT_EQ(r.truth().codes, full.truth().codes);
 }

@@ -50,7 +50,6 @@ void floorWithBump(FusedCloud& c, LabelLayer& truth, float bumpSign) {
     c.xyz.insert(c.xyz.end(), {x, y, z});
     c.rgb.insert(c.rgb.end(), {0, 0, 0});
     c.intensity.push_back(0);
-    c.frame.push_back(0);
     truth.codes.push_back(l);
   };
   for (int i = 0; i <= 80; ++i)

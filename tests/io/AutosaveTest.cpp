@@ -95,7 +95,7 @@ TEST(Autosave, RecoveryOfferedOnlyWhenNewerThanSavedLabels) {
 TEST(Autosave, InterruptedSaveLeavesThePreviousFileIntact) {
   test::TempDir dir;
   const fs::path target = dir / "hand.label";
-  exportLabels(target, FusedCloud{{0, 0, 0, 1, 1, 1, 2, 2, 2}, {}, {}, {0, 0, 0}}, layer({1, 2, 3}));
+  exportLabels(target, FusedCloud{{0, 0, 0, 1, 1, 1, 2, 2, 2}, {}, {}}, layer({1, 2, 3}));
 
   // In process: the writer fails after writing the temporary, before the rename.
   try {

@@ -61,7 +61,7 @@ TEST(KthLayout, RoundTripKeepsPointsIntensityTruthAndPoses) {
   // float ulps of coordinates below 10 m (ulp 1e-6 m).
   // (The fixture's first point of each frame holds a 3.4e38 stress value: skipped.)
   for (std::size_t i = 0; i < s.pointCount(); ++i) {
-    if (s.frames()[s.cloud().frame[i]].offset == i) continue;
+    if (s.frames()[s.frameOfPoint(i)].offset == i) continue;
     for (int a = 0; a < 3; ++a) ASSERT_NEAR(back.cloud().xyz[3 * i + a], s.cloud().xyz[3 * i + a], 1e-5f) << i;
   }
 }
@@ -75,7 +75,7 @@ TEST(KthLayout, WritingWhatWasReadGivesTheSameScans) {
   test::expectSameBytes(once.truth().codes, twice.truth().codes, "truth");
   test::expectSameBytes(once.cloud().intensity, twice.cloud().intensity, "intensity");
   for (std::size_t i = 0; i < once.pointCount(); ++i) {
-    if (once.frames()[once.cloud().frame[i]].offset == i) continue;  // the stress point
+    if (once.frames()[once.frameOfPoint(i)].offset == i) continue;  // the stress point
     for (int a = 0; a < 3; ++a) ASSERT_NEAR(once.cloud().xyz[3 * i + a], twice.cloud().xyz[3 * i + a], 1e-5f) << i;
   }
 }

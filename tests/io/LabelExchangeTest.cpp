@@ -20,7 +20,6 @@ FusedCloud fiveP() {
     c.xyz.insert(c.xyz.end(), {0.5f * float(i), -1.25f * float(i), 3.0f + float(i)});
     c.rgb.insert(c.rgb.end(), {10, 20, 30});
     c.intensity.push_back(0);
-    c.frame.push_back(std::uint32_t(i / 2));
   }
   return c;
 }

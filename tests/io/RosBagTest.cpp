@@ -200,7 +200,10 @@ TEST(RosBag, ExportThenImportGivesTheSameSession) {
   for (std::size_t i = 0; i < 3 * a.pointCount(); ++i) ASSERT_NEAR(b.cloud().xyz[i], a.cloud().xyz[i], 1e-5) << i;
   EXPECT_EQ(b.cloud().rgb, a.cloud().rgb);
   EXPECT_EQ(b.cloud().intensity, a.cloud().intensity);
-  EXPECT_EQ(b.cloud().frame, a.cloud().frame);
+  for (std::size_t f = 0; f < a.frames().size(); ++f) {
+    EXPECT_EQ(b.frames()[f].offset, a.frames()[f].offset) << f;
+    EXPECT_EQ(b.frames()[f].count, a.frames()[f].count) << f;
+  }
   ASSERT_TRUE(b.hasTruth());
   EXPECT_EQ(b.truth().codes, a.truth().codes);
 }

@@ -143,7 +143,6 @@ inline void expectSameSession(const Session& a, const Session& b) {
   expectSameBytes(a.cloud().xyz, b.cloud().xyz, "cloud xyz");
   expectSameBytes(a.cloud().rgb, b.cloud().rgb, "cloud rgb");
   expectSameBytes(a.cloud().intensity, b.cloud().intensity, "cloud intensity");
-  expectSameBytes(a.cloud().frame, b.cloud().frame, "cloud frame");
   EXPECT_EQ(a.hasTruth(), b.hasTruth());
   EXPECT_EQ(a.truth().codes, b.truth().codes);
   EXPECT_EQ(a.hasHandLabels(), b.hasHandLabels());

@@ -41,6 +41,24 @@ void paintByTable(std::size_t n, const std::vector<Rgb8>& table, Key key, std::v
   });
 }
 
+/// Every point in its frame's colour (table[f] for frame f): each frame's run filled.
+void paintByFrame(const Session& s, const std::vector<Rgb8>& table, std::vector<std::uint8_t>& rgb) {
+  rgb.resize(3 * s.pointCount());
+  std::uint8_t* out = rgb.data();
+  const auto& frames = s.frames();
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, frames.size()), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t f = r.begin(); f != r.end(); ++f) {
+      const Rgb8 c = table[f];
+      std::uint8_t* p = out + 3 * frames[f].offset;
+      for (std::size_t i = 0; i < frames[f].count; ++i, p += 3) {
+        p[0] = c.r;
+        p[1] = c.g;
+        p[2] = c.b;
+      }
+    }
+  });
+}
+
 /// paintByTable and a histogram of the (byte-valued) key in the same pass.
 template <class Key>
 std::array<std::size_t, 256> paintAndCount(std::size_t n, const std::vector<Rgb8>& table, Key key,
@@ -169,8 +187,7 @@ static void paintByRobot(const Session& s, Colouring& c) {
   const auto robots = frameRobots(s);
   std::vector<Rgb8> table(robots.size());
   for (std::size_t f = 0; f < robots.size(); ++f) table[f] = robotColour(s, robots[f]);
-  const std::uint32_t* frame = s.cloud().frame.data();
-  paintByTable(s.pointCount(), table, [frame](std::size_t i) { return frame[i]; }, c.rgb);
+  paintByFrame(s, table, c.rgb);
   std::vector<std::size_t> counts(s.robots.size(), 0);
   for (const Frame& f : s.frames())
     if (f.meta.robot >= 0 && std::size_t(f.meta.robot) < counts.size()) counts[std::size_t(f.meta.robot)] += f.count;
@@ -186,8 +203,7 @@ static void paintBySensor(const Session& s, Colouring& c) {
   };
   std::vector<Rgb8> table(robots.size());
   for (std::size_t f = 0; f < robots.size(); ++f) table[f] = palette::sensorColour(kindOf(robots[f]));
-  const std::uint32_t* frame = s.cloud().frame.data();
-  paintByTable(s.pointCount(), table, [frame](std::size_t i) { return frame[i]; }, c.rgb);
+  paintByFrame(s, table, c.rgb);
   constexpr std::array<SensorKind, 5> kinds{SensorKind::DownLaser, SensorKind::UpLaser, SensorKind::Stereo,
                                             SensorKind::MirrorLaser, SensorKind::Unknown};
   std::array<std::size_t, 5> counts{};
