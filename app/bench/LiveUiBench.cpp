@@ -6,7 +6,8 @@
 // offscreen at 1280x800. Issue 9's target: ingest >= 1 M points/s while the GUI keeps
 // >= 10 frames/s. Counters: ingest_points_per_s (fused points / wall time from the first
 // cloud sent to the last frame in the view), fps (viewer frames over the same span),
-// worst_frame_ms (the longest window frame: an intake refresh over the whole cloud).
+// worst_frame_ms (the longest window frame: an intake refresh over the whole cloud),
+// rss_MB (the process's resident size at the end; meaningful for a row run alone).
 // Names start with "ui/": `bench --ui`.
 #if GHOSTLAB_WITH_ROS
 #include <benchmark/benchmark.h>
@@ -18,6 +19,7 @@
 #include <thread>
 
 #include "app/bench/BenchData.h"
+#include "app/bench/ProcessMemory.h"
 #include "io/FrameSource.h"
 #include "io/ros/LiveIngest.h"
 #include "ui/app/LiveBinding.h"
@@ -112,7 +114,7 @@ void BM_LiveIntoWindow(benchmark::State& st, double rate, bool moving, const cha
   std::size_t total = 0;
   for (const Message& m : msgs) total += m.points;
   const Session& team = bench::stereoLarge();
-  double ingest = 0, fps = 0, span = 0, runs = 0, worst = 0;
+  double ingest = 0, fps = 0, span = 0, runs = 0, worst = 0, rss = 0;
   for (auto _ : st) {
     auto backend = ui::makeBackend("osmesa", 1280, 800);
     ui::ViewerOptions o;
@@ -146,12 +148,14 @@ void BM_LiveIntoWindow(benchmark::State& st, double rate, bool moving, const cha
     ingest = double(v.session()->pointCount()) / span;
     fps = double(v.frameNumber() - frame0) / span;
     runs = double(v.live().filterRuns());
+    rss = double(bench::processMemory().rss);
   }
   st.counters["points"] = double(total);
   st.counters["ingest_points_per_s"] = ingest;
   st.counters["fps"] = fps;
   st.counters["span_s"] = span;
   st.counters["worst_frame_ms"] = worst;
+  st.counters["rss_MB"] = rss / 1e6;  // the whole process's at the end: run one row alone to read it
   if (filter) st.counters["filter_runs"] = runs;
 }
 

@@ -250,6 +250,11 @@ struct Scene::Impl {
   /// or size changed upload again when next drawn.
   void bindPoints() {
     const std::size_t n = session->pointCount();
+    // The colours grow as the session's arrays do: a session reserved ahead (a live one)
+    // makes them reserve ahead too, so that growing never copies them.
+    const std::size_t capacity = session->cloud().xyz.capacity() / 3;
+    if (rgb.capacity() < 3 * capacity) rgb.reserve(3 * capacity);
+    if (rgba.capacity() < 4 * capacity) rgba.reserve(4 * capacity);
     if (rgb.size() != 3 * n) rgb.resize(3 * n, 128);
     syncColours(false);
     blocks->bind(session->cloud().xyz.data(), rgba.data(), n);
