@@ -115,9 +115,10 @@ BENCHMARK_CAPTURE(BM_WindowConverge, egl, "egl")
 
 // Showing a session that has just loaded, as a finished load job does on the UI thread:
 // the window has drawn a few frames already (its shaders compiled, as after start-up or
-// an earlier session), then one frame shows lap-stereo-large and draws its first image
-// (show_ms: the longest the UI thread blocks on opening it), and frames with no input
-// follow until full detail (worst_after_ms, converge_ms, frames_to_full).
+// an earlier session), then one frame shows lap-stereo-large (show_ms), and frames with no
+// input follow until full detail (worst_after_ms, converge_ms, frames_to_full); the first
+// of them draws its first image. show_ms and worst_after_ms are the longest the UI thread
+// blocks on opening a session.
 void BM_WindowShow(benchmark::State& st, const char* backendName) {
   using Clock = std::chrono::steady_clock;
   auto ms = [](Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); };
@@ -139,7 +140,7 @@ void BM_WindowShow(benchmark::State& st, const char* backendName) {
     double w = 0;
     int n = 0;
     const auto t1 = Clock::now();
-    for (; n < 1000 && (v.coarse() || !v.converged()); ++n) {
+    for (; n < 1000 && (n == 0 || v.coarse() || !v.converged()); ++n) {  // (the first draws the first image)
       const auto f0 = Clock::now();
       v.frame({}, 1.0 / 30);
       backend->present();

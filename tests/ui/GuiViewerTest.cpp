@@ -62,6 +62,28 @@ TEST(GuiViewer, OpensInTheBackgroundAndDrawsEveryPoint) {
   }
 }
 
+TEST(GuiViewer, AnInteractiveViewerDrawsANewSessionFromTheFrameAfterTheOneShowingIt) {
+  auto backend = makeBackend("osmesa", 800, 600);
+  ViewerOptions o = testOptions();
+  o.synchronousJobs = false;  // interactive: the showing frame and the first image are apart
+  Viewer v(*backend, o);
+  v.frame({}, 1.0 / 30);
+  auto team = std::make_shared<Session>(guitest::teamSession());
+  const Colouring truth = colourByTruthGhosts(*team);
+  auto staticPixels = [&] {  // (the robots are drawn in their ghosts' colours: not those)
+    std::size_t n = 0;
+    for (const auto& e : truth.legend.entries)
+      if (e.label == "static") n += countColour(v.capture(), e.colour);
+    return n;
+  };
+  v.show(team, "team");
+  v.frame({}, 1.0 / 30);  // shows it: coloured, listed, none of it drawn yet
+  EXPECT_EQ(staticPixels(), 0u);
+  v.frame({}, 1.0 / 30);
+  EXPECT_GT(staticPixels(), 0u);
+  EXPECT_EQ(v.stats().drawnPoints, team->pointCount());
+}
+
 TEST(GuiViewer, TimelineAndVisibilityChooseTheDrawnPoints) {
   auto backend = makeBackend("osmesa", 640, 480);
   AppState s;

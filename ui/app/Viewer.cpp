@@ -98,6 +98,8 @@ struct Viewer::Impl {
   enum class Bound { None, Visible, Sample } bound = Bound::None;
   bool visibleDirty = true, colourDirty = true, contextDirty = true;
   bool forceMotion = false, wasCoarse = false;
+  // A session was shown this frame: its points are bound from the next frame on (see frame()).
+  bool justShown = false;
   double recolourMs = 0;
   FrameStats stats;
   std::uint64_t frameNo = 0;
@@ -233,6 +235,7 @@ void Viewer::show(std::shared_ptr<Session> s, std::string src) {
   m.editorViewKey = 0;
   m.visibleDirty = m.colourDirty = m.contextDirty = true;
   m.bound = Impl::Bound::None;
+  m.justShown = !m.options.synchronousJobs;
   if (m.state.camera) m.scene->setCamera(*m.state.camera);
   else applyView(m.state.view);
   if (!src.empty() && src.rfind("sim:", 0) != 0) {
@@ -645,7 +648,17 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
   const bool progressiveRest = m.options.progressive && m.visible.size() > step;
   const bool coarse = m.lod.coarse() && m.sample.size() < m.visible.size() && (moving || !progressiveRest);
   const Impl::Bound want = coarse ? Impl::Bound::Sample : Impl::Bound::Visible;
-  if (m.bound != want) {
+  if (m.justShown) {
+    // The frame that shows a new session (the scene's set-up, its colours, what is visible)
+    // draws none of its points: the next frame draws the first image. Done in one frame,
+    // the two took 120-160 ms on a 2.3 M-point session. (Deterministic runs, which report
+    // the time steps they are given, draw it at once.)
+    m.scene->setDrawnPoints({});
+    m.scene->setProgressive(0, {});
+    m.sceneStep = 0;
+    m.bound = Impl::Bound::None;
+    m.justShown = false;
+  } else if (m.bound != want) {
     if (want == Impl::Bound::Sample && m.sample.size() != std::min(m.visible.size(), m.budget()))
       m.sample = stratifiedSample(m.visible, m.budget());  // the budget moved with the measured frames
     if (want == Impl::Bound::Visible && m.visible.size() == m.session->pointCount()) m.scene->drawAllPoints();
