@@ -171,6 +171,7 @@ TEST_P(CloudBlocksTest, AnEmptySceneIsOnlyBackgroundWhileItsPointShaderWarmsUp) 
   auto backend = makeBackend(GetParam(), 320, 240);
   Scene scene(empty);
   scene.setBackground({40, 50, 60});
+  scene.render(*backend);  // the window's own set-up
   scene.render(*backend);  // draws the one warm-up point, in the background's colour
   EXPECT_EQ(scene.pointsDrawnLastRender(), 0u);
   const RgbaImage img = backend->readPixels();

@@ -146,6 +146,7 @@ struct Scene::Impl {
   const std::uint8_t* boundRgba = nullptr;
   float pointSize = 2;
   bool pointShaderReady = false;  // a cloud point was drawn in this window
+  std::size_t renders = 0;        // render() calls (the first compiles the context's shaders)
   // A drawn set this small (not every point) is drawn from the blocks' subset copy: the
   // LOD subsample in motion, without keeping every block uploaded.
   static constexpr std::size_t kCopyLimit = std::size_t(1) << 19;
@@ -425,9 +426,10 @@ struct Scene::Impl {
 
   void renderOnePass() {
     const std::size_t count = blocks->drawnCount();
-    if (count == 0 && !pointShaderReady) {
+    if (count == 0 && !pointShaderReady && renders > 0) {
       // No cloud yet (a session still loading): one point at the focal point in the
-      // background's colour, unseen, so the cloud's shader is compiled now.
+      // background's colour, unseen, so the cloud's shader is compiled now - on the
+      // second render, the first has the window's own set-up to do.
       double bg[3], focal[3];
       renderer->GetBackground(bg);
       renderer->GetActiveCamera()->GetFocalPoint(focal);
@@ -442,6 +444,7 @@ struct Scene::Impl {
     }
     pointShaderReady = pointShaderReady || blocks->shownCount() > 0;
     window->Render();
+    ++renders;
     lastDrawn = count;
     lastWasPreview = false;
   }
