@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "tests/ui/SnapshotCompare.h"
 #include "tests/ui/RenderTestSession.h"
 #include "ui/render/RenderBackend.h"
 #include "ui/scene/CloudBlocks.h"
@@ -15,6 +16,8 @@
 
 namespace ghostlab::ui {
 namespace {
+
+using snapshot::differingPixels;
 
 constexpr std::size_t kBlock = CloudBlocks::kBlockPoints;
 
@@ -33,14 +36,6 @@ std::vector<testdata::PlacedPoint> spreadPoints(std::size_t n, std::uint32_t see
     out[i].truth = i % 5 == 0 ? label::ghostOf(1 - int(i % 2)) : label::kStatic;
   }
   return out;
-}
-
-std::size_t differingPixels(const RgbaImage& a, const RgbaImage& b) {
-  if (a.width != b.width || a.height != b.height) return std::size_t(-1);
-  std::size_t n = 0;
-  for (std::size_t i = 0; i + 3 < a.pixels.size(); i += 4)
-    if (a.pixels[i] != b.pixels[i] || a.pixels[i + 1] != b.pixels[i + 1] || a.pixels[i + 2] != b.pixels[i + 2]) ++n;
-  return n;
 }
 
 std::vector<std::uint32_t> everyNth(std::size_t count, std::size_t n) {

@@ -18,6 +18,7 @@
 #include "core/mapping/CooperativeLocalizer.h"
 #include "core/sim/TeamSimulator.h"
 #include "io/ScenarioReader.h"
+#include "tests/ui/SnapshotCompare.h"
 #include "ui/app/InputEvent.h"
 #include "ui/app/MapBinding.h"
 #include "ui/app/Viewer.h"
@@ -27,6 +28,8 @@ using namespace ghostlab;
 using namespace ghostlab::ui;
 
 namespace {
+
+using snapshot::differingPixels;
 
 constexpr int kStops = 8;  // of mirror-team's 20: the same team and room, a cheaper run
 
@@ -58,14 +61,6 @@ bool clickLastRowButton(Viewer& v, const char* label) {
   if (!w) return false;
   const float rowY = w->DC.CursorMaxPos.y - 0.5f * ImGui::GetFrameHeight();
   return clicks::clickHovered(v, *w, clicks::buttonIdsInTabs(label), rowY, {0.0f, -6.0f, 6.0f, -12.0f, 12.0f}, 12.0f);
-}
-
-std::size_t differingPixels(const RgbaImage& a, const RgbaImage& b) {
-  if (a.pixels.size() != b.pixels.size()) return a.pixels.size();
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < a.pixels.size(); i += 4)
-    n += a.pixels[i] != b.pixels[i] || a.pixels[i + 1] != b.pixels[i + 1] || a.pixels[i + 2] != b.pixels[i + 2];
-  return n;
 }
 
 }  // namespace

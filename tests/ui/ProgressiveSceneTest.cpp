@@ -10,6 +10,7 @@
 
 #include "core/sim/TeamSimulator.h"
 #include "io/ScenarioReader.h"
+#include "tests/ui/SnapshotCompare.h"
 #include "ui/render/RenderBackend.h"
 #include "ui/render/PngFile.h"
 #include "ui/scene/Scene.h"
@@ -17,17 +18,11 @@
 namespace ghostlab::ui {
 namespace {
 
+using snapshot::differingPixels;
+
 const Session& laserTeam() {
   static const Session s = sim::simulate(io::loadScenario("lap-laser"), 1);
   return s;
-}
-
-std::size_t differingPixels(const RgbaImage& a, const RgbaImage& b) {
-  if (a.width != b.width || a.height != b.height) return std::size_t(-1);
-  std::size_t n = 0;
-  for (std::size_t i = 0; i + 3 < a.pixels.size(); i += 4)
-    if (a.pixels[i] != b.pixels[i] || a.pixels[i + 1] != b.pixels[i + 1] || a.pixels[i + 2] != b.pixels[i + 2]) ++n;
-  return n;
 }
 
 std::vector<std::uint32_t> everyNth(std::size_t count, std::size_t n) {

@@ -8,6 +8,7 @@
 
 #include "GuiTestSession.h"
 #include "core/filters/FilterRegistry.h"
+#include "tests/ui/SnapshotCompare.h"
 #include "ui/app/Viewer.h"
 #include "ui/app/WindowLoop.h"
 #include "ui/render/PngFile.h"
@@ -17,6 +18,8 @@ using namespace ghostlab;
 using namespace ghostlab::ui;
 
 namespace {
+
+using snapshot::differingPixels;
 ViewerOptions testOptions() {
   ViewerOptions o = guitest::teamViewerOptions();
   o.synchronousJobs = false;  // as in the window
@@ -53,12 +56,6 @@ InputRecording interaction() {
   return r;
 }
 
-std::size_t differingPixels(const RgbaImage& a, const RgbaImage& b) {
-  std::size_t n = 0;
-  for (std::size_t i = 0; i + 3 < a.pixels.size(); i += 4)
-    n += a.pixels[i] != b.pixels[i] || a.pixels[i + 1] != b.pixels[i + 1] || a.pixels[i + 2] != b.pixels[i + 2];
-  return n;
-}
 }  // namespace
 
 TEST(ReplayInteraction, EventsActAsInTheWindow) {

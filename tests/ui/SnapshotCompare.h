@@ -48,4 +48,15 @@ inline ImageDifference compareImages(const RgbaImage& actual, const RgbaImage& b
   return d;
 }
 
+/// Pixels whose R, G or B differ at all (the exact comparison of two renders that must be
+/// the same image); every pixel of the larger for images of different sizes.
+inline std::size_t differingPixels(const RgbaImage& a, const RgbaImage& b) {
+  if (a.width != b.width || a.height != b.height || a.pixels.size() != b.pixels.size())
+    return std::max(a.pixels.size(), b.pixels.size()) / 4;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i + 3 < a.pixels.size(); i += 4)
+    n += a.pixels[i] != b.pixels[i] || a.pixels[i + 1] != b.pixels[i + 1] || a.pixels[i + 2] != b.pixels[i + 2];
+  return n;
+}
+
 }  // namespace ghostlab::ui::snapshot
