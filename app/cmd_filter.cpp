@@ -60,7 +60,7 @@ int run(const FilterOptions& o) {
     float asFloat;
     std::memcpy(&asFloat, &packed, 4);
     t.set(j, *frgb, asFloat);
-    t.set(j, *fi, c.intensity[i]);
+    t.set(j, *fi, c.intensityAt(i));
     ++j;
   }
   io::writeBinaryPcdAtomically(out / "kept.pcd", t);

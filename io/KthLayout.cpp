@@ -143,7 +143,8 @@ void writeKth(const Session& s, const fs::path& dir, Progress* progress) {
     for (std::size_t k = 0; k < f.count; ++k) {
       std::uint8_t* rec = t.data.data() + k * t.pointStep;
       std::memcpy(rec, c.xyz.data() + 3 * (f.offset + k), 12);
-      std::memcpy(rec + 12, &c.intensity[f.offset + k], 4);
+      const float intensity = c.intensityAt(f.offset + k);
+      std::memcpy(rec + 12, &intensity, 4);
     }
     char name[32];
     std::snprintf(name, sizeof name, "%06zu.pcd", i);

@@ -39,7 +39,8 @@ PointTable frameTable(const Session& s, std::size_t i) {
     const std::uint32_t rgb = std::uint32_t(c.rgb[3 * p]) << 16 | std::uint32_t(c.rgb[3 * p + 1]) << 8 |
                               std::uint32_t(c.rgb[3 * p + 2]);
     std::memcpy(rec + 12, &rgb, 4);
-    std::memcpy(rec + 16, &c.intensity[p], 4);
+    const float intensity = c.intensityAt(p);
+    std::memcpy(rec + 16, &intensity, 4);
   }
   return t;
 }

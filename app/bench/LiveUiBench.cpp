@@ -61,7 +61,8 @@ const std::vector<Message>& messages() {
         const std::uint8_t* c = s.cloud().rgb.data() + 3 * (f.offset + i);
         const std::uint32_t packed = (std::uint32_t(c[0]) << 16) | (std::uint32_t(c[1]) << 8) | c[2];
         std::memcpy(p + 12, &packed, 4);
-        std::memcpy(p + 16, s.cloud().intensity.data() + f.offset + i, 4);
+        const float intensity = s.cloud().intensityAt(f.offset + i);
+        std::memcpy(p + 16, &intensity, 4);
       }
       out.push_back(std::move(m));
     }

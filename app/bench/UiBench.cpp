@@ -171,7 +171,7 @@ BENCHMARK_CAPTURE(BM_WindowShow, egl, "egl")
 // trimmed = what malloc_trim returned, draw = the first frames (VTK's buffers and
 // llvmpipe's copies of them: software GL keeps its "GPU" memory in RAM), lod = one
 // frame in motion after that.
-void BM_WindowMemory(benchmark::State& st) {
+void BM_WindowMemory(benchmark::State& st, const char* source) {
   using bench::processMemory;
   const double mb = 1e6;
   for (auto _ : st) {
@@ -182,7 +182,7 @@ void BM_WindowMemory(benchmark::State& st) {
     o.synchronousJobs = true;  // loaded on the job thread, waited for
     o.loader = [](const std::string& source, Progress& p) { return io::loadSession(source, &p); };
     ui::Viewer v(*backend, std::move(o));
-    v.open("sim:lap-stereo-large:1");
+    v.open(source);
     v.waitForJobs();
     v.frame({}, 1.0 / 30);  // applies the loaded session
     const bench::ProcessMemory loaded = processMemory();
@@ -214,9 +214,16 @@ void BM_WindowMemory(benchmark::State& st) {
     st.counters["lod_MB"] = (double(moved.rss) - double(drawn.rss)) / mb;
     st.counters["malloc_in_use_MB"] = double(moved.mallocInUse) / mb;
     st.counters["points"] = n;
+    st.counters["rss_MB"] = double(moved.rss) / mb;
   }
 }
-BENCHMARK(BM_WindowMemory)->Name("ui/memory/window/osmesa/lap-stereo-large")->Unit(benchmark::kMillisecond)
+// The same for lap-stereo (1.59 M points, the same two stereo robots in a smaller room): run
+// each row alone and the two rss figures give the cost of a point apart from the fixed
+// costs (libraries, GL context, framebuffers): (rss_large - rss_small) / (points_large -
+// points_small).
+BENCHMARK_CAPTURE(BM_WindowMemory, small, "sim:lap-stereo:1")->Name("ui/memory/window/osmesa/lap-stereo")
+    ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK_CAPTURE(BM_WindowMemory, large, "sim:lap-stereo-large:1")->Name("ui/memory/window/osmesa/lap-stereo-large")->Unit(benchmark::kMillisecond)
     ->UseRealTime()->Iterations(1);
 
 // Recolouring as the window does it (colour mode cycled with the C key), during motion so

@@ -20,8 +20,9 @@ std::size_t catchUpReplica(const Session& from, Session& to, std::size_t upToFra
     d.meta = f.meta;
     d.points.xyz = f.localXyz;
     d.points.rgb.assign(c.rgb.begin() + std::ptrdiff_t(3 * f.offset), c.rgb.begin() + std::ptrdiff_t(3 * (f.offset + f.count)));
-    d.points.intensity.assign(c.intensity.begin() + std::ptrdiff_t(f.offset),
-                              c.intensity.begin() + std::ptrdiff_t(f.offset + f.count));
+    if (!c.intensity.empty())
+      d.points.intensity.assign(c.intensity.begin() + std::ptrdiff_t(f.offset),
+                                c.intensity.begin() + std::ptrdiff_t(f.offset + f.count));
     if (from.hasTruth())
       d.truth.assign(from.truth().codes.begin() + std::ptrdiff_t(f.offset),
                      from.truth().codes.begin() + std::ptrdiff_t(f.offset + f.count));

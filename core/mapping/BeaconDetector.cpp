@@ -78,8 +78,10 @@ std::vector<Sighting> detectBeacons(const Session& session, std::size_t frame, c
     body[3 * i + 1] = q.y();
     body[3 * i + 2] = q.z();
   }
-  auto out = detectBeacons(body.data(), session.cloud().intensity.data() + f.offset, f.count, f.meta.robot,
-                           f.meta.stamp, p);
+  const auto& stored = session.cloud().intensity;
+  const std::vector<float> none(stored.empty() ? f.count : 0, 0.0f);  // no intensity stored: all 0
+  auto out = detectBeacons(body.data(), stored.empty() ? none.data() : stored.data() + f.offset, f.count,
+                           f.meta.robot, f.meta.stamp, p);
   for (Sighting& s : out) s.frame = frame;
   return out;
 }

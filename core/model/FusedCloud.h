@@ -14,10 +14,13 @@ namespace ghostlab {
 struct FusedCloud {
   std::vector<float> xyz;            // 3 per point, world frame
   std::vector<std::uint8_t> rgb;     // 3 per point (grey where the sensor has no colour)
-  std::vector<float> intensity;      // 1 per point (0 where the sensor has none)
+  // Empty while no point has an intensity (stereo teams: 4 bytes a point saved); else 1
+  // per point, 0 where the sensor has none. Read it through intensityAt.
+  std::vector<float> intensity;
 
   std::size_t size() const { return xyz.size() / 3; }
   bool empty() const { return xyz.empty(); }
+  float intensityAt(std::size_t i) const { return intensity.empty() ? 0.0f : intensity[i]; }
   Eigen::Map<const Eigen::Vector3f> point(std::size_t i) const {
     return Eigen::Map<const Eigen::Vector3f>(xyz.data() + 3 * i);
   }

@@ -64,12 +64,13 @@ std::size_t Session::append(FrameData&& data, PoseSource source) {
   } else {
     cloud_.rgb.resize(cloud_.rgb.size() + 3 * n, std::uint8_t(180));
   }
-  if (data.points.hasIntensity()) {
-    cloud_.intensity.insert(cloud_.intensity.end(), data.points.intensity.begin(),
-                            data.points.intensity.end());
-  } else {
-    cloud_.intensity.resize(cloud_.intensity.size() + n, 0.0f);
-  }
+  // Intensity is stored from the first frame that has one that is not 0 (earlier points
+  // get 0): until then, none is stored (FusedCloud::intensityAt reads 0), the same either way.
+  const auto& in = data.points.intensity;
+  const bool frameHasIntensity = std::any_of(in.begin(), in.end(), [](float v) { return v != 0.0f; });
+  if (frameHasIntensity && cloud_.intensity.empty()) cloud_.intensity.assign(f.offset, 0.0f);
+  if (frameHasIntensity) cloud_.intensity.insert(cloud_.intensity.end(), in.begin(), in.end());
+  else if (!cloud_.intensity.empty()) cloud_.intensity.resize(cloud_.intensity.size() + n, 0.0f);
   registerPoints(f, f.offset);
 
   if (!data.truth.empty() && !hasTruth_) {

@@ -136,7 +136,8 @@ void writeRosBag(const Session& s, const std::string& path, Progress* progress, 
         const std::uint32_t rgb = (std::uint32_t(cloud.rgb[3 * gi]) << 16) |
                                   (std::uint32_t(cloud.rgb[3 * gi + 1]) << 8) | std::uint32_t(cloud.rgb[3 * gi + 2]);
         std::memcpy(p + 12, &rgb, 4);
-        std::memcpy(p + 16, &cloud.intensity[gi], 4);
+        const float intensity = cloud.intensityAt(gi);
+        std::memcpy(p + 16, &intensity, 4);
         if (labels) p[20] = s.truth().codes[gi];
       }
       bag.write("/" + n + "/points", stamp, pc);

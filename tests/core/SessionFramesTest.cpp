@@ -1,5 +1,6 @@
 // A fused point's frame comes from the frames' ranges (the cloud keeps no per-point frame
-// index): exact for every point, empty frames included, and an error past the end.
+// index): exact for every point, empty frames included, and an error past the end. The
+// cloud stores intensity only from the first frame that has one.
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -45,6 +46,33 @@ TEST(SessionFrames, APointPastTheEndIsAnError) {
   const Session s = framedSession();
   EXPECT_THROW(s.frameOfPoint(9), std::out_of_range);
   EXPECT_THROW(Session().frameOfPoint(0), std::out_of_range);
+}
+
+TEST(SessionFrames, IntensityIsStoredFromTheFirstFrameThatHasOne) {
+  Session s = framedSession();  // no intensity in any frame
+  EXPECT_TRUE(s.cloud().intensity.empty());
+  EXPECT_EQ(s.cloud().intensityAt(4), 0.0f);
+  FrameData zeros;  // an intensity of 0 everywhere is none
+  zeros.meta.robot = 0;
+  zeros.points.xyz = {1, 1, 1, 2, 2, 2};
+  zeros.points.intensity = {0, 0};
+  s.append(std::move(zeros), PoseSource::AsGiven);
+  EXPECT_TRUE(s.cloud().intensity.empty());
+  FrameData lit;
+  lit.meta.robot = 1;
+  lit.points.xyz = {3, 3, 3, 4, 4, 4, 5, 5, 5};
+  lit.points.intensity = {0.25f, 0.0f, 1.0f};
+  s.append(std::move(lit), PoseSource::AsGiven);
+  ASSERT_EQ(s.cloud().intensity.size(), s.pointCount());  // from here on: one a point
+  for (std::size_t i = 0; i < 11; ++i) EXPECT_EQ(s.cloud().intensityAt(i), 0.0f) << i;
+  EXPECT_EQ(s.cloud().intensityAt(11), 0.25f);
+  EXPECT_EQ(s.cloud().intensityAt(13), 1.0f);
+  FrameData dark;  // a later frame without one: 0s
+  dark.meta.robot = 0;
+  dark.points.xyz = {6, 6, 6};
+  s.append(std::move(dark), PoseSource::AsGiven);
+  ASSERT_EQ(s.cloud().intensity.size(), s.pointCount());
+  EXPECT_EQ(s.cloud().intensityAt(14), 0.0f);
 }
 
 }  // namespace
