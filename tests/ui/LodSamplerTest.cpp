@@ -22,6 +22,12 @@ TEST(LodSampler, FitsWhenBudgetCoversAll) {
   EXPECT_TRUE(stratifiedSample(v, 0).empty());
 }
 
+TEST(LodSampler, EveryPointSampledWithoutItsListIsTheSameSample) {
+  for (std::size_t n : {0u, 1u, 7u, 1000u, 123457u})
+    for (std::size_t budget : {0u, 1u, 5u, 999u, 20000u, 200000u})
+      EXPECT_EQ(stratifiedSampleOfAll(n, budget), stratifiedSample(iota(n), budget)) << n << " " << budget;
+}
+
 TEST(LodSampler, OnePointFromEachStratumInOrder) {
   // 1000 drawn indices (every 3rd point), budget 100: strata of exactly 10.
   std::vector<std::uint32_t> drawn;

@@ -94,7 +94,13 @@ struct Viewer::Impl {
   std::size_t stepPoints = 0;     // 0 = no step measured yet
   std::size_t sceneStep = 0;      // the step size the scene's progression was given
   LodSwitch lod;
+  // What the view draws: visibleCount points, listed in `visible` unless it is every point
+  // (then no list is kept: 4 bytes a point), and the LOD subsample of them.
   std::vector<std::uint32_t> visible, sample;
+  std::size_t visibleCount = 0;
+  std::vector<std::uint32_t> sampleVisible(std::size_t budget) const {
+    return visible.size() == visibleCount ? stratifiedSample(visible, budget) : stratifiedSampleOfAll(visibleCount, budget);
+  }
   enum class Bound { None, Visible, Sample } bound = Bound::None;
   bool visibleDirty = true, colourDirty = true, contextDirty = true;
   bool forceMotion = false, wasCoarse = false;
@@ -628,9 +634,16 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
     m.colourDirty = false;
   }
   if (m.visibleDirty) {
-    m.visible = visiblePoints(*m.session, m.state, m.cut);
-    if (m.labeling) m.labeling->restrictDrawn(m.visible);
-    m.sample = stratifiedSample(m.visible, m.budget());
+    if (everyPointVisible(*m.session, m.state, m.cut) && (!m.labeling || m.labeling->viewFilter().showsEverything())) {
+      std::vector<std::uint32_t>().swap(m.visible);
+      if (m.labeling) m.labeling->restrictDrawnToEveryPoint();
+      m.visibleCount = m.session->pointCount();
+    } else {
+      m.visible = visiblePoints(*m.session, m.state, m.cut);
+      if (m.labeling) m.labeling->restrictDrawn(m.visible);
+      m.visibleCount = m.visible.size();
+    }
+    m.sample = m.sampleVisible(m.budget());
     m.visibleDirty = false;
     m.bound = Impl::Bound::None;
   }
@@ -645,8 +658,8 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
   const std::size_t step = m.stepPoints ? m.stepPoints
                                         : std::min(m.stepCost.budget(m.options.stepFrameMs, m.options.minLodPoints),
                                                    m.cost.budget(m.options.stepFrameMs, m.options.minLodPoints));
-  const bool progressiveRest = m.options.progressive && m.visible.size() > step;
-  const bool coarse = m.lod.coarse() && m.sample.size() < m.visible.size() && (moving || !progressiveRest);
+  const bool progressiveRest = m.options.progressive && m.visibleCount > step;
+  const bool coarse = m.lod.coarse() && m.sample.size() < m.visibleCount && (moving || !progressiveRest);
   const Impl::Bound want = coarse ? Impl::Bound::Sample : Impl::Bound::Visible;
   if (m.justShown) {
     // The frame that shows a new session (the scene's set-up, its colours, what is visible)
@@ -659,15 +672,15 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
     m.bound = Impl::Bound::None;
     m.justShown = false;
   } else if (m.bound != want) {
-    if (want == Impl::Bound::Sample && m.sample.size() != std::min(m.visible.size(), m.budget()))
-      m.sample = stratifiedSample(m.visible, m.budget());  // the budget moved with the measured frames
-    if (want == Impl::Bound::Visible && m.visible.size() == m.session->pointCount()) m.scene->drawAllPoints();
+    if (want == Impl::Bound::Sample && m.sample.size() != std::min(m.visibleCount, m.budget()))
+      m.sample = m.sampleVisible(m.budget());  // the budget moved with the measured frames
+    if (want == Impl::Bound::Visible && m.visibleCount == m.session->pointCount()) m.scene->drawAllPoints();
     else m.scene->setDrawnPoints(want == Impl::Bound::Sample ? m.sample : m.visible);
     if (want == Impl::Bound::Visible && progressiveRest) {
       // The preview is a subsample spread over the cloud, dearer per point than a step's
       // contiguous run: it is sized by the subsample's own cost model for a step's time.
       const std::size_t previewSize = std::min(step, m.cost.budget(m.options.stepFrameMs, m.options.minLodPoints));
-      if (m.sample.size() != previewSize) m.sample = stratifiedSample(m.visible, previewSize);
+      if (m.sample.size() != previewSize) m.sample = m.sampleVisible(previewSize);
       m.scene->setProgressive(step, m.sample);
       m.sceneStep = step;
     } else {
@@ -679,7 +692,7 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
     m.scene->setProgressive(m.stepPoints, m.sample);  // the progression goes on with the new size
     m.sceneStep = m.stepPoints;
   }
-  m.stats.drawnPoints = coarse ? m.sample.size() : m.visible.size();
+  m.stats.drawnPoints = coarse ? m.sample.size() : m.visibleCount;
   m.stats.coarse = coarse;
   const bool filling = !coarse && m.sceneStep && !m.scene->converged();
   m.stats.fillSteps = filling ? m.scene->progressSteps() : 0;

@@ -49,6 +49,20 @@ std::vector<std::uint32_t> visiblePoints(const Session& session, const AppState&
   return out;
 }
 
+bool everyPointVisible(const Session& session, const AppState& state, const TimelineCut& cut) {
+  const bool labelled = state.labelsFromHand ? session.hasHandLabels() : session.hasTruth();
+  const auto& ls = state.labelsShown;
+  if (!(labelled ? ls.unknown && ls.staticPts && ls.ghosts : ls.unknown)) return false;
+  const auto& frames = session.frames();
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    const int r = frames[f].meta.robot;
+    if (!state.robotVisible(r) || !state.sensorVisible(session.robots[std::size_t(r)].sensor) ||
+        !cut.includes(f, state.time))
+      return false;
+  }
+  return true;
+}
+
 LabelCounts countLabels(const std::vector<LabelCode>& codes, std::size_t robots) {
   LabelCounts c;
   c.ghostsOfRobot.assign(robots, 0);

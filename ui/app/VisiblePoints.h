@@ -13,6 +13,10 @@ namespace ghostlab::ui {
 
 /// Point indices in fused order.
 std::vector<std::uint32_t> visiblePoints(const Session& session, const AppState& state, const TimelineCut& cut);
+/// True when visiblePoints would list every point (each frame shown and fused by the
+/// timeline's time, no label class hidden), found from the frames alone. False may still
+/// mean every point (a hidden class with no points in it).
+bool everyPointVisible(const Session& session, const AppState& state, const TimelineCut& cut);
 
 /// Per label class counts of a layer: unknown, static, ghosts, and ghosts per robot.
 struct LabelCounts {

@@ -1,5 +1,7 @@
 #include "ui/lod/LodSampler.h"
 
+#include <numeric>
+
 #include <algorithm>
 
 namespace ghostlab::ui {
@@ -37,9 +39,10 @@ std::uint64_t mix(std::uint64_t x) {
 }
 }  // namespace
 
-std::vector<std::uint32_t> stratifiedSample(const std::vector<std::uint32_t>& drawn, std::size_t budget) {
-  const std::size_t n = drawn.size();
-  if (budget >= n) return drawn;
+namespace {
+/// The stratified pick of `budget` of n elements, element(i) giving the i-th.
+template <class Element>
+std::vector<std::uint32_t> stratified(std::size_t n, std::size_t budget, Element element) {
   std::vector<std::uint32_t> out;
   if (budget == 0) return out;
   out.resize(budget);
@@ -47,9 +50,24 @@ std::vector<std::uint32_t> stratifiedSample(const std::vector<std::uint32_t>& dr
   for (std::size_t k = 0; k < budget; ++k) {
     const std::size_t lo = k * n / budget;
     const std::size_t hi = (k + 1) * n / budget;
-    out[k] = drawn[lo + std::size_t(mix(k) % (hi - lo))];
+    out[k] = element(lo + std::size_t(mix(k) % (hi - lo)));
   }
   return out;
+}
+}  // namespace
+
+std::vector<std::uint32_t> stratifiedSample(const std::vector<std::uint32_t>& drawn, std::size_t budget) {
+  if (budget >= drawn.size()) return drawn;
+  return stratified(drawn.size(), budget, [&](std::size_t i) { return drawn[i]; });
+}
+
+std::vector<std::uint32_t> stratifiedSampleOfAll(std::size_t n, std::size_t budget) {
+  if (budget >= n) {
+    std::vector<std::uint32_t> all(n);
+    std::iota(all.begin(), all.end(), std::uint32_t(0));
+    return all;
+  }
+  return stratified(n, budget, [](std::size_t i) { return std::uint32_t(i); });
 }
 
 }  // namespace ghostlab::ui

@@ -42,6 +42,8 @@ std::size_t nextStepPoints(std::size_t points, double frameMs, double baseMs, do
 /// (no flicker between frames), no regular stride that could alias with scan lines, order
 /// kept. Returns `drawn` unchanged when it already fits.
 std::vector<std::uint32_t> stratifiedSample(const std::vector<std::uint32_t>& drawn, std::size_t budget);
+/// The same for drawn = 0, 1, ..., n-1 (every point), without the list.
+std::vector<std::uint32_t> stratifiedSampleOfAll(std::size_t n, std::size_t budget);
 
 /// Decides per frame whether to draw the subsample or the full set: coarse while the camera
 /// moves or a drag is held in the view, full once it has been still for `restFrames` frames

@@ -335,6 +335,11 @@ void LabelingTools::restrictDrawn(std::vector<std::uint32_t>& drawn) {
   }
 }
 
+void LabelingTools::restrictDrawnToEveryPoint() {
+  fitToCloud();
+  shown_.clear();
+}
+
 void LabelingTools::paint(std::vector<std::uint8_t>& rgb, bool handLabelColours) const {
   const std::size_t n = std::min(rgb.size() / 3, selection_.size());
   if (handLabelColours && labeling_->hasProposals()) {

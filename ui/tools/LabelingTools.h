@@ -103,6 +103,9 @@ class LabelingTools {
   /// Removes from `drawn` (fused indices) the points the view filter hides, and remembers
   /// the result as the points the tools may select.
   void restrictDrawn(std::vector<std::uint32_t>& drawn);
+  /// restrictDrawn for a view drawing every point under a view filter showing everything
+  /// (viewFilter().showsEverything()), without the list.
+  void restrictDrawnToEveryPoint();
   /// Paints the selection highlight, and proposed labels apart from confirmed ones when
   /// `handLabelColours` (the "labels" colour mode), into the scene's colours.
   void paint(std::vector<std::uint8_t>& rgb, bool handLabelColours) const;
