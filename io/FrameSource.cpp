@@ -11,7 +11,7 @@ void adoptNewRobots(const FrameSource& source, Session& session) {
 }
 }  // namespace
 
-std::size_t appendAll(FrameSource& source, Session& session, Progress* progress) {
+std::size_t appendAll(FrameSource& source, Session& session, Progress* progress, std::size_t maxPoints) {
   if (session.frames().empty() && session.name.empty()) session.name = source.name();
   if (!session.room) session.room = source.room();
   adoptNewRobots(source, session);
@@ -20,7 +20,8 @@ std::size_t appendAll(FrameSource& source, Session& session, Progress* progress)
     session.reserve(session.frames().size() + frameHint,
                     session.pointCount() + source.pointCountHint());
   std::size_t appended = 0;
-  for (;;) {
+  const std::size_t pointsBefore = session.pointCount();
+  while (maxPoints == 0 || session.pointCount() - pointsBefore < maxPoints) {
     FrameData data;
     PoseSource how = PoseSource::Filter;
     if (!source.next(data, how)) break;

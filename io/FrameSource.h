@@ -52,8 +52,11 @@ class FrameSource {
 /// session has none yet), then appends every frame next() yields until it returns false,
 /// picking up robots the source adds on the way, and calls finish() when the source is
 /// done(). Reports progress by frameCountHint() and throws Cancelled when cancelled.
-/// Returns the number of frames appended.
-std::size_t appendAll(FrameSource& source, Session& session, Progress* progress = nullptr);
+/// Returns the number of frames appended. With `maxPoints` > 0 it stops after the frame
+/// that brings the points appended to maxPoints or more (the rest stays in the source for
+/// the next call).
+std::size_t appendAll(FrameSource& source, Session& session, Progress* progress = nullptr,
+                      std::size_t maxPoints = 0);
 
 /// A new session holding everything the source yields.
 Session readAll(FrameSource& source, Progress* progress = nullptr);

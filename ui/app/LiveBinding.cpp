@@ -89,9 +89,9 @@ bool LiveBinding::available() {
 #endif
 }
 
-std::size_t LiveBinding::pump(io::FrameSource& source, Session& session) {
+std::size_t LiveBinding::pump(io::FrameSource& source, Session& session, std::size_t maxPoints) {
   // appendAll stops at the first "nothing ready yet" of a live source; it syncs robots.
-  return io::appendAll(source, session);
+  return io::appendAll(source, session, nullptr, maxPoints);
 }
 
 void LiveBinding::disconnect() {
@@ -173,7 +173,7 @@ void LiveBinding::afterPanels(LiveHost& host) {
   if (src && intakeDue && host.session && host.source == m.sessionName && !host.sessionInUse) {
     m.lastIntake = now;
     try {
-      const std::size_t n = pump(*src, *host.session);
+      const std::size_t n = pump(*src, *host.session, host.deterministic ? 0 : kIntakePoints);
       if (n && host.grew) host.grew(n);
     } catch (const std::exception& e) {
       tab.error = e.what();

@@ -86,9 +86,14 @@ class LiveBinding {
   std::size_t filterRuns() const;
   std::size_t filteredFrames() const;
 
-  /// Appends every frame `source` has ready to `session` (robots the source added join
-  /// the session first); returns the frames appended. What afterPanels streams with.
-  static std::size_t pump(io::FrameSource& source, Session& session);
+  /// Appends the frames `source` has ready to `session` (robots the source added join
+  /// the session first), up to the frame that brings them to `maxPoints` points (0: all);
+  /// returns the frames appended. What afterPanels streams with.
+  static std::size_t pump(io::FrameSource& source, Session& session, std::size_t maxPoints = 0);
+  /// Points one intake takes at most in an interactive window (the rest waits for the
+  /// next): appending, recolouring and listing them stays well inside a frame. At one
+  /// intake per intakeInterval that is up to 4 M points/s.
+  static constexpr std::size_t kIntakePoints = 400000;
 
  private:
   void keepFiltering(LiveHost& host);
