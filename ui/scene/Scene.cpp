@@ -11,9 +11,7 @@
 #include <vtkCamera.h>
 #include <vtkCommand.h>
 #include <vtkCellArray.h>
-#include <vtkCellData.h>
 #include <vtkCubeSource.h>
-#include <vtkFloatArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkLegendBoxActor.h>
 #include <vtkMath.h>
@@ -22,7 +20,6 @@
 #include <vtkNew.h>
 #include <vtkOpenGLState.h>
 #include <vtkPlaneSource.h>
-#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -33,14 +30,11 @@
 #include <vtkSmartPointer.h>
 #include <vtkTextProperty.h>
 #include <vtkTransform.h>
-#include <vtkTypeInt32Array.h>
-#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <cmath>
-#include <numeric>
 #include <stdexcept>
 
 #include "ui/render/RenderBackend.h"
@@ -146,7 +140,7 @@ struct Scene::Impl {
   const std::uint8_t* boundRgba = nullptr;
   float pointSize = 2;
   bool pointShaderReady = false;  // a cloud point was drawn in this window
-  std::size_t renders = 0;        // render() calls (the first compiles the context's shaders)
+  std::size_t renders = 0;        // one-pass renders so far (the first sets the window up)
   // A drawn set this small (not every point) is drawn from the blocks' subset copy: the
   // LOD subsample in motion, without keeping every block uploaded.
   static constexpr std::size_t kCopyLimit = std::size_t(1) << 19;
