@@ -159,6 +159,14 @@ TEST_P(CloudBlocksTest, PointsMovedInPlaceAreDrawnWhereTheyAreNow) {
   const RgbaImage after = backend->readPixels();
   EXPECT_GT(differingPixels(after, before), 100u);
   EXPECT_EQ(differingPixels(after, freshImage(s, *backend)), 0u);
+  // The clipping range follows the moved points (the blocks' bounds are scanned again):
+  // the projection equals a fresh scene's, with the same camera.
+  s.setFramePose(0, Pose2{9.0, 0.6, 0.5}, Eigen::Matrix3d::Identity() * 0.01);  // 8 m further
+  scene.pointsMoved();
+  Scene fresh(s);
+  fresh.setCamera(scene.camera());
+  EXPECT_TRUE(scene.eyeToClip(320, 240).isApprox(fresh.eyeToClip(320, 240), 1e-9))
+      << scene.eyeToClip(320, 240) << "\nvs fresh\n" << fresh.eyeToClip(320, 240);
 }
 
 TEST_P(CloudBlocksTest, AnEmptySceneIsOnlyBackgroundWhileItsPointShaderWarmsUp) {

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cstring>
 #include <numeric>
+#include <optional>
 
 namespace ghostlab::ui {
 namespace {
@@ -77,6 +78,16 @@ struct Block : CloudActor {
   const float* boundXyz = nullptr;
   const std::uint8_t* boundRgba = nullptr;
   std::size_t count = 0;
+  std::optional<Eigen::AlignedBox3f> bounds;  // of all its points, kept until they change
+
+  const Eigen::AlignedBox3f& allBounds() {
+    if (!bounds) {
+      Eigen::AlignedBox3f box;
+      for (std::size_t k = 0; k < count; ++k) box.extend(Eigen::Vector3f(boundXyz + 3 * k));
+      bounds = box;
+    }
+    return *bounds;
+  }
 };
 
 }  // namespace
@@ -183,6 +194,7 @@ void CloudBlocks::bind(const float* xyz, const std::uint8_t* rgba, std::size_t n
       k.xyz->SetArray(const_cast<float*>(px), vtkIdType(3 * count), 1);  // VTK reads it only
       k.xyz->Modified();
       k.points->Modified();
+      k.bounds.reset();
     }
     if (pc != k.boundRgba || grew) {
       k.colours->SetArray(const_cast<std::uint8_t*>(pc), vtkIdType(4 * count), 1);
@@ -230,6 +242,7 @@ void CloudBlocks::pointsChanged() {
     b->xyz->Modified();
     b->points->Modified();
     b->data->Modified();
+    b->bounds.reset();
   }
   m.copyStale = true;
 }
@@ -263,9 +276,9 @@ std::size_t CloudBlocks::drawnCount() const { return impl_->drawnCount(); }
 Eigen::AlignedBox3d CloudBlocks::drawnBounds() const {
   const Impl& m = *impl_;
   Eigen::AlignedBox3f box;
-  if (m.all) {
+  if (m.all) {  // every point: the blocks' own bounds (only a changed block is scanned again)
     for (const auto& b : m.blocks)
-      for (std::size_t k = 0; k < b->count; ++k) box.extend(Eigen::Vector3f(b->boundXyz + 3 * k));
+      if (b->count) box.extend(b->allBounds());
   } else {
     m.forEachDrawn([&](std::size_t id) {
       const Block& b = *m.blocks[id / kBlockPoints];
