@@ -91,12 +91,11 @@ std::size_t Session::append(FrameData&& data, PoseSource source) {
 std::size_t Session::frameOfPoint(std::size_t point) const {
   if (point >= pointCount())
     throw std::out_of_range("session: point " + std::to_string(point) + " of " + std::to_string(pointCount()));
-  // The last frame starting at or before the point (empty frames share its offset: skip them).
+  // The last frame starting at or before the point holds it: an empty frame starts where
+  // the next one does, so the last of those is never empty.
   auto it = std::upper_bound(frames_.begin(), frames_.end(), point,
                              [](std::size_t p, const Frame& f) { return p < f.offset; });
-  std::size_t k = std::size_t(it - frames_.begin()) - 1;
-  while (frames_[k].count == 0 || point >= frames_[k].offset + frames_[k].count) --k;
-  return k;
+  return std::size_t(it - frames_.begin()) - 1;
 }
 
 void Session::registerPoints(const Frame& f, std::size_t first) {

@@ -3,12 +3,23 @@
 #include <numeric>
 
 namespace ghostlab::ui {
+namespace {
+/// The label layer the class filter reads (truth or hand labels), or nullptr without one.
+const LabelLayer* shownLayer(const Session& session, const AppState& state) {
+  if (!(state.labelsFromHand ? session.hasHandLabels() : session.hasTruth())) return nullptr;
+  return state.labelsFromHand ? &session.handLabels() : &session.truth();
+}
+/// Frame f's robot and sensor are shown and it is fused by the timeline's time.
+bool frameShownAt(const Session& session, const AppState& state, const TimelineCut& cut, std::size_t f) {
+  const int r = session.frames()[f].meta.robot;
+  return state.robotVisible(r) && state.sensorVisible(session.robots[std::size_t(r)].sensor) &&
+         cut.includes(f, state.time);
+}
+}  // namespace
 
 std::vector<std::uint32_t> visiblePoints(const Session& session, const AppState& state, const TimelineCut& cut) {
   const auto& frames = session.frames();
-  const LabelLayer* labels = nullptr;
-  if (state.labelsFromHand ? session.hasHandLabels() : session.hasTruth())
-    labels = state.labelsFromHand ? &session.handLabels() : &session.truth();
+  const LabelLayer* labels = shownLayer(session, state);
   const auto& ls = state.labelsShown;
   const bool allClasses = ls.unknown && ls.staticPts && ls.ghosts;
   // Without a label layer every point is "unknown".
@@ -17,12 +28,8 @@ std::vector<std::uint32_t> visiblePoints(const Session& session, const AppState&
   std::size_t total = 0;
   std::vector<std::uint8_t> frameShown(frames.size(), 0);
   for (std::size_t f = 0; f < frames.size(); ++f) {
-    const Frame& fr = frames[f];
-    const int r = fr.meta.robot;
-    const bool shown = state.robotVisible(r) && state.sensorVisible(session.robots[std::size_t(r)].sensor) &&
-                       cut.includes(f, state.time);
-    frameShown[f] = shown;
-    if (shown) total += fr.count;
+    frameShown[f] = frameShownAt(session, state, cut, f);
+    if (frameShown[f]) total += frames[f].count;
   }
   std::vector<std::uint32_t> out;
   if (allClasses || !labels) {  // whole frames: sized once, filled run by run
@@ -50,16 +57,10 @@ std::vector<std::uint32_t> visiblePoints(const Session& session, const AppState&
 }
 
 bool everyPointVisible(const Session& session, const AppState& state, const TimelineCut& cut) {
-  const bool labelled = state.labelsFromHand ? session.hasHandLabels() : session.hasTruth();
   const auto& ls = state.labelsShown;
-  if (!(labelled ? ls.unknown && ls.staticPts && ls.ghosts : ls.unknown)) return false;
-  const auto& frames = session.frames();
-  for (std::size_t f = 0; f < frames.size(); ++f) {
-    const int r = frames[f].meta.robot;
-    if (!state.robotVisible(r) || !state.sensorVisible(session.robots[std::size_t(r)].sensor) ||
-        !cut.includes(f, state.time))
-      return false;
-  }
+  if (!(shownLayer(session, state) ? ls.unknown && ls.staticPts && ls.ghosts : ls.unknown)) return false;
+  for (std::size_t f = 0; f < session.frames().size(); ++f)
+    if (!frameShownAt(session, state, cut, f)) return false;
   return true;
 }
 

@@ -26,21 +26,6 @@ constexpr std::array<ModeName, 7> kModeNames{{{ColourMode::Robot, "robot"},
                                               {ColourMode::HandLabels, "labels"},
                                               {ColourMode::FilterOutcome, "outcome"}}};
 
-/// rgb[i] = table[key(i)] for every point, in parallel; key(i) < table.size().
-template <class Key>
-void paintByTable(std::size_t n, const std::vector<Rgb8>& table, Key key, std::vector<std::uint8_t>& rgb) {
-  rgb.resize(3 * n);
-  std::uint8_t* out = rgb.data();
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t i = r.begin(); i != r.end(); ++i) {
-      const Rgb8 c = table[key(i)];
-      out[3 * i] = c.r;
-      out[3 * i + 1] = c.g;
-      out[3 * i + 2] = c.b;
-    }
-  });
-}
-
 /// Every point in its frame's colour (table[f] for frame f): each frame's run filled.
 void paintByFrame(const Session& s, const std::vector<Rgb8>& table, std::vector<std::uint8_t>& rgb) {
   rgb.resize(3 * s.pointCount());
@@ -59,7 +44,8 @@ void paintByFrame(const Session& s, const std::vector<Rgb8>& table, std::vector<
   });
 }
 
-/// paintByTable and a histogram of the (byte-valued) key in the same pass.
+/// rgb[i] = table[key(i)] for every point, in parallel (key(i) < table.size()), and a
+/// histogram of the (byte-valued) key in the same pass.
 template <class Key>
 std::array<std::size_t, 256> paintAndCount(std::size_t n, const std::vector<Rgb8>& table, Key key,
                                            std::vector<std::uint8_t>& rgb) {

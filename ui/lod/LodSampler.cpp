@@ -1,8 +1,7 @@
 #include "ui/lod/LodSampler.h"
 
-#include <numeric>
-
 #include <algorithm>
+#include <numeric>
 
 namespace ghostlab::ui {
 
