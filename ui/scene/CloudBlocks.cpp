@@ -147,21 +147,16 @@ struct CloudBlocks::Impl {
     shown = 0;
   }
 
-  /// Rebuilds the copy's points, colours and cell from copyIds and the bound memory.
-  void fillCopy() {
-    const std::size_t m = copyIds.size();
+  /// Gives the copy `m` points, point k's xyz and RGBA written by write(k, xyz, rgba),
+  /// and a cell over all of them.
+  template <class Write>
+  void writeCopy(std::size_t m, Write write) {
     CloudActor& c = *copy;
     c.xyz->SetNumberOfTuples(vtkIdType(m));
     c.colours->SetNumberOfTuples(vtkIdType(m));
     float* to = c.xyz->GetPointer(0);
     std::uint8_t* rgba = c.colours->GetPointer(0);
-    for (std::size_t k = 0; k < m; ++k) {
-      const std::size_t id = std::size_t(copyIds[k]);
-      const Block& b = *blocks[id / kBlockPoints];
-      const std::size_t j = id % kBlockPoints;
-      std::memcpy(to + 3 * k, b.boundXyz + 3 * j, 12);
-      std::memcpy(rgba + 4 * k, b.boundRgba + 4 * j, 4);
-    }
+    for (std::size_t k = 0; k < m; ++k) write(k, to + 3 * k, rgba + 4 * k);
     c.xyz->Modified();
     c.points->Modified();
     c.colours->Modified();
@@ -169,7 +164,26 @@ struct CloudBlocks::Impl {
     std::iota(copyCell.begin(), copyCell.end(), 0);
     c.forgetCell();
     c.setCell(copyCell.data(), m);
+  }
+
+  /// Rebuilds the copy from copyIds and the bound memory.
+  void fillCopy() {
+    writeCopy(copyIds.size(), [&](std::size_t k, float* xyz, std::uint8_t* rgba) {
+      const std::size_t id = std::size_t(copyIds[k]);
+      const Block& b = *blocks[id / kBlockPoints];
+      const std::size_t j = id % kBlockPoints;
+      std::memcpy(xyz, b.boundXyz + 3 * j, 12);
+      std::memcpy(rgba, b.boundRgba + 4 * j, 4);
+    });
     copyStale = false;
+  }
+
+  /// Shows the copy (filled from copyIds if stale) alone.
+  void showCopyActor() {
+    if (copyStale) fillCopy();
+    hideAll();
+    copy->actor->VisibilityOn();
+    shown = copy->cellSize;
   }
 };
 
@@ -316,10 +330,7 @@ void CloudBlocks::showDrawnCopy() {
     m.copyDrawnVersion = m.drawnVersion;
     m.copyStale = true;
   }
-  if (m.copyStale) m.fillCopy();
-  m.hideAll();
-  m.copy->actor->VisibilityOn();
-  m.shown = m.copyIds.size();
+  m.showCopyActor();
 }
 
 void CloudBlocks::showCopy(const std::vector<std::int32_t>& ids) {
@@ -329,30 +340,20 @@ void CloudBlocks::showCopy(const std::vector<std::int32_t>& ids) {
     m.copyFromDrawn = false;
     m.copyStale = true;
   }
-  if (m.copyStale) m.fillCopy();
-  m.hideAll();
-  m.copy->actor->VisibilityOn();
-  m.shown = m.copyIds.size();
+  m.showCopyActor();
 }
 
 void CloudBlocks::showPoint(const float xyz[3], const std::uint8_t rgba[4]) {
   Impl& m = *impl_;
-  CloudActor& c = *m.copy;
-  c.xyz->SetNumberOfTuples(1);
-  c.colours->SetNumberOfTuples(1);
-  std::memcpy(c.xyz->GetPointer(0), xyz, 12);
-  std::memcpy(c.colours->GetPointer(0), rgba, 4);
-  c.xyz->Modified();
-  c.points->Modified();
-  c.colours->Modified();
-  m.copyCell.assign(1, 0);
-  c.forgetCell();
-  c.setCell(m.copyCell.data(), 1);
+  m.writeCopy(1, [&](std::size_t, float* to, std::uint8_t* colour) {
+    std::memcpy(to, xyz, 12);
+    std::memcpy(colour, rgba, 4);
+  });
   m.copyIds.clear();
   m.copyFromDrawn = false;
   m.copyStale = true;  // the next showCopy / showDrawnCopy fills it again
   m.hideAll();
-  c.actor->VisibilityOn();
+  m.copy->actor->VisibilityOn();
   m.shown = 1;
 }
 
