@@ -106,3 +106,34 @@ TEST(LodSwitch, CoarseWhileMovingFullAtRest) {
   s.frame(true);
   EXPECT_TRUE(s.coarse());
 }
+
+// A live intake's motion frames: every other one re-made its copy and took twice as long
+// a point. The budget must fit the dear frames into the target, not the cheap ones.
+TEST(MotionCostModel, FrequentRefillsSizeTheBudgetForTheRefilledFrames) {
+  MotionCostModel m;
+  for (int k = 0; k < 40; ++k) {
+    m.observe(30 + 0.1 * 300, 300000, false);  // 0.1 us a point from the kept copy
+    m.observe(30 + 0.2 * 300, 300000, true);   // 0.2 us a point when refilled
+  }
+  EXPECT_TRUE(m.refillsOften());
+  EXPECT_NEAR(m.kept().usPerPoint(), 0.1, 1e-3);
+  EXPECT_NEAR(m.refilled().usPerPoint(), 0.2, 1e-3);
+  // (60 - 30) ms at 0.2 us a point, not at 0.1.
+  EXPECT_NEAR(double(m.budget(60)), 150000.0, 1000.0);
+  EXPECT_LE(m.refilled().predictMs(m.budget(60)), 60.0 + 1e-6);
+}
+
+// An orbit refills its copy on its first frame only: the kept copy's cost sizes it.
+TEST(MotionCostModel, AnOrbitRefillingOnceKeepsTheKeptCopysBudget) {
+  MotionCostModel m;
+  m.observe(30 + 0.2 * 300, 300000, true);
+  for (int k = 0; k < 40; ++k) m.observe(30 + 0.1 * 300, 300000, false);
+  EXPECT_FALSE(m.refillsOften());
+  EXPECT_NEAR(double(m.budget(60)), 300000.0, 3000.0);
+  // Two refills among the last eight frames make it careful again.
+  m.observe(30 + 0.2 * 300, 300000, true);
+  EXPECT_FALSE(m.refillsOften());
+  m.observe(30 + 0.2 * 300, 300000, true);
+  EXPECT_TRUE(m.refillsOften());
+  EXPECT_LT(m.budget(60), 300000u);
+}

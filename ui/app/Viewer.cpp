@@ -83,7 +83,7 @@ struct Viewer::Impl {
   std::optional<FloorPlaneStats> planeBefore;
   std::optional<LabelCounts> truthCounts, handCounts;
 
-  FrameCostModel cost;      // one-pass frames (the LOD subsample in motion, small clouds at rest)
+  MotionCostModel cost;     // one-pass frames (the LOD subsample in motion, small clouds at rest)
   // Progressive steps: contiguous runs of points, cheaper per point than a subsample spread
   // over the cloud (measured on llvmpipe: about 0.06 us against 0.1-0.2 us a point).
   FrameCostModel stepCost{30.0, 0.1};
@@ -472,7 +472,10 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
     m.stats.frameMs = ms;
     m.stats.fps = ms > 0 ? 1000.0 / ms : 0;
     // Only frames whose cost was the cloud's (not a recolour or a load) teach the model.
-    if (!m.options.synchronousJobs) (m.lastFrameStep ? m.stepCost : m.cost).observe(ms, m.scene->pointsDrawnLastRender());
+    if (!m.options.synchronousJobs) {
+      if (m.lastFrameStep) m.stepCost.observe(ms, m.scene->pointsDrawnLastRender());
+      else m.cost.observe(ms, m.scene->pointsDrawnLastRender(), m.scene->lastRenderRefilled());
+    }
     if (!m.options.synchronousJobs && m.lastFrameStep)
       m.stepPoints = nextStepPoints(m.scene->pointsDrawnLastRender(), ms, m.stepCost.baseMs(), m.options.stepFrameMs,
                                     m.options.minLodPoints);
@@ -678,8 +681,9 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
     else m.scene->setDrawnPoints(want == Impl::Bound::Sample ? m.sample : m.visible);
     if (want == Impl::Bound::Visible && progressiveRest) {
       // The preview is a subsample spread over the cloud, dearer per point than a step's
-      // contiguous run: it is sized by the subsample's own cost model for a step's time.
-      const std::size_t previewSize = std::min(step, m.cost.budget(m.options.stepFrameMs, m.options.minLodPoints));
+      // contiguous run, and always a copy written afresh: it is sized for a step's time by
+      // the model of subsample frames that refilled their copy.
+      const std::size_t previewSize = std::min(step, m.cost.refilled().budget(m.options.stepFrameMs, m.options.minLodPoints));
       if (m.sample.size() != previewSize) m.sample = m.sampleVisible(previewSize);
       m.scene->setProgressive(step, m.sample);
       m.sceneStep = step;

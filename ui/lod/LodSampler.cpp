@@ -1,6 +1,7 @@
 #include "ui/lod/LodSampler.h"
 
 #include <algorithm>
+#include <bitset>
 #include <numeric>
 
 namespace ghostlab::ui {
@@ -19,6 +20,18 @@ void FrameCostModel::observe(double frameMs, std::size_t points) {
   // (a shared machine's builds): it nudges the model, it does not swing it.
   if (ratio > 2.0) usPerPoint_ *= 1.1;
   else usPerPoint_ = 0.7 * usPerPoint_ + 0.3 * measured;
+}
+
+void MotionCostModel::observe(double frameMs, std::size_t points, bool refilled) {
+  (refilled ? refilled_ : kept_).observe(frameMs, points);
+  history_ = std::uint8_t((history_ << 1) | (refilled ? 1 : 0));
+}
+
+bool MotionCostModel::refillsOften() const { return std::bitset<8>(history_).count() >= 2; }
+
+std::size_t MotionCostModel::budget(double targetMs, std::size_t minPoints) const {
+  const std::size_t kept = kept_.budget(targetMs, minPoints);
+  return refillsOften() ? std::min(kept, refilled_.budget(targetMs, minPoints)) : kept;
 }
 
 std::size_t nextStepPoints(std::size_t points, double frameMs, double baseMs, double targetMs, std::size_t minPoints) {

@@ -30,6 +30,29 @@ class FrameCostModel {
   double baseMs_, usPerPoint_;
 };
 
+/// The one-pass frames' cost (the LOD subsample in motion, a small cloud at rest), learnt
+/// apart for frames that drew their subset from a copy written again first (a new
+/// subsample, new colours): VTK uploads that copy again, which on llvmpipe about doubles
+/// a point's cost. Measured in a live intake at 1.5 M points/s, where every intake
+/// re-samples and recolours: 250-350 K points took 25-40 ms from the kept copy and
+/// 45-100 ms from a rewritten one. One model fed both settles on the cheap frames (a frame
+/// over twice the model only nudges it) and sizes the dear ones at up to twice the target.
+/// While refilled frames are frequent (2 of the last 8 observed) the budget is the
+/// smaller of the two models'; an orbit, which refills on its first frame only, keeps the
+/// kept copy's budget.
+class MotionCostModel {
+ public:
+  void observe(double frameMs, std::size_t points, bool refilled);
+  std::size_t budget(double targetMs, std::size_t minPoints = 1000) const;
+  bool refillsOften() const;
+  const FrameCostModel& kept() const { return kept_; }
+  const FrameCostModel& refilled() const { return refilled_; }
+
+ private:
+  FrameCostModel kept_, refilled_;
+  std::uint8_t history_ = 0;  // bit k: the k-th last observed frame was refilled
+};
+
 /// The next progressive step's size from the last one's: `points` drawn in a frame of
 /// `frameMs`, of which `baseMs` is the frame's own cost. Aims at `targetMs` assuming a cost
 /// linear in points, but grows by at most a fifth a step (a step's cost per point rises

@@ -110,6 +110,7 @@ struct CloudBlocks::Impl {
   std::unique_ptr<CloudActor> copy;
   std::vector<std::int32_t> copyIds, copyCell;
   bool copyStale = true;
+  std::uint64_t fills = 0;
   bool copyFromDrawn = false;
   std::uint64_t copyDrawnVersion = ~std::uint64_t(0);
 
@@ -176,6 +177,7 @@ struct CloudBlocks::Impl {
       std::memcpy(rgba, b.boundRgba + 4 * j, 4);
     });
     copyStale = false;
+    ++fills;
   }
 
   /// Shows the copy (filled from copyIds if stale) alone.
@@ -358,6 +360,7 @@ void CloudBlocks::showPoint(const float xyz[3], const std::uint8_t rgba[4]) {
 }
 
 std::size_t CloudBlocks::shownCount() const { return impl_->shown; }
+std::uint64_t CloudBlocks::copyFills() const { return impl_->fills; }
 
 void CloudBlocks::suspend() {
   Impl& m = *impl_;

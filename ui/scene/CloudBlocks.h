@@ -73,6 +73,9 @@ class CloudBlocks {
   void showPoint(const float xyz[3], const std::uint8_t rgba[4]);
   /// Points the actors shown would draw.
   std::size_t shownCount() const;
+  /// How often the subset copy has been written from the bound points (VTK uploads it
+  /// again at its next draw: on llvmpipe about as dear a point as drawing it).
+  std::uint64_t copyFills() const;
 
   /// Hides every cloud actor until resume() puts back what was shown.
   void suspend();

@@ -168,6 +168,7 @@ struct Scene::Impl {
   int accumW = 0, accumH = 0;
   std::size_t lastDrawn = 0;
   bool lastWasPreview = false;
+  bool lastRefilled = false;
 
   std::vector<vtkSmartPointer<vtkActor>> robotActors, trajectoryActors, boxActors;
   vtkSmartPointer<vtkActor> floorActor;
@@ -780,6 +781,7 @@ std::size_t Scene::progressDone() const { return impl_->stepPoints ? impl_->step
 std::size_t Scene::pointsDrawnLastRender() const { return impl_->lastDrawn; }
 
 bool Scene::lastRenderWasPreview() const { return impl_->lastWasPreview; }
+bool Scene::lastRenderRefilled() const { return impl_->lastRefilled; }
 
 void Scene::setBackground(Rgb8 c) {
   impl_->restart = true;
@@ -896,8 +898,10 @@ void Scene::render(RenderBackend& backend) {
   m.resetClipping();
   // ImGui (or anything else) may have changed GL state behind VTK's cache.
   m.window->GetState()->Reset();
+  const std::uint64_t fills = m.blocks->copyFills();
   if (m.stepPoints) m.renderProgressive(w, h);
   else m.renderOnePass();
+  m.lastRefilled = m.blocks->copyFills() != fills;
   backend.makeCurrent();  // rebind the backend's framebuffer for whoever draws next
 }
 

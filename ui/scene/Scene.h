@@ -149,6 +149,10 @@ class Scene {
   std::size_t pointsDrawnLastRender() const;
   /// The last render() drew the preview.
   bool lastRenderWasPreview() const;
+  /// The last render() drew a scattered subset (the LOD subsample, the preview, a small
+  /// drawn set) from a copy it had to write again first: a new subset, new colours, new
+  /// points. Such a frame also uploads the copy, and costs about twice as much a point.
+  bool lastRenderRefilled() const;
 
   // --- drawing ------------------------------------------------------------------------
   /// Draws the scene into backend.framebuffer() at the backend's size. Makes the
