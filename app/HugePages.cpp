@@ -12,6 +12,8 @@ void reexecWithHugePages(char** argv) {
   const char* tunables = std::getenv("GLIBC_TUNABLES");
   if (tunables && std::strstr(tunables, "glibc.malloc.hugetlb")) return;  // set already (or opted out)
   std::string value = "glibc.malloc.hugetlb=1";
+  if (!tunables || !std::strstr(tunables, "glibc.malloc.mmap_threshold"))
+    value += ":glibc.malloc.mmap_threshold=33554432";  // 32 MiB, glibc's ceiling on 64-bit
   if (tunables && *tunables) value = std::string(tunables) + ":" + value;
   if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) return;
   execv("/proc/self/exe", argv);
