@@ -84,6 +84,34 @@ TEST(GuiViewer, AnInteractiveViewerDrawsANewSessionFromTheFrameAfterTheOneShowin
   EXPECT_EQ(v.stats().drawnPoints, team->pointCount());
 }
 
+// An interactive viewer's first frame only sets VTK up and clears the surface: the view,
+// between the panels, is the plain backdrop. The next frame draws the session shown
+// before the first (its showing frame was the first).
+TEST(GuiViewer, AnInteractiveViewersFirstFrameSetsTheSceneUpWithoutDrawingIt) {
+  auto backend = makeBackend("osmesa", 800, 600);
+  ViewerOptions o = testOptions();
+  o.synchronousJobs = false;
+  Viewer v(*backend, o);
+  v.show(std::make_shared<Session>(guitest::teamSession()), "team");
+  // Inside the view, below its toolbar (the left and right panels and the timeline are
+  // ImGui's, drawn over the scene in every frame).
+  auto notBackdrop = [&] {
+    const RgbaImage img = v.capture();
+    std::size_t n = 0;
+    for (int y = 100; y < 480; ++y)
+      for (int x = 280; x < 470; ++x) {
+        const auto* p = img.at(x, y);
+        n += !(p[0] == 20 && p[1] == 20 && p[2] == 26);
+      }
+    return n;
+  };
+  v.frame({}, 1.0 / 30);
+  EXPECT_EQ(notBackdrop(), 0u);
+  v.frame({}, 1.0 / 30);
+  EXPECT_GT(notBackdrop(), 1000u);  // the team's floor and its robots
+  EXPECT_EQ(v.stats().drawnPoints, 840u);
+}
+
 TEST(GuiViewer, TimelineAndVisibilityChooseTheDrawnPoints) {
   auto backend = makeBackend("osmesa", 640, 480);
   AppState s;

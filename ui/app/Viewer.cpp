@@ -719,7 +719,11 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
 
   // --- draw -------------------------------------------------------------------------
   if (m.labeling && m.hasSession) drawToolOutline(*m.labeling, selectionCamera(*m.scene, w, h), viewOrigin(*m.scene, w, h));
-  m.scene->render(m.backend);
+  // An interactive viewer's first frame only sets VTK up in the context (its framebuffers:
+  // page faults on fresh memory) and clears; the next draws. The two in one frame took
+  // 70-110 ms on this VM when the memory was new to it. (Deterministic runs draw at once.)
+  if (m.frameNo == 0 && !m.options.synchronousJobs) m.scene->prepare(m.backend);
+  else m.scene->render(m.backend);
   // The preview is a subsample like the LOD's: its frame teaches the LOD's model.
   m.lastFrameStep = m.scene->progressive() && m.scene->pointsDrawnLastRender() > 0 && !m.scene->lastRenderWasPreview();
   m.imgui->render();

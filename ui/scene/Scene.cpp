@@ -369,6 +369,10 @@ struct Scene::Impl {
     renderer->SetPreserveDepthBuffer(0);
   }
 
+  /// Binds the scene to `to` (the first backend it is given; throws for another), makes
+  /// its context current, binds new points and sizes (and first sets up) VTK's window.
+  void attach(RenderBackend& to);
+
   /// Renders the context over the cloud already in the render framebuffer (its depth
   /// tested against the cloud's) and presents the result to the current framebuffer.
   void contextPass() {
@@ -876,19 +880,38 @@ Eigen::Matrix4d Scene::worldToClip(int width, int height) const {
   return m.surfaceFromView(width, height) * out;
 }
 
+void Scene::Impl::attach(RenderBackend& to) {
+  if (backend && backend != &to)
+    throw std::invalid_argument("scene: a Scene draws through the one backend it first rendered with");
+  backend = &to;
+  to.makeCurrent();
+  if (boundPoints != session->pointCount()) bindPoints();
+  window->SetSize(to.width(), to.height());
+  if (!initialised) {
+    window->InitializeFromCurrentContext();
+    initialised = true;
+  }
+}
+
+void Scene::prepare(RenderBackend& backend) {
+  Impl& m = *impl_;
+  m.attach(backend);
+  m.window->Start();  // creates VTK's framebuffers (or resizes them) and binds them
+  m.window->End();
+  backend.makeCurrent();
+  vtkOpenGLState* st = m.window->GetState();
+  vtkOpenGLState::ScopedglEnableDisable scissor(st, GL_SCISSOR_TEST);
+  st->vtkglDisable(GL_SCISSOR_TEST);
+  double bg[3];
+  m.backdrop->GetBackground(bg);
+  st->vtkglClearColor(bg[0], bg[1], bg[2], 1.0);
+  st->vtkglClear(GL_COLOR_BUFFER_BIT);
+}
+
 void Scene::render(RenderBackend& backend) {
   Impl& m = *impl_;
-  if (m.backend && m.backend != &backend)
-    throw std::invalid_argument("scene: a Scene draws through the one backend it first rendered with");
-  m.backend = &backend;
-  backend.makeCurrent();
+  m.attach(backend);
   const int w = backend.width(), h = backend.height();
-  if (m.boundPoints != m.session->pointCount()) m.bindPoints();
-  m.window->SetSize(w, h);
-  if (!m.initialised) {
-    m.window->InitializeFromCurrentContext();
-    m.initialised = true;
-  }
   m.applyViewport(w, h);
   m.lastAspect = m.aspectIn(w, h);
   if (m.pendingView) {

@@ -159,6 +159,13 @@ class Scene {
   /// backend's context current and resets VTK's GL state cache first (so an ImGui pass
   /// drawn in between does no harm). Does not present.
   void render(RenderBackend& backend);
+  /// Sets VTK up in the backend's context without drawing the scene: its framebuffers
+  /// (two, of colour and depth, at the backend's size: page faults on fresh memory, up to
+  /// 60 ms measured at 1280x800 on this VM) are made now, and the backend's framebuffer
+  /// is cleared to the colour beside the view. An interactive viewer's first frame does
+  /// this alone, so that first frame and the first render() are each cheaper than the two
+  /// in one. The same backend rules as render().
+  void prepare(RenderBackend& backend);
 
  private:
   struct Impl;
