@@ -128,6 +128,7 @@ void BM_LiveIntoWindow(benchmark::State& st, double rate, bool moving, const cha
       v.live().tab.filterContinuously = true;
       v.live().tab.filterName = filter;
     }
+    v.frame({}, 1.0 / 30);  // VTK is set up in the context (an interactive viewer's first frame)
     v.frame({}, 1.0 / 30);  // the live session is shown
     v.simulateMotion(moving);
     backend->present();
