@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstdlib>
+#include <filesystem>
 #include <numeric>
 #include <vector>
 
@@ -63,8 +65,10 @@ TEST_P(ProgressiveSceneTest, ConvergesToTheOnePassImageWithTheContextOnTop) {
   EXPECT_TRUE(scene.converged());
   const RgbaImage done = backend->readPixels();
   EXPECT_EQ(differingPixels(done, onePass), 0u);
-  writePng(std::string("/tmp/prog-mid-") + GetParam() + ".png", middle);
-  writePng(std::string("/tmp/prog-done-") + GetParam() + ".png", done);
+  if (const char* out = std::getenv("GHOSTLAB_TEST_OUTPUT")) {  // to look at, as the other UI tests
+    writePng(std::filesystem::path(out) / (std::string("progressive-middle-") + GetParam() + ".png"), middle);
+    writePng(std::filesystem::path(out) / (std::string("progressive-done-") + GetParam() + ".png"), done);
+  }
   EXPECT_GT(differingPixels(middle, onePass), 100u);  // half the cloud is not in yet
   // Further renders composite the finished image: nothing more is drawn, nothing changes.
   scene.render(*backend);
