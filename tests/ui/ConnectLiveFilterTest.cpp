@@ -107,6 +107,8 @@ TEST(ConnectLiveFilter, FilterContinuouslyFollowsTheStreamAndEndsWithTheMaskOfOn
   EXPECT_EQ(ghosts, 40u);
   EXPECT_EQ(ghostsRemoved, truth.ghostsRemoved);
   EXPECT_NE(tab.filterState.find("incremental"), std::string::npos) << tab.filterState;
+  for (const auto& e : v.log().entries())  // the runs are the Connect tab's to show, not the Log's
+    EXPECT_EQ(e.text.find("live filter"), std::string::npos) << e.text;
 
   // Another filter (a whole-cloud one) starts over on the same stream.
   tab.filterName = "frequency";

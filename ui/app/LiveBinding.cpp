@@ -1,5 +1,6 @@
 #include "ui/app/LiveBinding.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <mutex>
@@ -60,6 +61,7 @@ struct LiveBinding::Impl {
   std::optional<LiveFilterRun> run;  // planned and running
   std::shared_ptr<RunMailbox> mailbox;
   std::uint64_t jobId = 0;
+  std::vector<std::uint64_t> unreported;  // jobs started whose outcome is not reported yet
   SteadyClock steady;
   const Clock* clock = &steady;  // tests set their own (LiveBinding::useClock)
   double lastIntake = -1e300;
@@ -112,7 +114,18 @@ void LiveBinding::attach(std::unique_ptr<io::FrameSource> source, std::string na
 
 void LiveBinding::useClock(const Clock* clock) { impl_->clock = clock ? clock : &impl_->steady; }
 
-bool LiveBinding::ownsJob(std::uint64_t id) const { return id != 0 && id == impl_->jobId; }
+bool LiveBinding::ownsJob(std::uint64_t id) const {
+  const Impl& m = *impl_;
+  return id != 0 && (id == m.jobId || std::find(m.unreported.begin(), m.unreported.end(), id) != m.unreported.end());
+}
+
+bool LiveBinding::takeOutcome(std::uint64_t id) {
+  Impl& m = *impl_;
+  const auto it = std::find(m.unreported.begin(), m.unreported.end(), id);
+  if (it == m.unreported.end()) return false;
+  m.unreported.erase(it);
+  return true;
+}
 std::size_t LiveBinding::filterRuns() const { return impl_->filter ? impl_->filter->runs() : 0; }
 std::size_t LiveBinding::filteredFrames() const { return impl_->filter ? impl_->filter->coveredFrames() : 0; }
 
@@ -284,6 +297,7 @@ void LiveBinding::keepFiltering(LiveHost& host) {
       };
       if (host.jobs) {
         m.jobId = host.jobs->start("live filter " + m.filterName, std::move(work));
+        m.unreported.push_back(m.jobId);
       } else {
         Progress p;
         work(p);

@@ -78,8 +78,13 @@ class LiveBinding {
   /// Streams `source` as if connected (benchmarks, tests: no master); the next afterPanels
   /// shows a new session named `name` for it. Replaces a connection.
   void attach(std::unique_ptr<io::FrameSource> source, std::string name);
-  /// A job of this binding (the viewer does not count it as holding the shown session).
+  /// A job of this binding (the viewer does not count it as holding the shown session):
+  /// the running one, or one whose outcome the job runner has not reported yet.
   bool ownsJob(std::uint64_t id) const;
+  /// The job runner reports this job's outcome: true if the job was this binding's, which
+  /// then forgets it. (A run's result is taken from its mailbox, often a frame before the
+  /// runner reports the job done.)
+  bool takeOutcome(std::uint64_t id);
   /// Frames stream into the viewer source named `source` now.
   bool streaming(const std::string& source) const;
   /// Continuous filter runs so far (with the current filter), and the frames its mask covers.

@@ -162,9 +162,10 @@ Viewer::Viewer(RenderBackend& backend, ViewerOptions options, AppState initial)
   m.imgui = std::make_unique<ImGuiLayer>(backend);
   m.jobs.setListener([this](const JobOutcome& o) {
     Impl& mm = *impl_;
+    const bool live = mm.live.takeOutcome(o.id);
     if (o.status == JobStatus::Failed) mm.log.error(o.title + ": " + o.error);
     else if (o.status == JobStatus::Cancelled) mm.log.warning(o.title + ": cancelled");
-    else if (o.title.rfind("live filter", 0) == 0) return;  // twice a second: the Connect tab shows them
+    else if (live) return;  // the live filter's runs, twice a second: the Connect tab shows them
     else mm.log.info(o.title + ": done" + took(o.seconds, mm.options.synchronousJobs));
   });
   // An empty session until the first one loads, so the frame loop is the same throughout.
