@@ -114,8 +114,8 @@ BENCHMARK_CAPTURE(BM_WindowConverge, egl, "egl")
     ->Name("ui/window/rest-progressive/egl/lap-stereo-large")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 // Showing a session that has just loaded, as a finished load job does on the UI thread:
-// the window has drawn a few frames already (its shaders compiled, as after start-up or
-// an earlier session), then one frame shows lap-stereo-large (show_ms), and frames with no
+// the window has drawn a few frames already (its shaders compiled and buffers made, as
+// after start-up or an earlier session), then one frame shows lap-stereo-large (show_ms), and frames with no
 // input follow until full detail (worst_after_ms, converge_ms, frames_to_full); the first
 // of them draws its first image. show_ms and worst_after_ms are the longest the UI thread
 // blocks on opening a session.
@@ -127,7 +127,10 @@ void BM_WindowShow(benchmark::State& st, const char* backendName) {
   for (auto _ : st) {
     auto backend = ui::makeBackend(backendName, 1280, 800);
     ui::Viewer v(*backend, benchOptions());
-    for (int i = 0; i < 3; ++i) {
+    // Six frames, a fifth of a second of an idle window: the first sets VTK up, the next
+    // sets its window up, the three after warm up (the cloud's shader, the progressive
+    // draw's buffers, the context's shaders).
+    for (int i = 0; i < 6; ++i) {
       v.frame({}, 1.0 / 30);
       backend->present();
     }

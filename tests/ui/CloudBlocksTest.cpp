@@ -169,19 +169,24 @@ TEST_P(CloudBlocksTest, PointsMovedInPlaceAreDrawnWhereTheyAreNow) {
       << scene.eyeToClip(320, 240) << "\nvs fresh\n" << fresh.eyeToClip(320, 240);
 }
 
-TEST_P(CloudBlocksTest, AnEmptySceneIsOnlyBackgroundWhileItsPointShaderWarmsUp) {
+// The renders of an empty scene warm up, unseen: the cloud's point shader (a point in the
+// background's colour), the progressive draw's buffers, the context's shaders (degenerate
+// robot body, lines, translucent box). Every one of them is background only.
+TEST_P(CloudBlocksTest, AnEmptySceneIsOnlyBackgroundWhileItWarmsUp) {
   const Session empty;
   auto backend = makeBackend(GetParam(), 320, 240);
   Scene scene(empty);
   scene.setBackground({40, 50, 60});
   scene.render(*backend);  // the window's own set-up
-  scene.render(*backend);  // draws the one warm-up point, in the background's colour
-  EXPECT_EQ(scene.pointsDrawnLastRender(), 0u);
-  const RgbaImage img = backend->readPixels();
-  std::size_t other = 0;
-  for (std::size_t i = 0; i + 3 < img.pixels.size(); i += 4)
-    if (img.pixels[i] != 40 || img.pixels[i + 1] != 50 || img.pixels[i + 2] != 60) ++other;
-  EXPECT_EQ(other, 0u);
+  for (int k = 0; k < 4; ++k) {
+    scene.render(*backend);
+    EXPECT_EQ(scene.pointsDrawnLastRender(), 0u);
+    const RgbaImage img = backend->readPixels();
+    std::size_t other = 0;
+    for (std::size_t i = 0; i + 3 < img.pixels.size(); i += 4)
+      if (img.pixels[i] != 40 || img.pixels[i + 1] != 50 || img.pixels[i + 2] != 60) ++other;
+    EXPECT_EQ(other, 0u) << "render " << k + 2;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, CloudBlocksTest, ::testing::Values("osmesa", "egl"));

@@ -32,6 +32,7 @@
 #include <vtkTransform.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstring>
 #include <cmath>
@@ -65,6 +66,40 @@ vtkSmartPointer<vtkActor> boxActor(const Eigen::Vector3d& size, const Eigen::Vec
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
   return actor;
+}
+
+/// A robot's body part: a lit box in the robot's colour.
+vtkSmartPointer<vtkActor> bodyActor(const Eigen::Vector3d& size, const Eigen::Vector3d& centre, Rgb8 colour) {
+  auto a = boxActor(size, centre);
+  setColour(a->GetProperty(), colour);
+  return a;
+}
+
+/// Context lines (a sensor's frustum, a trajectory): unlit, 2 pixels wide.
+vtkSmartPointer<vtkActor> linesActor(vtkPolyData* lines, Rgb8 colour) {
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(lines);
+  auto a = vtkSmartPointer<vtkActor>::New();
+  a->SetMapper(mapper);
+  setColour(a->GetProperty(), colour);
+  a->GetProperty()->LightingOff();
+  a->GetProperty()->SetLineWidth(2);
+  return a;
+}
+
+/// A box of the editor's (a spotlight, a colour block): unlit translucent faces, and its
+/// edges in wireframe.
+std::array<vtkSmartPointer<vtkActor>, 2> outlinedBoxActors(const Eigen::Vector3d& size, const Eigen::Vector3d& centre,
+                                                           Rgb8 colour, double opacity) {
+  auto faces = boxActor(size, centre);
+  setColour(faces->GetProperty(), colour);
+  faces->GetProperty()->SetOpacity(opacity);
+  faces->GetProperty()->LightingOff();
+  auto edges = boxActor(size, centre);
+  setColour(edges->GetProperty(), colour);
+  edges->GetProperty()->SetRepresentationToWireframe();
+  edges->GetProperty()->LightingOff();
+  return {faces, edges};
 }
 
 /// Lines in the sensor frame sketching what the sensor sees: a fan for the planar lasers,
@@ -141,6 +176,7 @@ struct Scene::Impl {
   float pointSize = 2;
   bool pointShaderReady = false;  // a cloud point was drawn in this window
   std::size_t renders = 0;        // one-pass renders so far (the first sets the window up)
+  int warmedStages = 0;           // of warmUp()'s, done
   // A drawn set this small (not every point) is drawn from the blocks' subset copy: the
   // LOD subsample in motion, without keeping every block uploaded.
   static constexpr std::size_t kCopyLimit = std::size_t(1) << 19;
@@ -425,10 +461,12 @@ struct Scene::Impl {
 
   void renderOnePass() {
     const std::size_t count = blocks->drawnCount();
-    if (count == 0 && !pointShaderReady && renders > 0) {
-      // No cloud yet (a session still loading): one point at the focal point in the
-      // background's colour, unseen, so the cloud's shader is compiled now - on the
-      // second render, the first has the window's own set-up to do.
+    // No cloud yet (a session still loading) and the window set up by a first render:
+    // what the first frames with a session would otherwise do for the first time is done
+    // now, unseen, a stage a render (see warmUp).
+    const bool idle = count == 0 && renders > 0;
+    std::vector<vtkSmartPointer<vtkActor>> warming;
+    if (idle && !pointShaderReady) {
       double bg[3], focal[3];
       renderer->GetBackground(bg);
       renderer->GetActiveCamera()->GetFocalPoint(focal);
@@ -436,16 +474,58 @@ struct Scene::Impl {
       const std::uint8_t colour[4] = {std::uint8_t(std::lround(bg[0] * 255)), std::uint8_t(std::lround(bg[1] * 255)),
                                       std::uint8_t(std::lround(bg[2] * 255)), 255};
       blocks->showPoint(at, colour);
-    } else if (!blocks->drawingAll() && count <= kCopyLimit) {
-      blocks->showDrawnCopy();
     } else {
-      blocks->showDrawn(0, count);
+      if (idle) warming = warmUp();
+      if (!blocks->drawingAll() && count <= kCopyLimit) blocks->showDrawnCopy();
+      else blocks->showDrawn(0, count);
     }
     pointShaderReady = pointShaderReady || blocks->shownCount() > 0;
+    for (auto& a : warming) renderer->AddActor(a);
     window->Render();
+    for (auto& a : warming) renderer->RemoveActor(a);
     ++renders;
     lastDrawn = count;
     lastWasPreview = false;
+  }
+
+  /// The next warm-up stage after the cloud's point shader (renderOnePass), for a render
+  /// that draws nothing else; returns actors to draw with it, unseen. Measured on
+  /// llvmpipe, the first progressive frame of a session paid 20-25 ms for its buffers and
+  /// copies, and the first frame with robots 15-20 ms for their shaders.
+  ///   1. The progressive draw's accumulation buffer, and its copies both ways (a
+  ///      framebuffer blit of colour and depth compiles a shader in Mesa).
+  ///   2. The context's shader programs: a robot's lit body, unlit wide lines (frusta,
+  ///      trajectories), an editor box's translucent faces and wireframe edges. Each is
+  ///      built as the real ones are (the same builders), with no extent: no fragment.
+  std::vector<vtkSmartPointer<vtkActor>> warmUp() {
+    std::vector<vtkSmartPointer<vtkActor>> out;
+    if (warmedStages == 0) {
+      const int w = backend->width(), h = backend->height();
+      vtkOpenGLFramebufferObject* target = window->GetRenderFramebuffer();
+      if (target) {
+        ensureAccum(w, h);
+        copyFramebuffer(target, accum, w, h);
+        copyFramebuffer(accum, target, w, h);
+      }
+    } else if (warmedStages == 1) {
+      double focal[3];
+      renderer->GetActiveCamera()->GetFocalPoint(focal);
+      const Eigen::Vector3d at(focal[0], focal[1], focal[2]), none = Eigen::Vector3d::Zero();
+      out.push_back(bodyActor(none, at, Rgb8{128, 128, 128}));
+      vtkNew<vtkPoints> pts;
+      pts->InsertNextPoint(at.data());
+      pts->InsertNextPoint(at.data());
+      vtkNew<vtkCellArray> line;
+      const vtkIdType ids[2] = {0, 1};
+      line->InsertNextCell(2, ids);
+      vtkNew<vtkPolyData> pd;
+      pd->SetPoints(pts);
+      pd->SetLines(line);
+      out.push_back(linesActor(pd, Rgb8{128, 128, 128}));
+      for (auto& a : outlinedBoxActors(none, at, Rgb8{128, 128, 128}, 0.3)) out.push_back(a);
+    }
+    if (warmedStages < 2) ++warmedStages;
+    return out;
   }
 
   void applyLegend() {
@@ -651,21 +731,14 @@ void Scene::showRobotsAt(std::optional<double> time) {
     if (!m.session->estimatedPoseAt(r.id, *time, pose) && !m.session->truePoseAt(r.id, *time, pose)) continue;
     const Eigen::Isometry3d body = pose.toIsometry();
     const RobotBody& b = r.body;
-    auto hull = boxActor(b.size.cast<double>(), {0, 0, b.wheelClearance + 0.5 * b.size.z()});
-    auto mast = boxActor(b.mastSize.cast<double>(), {0, 0, b.topOfBody() + 0.5 * b.mastSize.z()});
+    auto hull = bodyActor(b.size.cast<double>(), {0, 0, b.wheelClearance + 0.5 * b.size.z()}, r.displayColour);
+    auto mast = bodyActor(b.mastSize.cast<double>(), {0, 0, b.topOfBody() + 0.5 * b.mastSize.z()}, r.displayColour);
     for (auto& a : {hull, mast}) {
       a->SetUserMatrix(toVtk(body));
-      setColour(a->GetProperty(), r.displayColour);
       m.robotActors.push_back(a);
     }
-    vtkNew<vtkPolyDataMapper> fm;
-    fm->SetInputData(frustumLines(r.sensor));
-    auto frustum = vtkSmartPointer<vtkActor>::New();
-    frustum->SetMapper(fm);
+    auto frustum = linesActor(frustumLines(r.sensor), r.displayColour);
     frustum->SetUserMatrix(toVtk(body * r.mount));
-    setColour(frustum->GetProperty(), r.displayColour);
-    frustum->GetProperty()->LightingOff();
-    frustum->GetProperty()->SetLineWidth(2);
     m.robotActors.push_back(frustum);
   }
   for (auto& a : m.robotActors) m.renderer->AddActor(a);
@@ -687,13 +760,7 @@ void Scene::showTrajectories(bool show) {
     vtkNew<vtkPolyData> pd;
     pd->SetPoints(pts);
     pd->SetLines(line);
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputData(pd);
-    auto actor = vtkSmartPointer<vtkActor>::New();
-    actor->SetMapper(mapper);
-    setColour(actor->GetProperty(), r.displayColour);
-    actor->GetProperty()->LightingOff();
-    actor->GetProperty()->SetLineWidth(2);
+    auto actor = linesActor(pd, r.displayColour);
     m.trajectoryActors.push_back(actor);
     m.renderer->AddActor(actor);
   }
@@ -733,16 +800,7 @@ void Scene::setBoxes(const std::vector<SceneBox>& boxes) {
   for (const SceneBox& sb : boxes) {
     if (sb.box.isEmpty()) continue;
     const Eigen::Vector3d size = sb.box.sizes().cast<double>(), centre = sb.box.center().cast<double>();
-    auto faces = boxActor(size, centre);
-    setColour(faces->GetProperty(), sb.colour);
-    faces->GetProperty()->SetOpacity(sb.opacity);
-    faces->GetProperty()->LightingOff();
-    auto edges = boxActor(size, centre);
-    setColour(edges->GetProperty(), sb.colour);
-    edges->GetProperty()->SetRepresentationToWireframe();
-    edges->GetProperty()->LightingOff();
-    m.boxActors.push_back(faces);
-    m.boxActors.push_back(edges);
+    for (auto& a : outlinedBoxActors(size, centre, sb.colour, sb.opacity)) m.boxActors.push_back(a);
   }
   for (auto& a : m.boxActors) m.renderer->AddActor(a);
 }
