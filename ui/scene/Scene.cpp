@@ -500,12 +500,13 @@ struct Scene::Impl {
   std::vector<vtkSmartPointer<vtkActor>> warmUp() {
     std::vector<vtkSmartPointer<vtkActor>> out;
     if (warmedStages == 0) {
-      const int w = backend->width(), h = backend->height();
+      // A small accumulation buffer: the copies' shaders do not depend on the size, and a
+      // scene that never draws progressively (a small cloud) keeps 8 MB less.
       vtkOpenGLFramebufferObject* target = window->GetRenderFramebuffer();
       if (target) {
-        ensureAccum(w, h);
-        copyFramebuffer(target, accum, w, h);
-        copyFramebuffer(accum, target, w, h);
+        ensureAccum(16, 16);
+        copyFramebuffer(target, accum, 16, 16);
+        copyFramebuffer(accum, target, 16, 16);
       }
     } else if (warmedStages == 1) {
       double focal[3];
