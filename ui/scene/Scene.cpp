@@ -494,9 +494,12 @@ struct Scene::Impl {
   /// copies, and the first frame with robots 15-20 ms for their shaders.
   ///   1. The progressive draw's accumulation buffer, and its copies both ways (a
   ///      framebuffer blit of colour and depth compiles a shader in Mesa).
-  ///   2. The context's shader programs: a robot's lit body, unlit wide lines (frusta,
-  ///      trajectories), an editor box's translucent faces and wireframe edges. Each is
-  ///      built as the real ones are (the same builders), with no extent: no fragment.
+  ///   2. The context's shader programs that a session shows at once: a robot's lit
+  ///      body, unlit wide lines (frusta, trajectories). Each is built as the real ones
+  ///      are (the same builders), with no extent: no fragment. Not the translucent ones
+  ///      (an editor box, the floor plane): VTK's first translucent prop sets up its
+  ///      order-independent translucency buffers, 18 MB resident measured at 1280x800,
+  ///      which a session without boxes would keep for nothing.
   std::vector<vtkSmartPointer<vtkActor>> warmUp() {
     std::vector<vtkSmartPointer<vtkActor>> out;
     if (warmedStages == 0) {
@@ -523,7 +526,6 @@ struct Scene::Impl {
       pd->SetPoints(pts);
       pd->SetLines(line);
       out.push_back(linesActor(pd, Rgb8{128, 128, 128}));
-      for (auto& a : outlinedBoxActors(none, at, Rgb8{128, 128, 128}, 0.3)) out.push_back(a);
     }
     if (warmedStages < 2) ++warmedStages;
     return out;
