@@ -27,6 +27,7 @@ struct Row {
   std::string name;
   double seconds = 0;         // real time per iteration
   double itemsPerSecond = 0;  // points/s when the benchmark counts items
+  std::map<std::string, double> counters;  // every user counter, as printed
 };
 
 class Collector : public benchmark::ConsoleReporter {
@@ -38,8 +39,9 @@ class Collector : public benchmark::ConsoleReporter {
       if (r.run_type != Run::RT_Iteration || r.error_occurred) continue;
       Row row;
       row.name = r.benchmark_name();
-      row.seconds = r.GetAdjustedRealTime() * benchmark::GetTimeUnitMultiplier(r.time_unit);
+      row.seconds = r.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(r.time_unit);  // (in the row's unit)
       if (auto it = r.counters.find("items_per_second"); it != r.counters.end()) row.itemsPerSecond = it->second;
+      for (const auto& [name, counter] : r.counters) row.counters[name] = counter.value;
       rows.push_back(row);
     }
     if (!quiet_) ConsoleReporter::ReportRuns(runs);
@@ -105,7 +107,8 @@ int run(const BenchOptions& o) {
     nlohmann::json j;
     j["benchmarks"] = nlohmann::json::array();
     for (const Row& r : rep.rows)
-      j["benchmarks"].push_back({{"name", r.name}, {"seconds", r.seconds}, {"points_per_second", r.itemsPerSecond}});
+      j["benchmarks"].push_back(
+          {{"name", r.name}, {"seconds", r.seconds}, {"points_per_second", r.itemsPerSecond}, {"counters", r.counters}});
     j["ratios"] = ratios;
     std::cout << j.dump(2) << "\n";
   }

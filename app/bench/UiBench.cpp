@@ -9,7 +9,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
 
 #include "app/bench/BenchData.h"
 #include "app/bench/ProcessMemory.h"
@@ -227,6 +231,61 @@ void BM_WindowMemory(benchmark::State& st, const char* source) {
 BENCHMARK_CAPTURE(BM_WindowMemory, small, "sim:lap-stereo:1")->Name("ui/memory/window/osmesa/lap-stereo")
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK_CAPTURE(BM_WindowMemory, large, "sim:lap-stereo-large:1")->Name("ui/memory/window/osmesa/lap-stereo-large")->Unit(benchmark::kMillisecond)
+    ->UseRealTime()->Iterations(1);
+
+/// One memory row above run alone, in a process of its own (this program, as
+/// `bench --ui --json --filter '^NAME/'`): its points and resident MB; false if it failed.
+bool memoryRowAlone(const std::string& name, double& points, double& rssMb, std::string& error) {
+  std::error_code ec;
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe", ec).string();  // (the shell's own otherwise)
+  if (ec) {
+    error = "cannot find this program: " + ec.message();
+    return false;
+  }
+  const std::string cmd = "'" + self + "' bench --ui --json --filter '^" + name + "/' 2>/dev/null";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) {
+    error = "cannot run " + cmd;
+    return false;
+  }
+  std::string out;
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
+  const int status = pclose(pipe);
+  try {
+    const auto j = nlohmann::json::parse(out);
+    const auto& c = j.at("benchmarks").at(0).at("counters");
+    points = c.at("points").get<double>();
+    rssMb = c.at("rss_MB").get<double>();
+    return true;
+  } catch (const std::exception& e) {
+    error = name + ": no result from its own process (exit status " + std::to_string(status) + "): " + e.what();
+    return false;
+  }
+}
+
+// The cost of a point apart from the fixed costs (libraries, GL context, framebuffers):
+// the two rows above, each in a process of its own, and the slope between them,
+// (rss_large - rss_small) / (points_large - points_small). fixed_MB is what the line puts
+// at zero points. Issue 4's target is < 60 bytes a point resident.
+void BM_WindowMemoryPerPoint(benchmark::State& st) {
+  double nSmall = 0, rssSmall = 0, nLarge = 0, rssLarge = 0;
+  for (auto _ : st) {
+    std::string error;
+    if (!memoryRowAlone("ui/memory/window/osmesa/lap-stereo", nSmall, rssSmall, error) ||
+        !memoryRowAlone("ui/memory/window/osmesa/lap-stereo-large", nLarge, rssLarge, error)) {
+      st.SkipWithError(error.c_str());
+      return;
+    }
+  }
+  const double slope = (rssLarge - rssSmall) * 1e6 / (nLarge - nSmall);
+  st.counters["B_per_pt"] = slope;
+  st.counters["fixed_MB"] = rssLarge - slope * nLarge / 1e6;
+  st.counters["rss_small_MB"] = rssSmall;
+  st.counters["rss_large_MB"] = rssLarge;
+  st.counters["whole_B_per_pt_large"] = rssLarge * 1e6 / nLarge;
+}
+BENCHMARK(BM_WindowMemoryPerPoint)->Name("ui/memory/window/osmesa/per-point")->Unit(benchmark::kMillisecond)
     ->UseRealTime()->Iterations(1);
 
 // Recolouring as the window does it (colour mode cycled with the C key), during motion so
