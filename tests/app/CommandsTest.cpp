@@ -121,5 +121,22 @@ TEST(EvalCommand, UnknownFilterAndBadParamsAreRefused) {
   EXPECT_FALSE(fs::exists(dir.path / "o/mask.label"));
 }
 
+// The machine-readable form of `bench`: each row with its seconds (in seconds: a 64-vertex
+// lasso's rasterisation, a row timed in microseconds, is far from a second, whatever the
+// machine) and its counters. Speed itself is not checked here.
+TEST(BenchCommand, JsonCarriesEachRowInSecondsWithItsCounters) {
+  ScratchDir dir("bench");
+  const auto r = runGhostlab("bench --ui --json --min-time 0.01 --filter '^ui/select_lasso_rasterise'", dir.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["benchmarks"].size(), 1u) << r.out;
+  const auto& row = j["benchmarks"][0];
+  EXPECT_EQ(row["name"], "ui/select_lasso_rasterise_64_vertices/ghostlab");
+  EXPECT_GT(row["seconds"].get<double>(), 0.0);
+  EXPECT_LT(row["seconds"].get<double>(), 1.0);
+  EXPECT_TRUE(row["counters"].is_object());
+  EXPECT_TRUE(j["ratios"].is_array());
+}
+
 }  // namespace
 }  // namespace ghostlab
