@@ -79,6 +79,7 @@ TEST(GuiViewer, AnInteractiveViewerDrawsANewSessionFromTheFrameAfterTheOneShowin
   v.show(team, "team");
   v.frame({}, 1.0 / 30);  // shows it: coloured, listed, none of it drawn yet
   EXPECT_EQ(staticPixels(), 0u);
+  EXPECT_EQ(v.stats().drawnPoints, 0u);  // and the status bar says so
   v.frame({}, 1.0 / 30);
   EXPECT_GT(staticPixels(), 0u);
   EXPECT_EQ(v.stats().drawnPoints, team->pointCount());

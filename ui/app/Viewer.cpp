@@ -665,6 +665,7 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
   const bool progressiveRest = m.options.progressive && m.visibleCount > step;
   const bool coarse = m.lod.coarse() && m.sample.size() < m.visibleCount && (moving || !progressiveRest);
   const Impl::Bound want = coarse ? Impl::Bound::Sample : Impl::Bound::Visible;
+  const bool showingFrame = m.justShown;
   if (m.justShown) {
     // The frame that shows a new session (the scene's set-up, its colours, what is visible)
     // draws none of its points: the next frame draws the first image. Done in one frame,
@@ -697,7 +698,7 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
     m.scene->setProgressive(m.stepPoints, m.sample);  // the progression goes on with the new size
     m.sceneStep = m.stepPoints;
   }
-  m.stats.drawnPoints = coarse ? m.sample.size() : m.visibleCount;
+  m.stats.drawnPoints = showingFrame ? 0 : coarse ? m.sample.size() : m.visibleCount;
   m.stats.coarse = coarse;
   const bool filling = !coarse && m.sceneStep && !m.scene->converged();
   m.stats.fillSteps = filling ? m.scene->progressSteps() : 0;
