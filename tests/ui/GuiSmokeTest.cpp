@@ -56,6 +56,21 @@ TEST(GuiSmoke, WindowUnderXvfbDrawsFramesSavesAScreenshotAndExits) {
   EXPECT_NE(text.find("screenshot: " + png.string()), std::string::npos) << text;
 }
 
+// A scripted run (CI) on a file that cannot be opened ends with the error, exit code 1 and
+// the screenshot of the window saying so, instead of waiting for a session that never comes.
+TEST(GuiSmoke, AScriptedWindowRunOnAMissingFileExitsWithItsError) {
+  const fs::path png = outDir() / "missing.png", log = outDir() / "missing.log";
+  fs::remove(png);
+  const std::string cmd = env() + "timeout 60 xvfb-run -a -s '-screen 0 1400x900x24' " + binary() + " " +
+                          (outDir() / "no-such.pcd").string() + " --frames 3 --screenshot " + png.string() + " > " +
+                          log.string() + " 2>&1";
+  EXPECT_EQ(run(cmd), 1) << cmd;  // (124: timed out, waiting)
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(text.find("no-such.pcd: no such file or directory"), std::string::npos) << text;
+  EXPECT_TRUE(fs::exists(png));
+}
+
 TEST(GuiSmoke, NoDisplayRunsTheHeadlessDemo) {
   const fs::path png = outDir() / "headless.png";
   fs::remove(png);

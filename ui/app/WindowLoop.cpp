@@ -94,7 +94,9 @@ int runWindow(ViewerOptions vo, const WindowRunOptions& run) {
       }
       viewer.frame(events, dt);
       ++frame;
-      if (run.frames > 0 && !viewer.busy() && viewer.session() && ++counted >= run.frames && viewer.converged()) {
+      // Loading is over when a session is shown or the load failed (its error in the Log).
+      const bool settled = !viewer.busy() && (viewer.session() || viewer.log().errorCount() > 0);
+      if (run.frames > 0 && settled && ++counted >= run.frames && viewer.converged()) {
         if (!run.screenshot.empty()) {
           writePng(run.screenshot, viewer.capture());
           std::printf("screenshot: %s (%dx%d, %llu frames)\n", run.screenshot.c_str(), backend->width(),
@@ -106,7 +108,7 @@ int runWindow(ViewerOptions vo, const WindowRunOptions& run) {
       }
       backend->present();
     }
-    if (viewer.log().errorCount() > 0 && run.frames > 0) code = 1;
+    if (viewer.log().errorCount() > 0 && run.frames > 0) code = 1;  // (each error went to stderr too)
   }
   if (recorder) {
     recorder->save();
