@@ -624,7 +624,7 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
         m.scene->setColouring(std::move(c));
       }
     } catch (const std::exception& e) {
-      m.colourError = e.what();
+      if (m.hasSession) m.colourError = e.what();  // (nothing open: nothing to colour, nothing to say)
       m.scene->recolour(ColourMode::Robot);
     }
     m.legend = m.scene->legend();

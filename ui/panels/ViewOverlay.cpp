@@ -61,7 +61,8 @@ void toolStrip(PanelContext& ctx, const PanelRect& c) {
 }
 
 void legend(PanelContext& ctx, const PanelRect& c) {
-  if (!ctx.legend && ctx.colourError.empty()) return;
+  const bool entries = ctx.legend && !ctx.legend->entries.empty();  // (none: nothing is open)
+  if (!entries && ctx.colourError.empty()) return;
   ImGui::SetNextWindowPos(ImVec2(c.x + c.w - 8, c.y + c.h - 8), 0, ImVec2(1, 1));
   ImGui::SetNextWindowBgAlpha(0.75f);
   if (ImGui::Begin("##legend", nullptr, kOverlay)) {
