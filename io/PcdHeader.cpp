@@ -24,6 +24,22 @@ std::vector<std::string> splitWords(const std::string& line) {
   return w;
 }
 
+/// What a message quotes of a file's bytes: at most 32, each not printable as \xNN (a
+/// binary file's NUL would otherwise end the message).
+std::string quoted(const std::string& bytes) {
+  std::string out;
+  for (unsigned char c : bytes.substr(0, 32)) {
+    if (c >= 0x20 && c < 0x7f) {
+      out += char(c);
+    } else {
+      char b[5];
+      std::snprintf(b, sizeof b, "\\x%02x", c);
+      out += b;
+    }
+  }
+  return out;
+}
+
 bool parseUnsigned(const std::string& s, std::size_t& out) {
   const char* end = s.data() + s.size();
   auto r = std::from_chars(s.data(), end, out);
@@ -133,7 +149,7 @@ PcdHeader readPcdHeader(const fs::path& file) {
       else throw fail(where + ": unknown encoding '" + w[0] + "'");
       haveData = true;
     } else {
-      throw fail(lineNo == 1 ? "does not start with a PCD header (found '" + key.substr(0, 32) + "')"
+      throw fail(lineNo == 1 ? "does not start with a PCD header (found '" + quoted(key) + "')"
                              : where + ": unknown header keyword");
     }
   }

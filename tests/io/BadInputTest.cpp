@@ -137,6 +137,11 @@ TEST(BadInput, EmptyAndGarbagePcd) {
   expectMentions(openError(d / "empty.pcd"), "empty");
   spit(d / "garbage.pcd", "hello world\nthis is not a cloud\n");
   expectMentions(openError(d / "garbage.pcd"), "not");
+  // A binary file's bytes are quoted escaped: a NUL does not cut the message short.
+  spit(d / "binary.pcd", std::string("\x7f" "ELF\x02\x01\x00\x00rest", 12));
+  const std::string msg = openError(d / "binary.pcd");
+  expectMentions(msg, "(found '\\x7fELF\\x02\\x01\\x00\\x00rest')");
+  EXPECT_EQ(msg.find('\0'), std::string::npos);
 }
 
 TEST(BadInput, TruncatedAsciiPcd) {
