@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <stdexcept>
 
 #include "app/CommandRegistry.h"
 #include "app/HugePages.h"
@@ -41,6 +42,12 @@ int main(int argc, char** argv) {
     for (auto& [sub, run] : runs)
       if (sub && sub->parsed()) return run();
     return runDefault();
+  } catch (const std::invalid_argument& e) {  // an option, a parameter, a name: the user's to fix
+    std::fprintf(stderr, "ghostlab: %s\n", e.what());
+    return kBadInput;
+  } catch (const std::runtime_error& e) {  // a file that cannot be read or written: the same
+    std::fprintf(stderr, "ghostlab: %s\n", e.what());
+    return kBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ghostlab: %s\n", e.what());
     return kFailure;

@@ -111,14 +111,20 @@ TEST(EvalCommand, JsonCarriesEveryFilterWithItsMetrics) {
 TEST(EvalCommand, UnknownFilterAndBadParamsAreRefused) {
   ScratchDir dir("eval-bad");
   auto r = runGhostlab("eval sim:lap-laser:1 --filters nonsense", dir.path);
-  EXPECT_NE(r.code, 0);
+  EXPECT_EQ(r.code, 2);  // bad input, as the README says
   EXPECT_NE(r.err.find("nonsense"), std::string::npos) << r.err;
 
   { std::ofstream(dir.path / "p.json") << R"({"filter": "frequency", "k": "three"})"; }
   r = runGhostlab("filter sim:lap-laser:1 --params " + (dir / "p.json") + " -o " + (dir / "o"), dir.path);
-  EXPECT_NE(r.code, 0);
+  EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("k"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir.path / "o/mask.label"));
+  // A path that is not there: the same code, from every command that reads a session.
+  for (const std::string cmd : {"filter " + (dir / "none") + " --filter body -o " + (dir / "o"), "eval " + (dir / "none")}) {
+    r = runGhostlab(cmd, dir.path);
+    EXPECT_EQ(r.code, 2) << cmd;
+    EXPECT_NE(r.err.find("none"), std::string::npos) << r.err;
+  }
 }
 
 // The machine-readable form of `bench`: each row with its seconds (in seconds: a 64-vertex
