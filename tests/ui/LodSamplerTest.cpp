@@ -117,10 +117,10 @@ TEST(MotionCostModel, FrequentRefillsSizeTheBudgetForTheRefilledFrames) {
   }
   EXPECT_TRUE(m.refillsOften());
   EXPECT_NEAR(m.kept().usPerPoint(), 0.1, 1e-3);
-  EXPECT_NEAR(m.refilled().usPerPoint(), 0.2, 1e-3);
+  EXPECT_NEAR(m.refilledUsPerPoint(), 0.2, 1e-3);
   // (60 - 30) ms at 0.2 us a point, not at 0.1.
   EXPECT_NEAR(double(m.budget(60)), 150000.0, 1000.0);
-  EXPECT_LE(m.refilled().predictMs(m.budget(60)), 60.0 + 1e-6);
+  EXPECT_LE(30 + m.refilledUsPerPoint() * double(m.budget(60)) * 1e-3, 60.0 + 1e-6);
 }
 
 // An orbit refills its copy on its first frame only: the kept copy's cost sizes it.
@@ -136,4 +136,25 @@ TEST(MotionCostModel, AnOrbitRefillingOnceKeepsTheKeptCopysBudget) {
   m.observe(30 + 0.2 * 300, 300000, true);
   EXPECT_TRUE(m.refillsOften());
   EXPECT_LT(m.budget(60), 300000u);
+}
+
+// A refilled frame slowed by what else runs (a filter beside a live stream) sizes the
+// budget for the next 8 refilled frames: the budget bounds the worst frame, not the mean.
+TEST(MotionCostModel, TheDearestOfTheLastEightRefilledFramesSizesTheBudget) {
+  MotionCostModel m;
+  for (int k = 0; k < 40; ++k) m.observe(30 + 0.05 * 300, 300000, false);  // the kept copy: 600 K in 60 ms
+  for (int k = 0; k < 8; ++k) m.observe(30 + 0.1 * 300, 300000, true);
+  EXPECT_NEAR(double(m.budget(60)), 300000.0, 1000.0);
+  m.observe(30 + 0.3 * 200, 200000, true);  // 0.3 us a point, once
+  EXPECT_NEAR(m.refilledUsPerPoint(), 0.3, 1e-9);
+  EXPECT_NEAR(double(m.budget(60)), 100000.0, 1000.0);
+  EXPECT_NEAR(double(m.refilledBudget(60)), 100000.0, 1000.0);
+  for (int k = 0; k < 7; ++k) m.observe(30 + 0.1 * 300, 300000, true);
+  EXPECT_NEAR(m.refilledUsPerPoint(), 0.3, 1e-9);  // still among the last 8
+  m.observe(30 + 0.1 * 300, 300000, true);
+  EXPECT_NEAR(m.refilledUsPerPoint(), 0.1, 1e-9);  // gone out of them
+  // Frames too small to say anything, or cheaper than the frame's own cost, teach nothing.
+  m.observe(500, 1000, true);
+  m.observe(10, 300000, true);
+  EXPECT_NEAR(m.refilledUsPerPoint(), 0.1, 1e-9);
 }

@@ -685,7 +685,7 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
       // The preview is a subsample spread over the cloud, dearer per point than a step's
       // contiguous run, and always a copy written afresh: it is sized for a step's time by
       // the model of subsample frames that refilled their copy.
-      const std::size_t previewSize = std::min(step, m.cost.refilled().budget(m.options.stepFrameMs, m.options.minLodPoints));
+      const std::size_t previewSize = std::min(step, m.cost.refilledBudget(m.options.stepFrameMs, m.options.minLodPoints));
       if (m.sample.size() != previewSize) m.sample = m.sampleVisible(previewSize);
       m.scene->setProgressive(step, m.sample);
       m.sceneStep = step;

@@ -23,15 +23,30 @@ void FrameCostModel::observe(double frameMs, std::size_t points) {
 }
 
 void MotionCostModel::observe(double frameMs, std::size_t points, bool refilled) {
-  (refilled ? refilled_ : kept_).observe(frameMs, points);
   history_ = std::uint8_t((history_ << 1) | (refilled ? 1 : 0));
+  if (!refilled) {
+    kept_.observe(frameMs, points);
+    return;
+  }
+  if (points < 20000 || frameMs <= kept_.baseMs()) return;  // (as FrameCostModel: too few to say)
+  refilledUs_[nextRefilled_] = (frameMs - kept_.baseMs()) * 1000.0 / double(points);
+  nextRefilled_ = (nextRefilled_ + 1) % kWindow;
+}
+
+double MotionCostModel::refilledUsPerPoint() const {
+  const double peak = *std::max_element(refilledUs_.begin(), refilledUs_.end());
+  return peak > 0 ? peak : FrameCostModel().usPerPoint();
 }
 
 bool MotionCostModel::refillsOften() const { return std::bitset<8>(history_).count() >= 2; }
 
+std::size_t MotionCostModel::refilledBudget(double targetMs, std::size_t minPoints) const {
+  return FrameCostModel(kept_.baseMs(), refilledUsPerPoint()).budget(targetMs, minPoints);
+}
+
 std::size_t MotionCostModel::budget(double targetMs, std::size_t minPoints) const {
   const std::size_t kept = kept_.budget(targetMs, minPoints);
-  return refillsOften() ? std::min(kept, refilled_.budget(targetMs, minPoints)) : kept;
+  return refillsOften() ? std::min(kept, refilledBudget(targetMs, minPoints)) : kept;
 }
 
 std::size_t nextStepPoints(std::size_t points, double frameMs, double baseMs, double targetMs, std::size_t minPoints) {

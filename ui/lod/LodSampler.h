@@ -6,6 +6,7 @@
 // ms(frame) = baseMs + usPerPoint * points / 1000. The budget for a target frame time is
 // (targetMs - baseMs) * 1000 / usPerPoint points. The model refines itself from the frame
 // times it observes, so a faster or slower machine converges on its own budget.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -37,19 +38,31 @@ class FrameCostModel {
 /// re-samples and recolours: 250-350 K points took 25-40 ms from the kept copy and
 /// 45-100 ms from a rewritten one. One model fed both settles on the cheap frames (a frame
 /// over twice the model only nudges it) and sizes the dear ones at up to twice the target.
-/// While refilled frames are frequent (2 of the last 8 observed) the budget is the
-/// smaller of the two models'; an orbit, which refills on its first frame only, keeps the
+///
+/// The refilled frames' cost is the dearest per point among the last 8 of them, not an
+/// average: it varies with what else the 2 cores run (a continuous filter beside the
+/// stream: 45 to 82 ms for the same 220 K points), and the budget is there to bound the
+/// worst frame. While refilled frames are frequent (2 of the last 8 observed) the budget
+/// is the smaller of the two; an orbit, which refills on its first frame only, keeps the
 /// kept copy's budget.
 class MotionCostModel {
  public:
   void observe(double frameMs, std::size_t points, bool refilled);
+  /// Points for a one-pass frame of targetMs (at least minPoints).
   std::size_t budget(double targetMs, std::size_t minPoints = 1000) const;
+  /// Points for a frame of targetMs that writes its copy afresh (a progressive preview).
+  std::size_t refilledBudget(double targetMs, std::size_t minPoints = 1000) const;
   bool refillsOften() const;
   const FrameCostModel& kept() const { return kept_; }
-  const FrameCostModel& refilled() const { return refilled_; }
+  /// The per-point cost of a refilled frame: the dearest of the last 8 observed, or the
+  /// plain-VTK model's before any.
+  double refilledUsPerPoint() const;
 
  private:
-  FrameCostModel kept_, refilled_;
+  FrameCostModel kept_;
+  static constexpr std::size_t kWindow = 8;
+  std::array<double, kWindow> refilledUs_{};  // the last refilled frames' costs (0: none yet)
+  std::size_t nextRefilled_ = 0;
   std::uint8_t history_ = 0;  // bit k: the k-th last observed frame was refilled
 };
 
