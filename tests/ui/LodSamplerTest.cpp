@@ -138,21 +138,28 @@ TEST(MotionCostModel, AnOrbitRefillingOnceKeepsTheKeptCopysBudget) {
   EXPECT_LT(m.budget(60), 300000u);
 }
 
-// A refilled frame slowed by what else runs (a filter beside a live stream) sizes the
-// budget for the next 8 refilled frames: the budget bounds the worst frame, not the mean.
-TEST(MotionCostModel, TheDearestOfTheLastEightRefilledFramesSizesTheBudget) {
+// Refilled frames slowed by what else runs (a filter beside a live stream) size the
+// budget while two of them are among the last 8 refilled frames: the budget bounds the
+// worst frame, not the mean. One alone (a first upload onto fresh memory) does not.
+TEST(MotionCostModel, TheSecondDearestOfTheLastEightRefilledFramesSizesTheBudget) {
   MotionCostModel m;
+  EXPECT_NEAR(m.refilledUsPerPoint(), 0.37, 1e-9);  // the plain-VTK model until two are seen
+  m.observe(30 + 0.9 * 100, 100000, true);         // a first upload, 0.9 us a point
+  EXPECT_NEAR(m.refilledUsPerPoint(), 0.37, 1e-9);
   for (int k = 0; k < 40; ++k) m.observe(30 + 0.05 * 300, 300000, false);  // the kept copy: 600 K in 60 ms
   for (int k = 0; k < 8; ++k) m.observe(30 + 0.1 * 300, 300000, true);
+  EXPECT_NEAR(m.refilledUsPerPoint(), 0.1, 1e-9);  // the upload is out of the last 8
   EXPECT_NEAR(double(m.budget(60)), 300000.0, 1000.0);
-  m.observe(30 + 0.3 * 200, 200000, true);  // 0.3 us a point, once
-  EXPECT_NEAR(m.refilledUsPerPoint(), 0.3, 1e-9);
-  EXPECT_NEAR(double(m.budget(60)), 100000.0, 1000.0);
-  EXPECT_NEAR(double(m.refilledBudget(60)), 100000.0, 1000.0);
-  for (int k = 0; k < 7; ++k) m.observe(30 + 0.1 * 300, 300000, true);
-  EXPECT_NEAR(m.refilledUsPerPoint(), 0.3, 1e-9);  // still among the last 8
+  m.observe(30 + 0.3 * 200, 200000, true);  // 0.3 us a point, once: not trusted alone
+  EXPECT_NEAR(m.refilledUsPerPoint(), 0.1, 1e-9);
+  m.observe(30 + 0.25 * 200, 200000, true);  // twice: the second dearest is 0.25
+  EXPECT_NEAR(m.refilledUsPerPoint(), 0.25, 1e-9);
+  EXPECT_NEAR(double(m.budget(60)), 120000.0, 1000.0);
+  EXPECT_NEAR(double(m.refilledBudget(60)), 120000.0, 1000.0);
+  for (int k = 0; k < 6; ++k) m.observe(30 + 0.1 * 300, 300000, true);
+  EXPECT_NEAR(m.refilledUsPerPoint(), 0.25, 1e-9);  // both still among the last 8
   m.observe(30 + 0.1 * 300, 300000, true);
-  EXPECT_NEAR(m.refilledUsPerPoint(), 0.1, 1e-9);  // gone out of them
+  EXPECT_NEAR(m.refilledUsPerPoint(), 0.1, 1e-9);  // the first gone: 0.25 alone is not trusted
   // Frames too small to say anything, or cheaper than the frame's own cost, teach nothing.
   m.observe(500, 1000, true);
   m.observe(10, 300000, true);

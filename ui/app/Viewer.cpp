@@ -474,8 +474,11 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
     m.stats.fps = ms > 0 ? 1000.0 / ms : 0;
     // Only frames whose cost was the cloud's (not a recolour or a load) teach the model.
     if (!m.options.synchronousJobs) {
+      // (A preview teaches neither: besides its points a progressive render copies buffers
+      // and draws the context apart, which the one-pass model would take for dearer points.)
       if (m.lastFrameStep) m.stepCost.observe(ms, m.scene->pointsDrawnLastRender());
-      else m.cost.observe(ms, m.scene->pointsDrawnLastRender(), m.scene->lastRenderRefilled());
+      else if (!m.scene->lastRenderWasPreview())
+        m.cost.observe(ms, m.scene->pointsDrawnLastRender(), m.scene->lastRenderRefilled());
     }
     if (!m.options.synchronousJobs && m.lastFrameStep)
       m.stepPoints = nextStepPoints(m.scene->pointsDrawnLastRender(), ms, m.stepCost.baseMs(), m.options.stepFrameMs,
@@ -726,7 +729,6 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
   // 70-110 ms on this VM when the memory was new to it. (Deterministic runs draw at once.)
   if (m.frameNo == 0 && !m.options.synchronousJobs) m.scene->prepare(m.backend);
   else m.scene->render(m.backend);
-  // The preview is a subsample like the LOD's: its frame teaches the LOD's model.
   m.lastFrameStep = m.scene->progressive() && m.scene->pointsDrawnLastRender() > 0 && !m.scene->lastRenderWasPreview();
   m.imgui->render();
   ++m.frameNo;

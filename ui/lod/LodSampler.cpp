@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bitset>
+#include <functional>
 #include <numeric>
 
 namespace ghostlab::ui {
@@ -34,8 +35,9 @@ void MotionCostModel::observe(double frameMs, std::size_t points, bool refilled)
 }
 
 double MotionCostModel::refilledUsPerPoint() const {
-  const double peak = *std::max_element(refilledUs_.begin(), refilledUs_.end());
-  return peak > 0 ? peak : FrameCostModel().usPerPoint();
+  std::array<double, kWindow> seen = refilledUs_;
+  std::sort(seen.begin(), seen.end(), std::greater<>());
+  return seen[1] > 0 ? seen[1] : FrameCostModel().usPerPoint();  // (seen[1] == 0: fewer than two)
 }
 
 bool MotionCostModel::refillsOften() const { return std::bitset<8>(history_).count() >= 2; }

@@ -39,10 +39,11 @@ class FrameCostModel {
 /// 45-100 ms from a rewritten one. One model fed both settles on the cheap frames (a frame
 /// over twice the model only nudges it) and sizes the dear ones at up to twice the target.
 ///
-/// The refilled frames' cost is the dearest per point among the last 8 of them, not an
-/// average: it varies with what else the 2 cores run (a continuous filter beside the
+/// The refilled frames' cost is the second dearest per point among the last 8 of them, not
+/// an average: it varies with what else the 2 cores run (a continuous filter beside the
 /// stream: 45 to 82 ms for the same 220 K points), and the budget is there to bound the
-/// worst frame. While refilled frames are frequent (2 of the last 8 observed) the budget
+/// worst frame. Not the dearest: one frame alone, such as the first upload of a copy onto
+/// fresh memory (3x a later one's cost measured), would shrink the subsample for the next 8. While refilled frames are frequent (2 of the last 8 observed) the budget
 /// is the smaller of the two; an orbit, which refills on its first frame only, keeps the
 /// kept copy's budget.
 class MotionCostModel {
@@ -54,8 +55,8 @@ class MotionCostModel {
   std::size_t refilledBudget(double targetMs, std::size_t minPoints = 1000) const;
   bool refillsOften() const;
   const FrameCostModel& kept() const { return kept_; }
-  /// The per-point cost of a refilled frame: the dearest of the last 8 observed, or the
-  /// plain-VTK model's before any.
+  /// The per-point cost of a refilled frame: the second dearest of the last 8 observed, or
+  /// the plain-VTK model's before two are.
   double refilledUsPerPoint() const;
 
  private:
