@@ -119,8 +119,8 @@ BENCHMARK_CAPTURE(BM_WindowConverge, egl, "egl")
 
 // Showing a session that has just loaded, as a finished load job does on the UI thread:
 // the window has drawn a few frames already (its shaders compiled and buffers made, as
-// after start-up or an earlier session), then one frame shows lap-stereo-large (show_ms), and frames with no
-// input follow until full detail (worst_after_ms, converge_ms, frames_to_full); the first
+// after start-up or an earlier session), then one frame shows lap-stereo-large (show_ms),
+// and frames with no input follow until full detail (worst_after_ms, converge_ms, frames_to_full); the first
 // of them draws its first image. show_ms and worst_after_ms are the longest the UI thread
 // blocks on opening a session.
 void BM_WindowShow(benchmark::State& st, const char* backendName) {

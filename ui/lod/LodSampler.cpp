@@ -13,9 +13,14 @@ std::size_t FrameCostModel::budget(double targetMs, std::size_t minPoints) const
   return std::max(minPoints, std::size_t(spare * 1000.0 / usPerPoint_));
 }
 
+double FrameCostModel::perPointOf(double frameMs, std::size_t points) const {
+  if (points < 20000 || frameMs <= baseMs_) return -1;
+  return (frameMs - baseMs_) * 1000.0 / double(points);
+}
+
 void FrameCostModel::observe(double frameMs, std::size_t points) {
-  if (points < 20000 || frameMs <= baseMs_) return;
-  const double measured = (frameMs - baseMs_) * 1000.0 / double(points);
+  const double measured = perPointOf(frameMs, points);
+  if (measured < 0) return;
   const double ratio = measured / usPerPoint_;
   // A frame far slower than the model is most often the machine busy with something else
   // (a shared machine's builds): it nudges the model, it does not swing it.
@@ -29,8 +34,9 @@ void MotionCostModel::observe(double frameMs, std::size_t points, bool refilled)
     kept_.observe(frameMs, points);
     return;
   }
-  if (points < 20000 || frameMs <= kept_.baseMs()) return;  // (as FrameCostModel: too few to say)
-  refilledUs_[nextRefilled_] = (frameMs - kept_.baseMs()) * 1000.0 / double(points);
+  const double measured = kept_.perPointOf(frameMs, points);
+  if (measured < 0) return;
+  refilledUs_[nextRefilled_] = measured;
   nextRefilled_ = (nextRefilled_ + 1) % kWindow;
 }
 

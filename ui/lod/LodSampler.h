@@ -26,6 +26,9 @@ class FrameCostModel {
   /// frames with few points say little about the per-point cost and are ignored; one more
   /// than twice slower than the model moves it by 10 % only, so load spikes do not swing it).
   void observe(double frameMs, std::size_t points);
+  /// A frame's cost a point beyond the base, or a negative value when the frame says
+  /// nothing of it (under 20 000 points, or no dearer than the base).
+  double perPointOf(double frameMs, std::size_t points) const;
 
  private:
   double baseMs_, usPerPoint_;
@@ -43,9 +46,10 @@ class FrameCostModel {
 /// an average: it varies with what else the 2 cores run (a continuous filter beside the
 /// stream: 45 to 82 ms for the same 220 K points), and the budget is there to bound the
 /// worst frame. Not the dearest: one frame alone, such as the first upload of a copy onto
-/// fresh memory (3x a later one's cost measured), would shrink the subsample for the next 8. While refilled frames are frequent (2 of the last 8 observed) the budget
-/// is the smaller of the two; an orbit, which refills on its first frame only, keeps the
-/// kept copy's budget.
+/// fresh memory (3x a later one's cost measured), would shrink the subsample for the next
+/// 8. While refilled frames are frequent (2 of the last 8 observed) the budget is the
+/// smaller of the two; an orbit, which refills on its first frame only, keeps the kept
+/// copy's budget.
 class MotionCostModel {
  public:
   void observe(double frameMs, std::size_t points, bool refilled);

@@ -32,7 +32,6 @@
 #include <vtkTransform.h>
 
 #include <algorithm>
-#include <array>
 #include <cstdio>
 #include <cstring>
 #include <cmath>
@@ -85,21 +84,6 @@ vtkSmartPointer<vtkActor> linesActor(vtkPolyData* lines, Rgb8 colour) {
   a->GetProperty()->LightingOff();
   a->GetProperty()->SetLineWidth(2);
   return a;
-}
-
-/// A box of the editor's (a spotlight, a colour block): unlit translucent faces, and its
-/// edges in wireframe.
-std::array<vtkSmartPointer<vtkActor>, 2> outlinedBoxActors(const Eigen::Vector3d& size, const Eigen::Vector3d& centre,
-                                                           Rgb8 colour, double opacity) {
-  auto faces = boxActor(size, centre);
-  setColour(faces->GetProperty(), colour);
-  faces->GetProperty()->SetOpacity(opacity);
-  faces->GetProperty()->LightingOff();
-  auto edges = boxActor(size, centre);
-  setColour(edges->GetProperty(), colour);
-  edges->GetProperty()->SetRepresentationToWireframe();
-  edges->GetProperty()->LightingOff();
-  return {faces, edges};
 }
 
 /// Lines in the sensor frame sketching what the sensor sees: a fan for the planar lasers,
@@ -803,7 +787,16 @@ void Scene::setBoxes(const std::vector<SceneBox>& boxes) {
   for (const SceneBox& sb : boxes) {
     if (sb.box.isEmpty()) continue;
     const Eigen::Vector3d size = sb.box.sizes().cast<double>(), centre = sb.box.center().cast<double>();
-    for (auto& a : outlinedBoxActors(size, centre, sb.colour, sb.opacity)) m.boxActors.push_back(a);
+    auto faces = boxActor(size, centre);
+    setColour(faces->GetProperty(), sb.colour);
+    faces->GetProperty()->SetOpacity(sb.opacity);
+    faces->GetProperty()->LightingOff();
+    auto edges = boxActor(size, centre);
+    setColour(edges->GetProperty(), sb.colour);
+    edges->GetProperty()->SetRepresentationToWireframe();
+    edges->GetProperty()->LightingOff();
+    m.boxActors.push_back(faces);
+    m.boxActors.push_back(edges);
   }
   for (auto& a : m.boxActors) m.renderer->AddActor(a);
 }
