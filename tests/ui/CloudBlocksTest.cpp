@@ -170,8 +170,8 @@ TEST_P(CloudBlocksTest, PointsMovedInPlaceAreDrawnWhereTheyAreNow) {
 }
 
 // The renders of an empty scene warm up, unseen: the cloud's point shader (a point in the
-// background's colour), the progressive draw's buffers, the context's shaders (degenerate
-// robot body, lines, translucent box). Every one of them is background only.
+// background's colour), the progressive draw's buffers, the context's shaders (a degenerate
+// robot body and lines). Every one of them is background only.
 TEST_P(CloudBlocksTest, AnEmptySceneIsOnlyBackgroundWhileItWarmsUp) {
   const Session empty;
   auto backend = makeBackend(GetParam(), 320, 240);
