@@ -72,9 +72,7 @@ std::uint64_t mix(std::uint64_t x) {
   x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
   return x ^ (x >> 31);
 }
-}  // namespace
 
-namespace {
 /// The stratified pick of `budget` of n elements, element(i) giving the i-th.
 template <class Element>
 std::vector<std::uint32_t> stratified(std::size_t n, std::size_t budget, Element element) {
