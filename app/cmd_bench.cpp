@@ -1,129 +1,51 @@
-// ghostlab bench [--json] [--filter REGEX] [--ui]: every benchmark built into the binary
-// (app/bench/*.cpp), each beside its named peer in the same run. Benchmarks named
-// "<group>/<case>/ghostlab/..." and "<group>/<case>/peer:<what>/..." with the same
-// trailing arguments are paired and their ratio printed. Names starting with "ui/" run
-// only with --ui (the GUI's benchmarks need a render backend).
-#include <benchmark/benchmark.h>
+// ghostlab bench ARGS: runs ghostlab-bench ARGS, the benchmark program built beside this
+// one (app/bench/; kept out of this program for the libraries of its peers: see
+// app/CMakeLists.txt). Every argument goes through as it is, --help included.
+#include <unistd.h>
 
-#include <cstdio>
-#include <iostream>
-#include <map>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <memory>
-#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "app/CommandRegistry.h"
 
 namespace ghostlab::app {
 namespace {
 
-struct BenchOptions {
-  bool json = false;
-  bool ui = false;
-  std::string filter;
-  double minTime = 0;
-};
-
-struct Row {
-  std::string name;
-  double seconds = 0;         // real time per iteration
-  double itemsPerSecond = 0;  // points/s when the benchmark counts items
-  std::map<std::string, double> counters;  // every user counter, as printed
-};
-
-class Collector : public benchmark::ConsoleReporter {
- public:
-  explicit Collector(bool quiet) : quiet_(quiet) {}
-  bool ReportContext(const Context& c) override { return quiet_ ? true : ConsoleReporter::ReportContext(c); }
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& r : runs) {
-      if (r.run_type != Run::RT_Iteration || r.error_occurred) continue;
-      Row row;
-      row.name = r.benchmark_name();
-      row.seconds = r.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(r.time_unit);  // (in the row's unit)
-      if (auto it = r.counters.find("items_per_second"); it != r.counters.end()) row.itemsPerSecond = it->second;
-      for (const auto& [name, counter] : r.counters) row.counters[name] = counter.value;
-      rows.push_back(row);
-    }
-    if (!quiet_) ConsoleReporter::ReportRuns(runs);
-  }
-  std::vector<Row> rows;
-
- private:
-  bool quiet_;
-};
-
-// "group/case/ghostlab/threads:2" -> key "group/case", role "ghostlab". Every peer row is
-// paired with every ghostlab row of its key (each thread count of ours against the peer).
-bool split(const std::string& name, std::string& key, std::string& role) {
-  const auto a = name.find('/');
-  if (a == std::string::npos) return false;
-  const auto b = name.find('/', a + 1);
-  if (b == std::string::npos) return false;
-  const auto c = name.find('/', b + 1);
-  role = name.substr(b + 1, c == std::string::npos ? std::string::npos : c - b - 1);
-  key = name.substr(0, b);
-  return true;
-}
-
-int run(const BenchOptions& o) {
-  std::vector<std::string> args = {"ghostlab-bench"};
-  std::string filter = o.filter;
-  if (filter.empty()) filter = o.ui ? "." : "-^ui/";
-  args.push_back("--benchmark_filter=" + filter);
-  if (o.minTime > 0) args.push_back("--benchmark_min_time=" + std::to_string(o.minTime));
+int run(const std::vector<std::string>& args) {
+#if GHOSTLAB_BUILD_BENCH
+  std::error_code ec;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) throw std::runtime_error("bench: cannot find this program's folder (/proc/self/exe: " + ec.message() + ")");
+  const std::string bench = (self.parent_path() / "ghostlab-bench").string();
+  std::vector<std::string> argvStrings = {bench};
+  argvStrings.insert(argvStrings.end(), args.begin(), args.end());
   std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  int argc = int(argv.size());
-  benchmark::Initialize(&argc, argv.data());
-  Collector rep(o.json);
-  benchmark::RunSpecifiedBenchmarks(&rep);
-
-  // Pair each ghostlab row with its peers.
-  std::multimap<std::string, const Row*> ours;
-  for (const Row& r : rep.rows) {
-    std::string key, role;
-    if (split(r.name, key, role) && role == "ghostlab") ours.emplace(key, &r);
-  }
-  nlohmann::json ratios = nlohmann::json::array();
-  if (!o.json) std::printf("\n%-58s %14s %14s %10s\n", "GhostLab vs peer", "ours Mpts/s", "peer Mpts/s", "speed-up");
-  for (const Row& r : rep.rows) {
-    std::string key, role;
-    if (!split(r.name, key, role) || role.rfind("peer", 0) != 0) continue;
-    const auto [from, to] = ours.equal_range(key);
-    for (auto it = from; it != to; ++it) {
-    // Points per second when both count points (a peer may run on a subset), else time.
-    const double ratio = it->second->itemsPerSecond > 0 && r.itemsPerSecond > 0
-                             ? it->second->itemsPerSecond / r.itemsPerSecond
-                             : (it->second->seconds > 0 ? r.seconds / it->second->seconds : 0.0);
-    if (!o.json)
-      std::printf("%-58s %14.1f %14.1f %9.1fx\n", (it->second->name + " vs " + role).c_str(),
-                  it->second->itemsPerSecond / 1e6, r.itemsPerSecond / 1e6, ratio);
-    ratios.push_back({{"benchmark", it->second->name}, {"peer", r.name}, {"ours_seconds", it->second->seconds},
-                      {"peer_seconds", r.seconds}, {"ours_points_per_second", it->second->itemsPerSecond},
-                      {"peer_points_per_second", r.itemsPerSecond}, {"speedup", ratio}});
-    }
-  }
-  if (o.json) {
-    nlohmann::json j;
-    j["benchmarks"] = nlohmann::json::array();
-    for (const Row& r : rep.rows)
-      j["benchmarks"].push_back(
-          {{"name", r.name}, {"seconds", r.seconds}, {"points_per_second", r.itemsPerSecond}, {"counters", r.counters}});
-    j["ratios"] = ratios;
-    std::cout << j.dump(2) << "\n";
-  }
-  benchmark::Shutdown();
-  return kOk;
+  for (auto& a : argvStrings) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  execv(bench.c_str(), argv.data());
+  throw std::runtime_error("bench: cannot run " + bench + ": " + std::strerror(errno) +
+                           (errno == ENOENT ? " (build it: cmake --build BUILD --target ghostlab_bench)" : ""));
+#else
+  (void)args;
+  throw std::invalid_argument("bench: this build has no benchmarks (configured with -DGHOSTLAB_BUILD_BENCH=OFF)");
+#endif
 }
 
 const RegisterCommand reg("bench", 90, [](CLI::App& parent) -> std::function<int()> {
-  auto opts = std::make_shared<BenchOptions>();
-  CLI::App* sub = parent.add_subcommand("bench", "Benchmarks, each beside its peer (PCL, OctoMap, plain loops), 1 and 2 threads");
-  sub->add_flag("--json", opts->json, "Machine-readable output");
-  sub->add_option("--filter", opts->filter, "Regular expression selecting benchmarks (Google Benchmark syntax; '-RE' excludes)");
-  sub->add_flag("--ui", opts->ui, "Also run the GUI's benchmarks (names starting with ui/)");
-  sub->add_option("--min-time", opts->minTime, "Minimum seconds per benchmark");
-  return [opts] { return run(*opts); };
+  auto args = std::make_shared<std::vector<std::string>>();
+  CLI::App* sub = parent.add_subcommand(
+      "bench", "Benchmarks, each beside its peer (PCL, OctoMap, plain loops), 1 and 2 threads (`ghostlab bench --help`)");
+  sub->set_help_flag();   // --help is the benchmark program's
+  sub->prefix_command();  // everything after `bench` goes to it unparsed
+  return [sub, args] {
+    *args = sub->remaining();
+    return run(*args);
+  };
 });
 
 }  // namespace

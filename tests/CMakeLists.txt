@@ -32,6 +32,9 @@ file(GLOB APP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.c
 if(APP_TEST_SOURCES)
   ghostlab_test_suite(app_tests SOURCES ${APP_TEST_SOURCES} LIBS ghostlab_io)
   add_dependencies(app_tests ghostlab)
+  if(TARGET ghostlab_bench)
+    add_dependencies(app_tests ghostlab_bench)  # `ghostlab bench` runs it
+  endif()
 endif()
 
 if(GHOSTLAB_WITH_UI)

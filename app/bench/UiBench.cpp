@@ -6,6 +6,7 @@
 // frames/s in motion, no UI-thread block over 100 ms, recolour <= 50 ms, < 60 bytes per
 // point resident. Names start with "ui/": `bench --ui`.
 #include <benchmark/benchmark.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -171,8 +172,10 @@ BENCHMARK_CAPTURE(BM_WindowShow, egl, "egl")
 
 // Resident memory with lap-stereo-large shown, loaded as the window loads it (simulated on
 // a job thread), measured at each stage. The bytes-per-point figures are the whole
-// process's: run this row alone (`bench --ui --filter ui/memory`) or the rows before it
-// (their shared copies of the session) are counted too. MB counters: base = before loading
+// process's, this benchmark program's: its base counts the peers' libraries too, which
+// `ghostlab` does not load (the per-point row below measures the application itself). Run
+// this row alone (`bench --ui --filter ui/memory`) or the rows before it (their shared
+// copies of the session) are counted too. MB counters: base = before loading
 // (libraries, of which base_file is file-backed, shared with other processes), load = the
 // session and the scene's CPU side, arena_free = what malloc held free after loading,
 // trimmed = what malloc_trim returned, draw = the first frames (VTK's buffers and
@@ -233,25 +236,35 @@ BENCHMARK_CAPTURE(BM_WindowMemory, small, "sim:lap-stereo:1")->Name("ui/memory/w
 BENCHMARK_CAPTURE(BM_WindowMemory, large, "sim:lap-stereo-large:1")->Name("ui/memory/window/osmesa/lap-stereo-large")->Unit(benchmark::kMillisecond)
     ->UseRealTime()->Iterations(1);
 
-/// One memory row above run alone, in a process of its own (this program, as
-/// `bench --ui --json --filter '^NAME/'`): its points and resident MB; false if it failed.
-bool memoryRowAlone(const std::string& name, double& points, double& rssMb, std::string& error) {
-  std::error_code ec;
-  const std::string self = std::filesystem::read_symlink("/proc/self/exe", ec).string();  // (the shell's own otherwise)
-  if (ec) {
-    error = "cannot find this program: " + ec.message();
-    return false;
-  }
-  const std::string cmd = "'" + self + "' bench --ui --json --filter '^" + name + "/' 2>/dev/null";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) {
-    error = "cannot run " + cmd;
-    return false;
-  }
+/// What `command` (a shell command line) prints on stdout, and its exit status.
+std::string outputOf(const std::string& command, int& status) {
   std::string out;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) {
+    status = -1;
+    return out;
+  }
   char buf[4096];
   for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, pipe)) > 0;) out.append(buf, n);
-  const int status = pclose(pipe);
+  status = pclose(pipe);
+  return out;
+}
+
+/// This program's path, or empty (with `error` set).
+std::filesystem::path selfPath(std::string& error) {
+  std::error_code ec;
+  auto self = std::filesystem::read_symlink("/proc/self/exe", ec);  // (the shell's own otherwise)
+  if (ec) error = "cannot find this program: " + ec.message();
+  return self;
+}
+
+/// One memory row above run alone, in a process of its own (this program, as
+/// `--ui --json --filter '^NAME/'`): its points and resident MB; false if it failed.
+bool memoryRowAlone(const std::string& name, double& points, double& rssMb, std::string& error) {
+  const auto self = selfPath(error);
+  if (self.empty()) return false;
+  int status = 0;
+  const std::string out = outputOf("'" + self.string() + "' --ui --json --filter '^" + name + "/' 2>/dev/null", status);
   try {
     const auto j = nlohmann::json::parse(out);
     const auto& c = j.at("benchmarks").at(0).at("counters");
@@ -264,16 +277,42 @@ bool memoryRowAlone(const std::string& name, double& points, double& rssMb, std:
   }
 }
 
+/// The application's own resident size with `source` shown at full detail: `ghostlab
+/// render SOURCE --ui` (the GUI's frame loop and panels, offscreen, 1280x800), run from
+/// beside this program, prints it. This process's would count the peers' libraries.
+bool applicationResident(const std::string& source, double& points, double& rssMb, std::string& error) {
+  const auto self = selfPath(error);
+  if (self.empty()) return false;
+  const auto png = std::filesystem::temp_directory_path() / ("ghostlab-bench-" + std::to_string(getpid()) + ".png");
+  int status = 0;
+  const std::string cmd = "'" + (self.parent_path() / "ghostlab").string() + "' render '" + source +
+                          "' --ui --size 1280x800 -o '" + png.string() + "' 2>&1";
+  const std::string out = outputOf(cmd, status);
+  std::error_code ec;
+  std::filesystem::remove(png, ec);
+  const auto at = out.find("resident: ");
+  unsigned long long n = 0;
+  if (status != 0 || at == std::string::npos || std::sscanf(out.c_str() + at, "resident: %lf MB for %llu points", &rssMb, &n) != 2) {
+    error = cmd + " (exit status " + std::to_string(status) + ") printed no resident size: " + out.substr(0, 300);
+    return false;
+  }
+  points = double(n);
+  return true;
+}
+
 // The cost of a point apart from the fixed costs (libraries, GL context, framebuffers):
 // the two rows above, each in a process of its own, and the slope between them,
 // (rss_large - rss_small) / (points_large - points_small). fixed_MB is what the line puts
-// at zero points. Issue 4's target is < 60 bytes a point resident.
+// at zero points. app_B_per_pt is the whole application's resident size per point with
+// lap-stereo-large shown (`ghostlab render --ui`). Issue 4's target is < 60 bytes a point
+// resident.
 void BM_WindowMemoryPerPoint(benchmark::State& st) {
-  double nSmall = 0, rssSmall = 0, nLarge = 0, rssLarge = 0;
+  double nSmall = 0, rssSmall = 0, nLarge = 0, rssLarge = 0, nApp = 0, rssApp = 0;
   for (auto _ : st) {
     std::string error;
     if (!memoryRowAlone("ui/memory/window/osmesa/lap-stereo", nSmall, rssSmall, error) ||
-        !memoryRowAlone("ui/memory/window/osmesa/lap-stereo-large", nLarge, rssLarge, error)) {
+        !memoryRowAlone("ui/memory/window/osmesa/lap-stereo-large", nLarge, rssLarge, error) ||
+        !applicationResident("sim:lap-stereo-large:1", nApp, rssApp, error)) {
       st.SkipWithError(error.c_str());
       return;
     }
@@ -283,7 +322,8 @@ void BM_WindowMemoryPerPoint(benchmark::State& st) {
   st.counters["fixed_MB"] = rssLarge - slope * nLarge / 1e6;
   st.counters["rss_small_MB"] = rssSmall;
   st.counters["rss_large_MB"] = rssLarge;
-  st.counters["whole_B_per_pt_large"] = rssLarge * 1e6 / nLarge;
+  st.counters["app_rss_MB"] = rssApp;
+  st.counters["app_B_per_pt"] = rssApp * 1e6 / nApp;
 }
 BENCHMARK(BM_WindowMemoryPerPoint)->Name("ui/memory/window/osmesa/per-point")->Unit(benchmark::kMillisecond)
     ->UseRealTime()->Iterations(1);

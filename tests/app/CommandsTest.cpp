@@ -144,5 +144,44 @@ TEST(BenchCommand, JsonCarriesEachRowInSecondsWithItsCounters) {
   EXPECT_TRUE(j["ratios"].is_array());
 }
 
+// `bench` hands every argument to ghostlab-bench beside the tool, --help included.
+TEST(BenchCommand, HandsItsArgumentsToTheBenchmarkProgram) {
+  ScratchDir dir("bench-help");
+  const auto r = runGhostlab("bench --help", dir.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("Usage: ghostlab bench"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--min-time"), std::string::npos) << r.out;
+  const auto bad = runGhostlab("bench --no-such-option", dir.path);
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.err.find("--no-such-option"), std::string::npos) << bad.err;
+}
+
+// A tool copied without ghostlab-bench beside it says what to build (exit 2).
+TEST(BenchCommand, WithoutTheBenchmarkProgramBesideItSaysWhatToBuild) {
+  ScratchDir dir("bench-alone");
+  const auto copy = dir.path / "ghostlab";
+  std::filesystem::copy_file(GHOSTLAB_BINARY, copy);
+  const std::string cmd = "'" + copy.string() + "' bench >'" + (dir / "out.txt") + "' 2>'" + (dir / "err.txt") + "'";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  const std::string err = testing::slurp(dir.path / "err.txt");
+  EXPECT_NE(err.find((dir.path / "ghostlab-bench").string()), std::string::npos) << err;
+  EXPECT_NE(err.find("--target ghostlab_bench"), std::string::npos) << err;
+}
+
+// The benchmark peers and Google Benchmark are not libraries of the tool itself: together
+// they were about 130 ms of dynamic linking at every start and 35 MB resident
+// (app/CMakeLists.txt).
+TEST(BenchCommand, TheToolLoadsNoneOfThePeersLibraries) {
+  ScratchDir dir("bench-ldd");
+  const std::string cmd = "ldd '" + std::string(GHOSTLAB_BINARY) + "' >'" + (dir / "ldd.txt") + "'";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const std::string libs = testing::slurp(dir.path / "ldd.txt");
+  ASSERT_NE(libs.find("libc.so"), std::string::npos) << libs;  // (the check reads the right list)
+  for (const char* peer : {"libbenchmark", "libpcl_segmentation", "libpcl_filters", "libpcl_features", "liboctomap"})
+    EXPECT_EQ(libs.find(peer), std::string::npos) << peer;
+}
+
 }  // namespace
 }  // namespace ghostlab
