@@ -1,21 +1,28 @@
-# app: the `ghostlab` executable. Each subcommand is one file that registers itself.
+# app: `ghostlab`, a launcher (app/launcher/: it sets malloc's tunables and runs
+# ghostlab-main), and ghostlab-main, the GUI and every subcommand. Each subcommand is one
+# file that registers itself.
 file(GLOB GHOSTLAB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # Files that need the render layer are left out of a build without the UI.
 if(NOT GHOSTLAB_WITH_UI)
   list(REMOVE_ITEM GHOSTLAB_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cmd_render.cpp)
 endif()
-add_executable(ghostlab ${GHOSTLAB_APP_SOURCES})
-target_link_libraries(ghostlab PRIVATE ghostlab_io CLI11::CLI11)
+add_executable(ghostlab_main ${GHOSTLAB_APP_SOURCES})
+set_target_properties(ghostlab_main PROPERTIES OUTPUT_NAME ghostlab-main)
+target_link_libraries(ghostlab_main PRIVATE ghostlab_io CLI11::CLI11)
 if(GHOSTLAB_WITH_UI)
-  target_link_libraries(ghostlab PRIVATE ghostlab_ui)
-  target_compile_definitions(ghostlab PRIVATE GHOSTLAB_WITH_UI=1)
+  target_link_libraries(ghostlab_main PRIVATE ghostlab_ui)
+  target_compile_definitions(ghostlab_main PRIVATE GHOSTLAB_WITH_UI=1)
 endif()
+
+add_executable(ghostlab ${CMAKE_CURRENT_SOURCE_DIR}/launcher/Launcher.cpp ${CMAKE_CURRENT_SOURCE_DIR}/HugePages.cpp)
+target_include_directories(ghostlab PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(ghostlab ghostlab_main)  # building `ghostlab` builds what it runs
 
 # `ghostlab bench` runs `ghostlab-bench`, built beside it from every app/bench/*.cpp
 # (Google Benchmark; each engineer adds a file). It is a program of its own because the
 # peers it measures against (PCL's filters and segmentation, OctoMap) and Google Benchmark
-# are 10 libraries that pull in 11 more: linked into `ghostlab` they cost every run of it,
-# the GUI's included, about 130 ms of dynamic linking per start and 35 MB resident.
+# are 10 libraries that pull in 11 more: linked into ghostlab-main they cost every run of
+# it, the GUI's included, about 130 ms of dynamic linking per start and 35 MB resident.
 if(GHOSTLAB_BUILD_BENCH)
   file(GLOB GHOSTLAB_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
   if(NOT GHOSTLAB_WITH_UI)
@@ -37,5 +44,6 @@ if(GHOSTLAB_BUILD_BENCH)
     target_link_libraries(ghostlab_bench PRIVATE ghostlab_ui)
     target_compile_definitions(ghostlab_bench PRIVATE GHOSTLAB_WITH_UI=1)
   endif()
-  target_compile_definitions(ghostlab PRIVATE GHOSTLAB_BUILD_BENCH=1)
+  target_compile_definitions(ghostlab_main PRIVATE GHOSTLAB_BUILD_BENCH=1)
+  add_dependencies(ghostlab ghostlab_bench)
 endif()

@@ -20,14 +20,19 @@
 // advised as a whole. Measured: VTK's framebuffer set-up 45 -> 2.5 ms; resident memory
 // with lap-stereo-large shown 161.8 -> 162.2 B/point.
 //
-// Tunables are read when a process starts, so the tool sets the variable and executes
-// itself again, once.
+// Tunables are read when a process starts, so the variable must be set before the program
+// starts: `ghostlab` (app/launcher/) sets it and runs ghostlab-main, and a program run
+// directly (ghostlab-main, ghostlab-bench) sets it and executes itself again, once.
 namespace ghostlab::app {
 
-/// Re-executes the program with glibc.malloc.hugetlb=1 (and glibc.malloc.mmap_threshold
-/// at 32 MiB, unless set) added to GLIBC_TUNABLES, unless the variable already sets
-/// glibc.malloc.hugetlb (whatever its value: GLIBC_TUNABLES=glibc.malloc.hugetlb=0 opts
-/// out) or the exec fails (then it returns and the program runs on as it is).
+/// Adds glibc.malloc.hugetlb=1 (and glibc.malloc.mmap_threshold at 32 MiB, unless set) to
+/// GLIBC_TUNABLES for the programs this process runs; false if the variable sets
+/// glibc.malloc.hugetlb already (whatever its value: GLIBC_TUNABLES=glibc.malloc.hugetlb=0
+/// opts out) or cannot be set.
+bool setHugePageTunables();
+
+/// Re-executes the program with the tunables above, if setHugePageTunables() added them
+/// and unless the exec fails (then it returns and the program runs on as it is).
 void reexecWithHugePages(char** argv);
 
 }  // namespace ghostlab::app

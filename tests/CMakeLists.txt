@@ -31,10 +31,7 @@ endif()
 file(GLOB APP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 if(APP_TEST_SOURCES)
   ghostlab_test_suite(app_tests SOURCES ${APP_TEST_SOURCES} LIBS ghostlab_io)
-  add_dependencies(app_tests ghostlab)
-  if(TARGET ghostlab_bench)
-    add_dependencies(app_tests ghostlab_bench)  # `ghostlab bench` runs it
-  endif()
+  add_dependencies(app_tests ghostlab)  # (and through it ghostlab-main and ghostlab-bench)
 endif()
 
 if(GHOSTLAB_WITH_UI)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <numeric>
 
@@ -120,7 +121,7 @@ TEST(EvalCommand, UnknownFilterAndBadParamsAreRefused) {
   EXPECT_NE(r.err.find("k"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir.path / "o/mask.label"));
   // A path that is not there: the same code, from every command that reads a session.
-  for (const std::string cmd : {"filter " + (dir / "none") + " --filter body -o " + (dir / "o"), "eval " + (dir / "none")}) {
+  for (const std::string& cmd : {"filter " + (dir / "none") + " --filter body -o " + (dir / "o"), "eval " + (dir / "none")}) {
     r = runGhostlab(cmd, dir.path);
     EXPECT_EQ(r.code, 2) << cmd;
     EXPECT_NE(r.err.find("none"), std::string::npos) << r.err;
@@ -156,16 +157,30 @@ TEST(BenchCommand, HandsItsArgumentsToTheBenchmarkProgram) {
   EXPECT_NE(bad.err.find("--no-such-option"), std::string::npos) << bad.err;
 }
 
+/// Runs the shell command line `command` with stdout/stderr to files in `dir`: its exit
+/// code and stderr.
+std::pair<int, std::string> runProgram(const std::string& command, const ScratchDir& dir) {
+  const std::string cmd = command + " >'" + (dir / "out.txt") + "' 2>'" + (dir / "err.txt") + "'";
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, testing::slurp(dir.path / "err.txt")};
+}
+
+/// What `ldd` lists for `program`.
+std::string librariesOf(const std::filesystem::path& program, const ScratchDir& dir) {
+  const std::string cmd = "ldd '" + program.string() + "' >'" + (dir / "ldd.txt") + "'";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  return testing::slurp(dir.path / "ldd.txt");
+}
+
+const std::filesystem::path kMain = std::filesystem::path(GHOSTLAB_BINARY).parent_path() / "ghostlab-main";
+
 // A tool copied without ghostlab-bench beside it says what to build (exit 2).
 TEST(BenchCommand, WithoutTheBenchmarkProgramBesideItSaysWhatToBuild) {
   ScratchDir dir("bench-alone");
-  const auto copy = dir.path / "ghostlab";
-  std::filesystem::copy_file(GHOSTLAB_BINARY, copy);
-  const std::string cmd = "'" + copy.string() + "' bench >'" + (dir / "out.txt") + "' 2>'" + (dir / "err.txt") + "'";
-  const int status = std::system(cmd.c_str());
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 2);
-  const std::string err = testing::slurp(dir.path / "err.txt");
+  std::filesystem::copy_file(GHOSTLAB_BINARY, dir.path / "ghostlab");
+  std::filesystem::copy_file(kMain, dir.path / "ghostlab-main");
+  const auto [code, err] = runProgram("'" + (dir / "ghostlab") + "' bench", dir);
+  EXPECT_EQ(code, 2);
   EXPECT_NE(err.find((dir.path / "ghostlab-bench").string()), std::string::npos) << err;
   EXPECT_NE(err.find("--target ghostlab_bench"), std::string::npos) << err;
 }
@@ -175,12 +190,51 @@ TEST(BenchCommand, WithoutTheBenchmarkProgramBesideItSaysWhatToBuild) {
 // (app/CMakeLists.txt).
 TEST(BenchCommand, TheToolLoadsNoneOfThePeersLibraries) {
   ScratchDir dir("bench-ldd");
-  const std::string cmd = "ldd '" + std::string(GHOSTLAB_BINARY) + "' >'" + (dir / "ldd.txt") + "'";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
-  const std::string libs = testing::slurp(dir.path / "ldd.txt");
+  const std::string libs = librariesOf(kMain, dir);
   ASSERT_NE(libs.find("libc.so"), std::string::npos) << libs;  // (the check reads the right list)
   for (const char* peer : {"libbenchmark", "libpcl_segmentation", "libpcl_filters", "libpcl_features", "liboctomap"})
     EXPECT_EQ(libs.find(peer), std::string::npos) << peer;
+}
+
+// `ghostlab` is a launcher: it needs only the C and C++ runtimes (so that the tool starts
+// once, not twice: app/launcher/Launcher.cpp) and runs the real tool.
+TEST(Launcher, LoadsOnlyTheRuntimesAndRunsTheTool) {
+  ScratchDir dir("launcher");
+  const std::string libs = librariesOf(GHOSTLAB_BINARY, dir);
+  ASSERT_NE(libs.find("libc.so"), std::string::npos) << libs;
+  for (const char* heavy : {"libvtk", "libpcl", "libLLVM", "libros", "libtbb", "libGL"})
+    EXPECT_EQ(libs.find(heavy), std::string::npos) << heavy << " in\n" << libs;
+  const auto version = runGhostlab("--version", dir.path);
+  EXPECT_EQ(version.code, 0) << version.err;
+  EXPECT_NE(version.out.find("ghostlab 0.1.0"), std::string::npos) << version.out;
+  const auto bad = runGhostlab("info /no/such/session", dir.path);
+  EXPECT_EQ(bad.code, 2) << bad.err;
+  EXPECT_NE(bad.err.find("/no/such/session"), std::string::npos) << bad.err;
+}
+
+// What the launcher hands on, seen by a stand-in for ghostlab-main (a shell script): the
+// arguments as given, malloc's tunables added to the caller's, and the exit code back.
+TEST(Launcher, HandsOnArgumentsTunablesAndExitCode) {
+  ScratchDir dir("launcher-args");
+  std::filesystem::copy_file(GHOSTLAB_BINARY, dir.path / "ghostlab");
+  {
+    std::ofstream stand(dir.path / "ghostlab-main");
+    stand << "#!/bin/sh\nprintf '%s|' \"$0\" \"$@\" >&2\nprintf '%s' \"$GLIBC_TUNABLES\" >&2\nexit 7\n";
+  }
+  std::filesystem::permissions(dir.path / "ghostlab-main", std::filesystem::perms::owner_all);
+  const auto [code, err] = runProgram("env GLIBC_TUNABLES=glibc.malloc.check=0 '" + (dir / "ghostlab") + "' render 'a b' --ui", dir);
+  EXPECT_EQ(code, 7);
+  EXPECT_EQ(err, (dir / "ghostlab-main") + "|render|a b|--ui|"
+                 "glibc.malloc.check=0:glibc.malloc.hugetlb=1:glibc.malloc.mmap_threshold=33554432");
+}
+
+// A launcher copied without ghostlab-main beside it names what it looked for.
+TEST(Launcher, WithoutTheMainProgramBesideItSaysWhatItLookedFor) {
+  ScratchDir dir("launcher-alone");
+  std::filesystem::copy_file(GHOSTLAB_BINARY, dir.path / "ghostlab");
+  const auto [code, err] = runProgram("'" + (dir / "ghostlab") + "' --version", dir);
+  EXPECT_EQ(code, 1);
+  EXPECT_NE(err.find((dir.path / "ghostlab-main").string() + ": No such file or directory"), std::string::npos) << err;
 }
 
 }  // namespace
