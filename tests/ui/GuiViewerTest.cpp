@@ -1,7 +1,11 @@
 // The window's logic offscreen (OSMesa): panels, scene, timeline, LOD, jobs, errors.
 #include <gtest/gtest.h>
 
+#include <future>
 #include <stdexcept>
+
+#include <imgui.h>
+#include <imgui_internal.h>
 
 #include "GuiTestSession.h"
 #include "ui/app/Viewer.h"
@@ -162,7 +166,7 @@ TEST(GuiViewer, BadFileIsAnErrorInTheLogNotACrash) {
   frames(v, 2);
   EXPECT_EQ(v.session(), nullptr);
   ASSERT_EQ(v.log().errorCount(), 1u);
-  EXPECT_EQ(v.log().pendingError(), "open missing.pcd: missing.pcd: no such file");
+  EXPECT_EQ(v.log().pendingError(), "open missing.pcd: no such file");
   // Enter acknowledges the message box; the log keeps the error.
   frames(v, 2, {InputEvent::key(input::kEnter, input::kPress)});
   EXPECT_TRUE(v.log().pendingError().empty());
@@ -197,4 +201,34 @@ TEST(GuiViewer, TheStatusCountsTheRendersOfAProgressiveDrawUntilItIsComplete) {
   EXPECT_EQ(v.stats().fillSteps, 0u);
   EXPECT_EQ(v.stats().fillStep, 0u);
   EXPECT_EQ(v.stats().drawnPoints, 840u);
+}
+
+// While a session opens, its progress bar (with Cancel) sits under the tool strip, not over
+// its hint line.
+TEST(GuiViewer, AnOpeningSessionsProgressSitsUnderTheToolStrip) {
+  auto backend = makeBackend("osmesa", 1280, 800);
+  ViewerOptions o = testOptions();
+  o.synchronousJobs = false;
+  std::promise<void> release;
+  std::shared_future<void> released = release.get_future().share();
+  o.loader = [released](const std::string&, Progress& p) -> Session {
+    p.set(0.37);
+    released.wait();
+    return guitest::teamSession();
+  };
+  Viewer v(*backend, o);
+  v.open("runs/stereo");
+  frames(v, 4);
+  const ImGuiWindow* tools = ImGui::FindWindowByName("##tools");
+  const ImGuiWindow* jobs = ImGui::FindWindowByName("##jobs");
+  ASSERT_NE(tools, nullptr);
+  ASSERT_NE(jobs, nullptr);
+  EXPECT_TRUE(jobs->Active);
+  EXPECT_GE(jobs->Pos.y, tools->Pos.y + tools->Size.y);
+  EXPECT_GT(tools->Size.y, 40.0f);  // (both lines of the strip)
+  release.set_value();
+  v.waitForJobs();
+  v.frame({}, 1.0 / 30);
+  ASSERT_NE(v.session(), nullptr);
+  EXPECT_EQ(v.session()->pointCount(), 840u);
 }

@@ -52,6 +52,15 @@ std::string took(double seconds, bool deterministic) {
   return b;
 }
 
+/// A failed job's line: "open a.pcd" failing with "a.pcd: no such file" reads "open a.pcd:
+/// no such file" (an error that names the job's subject first is not prefixed with it again).
+std::string failureLine(const std::string& title, const std::string& error) {
+  const auto space = title.find(' ');
+  if (space != std::string::npos && error.rfind(title.substr(space + 1) + ":", 0) == 0)
+    return title.substr(0, space + 1) + error;
+  return title + ": " + error;
+}
+
 bool inside(const PanelRect& r, double x, double y) { return x >= r.x && y >= r.y && x < r.x + r.w && y < r.y + r.h; }
 ViewRect viewRectOf(const PanelRect& r) {
   const int x0 = int(std::lround(r.x)), y0 = int(std::lround(r.y));
@@ -163,7 +172,7 @@ Viewer::Viewer(RenderBackend& backend, ViewerOptions options, AppState initial)
   m.jobs.setListener([this](const JobOutcome& o) {
     Impl& mm = *impl_;
     const bool live = mm.live.takeOutcome(o.id);
-    if (o.status == JobStatus::Failed) mm.log.error(o.title + ": " + o.error);
+    if (o.status == JobStatus::Failed) mm.log.error(failureLine(o.title, o.error));
     else if (o.status == JobStatus::Cancelled) mm.log.warning(o.title + ": cancelled");
     else if (live) return;  // the live filter's runs, twice a second: the Connect tab shows them
     else mm.log.info(o.title + ": done" + took(o.seconds, mm.options.synchronousJobs));

@@ -1,5 +1,6 @@
 // Left panel: the source, the robots (colour swatch, sensor, frames, points, pose error,
 // visibility), sensors, and label classes with counts.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -42,7 +43,14 @@ void drawDataPanel(PanelContext& ctx, const PanelRect& r) {
   ImGui::TextDisabled("Source");
   ImGui::TextWrapped("%s", ctx.source.empty() ? "(nothing open)" : ctx.source.c_str());
   if (!ses) {
-    ImGui::TextWrapped("No session yet: File > Open, drop a file on the window, or wait for the demo to load.");
+    const auto opening = std::find_if(ctx.jobs.begin(), ctx.jobs.end(), [](const JobView& j) {
+      return j.status == JobStatus::Running && j.title.rfind("open ", 0) == 0;
+    });
+    if (opening != ctx.jobs.end())
+      ImGui::TextWrapped("Opening %s: %.0f %% (Cancel beside its progress bar over the view).", opening->title.c_str() + 5,
+                         100.0 * opening->fraction);
+    else
+      ImGui::TextWrapped("No session open: File > Open, or drop a file on the window.");
     ImGui::End();
     return;
   }

@@ -15,7 +15,9 @@ constexpr ImGuiWindowFlags kOverlay = ImGuiWindowFlags_NoDecoration | ImGuiWindo
                                       ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoMove |
                                       ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav;
 
-void toolStrip(PanelContext& ctx, const PanelRect& c) {
+/// Draws the tool strip at the view's top left; returns its bottom edge.
+float toolStrip(PanelContext& ctx, const PanelRect& c) {
+  float bottom = c.y;
   ImGui::SetNextWindowPos(ImVec2(c.x + 8, c.y + 8));
   ImGui::SetNextWindowBgAlpha(0.75f);
   if (ImGui::Begin("##tools", nullptr, kOverlay)) {
@@ -56,8 +58,10 @@ void toolStrip(PanelContext& ctx, const PanelRect& c) {
     if (ctx.state.tools.tool == "orbit") ImGui::TextDisabled("orbit: drag, pan: right drag, zoom: wheel");
     else ImGui::TextDisabled("%s: left drag, %s mode%s | pan: right drag", ctx.state.tools.tool.c_str(),
                              ctx.state.tools.mode.c_str(), ctx.state.tools.visibleOnly ? ", visible only" : "");
+    bottom = ImGui::GetWindowPos().y + ImGui::GetWindowSize().y;
   }
   ImGui::End();
+  return bottom;
 }
 
 void legend(PanelContext& ctx, const PanelRect& c) {
@@ -80,9 +84,10 @@ void legend(PanelContext& ctx, const PanelRect& c) {
   ImGui::End();
 }
 
-void jobs(PanelContext& ctx, const PanelRect& c) {
+/// The running jobs' progress bars, centred under `top` (the tool strip's bottom).
+void jobs(PanelContext& ctx, const PanelRect& c, float top) {
   if (ctx.jobs.empty()) return;
-  ImGui::SetNextWindowPos(ImVec2(c.x + 0.5f * c.w, c.y + 48), 0, ImVec2(0.5f, 0));
+  ImGui::SetNextWindowPos(ImVec2(c.x + 0.5f * c.w, top + 8), 0, ImVec2(0.5f, 0));
   ImGui::SetNextWindowBgAlpha(0.85f);
   if (ImGui::Begin("##jobs", nullptr, kOverlay & ~ImGuiWindowFlags_NoNav)) {
     for (const auto& j : ctx.jobs) {
@@ -102,9 +107,9 @@ void jobs(PanelContext& ctx, const PanelRect& c) {
 
 void drawViewOverlay(PanelContext& ctx, const PanelRect& centre) {
   if (centre.w < 50 || centre.h < 50) return;
-  if (ctx.state.panels.toolStrip) toolStrip(ctx, centre);
+  const float stripBottom = ctx.state.panels.toolStrip ? toolStrip(ctx, centre) : centre.y;
   if (ctx.state.panels.legend) legend(ctx, centre);
-  jobs(ctx, centre);
+  jobs(ctx, centre, stripBottom);
 }
 
 }  // namespace ghostlab::ui
