@@ -119,8 +119,11 @@ TEST(MotionCostModel, FrequentRefillsSizeTheBudgetForTheRefilledFrames) {
   EXPECT_NEAR(m.kept().usPerPoint(), 0.1, 1e-3);
   EXPECT_NEAR(m.refilledUsPerPoint(), 0.2, 1e-3);
   // (60 - 30) ms at 0.2 us a point, not at 0.1.
-  EXPECT_NEAR(double(m.budget(60)), 150000.0, 1000.0);
-  EXPECT_LE(30 + m.refilledUsPerPoint() * double(m.budget(60)) * 1e-3, 60.0 + 1e-6);
+  EXPECT_NEAR(double(m.budget(60, 60)), 150000.0, 1000.0);
+  EXPECT_LE(30 + m.refilledUsPerPoint() * double(m.budget(60, 60)) * 1e-3, 60.0 + 1e-6);
+  // Refilled frames aimed lower: (50 - 30) ms at 0.2 us a point; the kept copy's budget
+  // for 60 ms is larger and does not count while refills are frequent.
+  EXPECT_NEAR(double(m.budget(60, 50)), 100000.0, 1000.0);
 }
 
 // An orbit refills its copy on its first frame only: the kept copy's cost sizes it.
@@ -129,13 +132,14 @@ TEST(MotionCostModel, AnOrbitRefillingOnceKeepsTheKeptCopysBudget) {
   m.observe(30 + 0.2 * 300, 300000, true);
   for (int k = 0; k < 40; ++k) m.observe(30 + 0.1 * 300, 300000, false);
   EXPECT_FALSE(m.refillsOften());
-  EXPECT_NEAR(double(m.budget(60)), 300000.0, 3000.0);
+  EXPECT_NEAR(double(m.budget(60, 60)), 300000.0, 3000.0);
+  EXPECT_NEAR(double(m.budget(60, 50)), 300000.0, 3000.0);  // (the refilled frames' target does not count)
   // Two refills among the last eight frames make it careful again.
   m.observe(30 + 0.2 * 300, 300000, true);
   EXPECT_FALSE(m.refillsOften());
   m.observe(30 + 0.2 * 300, 300000, true);
   EXPECT_TRUE(m.refillsOften());
-  EXPECT_LT(m.budget(60), 300000u);
+  EXPECT_LT(m.budget(60, 60), 300000u);
 }
 
 // Refilled frames slowed by what else runs (a filter beside a live stream) size the
@@ -149,12 +153,12 @@ TEST(MotionCostModel, TheSecondDearestOfTheLastEightRefilledFramesSizesTheBudget
   for (int k = 0; k < 40; ++k) m.observe(30 + 0.05 * 300, 300000, false);  // the kept copy: 600 K in 60 ms
   for (int k = 0; k < 8; ++k) m.observe(30 + 0.1 * 300, 300000, true);
   EXPECT_NEAR(m.refilledUsPerPoint(), 0.1, 1e-9);  // the upload is out of the last 8
-  EXPECT_NEAR(double(m.budget(60)), 300000.0, 1000.0);
+  EXPECT_NEAR(double(m.budget(60, 60)), 300000.0, 1000.0);
   m.observe(30 + 0.3 * 200, 200000, true);  // 0.3 us a point, once: not trusted alone
   EXPECT_NEAR(m.refilledUsPerPoint(), 0.1, 1e-9);
   m.observe(30 + 0.25 * 200, 200000, true);  // twice: the second dearest is 0.25
   EXPECT_NEAR(m.refilledUsPerPoint(), 0.25, 1e-9);
-  EXPECT_NEAR(double(m.budget(60)), 120000.0, 1000.0);
+  EXPECT_NEAR(double(m.budget(60, 60)), 120000.0, 1000.0);
   EXPECT_NEAR(double(m.refilledBudget(60)), 120000.0, 1000.0);
   for (int k = 0; k < 6; ++k) m.observe(30 + 0.1 * 300, 300000, true);
   EXPECT_NEAR(m.refilledUsPerPoint(), 0.25, 1e-9);  // both still among the last 8

@@ -152,7 +152,7 @@ struct Viewer::Impl {
     return inUse;
   }
 
-  std::size_t budget() const { return cost.budget(options.targetFrameMs, options.minLodPoints); }
+  std::size_t budget() const { return cost.budget(options.targetFrameMs, options.refilledFrameMs, options.minLodPoints); }
   std::size_t selectedCount() const {
     std::size_t n = state.selectedPoints.size();
     if (state.selectedBox && hasSession) {
@@ -673,7 +673,8 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
   // draws through new buffers), 80 ms for a 200 K-point first step measured.
   const std::size_t step = m.stepPoints ? m.stepPoints
                                         : std::min(m.stepCost.budget(m.options.stepFrameMs, m.options.minLodPoints),
-                                                   m.cost.budget(m.options.stepFrameMs, m.options.minLodPoints));
+                                                   m.cost.budget(m.options.stepFrameMs, m.options.stepFrameMs,
+                                                                 m.options.minLodPoints));
   const bool progressiveRest = m.options.progressive && m.visibleCount > step;
   const bool coarse = m.lod.coarse() && m.sample.size() < m.visibleCount && (moving || !progressiveRest);
   const Impl::Bound want = coarse ? Impl::Bound::Sample : Impl::Bound::Visible;

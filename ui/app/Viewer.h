@@ -43,6 +43,13 @@ struct ViewerOptions {
   // LOD: frame time aimed at while the camera moves. 60 ms (16 fps) leaves a live intake,
   // a recolour or a selection about 40 ms before the frame passes the 100 ms block limit.
   double targetFrameMs = 60;
+  // LOD: frame time aimed at by motion frames that write their subsample afresh (a live
+  // intake's, nearly every frame): on 2 cores their cost doubles from one moment to the
+  // next with what else runs (the stream, a filter), so they aim at half the 100 ms block
+  // limit. Measured on the live rows (bench --ui --filter ui/live/): a frame over 100 ms
+  // in 9 of 50 rows aiming at 60 ms, in 3 of 65 aiming at 50 (103-133 ms), and 24-39 fps
+  // in the rows instead of 19-36.
+  double refilledFrameMs = 50;
   std::size_t minLodPoints = 20000;  // LOD: never fewer points than this while moving
   /// At rest, a cloud over the LOD budget is drawn over several frames (the subsample,
   /// then budget-sized steps) instead of in one long frame.

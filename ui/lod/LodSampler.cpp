@@ -52,9 +52,9 @@ std::size_t MotionCostModel::refilledBudget(double targetMs, std::size_t minPoin
   return FrameCostModel(kept_.baseMs(), refilledUsPerPoint()).budget(targetMs, minPoints);
 }
 
-std::size_t MotionCostModel::budget(double targetMs, std::size_t minPoints) const {
+std::size_t MotionCostModel::budget(double targetMs, double refilledTargetMs, std::size_t minPoints) const {
   const std::size_t kept = kept_.budget(targetMs, minPoints);
-  return refillsOften() ? std::min(kept, refilledBudget(targetMs, minPoints)) : kept;
+  return refillsOften() ? std::min(kept, refilledBudget(refilledTargetMs, minPoints)) : kept;
 }
 
 std::size_t nextStepPoints(std::size_t points, double frameMs, double baseMs, double targetMs, std::size_t minPoints) {

@@ -48,13 +48,15 @@ class FrameCostModel {
 /// worst frame. Not the dearest: one frame alone, such as the first upload of a copy onto
 /// fresh memory (3x a later one's cost measured), would shrink the subsample for the next
 /// 8. While refilled frames are frequent (2 of the last 8 observed) the budget is the
-/// smaller of the two; an orbit, which refills on its first frame only, keeps the kept
-/// copy's budget.
+/// smaller of the two, each for its own target (the refilled frames aim lower: their cost
+/// still doubles from one moment to the next); an orbit, which refills on its first frame
+/// only, keeps the kept copy's budget.
 class MotionCostModel {
  public:
   void observe(double frameMs, std::size_t points, bool refilled);
-  /// Points for a one-pass frame of targetMs (at least minPoints).
-  std::size_t budget(double targetMs, std::size_t minPoints = 1000) const;
+  /// Points for a one-pass frame of targetMs, or of refilledTargetMs while refilled frames
+  /// are frequent (at least minPoints).
+  std::size_t budget(double targetMs, double refilledTargetMs, std::size_t minPoints = 1000) const;
   /// Points for a frame of targetMs that writes its copy afresh (a progressive preview).
   std::size_t refilledBudget(double targetMs, std::size_t minPoints = 1000) const;
   bool refillsOften() const;
