@@ -6,7 +6,6 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -37,15 +36,11 @@ int run(const std::vector<std::string>& args) {
 }
 
 const RegisterCommand reg("bench", 90, [](CLI::App& parent) -> std::function<int()> {
-  auto args = std::make_shared<std::vector<std::string>>();
   CLI::App* sub = parent.add_subcommand(
       "bench", "Benchmarks, each beside its peer (PCL, OctoMap, plain loops), 1 and 2 threads (`ghostlab bench --help`)");
   sub->set_help_flag();   // --help is the benchmark program's
   sub->prefix_command();  // everything after `bench` goes to it unparsed
-  return [sub, args] {
-    *args = sub->remaining();
-    return run(*args);
-  };
+  return [sub] { return run(sub->remaining()); };
 });
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <future>
 #include <stdexcept>
+#include <utility>
 
 #include <imgui.h>
 #include <imgui_internal.h>
@@ -209,14 +210,22 @@ TEST(GuiViewer, AnOpeningSessionsProgressSitsUnderTheToolStrip) {
   auto backend = makeBackend("osmesa", 1280, 800);
   ViewerOptions o = testOptions();
   o.synchronousJobs = false;
-  std::promise<void> release;
-  std::shared_future<void> released = release.get_future().share();
-  o.loader = [released](const std::string&, Progress& p) -> Session {
+  std::promise<void> loadMayFinish;
+  std::shared_future<void> mayFinish = loadMayFinish.get_future().share();
+  o.loader = [mayFinish](const std::string&, Progress& p) -> Session {
     p.set(0.37);
-    released.wait();
+    mayFinish.wait();
     return guitest::teamSession();
   };
   Viewer v(*backend, o);
+  struct Release {  // after the viewer: the load finishes before it goes, whatever fails first
+    std::promise<void>& promise;
+    bool done = false;
+    void operator()() {
+      if (!std::exchange(done, true)) promise.set_value();
+    }
+    ~Release() { (*this)(); }
+  } release{loadMayFinish};
   v.open("runs/stereo");
   frames(v, 4);
   const ImGuiWindow* tools = ImGui::FindWindowByName("##tools");
@@ -226,7 +235,7 @@ TEST(GuiViewer, AnOpeningSessionsProgressSitsUnderTheToolStrip) {
   EXPECT_TRUE(jobs->Active);
   EXPECT_GE(jobs->Pos.y, tools->Pos.y + tools->Size.y);
   EXPECT_GT(tools->Size.y, 40.0f);  // (both lines of the strip)
-  release.set_value();
+  release();
   v.waitForJobs();
   v.frame({}, 1.0 / 30);
   ASSERT_NE(v.session(), nullptr);
