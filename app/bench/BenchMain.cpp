@@ -1,9 +1,10 @@
 // ghostlab-bench [--json] [--filter REGEX] [--ui], run as `ghostlab bench ...`
 // (app/cmd_bench.cpp): every benchmark of app/bench/*.cpp, each beside its named peer in
-// the same run. Benchmarks named
-// "<group>/<case>/ghostlab/..." and "<group>/<case>/peer:<what>/..." with the same
-// trailing arguments are paired and their ratio printed. Names starting with "ui/" run
-// only with --ui (the GUI's benchmarks need a render backend).
+// the same run. Benchmarks named "<group>/<case>/ghostlab/..." and
+// "<group>/<case>/peer:<what>/..." with the same trailing arguments are paired and their
+// ratio printed. Names starting with "ui/" (the GUI's benchmarks, which need a render
+// backend) run only with --ui, unless a --filter names them: a filter chooses among every
+// row.
 #include <CLI/CLI.hpp>
 #include <benchmark/benchmark.h>
 
@@ -128,7 +129,7 @@ int main(int argc, char** argv) {
   CLI::App cli{"Benchmarks, each beside its peer (PCL, OctoMap, plain loops), 1 and 2 threads", "ghostlab bench"};
   cli.add_flag("--json", o.json, "Machine-readable output");
   cli.add_option("--filter", o.filter, "Regular expression selecting benchmarks (Google Benchmark syntax; '-RE' excludes)");
-  cli.add_flag("--ui", o.ui, "Also run the GUI's benchmarks (names starting with ui/)");
+  cli.add_flag("--ui", o.ui, "Also run the GUI's benchmarks (names starting with ui/; a --filter chooses among every row)");
   cli.add_option("--min-time", o.minTime, "Minimum seconds per benchmark");
   try {
     cli.parse(argc, argv);
