@@ -5,22 +5,19 @@
 
 #include <cerrno>
 #include <cstring>
-#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "app/CommandRegistry.h"
+#include "io/AssetPaths.h"
 
 namespace ghostlab::app {
 namespace {
 
 int run(const std::vector<std::string>& args) {
 #if GHOSTLAB_BUILD_BENCH
-  std::error_code ec;
-  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (ec) throw std::runtime_error("bench: cannot find this program's folder (/proc/self/exe: " + ec.message() + ")");
-  const std::string bench = (self.parent_path() / "ghostlab-bench").string();
+  const std::string bench = (io::programFolder() / "ghostlab-bench").string();
   std::vector<std::string> argvStrings = {bench};
   argvStrings.insert(argvStrings.end(), args.begin(), args.end());
   std::vector<char*> argv;

@@ -18,6 +18,7 @@
 
 #include "app/bench/BenchData.h"
 #include "app/bench/ProcessMemory.h"
+#include "io/AssetPaths.h"
 #include "io/SessionSource.h"
 #include "ui/app/Viewer.h"
 #include "ui/render/RenderBackend.h"
@@ -250,21 +251,12 @@ std::string outputOf(const std::string& command, int& status) {
   return out;
 }
 
-/// This program's path, or empty (with `error` set).
-std::filesystem::path selfPath(std::string& error) {
-  std::error_code ec;
-  auto self = std::filesystem::read_symlink("/proc/self/exe", ec);  // (the shell's own otherwise)
-  if (ec) error = "cannot find this program: " + ec.message();
-  return self;
-}
-
 /// One memory row above run alone, in a process of its own (this program, as
 /// `--ui --json --filter '^NAME/'`): its points and resident MB; false if it failed.
 bool memoryRowAlone(const std::string& name, double& points, double& rssMb, std::string& error) {
-  const auto self = selfPath(error);
-  if (self.empty()) return false;
   int status = 0;
-  const std::string out = outputOf("'" + self.string() + "' --ui --json --filter '^" + name + "/' 2>/dev/null", status);
+  const std::string self = (io::programFolder() / "ghostlab-bench").string();
+  const std::string out = outputOf("'" + self + "' --ui --json --filter '^" + name + "/' 2>/dev/null", status);
   try {
     const auto j = nlohmann::json::parse(out);
     const auto& c = j.at("benchmarks").at(0).at("counters");
@@ -281,11 +273,9 @@ bool memoryRowAlone(const std::string& name, double& points, double& rssMb, std:
 /// render SOURCE --ui` (the GUI's frame loop and panels, offscreen, 1280x800), run from
 /// beside this program, prints it. This process's would count the peers' libraries.
 bool applicationResident(const std::string& source, double& points, double& rssMb, std::string& error) {
-  const auto self = selfPath(error);
-  if (self.empty()) return false;
   const auto png = std::filesystem::temp_directory_path() / ("ghostlab-bench-" + std::to_string(getpid()) + ".png");
   int status = 0;
-  const std::string cmd = "'" + (self.parent_path() / "ghostlab").string() + "' render '" + source +
+  const std::string cmd = "'" + (io::programFolder() / "ghostlab").string() + "' render '" + source +
                           "' --ui --size 1280x800 -o '" + png.string() + "' 2>&1";
   const std::string out = outputOf(cmd, status);
   std::error_code ec;
