@@ -30,7 +30,7 @@ void BM_Recolour(benchmark::State& st, ui::ColourMode mode) {
   ui::colourInto(s, mode, o, c);  // sizes the buffer once, as the window's scene does
   for (auto _ : st) {
     ui::colourInto(s, mode, o, c);
-    benchmark::DoNotOptimize(c.rgb.data());
+    benchmark::DoNotOptimize(c.rgba.data());
   }
   st.SetItemsProcessed(std::int64_t(st.iterations()) * std::int64_t(s.pointCount()));
 }

@@ -10,7 +10,7 @@ namespace {
 
 using testdata::placedSession;
 
-Rgb8 colourOf(const Colouring& c, std::size_t i) { return {c.rgb[3 * i], c.rgb[3 * i + 1], c.rgb[3 * i + 2]}; }
+Rgb8 colourOf(const Colouring& c, std::size_t i) { return {c.rgba[4 * i], c.rgba[4 * i + 1], c.rgba[4 * i + 2]}; }
 
 constexpr Rgb8 kRed{220, 30, 30}, kBlue{30, 60, 220};
 
@@ -33,7 +33,8 @@ TEST(ColourModes, NamesRoundTripAndUnknownNamesAreRejected) {
 TEST(ColourModes, ByRobotUsesEachRobotsDisplayColour) {
   const Session s = fivePoints();
   const Colouring c = colourByRobot(s);
-  ASSERT_EQ(c.rgb.size(), 15u);
+  ASSERT_EQ(c.rgba.size(), 20u);
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_EQ(c.rgba[4 * i + 3], 255) << i;  // opaque
   for (std::size_t i : {0, 1, 2}) EXPECT_EQ(colourOf(c, i), kRed);
   for (std::size_t i : {3, 4}) EXPECT_EQ(colourOf(c, i), kBlue);
   ASSERT_EQ(c.legend.entries.size(), 2u);
@@ -122,7 +123,7 @@ TEST(ColourModes, FilterOutcomeSortsPointsIntoTrueAndFalsePositivesAndNegatives)
   EXPECT_THROW(colourBy(s, ColourMode::FilterOutcome), std::invalid_argument);  // no mask
   ColourOptions o;
   o.keep = &keep;
-  EXPECT_EQ(colourBy(s, ColourMode::FilterOutcome, o).rgb, c.rgb);
+  EXPECT_EQ(colourBy(s, ColourMode::FilterOutcome, o).rgba, c.rgba);
 }
 
 TEST(ColourModes, LargeCloudsAreColouredPointForPoint) {
@@ -144,7 +145,7 @@ TEST(ColourModes, LargeCloudsAreColouredPointForPoint) {
     total += std::size_t(n);
   }
   const Colouring c = colourByRobot(s);
-  ASSERT_EQ(c.rgb.size(), 3 * total);
+  ASSERT_EQ(c.rgba.size(), 4 * total);
   std::size_t wrong = 0;
   for (std::size_t i = 0; i < total; ++i)
     wrong += !(colourOf(c, i) == s.robots[std::size_t(s.robotOfPoint(i).id)].displayColour);

@@ -249,12 +249,12 @@ TEST(EditorWiring, TheRemovedPointsOfTheSelectedBlockAreHighlightedOnlyWithItsTa
   b.colourBlocks.highlight = true;
   b.colourBlocks.highlightMask = Mask{0, 1, 0, 1};
   Colouring c;
-  c.rgb.assign(12, 10);
+  c.rgba.assign(16, 10);
   b.overlay(c, /*spotlightsTab=*/false, /*colourTab=*/false);
-  EXPECT_EQ(c.rgb, std::vector<std::uint8_t>(12, 10));
+  EXPECT_EQ(c.rgba, std::vector<std::uint8_t>(16, 10));
   b.overlay(c, false, true);
-  const std::vector<std::uint8_t> want{10, 10, 10, 255, 0, 255, 10, 10, 10, 255, 0, 255};
-  EXPECT_EQ(c.rgb, want);
+  const std::vector<std::uint8_t> want{10, 10, 10, 10, 255, 0, 255, 10, 10, 10, 10, 10, 255, 0, 255, 10};
+  EXPECT_EQ(c.rgba, want);
   // The view key changes with the mask, so the viewer recolours.
   const auto k1 = b.viewKey(false, true);
   b.colourBlocks.highlightMask = Mask{1, 1, 0, 1};

@@ -59,10 +59,10 @@ std::string took(double seconds, bool deterministic) {
 }
 
 void paint(Colouring& c, std::size_t i, Rgb8 rgb) {
-  if (3 * i + 2 >= c.rgb.size()) return;
-  c.rgb[3 * i] = rgb.r;
-  c.rgb[3 * i + 1] = rgb.g;
-  c.rgb[3 * i + 2] = rgb.b;
+  if (4 * i + 3 >= c.rgba.size()) return;
+  c.rgba[4 * i] = rgb.r;
+  c.rgba[4 * i + 1] = rgb.g;
+  c.rgba[4 * i + 2] = rgb.b;
 }
 }  // namespace
 
@@ -386,7 +386,7 @@ void EditorBinding::overlay(Colouring& c, bool spotlightsTab, bool colourTab) co
     for (auto i : s.distant) paint(c, i, spotlightColours::kStepDistant);
   }
   if (colourTab && colourBlocks.highlight && !colourBlocks.highlightMask.empty() &&
-      colourBlocks.highlightMask.size() * 3 == c.rgb.size()) {
+      colourBlocks.highlightMask.size() * 4 == c.rgba.size()) {
     for (std::size_t i = 0; i < colourBlocks.highlightMask.size(); ++i)
       if (colourBlocks.highlightMask[i]) paint(c, i, Rgb8{255, 0, 255});
   }

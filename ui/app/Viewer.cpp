@@ -642,7 +642,7 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
     m.legend = m.scene->legend();
     if (m.labeling) {  // the selection highlight, and proposals apart from confirmed labels
       const bool hand = m.colourError.empty() && m.state.colourMode == toString(ColourMode::HandLabels);
-      m.scene->editColours([&](std::vector<std::uint8_t>& rgb) { m.labeling->paint(rgb, hand); });
+      m.scene->editColours([&](std::vector<std::uint8_t>& rgba) { m.labeling->paint(rgba, hand); });
       m.labeling->extendLegend(*m.legend, hand);
     }
     m.recolourMs = msSince(c0);

@@ -26,41 +26,42 @@ constexpr std::array<ModeName, 7> kModeNames{{{ColourMode::Robot, "robot"},
                                               {ColourMode::HandLabels, "labels"},
                                               {ColourMode::FilterOutcome, "outcome"}}};
 
+/// Point i's 4 bytes: the colour, opaque.
+inline void put(std::uint8_t* p, Rgb8 c) {
+  p[0] = c.r;
+  p[1] = c.g;
+  p[2] = c.b;
+  p[3] = 255;
+}
+
 /// Every point in its frame's colour (table[f] for frame f): each frame's run filled.
-void paintByFrame(const Session& s, const std::vector<Rgb8>& table, std::vector<std::uint8_t>& rgb) {
-  rgb.resize(3 * s.pointCount());
-  std::uint8_t* out = rgb.data();
+void paintByFrame(const Session& s, const std::vector<Rgb8>& table, std::vector<std::uint8_t>& rgba) {
+  rgba.resize(4 * s.pointCount());
+  std::uint8_t* out = rgba.data();
   const auto& frames = s.frames();
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, frames.size()), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t f = r.begin(); f != r.end(); ++f) {
       const Rgb8 c = table[f];
-      std::uint8_t* p = out + 3 * frames[f].offset;
-      for (std::size_t i = 0; i < frames[f].count; ++i, p += 3) {
-        p[0] = c.r;
-        p[1] = c.g;
-        p[2] = c.b;
-      }
+      std::uint8_t* p = out + 4 * frames[f].offset;
+      for (std::size_t i = 0; i < frames[f].count; ++i, p += 4) put(p, c);
     }
   });
 }
 
-/// rgb[i] = table[key(i)] for every point, in parallel (key(i) < table.size()), and a
+/// Point i = table[key(i)] for every point, in parallel (key(i) < table.size()), and a
 /// histogram of the (byte-valued) key in the same pass.
 template <class Key>
 std::array<std::size_t, 256> paintAndCount(std::size_t n, const std::vector<Rgb8>& table, Key key,
-                                           std::vector<std::uint8_t>& rgb) {
-  rgb.resize(3 * n);
-  std::uint8_t* out = rgb.data();
+                                           std::vector<std::uint8_t>& rgba) {
+  rgba.resize(4 * n);
+  std::uint8_t* out = rgba.data();
   tbb::combinable<std::array<std::size_t, 256>> local([] { return std::array<std::size_t, 256>{}; });
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
     auto& h = local.local();
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
       const auto k = key(i);
       ++h[k];
-      const Rgb8 c = table[k];
-      out[3 * i] = c.r;
-      out[3 * i + 1] = c.g;
-      out[3 * i + 2] = c.b;
+      put(out + 4 * i, table[k]);
     }
   });
   std::array<std::size_t, 256> total{};
@@ -107,7 +108,7 @@ void paintByLabels(const Session& s, const LabelLayer& layer, const char* title,
   const auto table = labelTable(s);
   const LabelCode* codes = layer.codes.data();
   const std::size_t n = s.pointCount();
-  const auto h = paintAndCount(n, table, [codes](std::size_t i) { return codes[i]; }, c.rgb);
+  const auto h = paintAndCount(n, table, [codes](std::size_t i) { return codes[i]; }, c.rgba);
   for (int code = label::kGhostBase; code < 256; ++code)
     addEntry(c.legend, table[std::size_t(code)], "ghost of " + robotName(s, label::ghostRobot(LabelCode(code))),
              h[std::size_t(code)]);
@@ -173,7 +174,7 @@ static void paintByRobot(const Session& s, Colouring& c) {
   const auto robots = frameRobots(s);
   std::vector<Rgb8> table(robots.size());
   for (std::size_t f = 0; f < robots.size(); ++f) table[f] = robotColour(s, robots[f]);
-  paintByFrame(s, table, c.rgb);
+  paintByFrame(s, table, c.rgba);
   std::vector<std::size_t> counts(s.robots.size(), 0);
   for (const Frame& f : s.frames())
     if (f.meta.robot >= 0 && std::size_t(f.meta.robot) < counts.size()) counts[std::size_t(f.meta.robot)] += f.count;
@@ -189,7 +190,7 @@ static void paintBySensor(const Session& s, Colouring& c) {
   };
   std::vector<Rgb8> table(robots.size());
   for (std::size_t f = 0; f < robots.size(); ++f) table[f] = palette::sensorColour(kindOf(robots[f]));
-  paintByFrame(s, table, c.rgb);
+  paintByFrame(s, table, c.rgba);
   constexpr std::array<SensorKind, 5> kinds{SensorKind::DownLaser, SensorKind::UpLaser, SensorKind::Stereo,
                                             SensorKind::MirrorLaser, SensorKind::Unknown};
   std::array<std::size_t, 5> counts{};
@@ -220,7 +221,7 @@ static void paintByHeight(const Session& s, float zMin, float zMax, Colouring& c
     const float b = (xyz[3 * i + 2] - zMin) * scale + 0.5f;
     return b > 0 ? (b < kBins - 1 ? std::size_t(b) : std::size_t(kBins - 1)) : std::size_t(0);  // NaN -> 0
   };
-  const auto h = paintAndCount(s.pointCount(), table, bin, c.rgb);
+  const auto h = paintAndCount(s.pointCount(), table, bin, c.rgba);
   // Five legend bands over the ramp.
   constexpr int kBands = 5;
   for (int band = 0; band < kBands; ++band) {
@@ -239,10 +240,15 @@ static void paintByRgb(const Session& s, Colouring& c) {
   c.legend.title = "Sensor colour";
   const auto& src = s.cloud().rgb;
   const std::size_t n = s.pointCount();
+  c.rgba.resize(4 * n);
+  std::uint8_t* out = c.rgba.data();
   if (src.size() == 3 * n) {
-    c.rgb = src;
+    const std::uint8_t* in = src.data();
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t i = r.begin(); i != r.end(); ++i) put(out + 4 * i, Rgb8{in[3 * i], in[3 * i + 1], in[3 * i + 2]});
+    });
   } else {  // no colour stored: the grey the model uses for colourless sensors
-    c.rgb.assign(3 * n, 128);
+    for (std::size_t i = 0; i < n; ++i) put(out + 4 * i, Rgb8{128, 128, 128});
   }
   addEntry(c.legend, Rgb8{128, 128, 128}, "as scanned", n);
 }
@@ -281,7 +287,7 @@ static void paintByFilterOutcome(const Session& s, const Mask& keep, const Label
   };
   c.legend = {};
   c.legend.title = "Filter outcome";
-  const auto h = paintAndCount(n, table, key, c.rgb);
+  const auto h = paintAndCount(n, table, key, c.rgba);
   addEntry(c.legend, palette::kTruePositive, "ghost removed (TP)", h[kRemovedGhost]);
   addEntry(c.legend, palette::kFalsePositive, "static removed (FP)", h[kRemovedStatic]);
   addEntry(c.legend, palette::kFalseNegative, "ghost kept (FN)", h[kKeptGhost]);

@@ -47,7 +47,9 @@ struct Legend {
 };
 
 struct Colouring {
-  std::vector<std::uint8_t> rgb;  // 3 per fused point, fused-cloud order
+  /// 4 per fused point, fused-cloud order: the colour, then 255 (opaque). The layout VTK
+  /// draws, so the scene shares it as it is (a separate RGB copy was 3 bytes a point).
+  std::vector<std::uint8_t> rgba;
   Legend legend;
 };
 
@@ -88,7 +90,7 @@ Colouring colourByHandLabels(const Session& s);
 /// Throws std::invalid_argument when the mask or the truth does not have one entry per point.
 Colouring colourByFilterOutcome(const Session& s, const Mask& keep, const LabelLayer& truth);
 
-/// Colours into `out`, reusing its memory (no allocation once out.rgb has the size): the
+/// Colours into `out`, reusing its memory (no allocation once out.rgba has the size): the
 /// recolour path of the window. Throws like colourBy.
 void colourInto(const Session& s, ColourMode mode, const ColourOptions& options, Colouring& out);
 

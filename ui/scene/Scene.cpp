@@ -150,10 +150,10 @@ struct Scene::Impl {
   // The cloud: xyz shared with the session, colours owned here, both drawn through the
   // blocks' actors without copies (the drawn set is theirs too).
   std::unique_ptr<CloudBlocks> blocks;
-  std::vector<std::uint8_t> rgb;      // 3 per point (the colour modes' layout)
-  // What VTK draws: RGBA, 4 per point. VTK's mapper re-maps its scalars whenever the poly
-  // data changes (each progressive step changes the cell): 3-component colours are then
-  // converted and re-uploaded, RGBA ones are used as they are.
+  // What VTK draws: RGBA, 4 per point, the colour modes' own layout (Colouring::rgba).
+  // VTK's mapper re-maps its scalars whenever the poly data changes (each progressive step
+  // changes the cell): 3-component colours are then converted and re-uploaded, RGBA ones
+  // are used as they are.
   std::vector<std::uint8_t> rgba;
   std::size_t boundPoints = 0;
   const std::uint8_t* boundRgba = nullptr;
@@ -269,32 +269,32 @@ struct Scene::Impl {
     // The colours grow as the session's arrays do: a session reserved ahead (a live one)
     // makes them reserve ahead too, so that growing never copies them.
     const std::size_t capacity = session->cloud().xyz.capacity() / 3;
-    if (rgb.capacity() < 3 * capacity) rgb.reserve(3 * capacity);
     if (rgba.capacity() < 4 * capacity) rgba.reserve(4 * capacity);
-    if (rgb.size() != 3 * n) rgb.resize(3 * n, 128);
-    syncColours(false);
+    const std::size_t coloured = std::min(n, rgba.size() / 4);
+    rgba.resize(4 * n);
+    for (std::uint8_t* p = rgba.data() + 4 * coloured; p != rgba.data() + 4 * n; p += 4) {
+      p[0] = p[1] = p[2] = 128;  // grey until the next recolour
+      p[3] = 255;
+    }
     blocks->bind(session->cloud().xyz.data(), rgba.data(), n);
     boundPoints = n;
     boundRgba = rgba.data();
     drawnChanged();
   }
 
-  /// Copies `rgb` into the RGBA buffer VTK draws; `tell` tells the blocks (else the
-  /// caller binds them).
-  void syncColours(bool tell = true) {
-    const std::size_t n = rgb.size() / 3;
-    rgba.resize(4 * n);
-    const std::uint8_t* from = rgb.data();
-    std::uint8_t* to = rgba.data();
-    for (std::size_t i = 0; i < n; ++i, from += 3, to += 4) {
-      to[0] = from[0];
-      to[1] = from[1];
-      to[2] = from[2];
-      to[3] = 255;
-    }
-    if (!tell) return;
-    if (rgba.data() != boundRgba || n != boundPoints) bindPoints();
+  /// The colours changed: the blocks take them at their next draw (bound again if the
+  /// buffer moved or the point count changed).
+  void coloursChanged() {
+    if (rgba.data() != boundRgba || rgba.size() / 4 != boundPoints) bindPoints();
     else blocks->coloursChanged();
+  }
+
+  /// New colours (coloursChanged) and their legend.
+  void coloursReplaced(Legend legend) {
+    coloursChanged();
+    legendData = std::move(legend);
+    applyLegend();
+    restart = true;
   }
 
   /// The drawn set (or the points under it) changed.
@@ -614,7 +614,7 @@ void Scene::setSession(const Session& session) {
   m.blocks->setPointSize(m.pointSize);
   m.boundPoints = 0;
   m.boundRgba = nullptr;
-  m.rgb.clear();  // (the buffers are reused: fresh memory is dear to touch)
+  m.rgba.clear();  // (the buffers are reused: fresh memory is dear to touch)
   m.preview.clear();
   m.stepPoints = 0;
   m.stepKey.reset();
@@ -624,9 +624,11 @@ void Scene::setSession(const Session& session) {
   if (m.floorActor) m.renderer->RemoveActor(m.floorActor);
   m.floorActor = nullptr;
   m.pendingView = ViewSpec{ViewPreset::Iso};
-  // Coloured first, so the colours are converted for VTK once (fresh memory is dear).
-  Colouring c = colourByRobot(session);
-  m.rgb = std::move(c.rgb);
+  // Coloured first, straight into the buffer VTK will share (fresh memory is dear).
+  Colouring c;
+  c.rgba.swap(m.rgba);
+  colourInto(session, ColourMode::Robot, {}, c);
+  m.rgba.swap(c.rgba);
   m.bindPoints();
   m.legendData = std::move(c.legend);
   m.applyLegend();
@@ -643,40 +645,40 @@ void Scene::pointsMoved() {
 
 void Scene::setColouring(Colouring colouring) {
   Impl& m = *impl_;
-  if (colouring.rgb.size() != 3 * m.session->pointCount())
-    throw std::invalid_argument("scene colours: " + std::to_string(colouring.rgb.size()) + " bytes for " +
-                                std::to_string(m.session->pointCount()) + " points (3 a point expected)");
-  if (m.boundPoints != m.session->pointCount()) m.bindPoints();
-  m.rgb = std::move(colouring.rgb);
-  m.syncColours();
-  m.legendData = std::move(colouring.legend);
-  m.applyLegend();
-  m.restart = true;
+  const std::size_t n = m.session->pointCount();
+  if (colouring.rgba.size() != 4 * n)
+    throw std::invalid_argument("scene colours: " + std::to_string(colouring.rgba.size()) + " bytes for " +
+                                std::to_string(n) + " points (4 a point expected)");
+  if (m.boundPoints != n) m.bindPoints();
+  // Into the buffer VTK shares: a new one would make every block bind again.
+  std::copy(colouring.rgba.begin(), colouring.rgba.end(), m.rgba.begin());
+  m.coloursReplaced(std::move(colouring.legend));
 }
 
 void Scene::recolour(ColourMode mode, const ColourOptions& options) {
   Impl& m = *impl_;
   Colouring c;
-  c.rgb.swap(m.rgb);  // keep the buffer: colourInto writes over it
+  c.rgba.swap(m.rgba);  // the buffer VTK shares: colourInto writes over it
   try {
     colourInto(*m.session, mode, options, c);
   } catch (...) {
-    m.rgb.swap(c.rgb);
+    m.rgba.swap(c.rgba);
     throw;
   }
-  setColouring(std::move(c));
+  m.rgba.swap(c.rgba);
+  m.coloursReplaced(std::move(c.legend));
 }
 
 const Legend& Scene::legend() const { return impl_->legendData; }
 
-void Scene::editColours(const std::function<void(std::vector<std::uint8_t>& rgb)>& edit) {
+void Scene::editColours(const std::function<void(std::vector<std::uint8_t>& rgba)>& edit) {
   Impl& m = *impl_;
   if (m.boundPoints != m.session->pointCount()) m.bindPoints();
-  const std::uint8_t* before = m.rgb.data();
-  const std::size_t size = m.rgb.size();
-  edit(m.rgb);
-  if (m.rgb.data() != before || m.rgb.size() != size) throw std::logic_error("scene colours: an edit may not resize the buffer");
-  m.syncColours();
+  const std::uint8_t* before = m.rgba.data();
+  const std::size_t size = m.rgba.size();
+  edit(m.rgba);
+  if (m.rgba.data() != before || m.rgba.size() != size) throw std::logic_error("scene colours: an edit may not resize the buffer");
+  m.coloursChanged();
   m.restart = true;
 }
 

@@ -62,7 +62,7 @@ class Scene {
   /// Call after the session's points moved in place (frames re-registered by a new
   /// localization): every block uploads its xyz again when next drawn.
   void pointsMoved();
-  /// One RGB triple per fused point (3 * pointCount bytes); the legend is replaced too.
+  /// Four bytes per fused point, RGBA (4 * pointCount bytes); the legend is replaced too.
   /// Throws std::invalid_argument on a wrong length.
   void setColouring(Colouring colouring);
   /// Recolours in place by `mode` (no allocation: the scene's colour buffer is reused and
@@ -70,9 +70,9 @@ class Scene {
   void recolour(ColourMode mode, const ColourOptions& options = {});
   /// The legend of the current colours.
   const Legend& legend() const;
-  /// Edits the current colours in place (3 bytes a point, fused order), for overlays such
-  /// as the selection highlight; the legend is kept. The next recolour undoes the edit.
-  void editColours(const std::function<void(std::vector<std::uint8_t>& rgb)>& edit);
+  /// Edits the current colours in place (RGBA, 4 bytes a point, fused order), for overlays
+  /// such as the selection highlight; the legend is kept. The next recolour undoes the edit.
+  void editColours(const std::function<void(std::vector<std::uint8_t>& rgba)>& edit);
   /// Draw only these fused point indices (each < pointCount). Cheap: only the index list
   /// changes. Throws std::invalid_argument on an index out of range.
   void setDrawnPoints(std::vector<std::uint32_t> indices);

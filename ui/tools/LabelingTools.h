@@ -107,8 +107,9 @@ class LabelingTools {
   /// (viewFilter().showsEverything()), without the list.
   void restrictDrawnToEveryPoint();
   /// Paints the selection highlight, and proposed labels apart from confirmed ones when
-  /// `handLabelColours` (the "labels" colour mode), into the scene's colours.
-  void paint(std::vector<std::uint8_t>& rgb, bool handLabelColours) const;
+  /// `handLabelColours` (the "labels" colour mode), into the scene's colours (RGBA, 4 a
+  /// point).
+  void paint(std::vector<std::uint8_t>& rgba, bool handLabelColours) const;
   /// Points proposed (no hand label yet) by class: static, ghost.
   std::size_t proposedStatic() const { return proposedStatic_; }
   std::size_t proposedGhosts() const { return proposedGhosts_; }
