@@ -649,7 +649,7 @@ void Scene::setColouring(Colouring colouring) {
   if (colouring.rgba.size() != 4 * n)
     throw std::invalid_argument("scene colours: " + std::to_string(colouring.rgba.size()) + " bytes for " +
                                 std::to_string(n) + " points (4 a point expected)");
-  if (m.boundPoints != n) m.bindPoints();
+  if (m.boundPoints != n || m.rgba.size() != 4 * n) m.bindPoints();
   // Into the buffer VTK shares: a new one would make every block bind again.
   std::copy(colouring.rgba.begin(), colouring.rgba.end(), m.rgba.begin());
   m.coloursReplaced(std::move(colouring.legend));
