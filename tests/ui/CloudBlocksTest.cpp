@@ -74,7 +74,9 @@ TEST_P(CloudBlocksTest, AProgressionAcrossBlocksEndsOnTheOnePassImage) {
   std::size_t renders = 0;
   while (!scene.converged() && renders < 100) {
     scene.render(*backend);
-    if (!scene.lastRenderWasPreview()) EXPECT_LE(scene.pointsDrawnLastRender(), step);
+    if (!scene.lastRenderWasPreview()) {
+      EXPECT_LE(scene.pointsDrawnLastRender(), step);
+    }
     ++renders;
   }
   EXPECT_EQ(renders, 1 + (s.pointCount() + step - 1) / step);  // the preview and every step

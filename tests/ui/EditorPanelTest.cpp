@@ -96,7 +96,7 @@ struct Fixture {
   std::vector<MetricsRow> metrics;
   TimelinePlayer player;
   std::vector<std::string> recent;
-  PanelContext ctx{state, commands, nullptr, "", log, {}, nullptr, metrics, nullptr, nullptr, player, {}, recent, ""};
+  PanelContext ctx{state, commands, nullptr, "", log, {}, nullptr, metrics, nullptr, nullptr, player, {}, recent, "", 0, false, ""};
 };
 
 }  // namespace
