@@ -59,10 +59,7 @@ std::string took(double seconds, bool deterministic) {
 }
 
 void paint(Colouring& c, std::size_t i, Rgb8 rgb) {
-  if (4 * i + 3 >= c.rgba.size()) return;
-  c.rgba[4 * i] = rgb.r;
-  c.rgba[4 * i + 1] = rgb.g;
-  c.rgba[4 * i + 2] = rgb.b;
+  if (4 * i + 3 < c.rgba.size()) putRgb(c.rgba.data() + 4 * i, rgb);
 }
 }  // namespace
 

@@ -26,14 +26,6 @@ constexpr std::array<ModeName, 7> kModeNames{{{ColourMode::Robot, "robot"},
                                               {ColourMode::HandLabels, "labels"},
                                               {ColourMode::FilterOutcome, "outcome"}}};
 
-/// Point i's 4 bytes: the colour, opaque.
-inline void put(std::uint8_t* p, Rgb8 c) {
-  p[0] = c.r;
-  p[1] = c.g;
-  p[2] = c.b;
-  p[3] = 255;
-}
-
 /// Every point in its frame's colour (table[f] for frame f): each frame's run filled.
 void paintByFrame(const Session& s, const std::vector<Rgb8>& table, std::vector<std::uint8_t>& rgba) {
   rgba.resize(4 * s.pointCount());
@@ -43,7 +35,7 @@ void paintByFrame(const Session& s, const std::vector<Rgb8>& table, std::vector<
     for (std::size_t f = r.begin(); f != r.end(); ++f) {
       const Rgb8 c = table[f];
       std::uint8_t* p = out + 4 * frames[f].offset;
-      for (std::size_t i = 0; i < frames[f].count; ++i, p += 4) put(p, c);
+      for (std::size_t i = 0; i < frames[f].count; ++i, p += 4) putColour(p, c);
     }
   });
 }
@@ -61,7 +53,7 @@ std::array<std::size_t, 256> paintAndCount(std::size_t n, const std::vector<Rgb8
     for (std::size_t i = r.begin(); i != r.end(); ++i) {
       const auto k = key(i);
       ++h[k];
-      put(out + 4 * i, table[k]);
+      putColour(out + 4 * i, table[k]);
     }
   });
   std::array<std::size_t, 256> total{};
@@ -245,10 +237,10 @@ static void paintByRgb(const Session& s, Colouring& c) {
   if (src.size() == 3 * n) {
     const std::uint8_t* in = src.data();
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, kGrain), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t i = r.begin(); i != r.end(); ++i) put(out + 4 * i, Rgb8{in[3 * i], in[3 * i + 1], in[3 * i + 2]});
+      for (std::size_t i = r.begin(); i != r.end(); ++i) putColour(out + 4 * i, Rgb8{in[3 * i], in[3 * i + 1], in[3 * i + 2]});
     });
   } else {  // no colour stored: the grey the model uses for colourless sensors
-    for (std::size_t i = 0; i < n; ++i) put(out + 4 * i, Rgb8{128, 128, 128});
+    for (std::size_t i = 0; i < n; ++i) putColour(out + 4 * i, Rgb8{128, 128, 128});
   }
   addEntry(c.legend, Rgb8{128, 128, 128}, "as scanned", n);
 }

@@ -46,6 +46,19 @@ struct Legend {
   std::vector<LegendEntry> entries;  // entries with count 0 are left out
 };
 
+/// Sets one point's colour in a Colouring::rgba buffer at `p`, its alpha as it is (the
+/// overlays that edit colours in place).
+inline void putRgb(std::uint8_t* p, Rgb8 c) {
+  p[0] = c.r;
+  p[1] = c.g;
+  p[2] = c.b;
+}
+/// Writes one point's 4 bytes at `p`: the colour, opaque (the colour modes).
+inline void putColour(std::uint8_t* p, Rgb8 c) {
+  putRgb(p, c);
+  p[3] = 255;
+}
+
 struct Colouring {
   /// 4 per fused point, fused-cloud order: the colour, then 255 (opaque). The layout VTK
   /// draws, so the scene shares it as it is (a separate RGB copy was 3 bytes a point).

@@ -272,10 +272,8 @@ struct Scene::Impl {
     if (rgba.capacity() < 4 * capacity) rgba.reserve(4 * capacity);
     const std::size_t coloured = std::min(n, rgba.size() / 4);
     rgba.resize(4 * n);
-    for (std::uint8_t* p = rgba.data() + 4 * coloured; p != rgba.data() + 4 * n; p += 4) {
-      p[0] = p[1] = p[2] = 128;  // grey until the next recolour
-      p[3] = 255;
-    }
+    for (std::uint8_t* p = rgba.data() + 4 * coloured; p != rgba.data() + 4 * n; p += 4)
+      putColour(p, Rgb8{128, 128, 128});  // grey until the next recolour
     blocks->bind(session->cloud().xyz.data(), rgba.data(), n);
     boundPoints = n;
     boundRgba = rgba.data();

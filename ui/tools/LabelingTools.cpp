@@ -342,7 +342,6 @@ void LabelingTools::restrictDrawnToEveryPoint() {
 
 void LabelingTools::paint(std::vector<std::uint8_t>& rgba, bool handLabelColours) const {
   const std::size_t n = std::min(rgba.size() / 4, selection_.size());
-  const auto put = [&rgba](std::size_t i, Rgb8 c) { rgba[4 * i] = c.r, rgba[4 * i + 1] = c.g, rgba[4 * i + 2] = c.b; };
   if (handLabelColours && labeling_->hasProposals()) {
     const LabelLayer& prop = labeling_->proposed();
     const LabelLayer& hand = labeling_->labels();
@@ -352,13 +351,13 @@ void LabelingTools::paint(std::vector<std::uint8_t>& rgba, bool handLabelColours
       const int r = label::ghostRobot(prop.codes[i]);
       const Rgb8 base = r >= 0 && std::size_t(r) < session_.robots.size() ? session_.robots[std::size_t(r)].displayColour
                                                                           : palette::kStaticMuted;
-      put(i, lighter(base));
+      putRgb(rgba.data() + 4 * i, lighter(base));
     }
   }
   if (selection_.empty()) return;
   const auto& bits = selection_.bits();
   for (std::size_t i = 0; i < n; ++i)
-    if (bits[i]) put(i, kSelectionColour);
+    if (bits[i]) putRgb(rgba.data() + 4 * i, kSelectionColour);
 }
 
 bool LabelingTools::save() {
