@@ -81,6 +81,8 @@ struct Viewer::Impl {
   std::unique_ptr<Scene> scene;
   std::unique_ptr<LabelingTools> labeling;  // hand-labeling of the open session (null before one)
   std::string source;
+  std::uint64_t openJob = 0;  // the last open's job (its source is `opening`)
+  std::string opening;
   bool hasSession = false;  // false while the placeholder (empty) session is shown
 
   TimelineCut cut;
@@ -201,7 +203,8 @@ void Viewer::open(const std::string& requested) {
   }
   m.log.info("opening " + src);
   auto loader = m.options.loader;
-  m.jobs.start("open " + src, [this, loader, src](Progress& p) -> JobRunner::Apply {
+  m.opening = src;
+  m.openJob = m.jobs.start("open " + src, [this, loader, src](Progress& p) -> JobRunner::Apply {
     auto s = std::make_shared<Session>(loader(src, p));
     return [this, s, src] { show(s, src); };
   });
@@ -517,6 +520,8 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
                    m.handCounts ? &*m.handCounts : nullptr, m.player, m.stats, m.recent.items(), m.backend.name(),
                    m.state.selectedPoints.size(), m.selectTab, m.colourError};
   m.selectTab = false;
+  ctx.openJob = m.openJob;
+  ctx.opening = m.opening;
   ctx.labeling = m.labeling.get();
   ctx.lastFilterMask = m.lastMask ? &*m.lastMask : nullptr;
   if (m.labeling) ctx.selected = m.labeling->selection().count();

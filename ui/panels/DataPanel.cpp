@@ -43,11 +43,11 @@ void drawDataPanel(PanelContext& ctx, const PanelRect& r) {
   ImGui::TextDisabled("Source");
   ImGui::TextWrapped("%s", ctx.source.empty() ? "(nothing open)" : ctx.source.c_str());
   if (!ses) {
-    const auto opening = std::find_if(ctx.jobs.begin(), ctx.jobs.end(), [](const JobView& j) {
-      return j.status == JobStatus::Running && j.title.rfind("open ", 0) == 0;
+    const auto opening = std::find_if(ctx.jobs.begin(), ctx.jobs.end(), [&ctx](const JobView& j) {
+      return ctx.openJob && j.id == ctx.openJob && j.status == JobStatus::Running;
     });
     if (opening != ctx.jobs.end())
-      ImGui::TextWrapped("Opening %s: %.0f %% (Cancel beside its progress bar over the view).", opening->title.c_str() + 5,
+      ImGui::TextWrapped("Opening %s: %.0f %% (Cancel beside its progress bar over the view).", ctx.opening.c_str(),
                          100.0 * opening->fraction);
     else
       ImGui::TextWrapped("No session open: File > Open, or drop a file on the window.");

@@ -84,6 +84,9 @@ struct PanelContext {
   EditorTabs* editorTabs = nullptr;
   MapTab* mapTab = nullptr;
   ConnectTab* connectTab = nullptr;
+  // The last open: its job (0: none started; shown while it is among `jobs`) and source.
+  std::uint64_t openJob = 0;
+  std::string opening{};
 };
 
 }  // namespace ghostlab::ui
