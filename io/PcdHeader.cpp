@@ -148,6 +148,9 @@ PcdHeader readPcdHeader(const fs::path& file) {
       else if (w[0] == "binary_compressed") h.encoding = PcdEncoding::BinaryCompressed;
       else throw fail(where + ": unknown encoding '" + w[0] + "'");
       haveData = true;
+    } else if (lineNo > 1 && in.eof()) {
+      // A line the file's end cut short ("TYP" of "TYPE"): say so, not "unknown keyword".
+      throw fail("truncated: the file ends inside its header, at line " + std::to_string(lineNo) + " ('" + quoted(key) + "')");
     } else {
       throw fail(lineNo == 1 ? "does not start with a PCD header (found '" + quoted(key) + "')"
                              : where + ": unknown header keyword");

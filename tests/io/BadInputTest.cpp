@@ -99,6 +99,17 @@ TEST(BadInput, PcdCutInsideItsHeader) {
   truncate(p, 120);  // in the middle of the header lines
   const std::string msg = openError(p);
   expectMentions(msg, p.string());
+  expectMentions(msg, "truncated");
+}
+
+TEST(BadInput, PcdCutInsideAHeaderKeywordIsTruncatedNotUnknown) {
+  TempDir d;
+  const fs::path p = writeCloud(d, "k.pcd", false);
+  const std::string text = slurp(p);
+  truncate(p, text.find("TYPE") + 3);  // "TYP", the file's last bytes
+  const std::string msg = openError(p);
+  expectMentions(msg, "truncated: the file ends inside its header");
+  EXPECT_EQ(msg.find("unknown header keyword"), std::string::npos) << msg;
 }
 
 TEST(BadInput, MalformedPcdHeaders) {
