@@ -42,7 +42,7 @@ json panelsJson(const PanelsOpen& p) {
   return {{"data", p.data},         {"right", p.right},       {"timeline", p.timeline},
           {"log", p.log},           {"log_expanded", p.logExpanded}, {"status_bar", p.statusBar},
           {"legend", p.legend},     {"tool_strip", p.toolStrip}, {"help", p.help},
-          {"file_browser", p.fileBrowser}};
+          {"file_browser", p.fileBrowser}, {"data_width", p.dataWidth}, {"right_width", p.rightWidth}};
 }
 
 // Reads the keys of `j` into fields, refusing unknown keys so a typo in a state file is
@@ -145,6 +145,11 @@ AppState appStateFromJson(const std::string& text, const std::string& source) {
     pr.get("tool_strip", s.panels.toolStrip);
     pr.get("help", s.panels.help);
     pr.get("file_browser", s.panels.fileBrowser);
+    pr.get("data_width", s.panels.dataWidth);
+    pr.get("right_width", s.panels.rightWidth);
+    for (const auto& [key, width] : {std::pair{"data_width", s.panels.dataWidth}, std::pair{"right_width", s.panels.rightWidth}})
+      if (!(width >= kMinSidePanelWidth && width <= kMaxSidePanelWidth))
+        pr.fail(key, "must be in [" + std::to_string(int(kMinSidePanelWidth)) + ", " + std::to_string(int(kMaxSidePanelWidth)) + "] pixels");
     pr.finish();
   }
   std::string tab = toString(s.rightTab);

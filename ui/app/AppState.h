@@ -20,6 +20,12 @@ enum class RightTab : std::uint8_t { Filters, Metrics, Spotlights, ColourBlocks,
 const char* toString(RightTab t);
 bool parseRightTab(const std::string& s, RightTab& out);
 
+/// The side panels' widths until the user drags their inner edges (pixels).
+inline constexpr float kDataPanelWidth = 270, kRightPanelWidth = 330;
+/// What a dragged side panel may be: no narrower than this, no wider than its share of the
+/// window (ui/panels/WindowLayout).
+inline constexpr float kMinSidePanelWidth = 160, kMaxSidePanelWidth = 4000;
+
 struct PanelsOpen {
   bool data = true;
   bool right = true;
@@ -31,6 +37,8 @@ struct PanelsOpen {
   bool toolStrip = true;
   bool help = false;
   bool fileBrowser = false;
+  float dataWidth = kDataPanelWidth;    // as asked for; the layout fits it to the window
+  float rightWidth = kRightPanelWidth;
 };
 
 /// Label classes the Data panel can hide.

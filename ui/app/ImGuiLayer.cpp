@@ -30,6 +30,7 @@ ImGuiLayer::ImGuiLayer(RenderBackend& backend) : impl_(std::make_unique<Impl>())
   io.IniFilename = nullptr;  // the layout comes from AppState, not from imgui.ini
   io.LogFilename = nullptr;
   io.BackendPlatformName = "ghostlab-input-events";
+  if (backend.hasWindow()) io.BackendFlags |= ImGuiBackendFlags_HasMouseCursors;  // render() hands them on
   const int map[][2] = {{ImGuiKey_Tab, input::kTab},          {ImGuiKey_LeftArrow, input::kLeftArrow},
                         {ImGuiKey_RightArrow, input::kRightArrow}, {ImGuiKey_UpArrow, input::kUpArrow},
                         {ImGuiKey_DownArrow, input::kDownArrow}, {ImGuiKey_PageUp, input::kPageUp},
@@ -44,6 +45,9 @@ ImGuiLayer::ImGuiLayer(RenderBackend& backend) : impl_(std::make_unique<Impl>())
   ImGui::StyleColorsDark();
   ImGuiStyle& style = ImGui::GetStyle();
   style.WindowRounding = 0;
+  // Opaque windows: a floating one (Help, the file browser) over a panel would otherwise
+  // show the panel's text through its 6 % (the overlays on the view set their own alpha).
+  style.Colors[ImGuiCol_WindowBg].w = 1.0f;
   style.FrameRounding = 2;
 
   backend.makeCurrent();
@@ -136,8 +140,21 @@ void ImGuiLayer::beginFrame(const std::vector<InputEvent>& events, int width, in
   p.imguiWantsKeyboard = io.WantTextInput;  // shortcuts work unless a text field has the keyboard
 }
 
+namespace {
+PointerShape shapeOf(ImGuiMouseCursor c) {
+  switch (c) {
+    case ImGuiMouseCursor_TextInput: return PointerShape::Text;
+    case ImGuiMouseCursor_ResizeEW: return PointerShape::ResizeHorizontal;
+    case ImGuiMouseCursor_ResizeNS: return PointerShape::ResizeVertical;
+    case ImGuiMouseCursor_Hand: return PointerShape::Hand;
+    default: return PointerShape::Arrow;
+  }
+}
+}  // namespace
+
 void ImGuiLayer::render() {
   ImGui::SetCurrentContext(impl_->context);
+  impl_->backend->setPointerShape(shapeOf(ImGui::GetMouseCursor()));
   ImGui::Render();
   if (impl_->renderer == ImGuiRenderer::OpenGL2) ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
   else ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());

@@ -38,6 +38,7 @@ const std::vector<Gesture>& gestures() {
       {"Wheel", "Zoom (dolly towards the focal point)"},
       {"Ctrl + wheel", "Point size"},
       {"Drop files on the window", "Open them (session folder, benchmark folder, PCD, PLY)"},
+      {"Drag a side panel's inner edge", "Resize the panel (double-click: its default width)"},
   };
   return table;
 }

@@ -533,6 +533,11 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
   drawMenuBar(ctx);
   if (m.state.panels.data) drawDataPanel(ctx, layout.left);
   if (m.state.panels.right) drawRightPanel(ctx, layout.right);
+  // Their inner edges resize them; the new layout applies from the next frame.
+  if (m.state.panels.data)
+    drawPanelEdge("##data-panel-edge", layout.left, true, m.state.panels.dataWidth, kDataPanelWidth);
+  if (m.state.panels.right)
+    drawPanelEdge("##right-panel-edge", layout.right, false, m.state.panels.rightWidth, kRightPanelWidth);
   if (m.state.panels.timeline) drawTimelinePanel(ctx, layout.timeline);
   if (m.state.panels.log) drawLogPanel(ctx, layout.log);
   if (m.state.panels.statusBar) drawStatusBar(ctx, layout.status);

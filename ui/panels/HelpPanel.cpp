@@ -1,6 +1,10 @@
 // Help: every shortcut and mouse gesture, from the same table the window acts on.
 #include <imgui.h>
 
+#include <algorithm>
+#include <string>
+#include <vector>
+
 #include "ui/app/Shortcuts.h"
 #include "ui/tools/LabelingShortcuts.h"
 #include "ui/panels/Panels.h"
@@ -9,41 +13,39 @@ namespace ghostlab::ui {
 
 void drawHelpPanel(PanelContext& ctx) {
   if (!ctx.state.panels.help) return;
+  struct Row {
+    const std::string& keys;
+    const std::string& action;
+  };
+  std::vector<Row> rows;
+  for (const auto& g : gestures()) rows.push_back({g.input, g.description});
+  for (const auto& [input, description] : labelGestures()) rows.push_back({input, description});
+  for (const auto& sc : shortcuts()) rows.push_back({sc.keys, sc.description});
+  for (const auto& sc : labelShortcuts()) rows.push_back({sc.keys, sc.description});
+  // As wide as its longest rows, so no key or action is cut; on a smaller window the
+  // actions wrap and the table scrolls.
+  float keysW = 0, actionW = 0;
+  for (const Row& r : rows) {
+    keysW = std::max(keysW, ImGui::CalcTextSize(r.keys.c_str()).x);
+    actionW = std::max(actionW, ImGui::CalcTextSize(r.action.c_str()).x);
+  }
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float wanted = keysW + actionW + 4 * style.CellPadding.x + 2 * style.WindowPadding.x + style.ScrollbarSize + 8;
   const ImGuiViewport* vp = ImGui::GetMainViewport();
   ImGui::SetNextWindowPos(ImVec2(vp->Size.x * 0.5f, vp->Size.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-  ImGui::SetNextWindowSize(ImVec2(520, 0), ImGuiCond_Appearing);
+  ImGui::SetNextWindowSize(ImVec2(std::min(wanted, vp->Size.x - 40), vp->Size.y - 80), ImGuiCond_Appearing);
   if (ImGui::Begin("Help: shortcuts", &ctx.state.panels.help, ImGuiWindowFlags_NoSavedSettings)) {
-    if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
-      ImGui::TableSetupColumn("Keys", ImGuiTableColumnFlags_WidthFixed, 150);
-      ImGui::TableSetupColumn("Action");
+    if (ImGui::BeginTable("keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_ScrollY)) {
+      ImGui::TableSetupScrollFreeze(0, 1);
+      ImGui::TableSetupColumn("Keys", ImGuiTableColumnFlags_WidthFixed, keysW);
+      ImGui::TableSetupColumn("Action", ImGuiTableColumnFlags_WidthStretch);
       ImGui::TableHeadersRow();
-      for (const auto& g : gestures()) {
+      for (const Row& r : rows) {
         ImGui::TableNextRow();
         ImGui::TableNextColumn();
-        ImGui::TextUnformatted(g.input.c_str());
+        ImGui::TextUnformatted(r.keys.c_str());
         ImGui::TableNextColumn();
-        ImGui::TextUnformatted(g.description.c_str());
-      }
-      for (const auto& [input, description] : labelGestures()) {
-        ImGui::TableNextRow();
-        ImGui::TableNextColumn();
-        ImGui::TextUnformatted(input.c_str());
-        ImGui::TableNextColumn();
-        ImGui::TextUnformatted(description.c_str());
-      }
-      for (const auto& s : shortcuts()) {
-        ImGui::TableNextRow();
-        ImGui::TableNextColumn();
-        ImGui::TextUnformatted(s.keys.c_str());
-        ImGui::TableNextColumn();
-        ImGui::TextUnformatted(s.description.c_str());
-      }
-      for (const auto& s : labelShortcuts()) {
-        ImGui::TableNextRow();
-        ImGui::TableNextColumn();
-        ImGui::TextUnformatted(s.keys.c_str());
-        ImGui::TableNextColumn();
-        ImGui::TextUnformatted(s.description.c_str());
+        ImGui::TextWrapped("%s", r.action.c_str());
       }
       ImGui::EndTable();
     }

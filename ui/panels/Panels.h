@@ -20,5 +20,9 @@ void drawFileBrowser(PanelContext& ctx);                      // FileBrowser.cpp
 void drawErrorMessage(PanelContext& ctx, bool& acknowledged); // ErrorMessage.cpp
 void drawLabelsTab(PanelContext& ctx);                        // LabelsPanel.cpp
 void drawLabelPrompts(PanelContext& ctx);                     // LabelPrompts.cpp: recover, unsaved changes
+/// The inner edge of a docked side panel as a handle (PanelEdge.cpp): dragging it sets
+/// `width` (what the state asks for, within kMinSidePanelWidth..kMaxSidePanelWidth);
+/// a double-click puts back `defaultWidth`. True when it changed `width` this frame.
+bool drawPanelEdge(const char* id, const PanelRect& panel, bool edgeOnRight, float& width, float defaultWidth);
 
 }  // namespace ghostlab::ui

@@ -1,6 +1,7 @@
 // Over the 3-D view: the tool strip (orbit and the selection tools rectangle, lasso, brush
 // and box; the views), the legend of the colour mode, and running jobs with progress and
 // Cancel.
+#include <algorithm>
 #include <cstdio>
 
 #include <imgui.h>
@@ -11,14 +12,29 @@
 namespace ghostlab::ui {
 
 namespace {
+// NoBringToFrontOnFocus also puts an overlay under every window there is when it first
+// appears (ImGui files such windows at the back), so the legend that comes with a loaded
+// session does not cover the Help or the file browser opened before it.
 constexpr ImGuiWindowFlags kOverlay = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                                       ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoMove |
-                                      ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav;
+                                      ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav |
+                                      ImGuiWindowFlags_NoBringToFrontOnFocus;
 
-/// Draws the tool strip at the view's top left; returns its bottom edge.
+/// Keeps the strip's items inside the view: the next item (of `width` pixels) goes on the
+/// line of the last one when it fits before `right` (screen x), else on a new line.
+void flow(float width, float right) {
+  const float x = ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x;
+  if (x + width <= right) ImGui::SameLine();
+}
+float buttonWidth(const char* label) { return ImGui::CalcTextSize(label).x + 2 * ImGui::GetStyle().FramePadding.x; }
+
+/// Draws the tool strip at the view's top left, its buttons in as many rows as the view's
+/// width needs; returns its bottom edge.
 float toolStrip(PanelContext& ctx, const PanelRect& c) {
   float bottom = c.y;
-  ImGui::SetNextWindowPos(ImVec2(c.x + 8, c.y + 8));
+  const float left = c.x + 8;
+  const float right = c.x + c.w - 8 - ImGui::GetStyle().WindowPadding.x;
+  ImGui::SetNextWindowPos(ImVec2(left, c.y + 8));
   ImGui::SetNextWindowBgAlpha(0.75f);
   if (ImGui::Begin("##tools", nullptr, kOverlay)) {
     struct T {
@@ -31,16 +47,18 @@ float toolStrip(PanelContext& ctx, const PanelRect& c) {
                        {"Lasso", "lasso", "Lasso selection (L); Shift adds, Ctrl subtracts"},
                        {"Brush", "brush", "Brush selection (B); the wheel sizes the brush"},
                        {"Box", "box", "3-D box selection (X): drag its footprint on the floor"}};
+    bool first = true;
     for (const auto& t : tools) {
+      if (!first) flow(buttonWidth(t.label), right);
+      first = false;
       const bool on = ctx.state.tools.tool == t.tool;
       if (on) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
       if (ImGui::Button(t.label)) ctx.state.tools.tool = t.tool;
       if (on) ImGui::PopStyleColor();
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", t.tip);
-      ImGui::SameLine();
     }
+    flow(ImGui::CalcTextSize("|").x, right);
     ImGui::TextDisabled("|");
-    ImGui::SameLine();
     struct B {
       const char* label;
       const char* view;
@@ -50,14 +68,16 @@ float toolStrip(PanelContext& ctx, const PanelRect& c) {
                          {"Side", "side", "Side view (6)"}, {"Iso", "iso", "Isometric view (7)"},
                          {"Reset", "reset", "Reset camera (R)"}, {"Focus", "focus", "Focus on selection (F)"}};
     for (const auto& b : buttons) {
+      flow(buttonWidth(b.label), right);
       if (ImGui::Button(b.label)) ctx.commands.applyView(b.view);
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", b.tip);
-      ImGui::SameLine();
     }
-    ImGui::NewLine();  // the hint on a line of its own keeps the strip inside the view
+    // The hint on a line of its own, wrapped at the view's edge.
+    ImGui::PushTextWrapPos(std::max(right - ImGui::GetWindowPos().x, 40.0f));
     if (ctx.state.tools.tool == "orbit") ImGui::TextDisabled("orbit: drag, pan: right drag, zoom: wheel");
     else ImGui::TextDisabled("%s: left drag, %s mode%s | pan: right drag", ctx.state.tools.tool.c_str(),
                              ctx.state.tools.mode.c_str(), ctx.state.tools.visibleOnly ? ", visible only" : "");
+    ImGui::PopTextWrapPos();
     bottom = ImGui::GetWindowPos().y + ImGui::GetWindowSize().y;
   }
   ImGui::End();

@@ -18,9 +18,14 @@ WindowLayout layoutWindow(const PanelsOpen& p, float width, float height) {
   bottom -= timeH;
   const float top = kMenuHeight;
   const float middleH = std::max(0.0f, bottom - top);
-  // Side panels never take more than 40 % of the width each.
-  const float leftW = p.data ? std::min(kLeftWidth, 0.4f * width) : 0;
-  const float rightW = p.right ? std::min(kRightWidth, 0.4f * width) : 0;
+  auto side = [&](bool open, float asked) {
+    return open ? std::min(std::max(asked, kMinSidePanelWidth), kSideShare * width) : 0.0f;
+  };
+  float leftW = side(p.data, p.dataWidth), rightW = side(p.right, p.rightWidth);
+  if (const float room = kSidesShare * width; leftW + rightW > room) {  // both give way alike
+    const float scale = room / (leftW + rightW);
+    leftW *= scale, rightW *= scale;
+  }
   l.left = {0, top, leftW, middleH};
   l.right = {width - rightW, top, rightW, middleH};
   l.centre = {leftW, top, std::max(0.0f, width - leftW - rightW), middleH};

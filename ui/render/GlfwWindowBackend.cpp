@@ -4,6 +4,7 @@
 #include <GL/gl.h>
 #include <GLFW/glfw3.h>
 
+#include <array>
 #include <stdexcept>
 #include <string>
 
@@ -14,6 +15,9 @@ namespace ghostlab::ui {
 
 struct GlfwWindowBackend::Impl {
   GLFWwindow* window = nullptr;
+  // GLFW's standard cursors, made the first time each is asked for (nullptr = the arrow).
+  std::array<GLFWcursor*, 5> cursors{};
+  PointerShape shape = PointerShape::Arrow;
 };
 
 GlfwWindowBackend::GlfwWindowBackend(int width, int height) : impl_(std::make_unique<Impl>()) {
@@ -41,6 +45,8 @@ GlfwWindowBackend::GlfwWindowBackend(int width, int height) : impl_(std::make_un
 
 GlfwWindowBackend::~GlfwWindowBackend() {
   if (impl_->window) glfwDestroyWindow(impl_->window);
+  for (GLFWcursor* c : impl_->cursors)
+    if (c) glfwDestroyCursor(c);
   // glfwTerminate is left to process exit: another window may still be open.
 }
 
@@ -78,5 +84,15 @@ ImGuiRenderer GlfwWindowBackend::imguiRenderer() const { return ImGuiRenderer::O
 GLFWwindow* GlfwWindowBackend::glfwWindow() const { return impl_->window; }
 void GlfwWindowBackend::pollEvents() { glfwPollEvents(); }
 bool GlfwWindowBackend::shouldClose() const { return glfwWindowShouldClose(impl_->window); }
+
+void GlfwWindowBackend::setPointerShape(PointerShape shape) {
+  if (shape == impl_->shape) return;
+  impl_->shape = shape;
+  const auto i = std::size_t(shape);
+  static constexpr int kGlfwShape[] = {GLFW_ARROW_CURSOR, GLFW_IBEAM_CURSOR, GLFW_HRESIZE_CURSOR, GLFW_VRESIZE_CURSOR,
+                                       GLFW_HAND_CURSOR};
+  if (shape != PointerShape::Arrow && !impl_->cursors[i]) impl_->cursors[i] = glfwCreateStandardCursor(kGlfwShape[i]);
+  glfwSetCursor(impl_->window, impl_->cursors[i]);  // nullptr: the window's default arrow
+}
 
 }  // namespace ghostlab::ui

@@ -25,6 +25,7 @@ class GlfwWindowBackend final : public RenderBackend {
   GLFWwindow* glfwWindow() const override;
   void pollEvents() override;
   bool shouldClose() const override;
+  void setPointerShape(PointerShape shape) override;
 
  private:
   struct Impl;

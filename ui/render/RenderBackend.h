@@ -38,6 +38,9 @@ namespace ghostlab::ui {
 /// Which Dear ImGui OpenGL renderer backend works in this context.
 enum class ImGuiRenderer { OpenGL2, OpenGL3 };
 
+/// The mouse pointer's look over the window: what the UI under it does.
+enum class PointerShape { Arrow, Text, ResizeHorizontal, ResizeVertical, Hand };
+
 class RenderBackend {
  public:
   virtual ~RenderBackend() = default;
@@ -74,6 +77,8 @@ class RenderBackend {
   /// Window only: processes pending events / asks whether the user closed the window.
   virtual void pollEvents() {}
   virtual bool shouldClose() const { return false; }
+  /// Window only: the pointer's shape from now on (offscreen backends have no pointer).
+  virtual void setPointerShape(PointerShape) {}
 
  protected:
   RenderBackend() = default;
