@@ -15,6 +15,7 @@
 #include "io/SessionSource.h"
 
 #if GHOSTLAB_WITH_UI
+#include "ui/app/PanelLayoutFile.h"
 #include "ui/app/VisiblePoints.h"
 #include "ui/app/WindowLoop.h"
 #include "ui/render/PngFile.h"
@@ -154,6 +155,9 @@ std::function<int()> setupDefault(CLI::App& cli) {
       try {
         ui::ViewerOptions vo = viewerOptions();
         vo.labelsDir = windowLabelsDir();
+        // The layout the user left is kept, unless a state was given or the run is a
+        // scripted one (--frames: smoke tests and screenshots draw the same whoever runs them).
+        if (o->uiState.empty() && o->frames == 0) vo.panelLayoutFile = ui::defaultPanelLayoutFile();
         return ui::runWindow(vo, run);
       } catch (const std::runtime_error& e) {
         std::fprintf(stderr, "ghostlab: no window (%s): running the headless demo\n", e.what());

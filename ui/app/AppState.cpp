@@ -80,7 +80,43 @@ class Reader {
   std::string where_;
   std::set<std::string> seen_;
 };
+
+PanelsOpen readPanels(const json& j, const std::string& where) {
+  PanelsOpen p;
+  Reader pr(j, where);
+  pr.get("data", p.data);
+  pr.get("right", p.right);
+  pr.get("timeline", p.timeline);
+  pr.get("log", p.log);
+  pr.get("log_expanded", p.logExpanded);
+  pr.get("status_bar", p.statusBar);
+  pr.get("legend", p.legend);
+  pr.get("tool_strip", p.toolStrip);
+  pr.get("help", p.help);
+  pr.get("file_browser", p.fileBrowser);
+  pr.get("data_width", p.dataWidth);
+  pr.get("right_width", p.rightWidth);
+  for (const auto& [key, width] : {std::pair{"data_width", p.dataWidth}, std::pair{"right_width", p.rightWidth}})
+    if (!(width >= kMinSidePanelWidth && width <= kMaxSidePanelWidth))
+      pr.fail(key, "must be in [" + std::to_string(int(kMinSidePanelWidth)) + ", " + std::to_string(int(kMaxSidePanelWidth)) + "] pixels");
+  pr.finish();
+  return p;
+}
+
+json parseJson(const std::string& text, const std::string& source) {
+  try {
+    return json::parse(text);
+  } catch (const json::exception& e) {
+    throw std::invalid_argument(source + ": not JSON: " + e.what());
+  }
+}
 }  // namespace
+
+std::string panelsToJson(const PanelsOpen& p) { return panelsJson(p).dump(2); }
+
+PanelsOpen panelsFromJson(const std::string& text, const std::string& source) {
+  return readPanels(parseJson(text, source), source);
+}
 
 std::string toJson(const AppState& s) {
   json j;
@@ -125,33 +161,10 @@ std::string toJson(const AppState& s) {
 }
 
 AppState appStateFromJson(const std::string& text, const std::string& source) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::exception& e) {
-    throw std::invalid_argument(source + ": not JSON: " + e.what());
-  }
+  const json j = parseJson(text, source);
   AppState s;
   Reader r(j, source);
-  if (const json* p = r.sub("panels")) {
-    Reader pr(*p, source + ": panels");
-    pr.get("data", s.panels.data);
-    pr.get("right", s.panels.right);
-    pr.get("timeline", s.panels.timeline);
-    pr.get("log", s.panels.log);
-    pr.get("log_expanded", s.panels.logExpanded);
-    pr.get("status_bar", s.panels.statusBar);
-    pr.get("legend", s.panels.legend);
-    pr.get("tool_strip", s.panels.toolStrip);
-    pr.get("help", s.panels.help);
-    pr.get("file_browser", s.panels.fileBrowser);
-    pr.get("data_width", s.panels.dataWidth);
-    pr.get("right_width", s.panels.rightWidth);
-    for (const auto& [key, width] : {std::pair{"data_width", s.panels.dataWidth}, std::pair{"right_width", s.panels.rightWidth}})
-      if (!(width >= kMinSidePanelWidth && width <= kMaxSidePanelWidth))
-        pr.fail(key, "must be in [" + std::to_string(int(kMinSidePanelWidth)) + ", " + std::to_string(int(kMaxSidePanelWidth)) + "] pixels");
-    pr.finish();
-  }
+  if (const json* p = r.sub("panels")) s.panels = readPanels(*p, source + ": panels");
   std::string tab = toString(s.rightTab);
   r.get("right_tab", tab);
   if (!parseRightTab(tab, s.rightTab)) r.fail("right_tab", "unknown tab \"" + tab + "\" (filters, metrics, spotlights, colour-blocks, map, labels, runs, connect)");

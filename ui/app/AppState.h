@@ -39,6 +39,7 @@ struct PanelsOpen {
   bool fileBrowser = false;
   float dataWidth = kDataPanelWidth;    // as asked for; the layout fits it to the window
   float rightWidth = kRightPanelWidth;
+  bool operator==(const PanelsOpen&) const = default;
 };
 
 /// Label classes the Data panel can hide.
@@ -89,5 +90,8 @@ std::string toJson(const AppState& s);
 /// `source` and the key for a bad value or an unknown key.
 AppState appStateFromJson(const std::string& json, const std::string& source);
 AppState readAppState(const std::string& path);
+/// The "panels" object alone (the window keeps it between runs: ui/app/PanelLayoutFile).
+std::string panelsToJson(const PanelsOpen& p);
+PanelsOpen panelsFromJson(const std::string& json, const std::string& source);
 
 }  // namespace ghostlab::ui

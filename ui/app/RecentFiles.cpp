@@ -9,15 +9,11 @@
 #include <nlohmann/json.hpp>
 
 #include "io/AtomicFile.h"
+#include "ui/app/UserConfigFile.h"
 
 namespace ghostlab::ui {
 
-std::string RecentFiles::defaultFile() {
-  namespace fs = std::filesystem;
-  if (const char* x = std::getenv("XDG_CONFIG_HOME"); x && *x) return (fs::path(x) / "ghostlab" / "recent.json").string();
-  if (const char* h = std::getenv("HOME"); h && *h) return (fs::path(h) / ".config" / "ghostlab" / "recent.json").string();
-  return {};
-}
+std::string RecentFiles::defaultFile() { return userConfigFile("recent.json"); }
 
 RecentFiles::RecentFiles(std::string file) : file_(file == "-" ? "" : file.empty() ? defaultFile() : std::move(file)) {
   if (file_.empty() || !std::filesystem::exists(file_)) return;

@@ -20,6 +20,7 @@
 #include "ui/app/ImGuiLayer.h"
 #include "ui/app/LiveBinding.h"
 #include "ui/app/MapBinding.h"
+#include "ui/app/PanelLayoutFile.h"
 #include "ui/app/RecentFiles.h"
 #include "ui/app/Shortcuts.h"
 #include "ui/app/VisiblePoints.h"
@@ -170,6 +171,9 @@ Viewer::Viewer(RenderBackend& backend, ViewerOptions options, AppState initial)
     : impl_(std::make_unique<Impl>(backend, std::move(options), std::move(initial))) {
   Impl& m = *impl_;
   if (!m.recent.loadError().empty()) m.log.warning(m.recent.loadError());
+  std::string layoutError;
+  if (auto panels = readPanelLayout(m.options.panelLayoutFile, layoutError)) m.state.panels = *panels;
+  if (!layoutError.empty()) m.log.warning(layoutError);
   m.imgui = std::make_unique<ImGuiLayer>(backend);
   m.jobs.setListener([this](const JobOutcome& o) {
     Impl& mm = *impl_;
@@ -188,6 +192,11 @@ Viewer::Viewer(RenderBackend& backend, ViewerOptions options, AppState initial)
 
 Viewer::~Viewer() {
   impl_->jobs.cancelAll();
+  // The layout, not the passing windows: Help and the file browser start closed next time.
+  PanelsOpen layout = impl_->state.panels;
+  layout.help = layout.fileBrowser = false;
+  if (const std::string error = writePanelLayout(impl_->options.panelLayoutFile, layout); !error.empty())
+    std::fprintf(stderr, "ghostlab: %s\n", error.c_str());  // (the Log goes with the viewer)
 }
 
 void Viewer::open(const std::string& requested) {

@@ -39,6 +39,10 @@ struct ViewerOptions {
   /// the same events give the same frames whatever the machine's speed).
   bool synchronousJobs = false;
   std::string recentFile;  // "" = ~/.config/ghostlab/recent.json; "-" = keep none
+  /// The panel layout kept between runs (ui/app/PanelLayoutFile): read when the viewer
+  /// starts (it replaces the initial state's panels), written when it goes. "" = none
+  /// (offscreen runs and tests keep to the state they are given).
+  std::string panelLayoutFile;
   std::string screenshotDir = ".";
   // LOD: frame time aimed at while the camera moves. 60 ms (16 fps) leaves a live intake,
   // a recolour or a selection about 40 ms before the frame passes the 100 ms block limit.

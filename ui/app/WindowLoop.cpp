@@ -64,12 +64,14 @@ int runWindow(ViewerOptions vo, const WindowRunOptions& run) {
   glfwSetWindowTitle(win, run.source.empty() ? "GhostLab - demo team" : ("GhostLab - " + run.source).c_str());
 
   std::optional<InputRecorder> recorder;
-  if (!run.recordPath.empty())
-    recorder.emplace(run.recordPath, backend->width(), backend->height(), run.source, run.stateJson);
-
   int code = 0;
   {
     Viewer viewer(*backend, std::move(vo), run.state);
+    // The recording starts from the state the viewer starts from: the one given, or with
+    // the panels the saved layout put in its place (a replay has no saved layout).
+    if (!run.recordPath.empty())
+      recorder.emplace(run.recordPath, backend->width(), backend->height(), run.source,
+                       viewer.state().panels == run.state.panels ? run.stateJson : toJson(viewer.state()));
     viewer.open(run.source);
     using Clock = std::chrono::steady_clock;
     auto last = Clock::now();
