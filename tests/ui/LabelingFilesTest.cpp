@@ -247,3 +247,26 @@ TEST(LabelingFiles, WithoutALabelsFolderASimulatedTeamKeepsNoFiles) {
   EXPECT_TRUE(fs::is_empty(dir));
   EXPECT_TRUE(v.labeling()->modified());
 }
+
+TEST(LabelingFiles, TheExchangePathIsEachSessionsOwn) {
+  // (The Labels tab's import/export path was one buffer for the whole program: after opening
+  // a second session, Export wrote its labels under the first session's name.)
+  const fs::path dir = labeltest::freshDir("exchange-path");
+  const fs::path a = dir / "a", b = dir / "b";
+  io::writeSession(io::loadSession("sim:lap-laser:1"), a);
+  io::writeSession(io::loadSession("sim:lap-laser:2"), b);
+  auto backend = makeBackend("osmesa", 640, 480);
+  Viewer v(*backend, labeltest::options(dir));
+  v.open(a.string());
+  ASSERT_NE(v.labeling(), nullptr);
+  EXPECT_EQ(v.labeling()->exchangePath(), v.labeling()->exportStem() + ".labels.label");
+  EXPECT_NE(v.labeling()->exchangePath().find("a.labels.label"), std::string::npos) << v.labeling()->exchangePath();
+  v.labeling()->exchangePath() = (dir / "edited.label").string();
+  v.open(b.string());
+  v.frame({}, 1.0 / 30);
+  ASSERT_NE(v.labeling(), nullptr);
+  EXPECT_NE(v.labeling()->exchangePath().find("b.labels.label"), std::string::npos) << v.labeling()->exchangePath();
+  ASSERT_TRUE(v.labeling()->exportLabels(v.labeling()->exchangePath()));
+  EXPECT_TRUE(fs::is_regular_file(v.labeling()->exchangePath()));
+  EXPECT_FALSE(fs::exists(dir / "a.labels.label"));
+}

@@ -8,6 +8,7 @@
 #include <string>
 
 #include <imgui.h>
+#include <imgui_stdlib.h>
 
 #include "core/labels/LabelAssignment.h"
 #include "ui/panels/PanelWindow.h"
@@ -185,15 +186,14 @@ void countsSection(PanelContext& ctx) {
 
 void filesSection(LabelingTools& lt) {
   if (lt.paths().saved.empty()) ImGui::TextWrapped("A simulated team: export its labels to keep them.");
-  else ImGui::TextWrapped("Saved in %s%s", lt.paths().saved.string().c_str(), lt.modified() ? " (unsaved changes)" : "");
+  else ImGui::TextWrapped("Labels file: %s (%s)", lt.paths().saved.string().c_str(),
+                          lt.modified() ? "unsaved changes" : "all saved");
   if (ImGui::Button("Save labels (Ctrl+S)")) lt.save();
-  static char path[512] = "";
-  if (path[0] == 0) std::snprintf(path, sizeof path, "%s.labels.label", lt.exportStem().c_str());
   ImGui::SetNextItemWidth(-1);
-  ImGui::InputText("##path", path, sizeof path);
-  if (ImGui::Button("Import")) lt.importLabels(path);
+  ImGui::InputText("##path", &lt.exchangePath());  // each session's own (it was one for all)
+  if (ImGui::Button("Import")) lt.importLabels(lt.exchangePath());
   ImGui::SameLine();
-  if (ImGui::Button("Export")) lt.exportLabels(path);
+  if (ImGui::Button("Export")) lt.exportLabels(lt.exchangePath());
   ImGui::TextDisabled(".label (SemanticKITTI) or .pcd (label field)");
 }
 }  // namespace

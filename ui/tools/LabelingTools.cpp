@@ -26,6 +26,7 @@ select::ToolKind kindAt(std::size_t i) {
 LabelingTools::LabelingTools(Session& session, std::string source, Options options, const AppState& state, LogBook& log)
     : session_(session), source_(std::move(source)), options_(std::move(options)), log_(log) {
   paths_ = labelPathsFor(source_, options_.scratchDir);
+  exchangePath_ = exportStem() + ".labels.label";
   if (!session_.hasHandLabels() && !paths_.saved.empty()) {
     try {
       if (auto saved = readSavedLabels(paths_, session_.pointCount())) {

@@ -118,6 +118,9 @@ class LabelingTools {
   const LabelPaths& paths() const { return paths_; }
   /// Where exports go by default: beside the session (its home), else the working folder.
   std::string exportStem() const { return paths_.home.empty() ? std::string("ghostlab") : paths_.home.string(); }
+  /// The import/export path the Labels tab edits: this session's own, starting as
+  /// exportStem() + ".labels.label".
+  std::string& exchangePath() { return exchangePath_; }
   /// Saves the hand labels (atomically); false with a logged error when it failed.
   bool save();
   bool importLabels(const std::filesystem::path& file);
@@ -165,6 +168,7 @@ class LabelingTools {
   Options options_;
   LogBook& log_;
   LabelPaths paths_;
+  std::string exchangePath_;
   std::unique_ptr<labels::HandLabeling> labeling_;
   std::unique_ptr<io::LabelAutosave> autosave_;
   select::Selection selection_;
