@@ -5,6 +5,7 @@
 // and the label files (save, import, export).
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include <imgui.h>
@@ -56,9 +57,13 @@ void selectionSection(PanelContext& ctx, LabelingTools& lt) {
   ImGui::SameLine();
   if (ImGui::Button("Grow")) lt.growSelection(s.tools.growRadius, s);
   if (ImGui::TreeNode("3-D box")) {
+    // The fields take the last box when it changes (a footprint dragged, a box selected)
+    // and are the user's to edit in between: copied every frame, an edit was undone at once.
     static float lo[3] = {0, 0, 0}, hi[3] = {1, 1, 1};
-    if (lt.lastBox()) {
-      for (int k = 0; k < 3; ++k) lo[k] = lt.lastBox()->min()[k], hi[k] = lt.lastBox()->max()[k];
+    static std::optional<Eigen::AlignedBox3f> copied;
+    if (lt.lastBox() && (!copied || !copied->isApprox(*lt.lastBox()))) {
+      copied = lt.lastBox();
+      for (int k = 0; k < 3; ++k) lo[k] = copied->min()[k], hi[k] = copied->max()[k];
     }
     ImGui::DragFloat3("min", lo, 0.01f);
     ImGui::DragFloat3("max", hi, 0.01f);
