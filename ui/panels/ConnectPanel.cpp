@@ -67,8 +67,8 @@ void drawConnectPanel(PanelContext&, ConnectTab& tab) {
     else ImGui::TextColored(ImVec4(1, 0.5f, 0.3f, 1), "master %s DOWN (waiting)", tab.masterShown.c_str());
   }
   if (!tab.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", tab.error.c_str());
-  ImGui::Text("%zu frames, %zu points streamed; master lost %zu, back %zu", tab.frames, tab.points, tab.masterLost,
-              tab.masterReconnects);
+  ImGui::TextWrapped("%zu frames, %zu points streamed; master lost %zu, back %zu", tab.frames, tab.points, tab.masterLost,
+                     tab.masterReconnects);
   const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit;
   if (ImGui::BeginTable("robots", 8, flags)) {
     for (const char* h : {"robot", "frames", "points", "msg/s", "latency", "last seen", "state", "faults"})

@@ -1,4 +1,5 @@
 #include "ui/panels/MapPanel.h"
+#include "ui/panels/PanelWindow.h"
 
 #include <imgui.h>
 
@@ -188,11 +189,11 @@ void drawMapPanel(PanelContext& ctx, MapTab& tab) {
   ImGui::SetNextItemWidth(120);
   ImGui::SliderFloat("cell (m)", &tab.resolution, 0.05f, 0.5f, "%.2f");
   ImGui::Checkbox("depth", &tab.showDepth);
-  ImGui::SameLine();
+  sameLineIfFits(checkboxWidth("cross-section"));
   ImGui::Checkbox("cross-section", &tab.showSection);
-  ImGui::SameLine();
+  sameLineIfFits(checkboxWidth("poses"));
   ImGui::Checkbox("poses", &tab.showPoses);
-  ImGui::SameLine();
+  sameLineIfFits(checkboxWidth("sightings"));
   ImGui::Checkbox("sightings", &tab.showSightings);
   mapView(ctx, tab, tab.layersFor(*ctx.session));
 
@@ -206,7 +207,7 @@ void drawMapPanel(PanelContext& ctx, MapTab& tab) {
   if (ImGui::Button("Score surface")) tab.surfaceRequested = true;
   ImGui::SetNextItemWidth(120);
   ImGui::SliderFloat("search +- m", &tab.searchHalfMetres, 0.1f, 3.0f, "%.1f");
-  ImGui::SameLine();
+  sameLineIfFits(100 + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize("+- deg").x);
   ImGui::SetNextItemWidth(100);
   ImGui::SliderFloat("+- deg", &tab.searchHalfAngleDeg, 0.0f, 180.0f, "%.0f");
   if (tab.surface) surfaceView(*tab.surface);

@@ -20,16 +20,9 @@ constexpr ImGuiWindowFlags kOverlay = ImGuiWindowFlags_NoDecoration | ImGuiWindo
                                       ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav |
                                       ImGuiWindowFlags_NoBringToFrontOnFocus;
 
-/// Keeps the strip's items inside the view: the next item (of `width` pixels) goes on the
-/// line of the last one when it fits before `right` (screen x), else on a new line.
-void flow(float width, float right) {
-  const float x = ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x;
-  if (x + width <= right) ImGui::SameLine();
-}
-float buttonWidth(const char* label) { return ImGui::CalcTextSize(label).x + 2 * ImGui::GetStyle().FramePadding.x; }
-
 /// Draws the tool strip at the view's top left, its buttons in as many rows as the view's
-/// width needs; returns its bottom edge.
+/// width needs (the strip sizes itself, so the view's edge is the limit); returns its
+/// bottom edge.
 float toolStrip(PanelContext& ctx, const PanelRect& c) {
   float bottom = c.y;
   const float left = c.x + 8;
@@ -49,7 +42,7 @@ float toolStrip(PanelContext& ctx, const PanelRect& c) {
                        {"Box", "box", "3-D box selection (X): drag its footprint on the floor"}};
     bool first = true;
     for (const auto& t : tools) {
-      if (!first) flow(buttonWidth(t.label), right);
+      if (!first) sameLineIfFits(buttonWidth(t.label), right);
       first = false;
       const bool on = ctx.state.tools.tool == t.tool;
       if (on) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
@@ -57,7 +50,7 @@ float toolStrip(PanelContext& ctx, const PanelRect& c) {
       if (on) ImGui::PopStyleColor();
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", t.tip);
     }
-    flow(ImGui::CalcTextSize("|").x, right);
+    sameLineIfFits(ImGui::CalcTextSize("|").x, right);
     ImGui::TextDisabled("|");
     struct B {
       const char* label;
@@ -68,7 +61,7 @@ float toolStrip(PanelContext& ctx, const PanelRect& c) {
                          {"Side", "side", "Side view (6)"}, {"Iso", "iso", "Isometric view (7)"},
                          {"Reset", "reset", "Reset camera (R)"}, {"Focus", "focus", "Focus on selection (F)"}};
     for (const auto& b : buttons) {
-      flow(buttonWidth(b.label), right);
+      sameLineIfFits(buttonWidth(b.label), right);
       if (ImGui::Button(b.label)) ctx.commands.applyView(b.view);
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", b.tip);
     }
