@@ -45,9 +45,30 @@ void drawMetricsTab(PanelContext& ctx) {
                                     ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingFixedFit;
   if (!ImGui::BeginTable("metrics", 10, flags, ImVec2(0, ImGui::GetContentRegionAvail().y))) return;
   ImGui::TableSetupScrollFreeze(1, 1);
-  for (const char* h : {"filter", "ghosts %", "other %", "filtered %", "SA", "DA", "AA", "HA", "plane err mm", "time s"})
-    ImGui::TableSetupColumn(h);
-  ImGui::TableHeadersRow();
+  struct Column {
+    const char* name;
+    const char* meaning;
+  };
+  static constexpr Column columns[] = {
+      {"filter", "The filter (or pipeline) and the run"},
+      {"ghosts %", "Ghosts removed: removed ghosts / ghosts (higher is better)"},
+      {"other %", "Other points removed: removed static / static (lower is better)"},
+      {"filtered %", "Points removed: removed / all points"},
+      {"SA", "Static accuracy: static points kept, 100 - other % (KTH DynamicMap benchmark)"},
+      {"DA", "Dynamic accuracy: ghosts removed, = ghosts % (KTH DynamicMap benchmark)"},
+      {"AA", "Associated accuracy: sqrt(SA DA)"},
+      {"HA", "Harmonic accuracy: 2 SA DA / (SA + DA)"},
+      {"plane err mm", "The fitted floor plane's mean error over its inliers (RANSAC), before -> after the filter"},
+      {"time s", "Wall time of the run"},
+  };
+  for (const Column& c : columns) ImGui::TableSetupColumn(c.name);
+  // The header row by hand, so that each header explains its column when hovered.
+  ImGui::TableNextRow(ImGuiTableRowFlags_Headers);
+  for (const Column& c : columns) {
+    ImGui::TableNextColumn();
+    ImGui::TableHeader(c.name);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", c.meaning);
+  }
   for (const auto& row : ctx.metrics) {
     const auto& c = row.eval.counts;
     ImGui::TableNextRow();
