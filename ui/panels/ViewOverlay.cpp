@@ -77,10 +77,17 @@ float toolStrip(PanelContext& ctx, const PanelRect& c) {
   return bottom;
 }
 
+/// An overlay never grows past the view (less a margin): in a view narrower than its
+/// content it is cut at the view's edge rather than slid under a panel.
+void keepInside(const PanelRect& c) {
+  ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(std::max(c.w - 16, 1.0f), std::max(c.h - 16, 1.0f)));
+}
+
 void legend(PanelContext& ctx, const PanelRect& c) {
   const bool entries = ctx.legend && !ctx.legend->entries.empty();  // (none: nothing is open)
   if (!entries && ctx.colourError.empty()) return;
   ImGui::SetNextWindowPos(ImVec2(c.x + c.w - 8, c.y + c.h - 8), 0, ImVec2(1, 1));
+  keepInside(c);
   ImGui::SetNextWindowBgAlpha(0.75f);
   if (ImGui::Begin("##legend", nullptr, kOverlay)) {
     if (!ctx.colourError.empty()) {
@@ -101,6 +108,7 @@ void legend(PanelContext& ctx, const PanelRect& c) {
 void jobs(PanelContext& ctx, const PanelRect& c, float top) {
   if (ctx.jobs.empty()) return;
   ImGui::SetNextWindowPos(ImVec2(c.x + 0.5f * c.w, top + 8), 0, ImVec2(0.5f, 0));
+  keepInside(c);
   ImGui::SetNextWindowBgAlpha(0.85f);
   if (ImGui::Begin("##jobs", nullptr, kOverlay & ~ImGuiWindowFlags_NoNav)) {
     for (const auto& j : ctx.jobs) {
