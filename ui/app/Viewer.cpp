@@ -118,6 +118,10 @@ struct Viewer::Impl {
   bool forceMotion = false, wasCoarse = false;
   // A session was shown this frame: its points are bound from the next frame on (see frame()).
   bool justShown = false;
+  // Inside frame(): a synchronous run applies the jobs a panel starts (open, run a filter)
+  // when the frame ends, not at once: a session shown in the middle of the panels would
+  // free the session and labeling tools the rest of the frame's panels still point to.
+  bool inFrame = false;
   double recolourMs = 0;
   FrameStats stats;
   std::uint64_t frameNo = 0;
@@ -217,7 +221,7 @@ void Viewer::open(const std::string& requested) {
     auto s = std::make_shared<Session>(loader(src, p));
     return [this, s, src] { show(s, src); };
   });
-  if (m.options.synchronousJobs) m.jobs.waitAll();
+  if (m.options.synchronousJobs && !m.inFrame) m.jobs.waitAll();
 }
 
 void Viewer::show(std::shared_ptr<Session> s, std::string src) {
@@ -333,7 +337,7 @@ void Viewer::runFilter(const std::string& name) {
     };
   });
   if (onCopy) m.jobsOnCopies.push_back(jobId);
-  if (m.options.synchronousJobs) m.jobs.waitAll();
+  if (m.options.synchronousJobs && !m.inFrame) m.jobs.waitAll();
 }
 
 void Viewer::cancelJob(std::uint64_t id) { impl_->jobs.cancel(id); }
@@ -487,6 +491,11 @@ void runAction(Action a, Viewer& v, AppState& s, TimelinePlayer& player, const S
 void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
   Impl& m = *impl_;
   const auto t0 = Clock::now();
+  m.inFrame = true;
+  struct FrameEnd {  // (also when the frame throws)
+    bool& inFrame;
+    ~FrameEnd() { inFrame = false; }
+  } frameEnd{m.inFrame};
   if (m.frameNo > 0) {
     // A deterministic run reports the time steps it is given, not the wall clock.
     const double ms = m.options.synchronousJobs ? dt * 1000.0
@@ -771,7 +780,7 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
     }
   }
   m.screenshotRequests.clear();
-  if (m.options.synchronousJobs) m.jobs.waitAll();
+  if (m.options.synchronousJobs) m.jobs.waitAll();  // (what the panels started, applied now)
 }
 
 RgbaImage Viewer::capture() { return impl_->backend.readPixels(); }

@@ -121,7 +121,9 @@ void drawDataPanel(PanelContext& ctx, const PanelRect& r) {
       labelRow("static", &s.labelsShown.staticPts, c->staticPts, total, ctx);
       labelRow("unknown", &s.labelsShown.unknown, c->unknown, total, ctx);
     } else {
-      ImGui::TextDisabled("no labels in this session (all points unknown)");
+      ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+      ImGui::TextWrapped("no labels in this session (all points unknown)");
+      ImGui::PopStyleColor();
     }
   }
   ImGui::End();

@@ -1,6 +1,8 @@
-// File browser: a path field, the entries of the current folder (folders first; .pcd, .ply,
-// .bag and session/benchmark folders), and the recent files. "Open" opens the selected file
-// or the current folder (a session or benchmark layout).
+// File browser: a path field (focused when the browser opens, its text selected, so a path
+// can be typed at once), the entries of the current folder (folders first, session and
+// benchmark folders marked; .pcd, .ply, .bag, .json), and the recent files. "Open" or Enter
+// opens the path: a file, a session or benchmark folder; any other folder is entered.
+// Double-click opens a file or a session/benchmark folder and enters any other folder.
 #include <algorithm>
 #include <filesystem>
 #include <string>
@@ -21,7 +23,14 @@ struct BrowserState {
   std::string folder;
   std::string path;  // the text field
   std::string error;
+  // The folder's entries as last read (a folder of 10,000 frame files is not re-read and
+  // sorted on every frame): read again when the folder changes or kRelistSeconds pass.
+  std::string listed;
+  double listedAt = -1e9;
+  std::vector<fs::directory_entry> entries;
+  std::string listError;
 };
+constexpr double kRelistSeconds = 2.0;
 BrowserState& browser() {  // one browser a process: it is a modal panel of the one window
   static BrowserState b;
   return b;
@@ -32,6 +41,31 @@ bool openable(const fs::directory_entry& e) {
   std::string ext = e.path().extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   return ext == ".pcd" || ext == ".ply" || ext == ".bag" || ext == ".json";
+}
+
+/// "session" for a GhostLab session folder, "benchmark" for a KTH DynamicMap folder (the
+/// markers io/PathOpener opens them by), else nullptr: a folder to look into.
+const char* folderKind(const fs::path& dir) {
+  std::error_code ec;
+  if (fs::is_regular_file(dir / "manifest.json", ec)) return "session";
+  if (fs::is_directory(dir / "pcd", ec)) return "benchmark";
+  return nullptr;
+}
+
+void relist(BrowserState& b) {
+  b.entries.clear();
+  b.listError.clear();
+  std::error_code ec;
+  for (fs::directory_iterator it(b.folder, fs::directory_options::skip_permission_denied, ec), end; !ec && it != end;
+       it.increment(ec))
+    if (openable(*it) && it->path().filename().string()[0] != '.') b.entries.push_back(*it);
+  if (ec) b.listError = b.folder + ": " + ec.message();
+  std::sort(b.entries.begin(), b.entries.end(), [](const auto& x, const auto& y) {
+    if (x.is_directory() != y.is_directory()) return x.is_directory();
+    return x.path().filename() < y.path().filename();
+  });
+  b.listed = b.folder;
+  b.listedAt = ImGui::GetTime();
 }
 }  // namespace
 
@@ -51,7 +85,8 @@ void drawFileBrowser(PanelContext& ctx) {
     return;
   }
   ImGui::SetNextItemWidth(-70);
-  const bool enter = ImGui::InputText("##path", &b.path, ImGuiInputTextFlags_EnterReturnsTrue);
+  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+  const bool enter = ImGui::InputText("##path", &b.path, ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_AutoSelectAll);
   ImGui::SameLine();
   auto openPath = [&](const std::string& p) {
     ctx.commands.open(p);
@@ -59,7 +94,8 @@ void drawFileBrowser(PanelContext& ctx) {
   };
   if (ImGui::Button("Open", ImVec2(-1, 0)) || enter) {
     std::error_code ec;
-    if (fs::is_directory(b.path, ec) && fs::path(b.path) != fs::path(b.folder)) b.folder = b.path;  // navigate
+    if (fs::is_directory(b.path, ec) && !folderKind(b.path) && fs::path(b.path) != fs::path(b.folder))
+      b.folder = b.path;  // navigate
     else openPath(b.path);
   }
   ImGui::BeginChild("entries", ImVec2(ImGui::GetContentRegionAvail().x * 0.62f, 0), true);
@@ -67,26 +103,20 @@ void drawFileBrowser(PanelContext& ctx) {
     b.folder = fs::path(b.folder).parent_path().string();
     b.path = b.folder;
   }
-  std::error_code ec;
-  std::vector<fs::directory_entry> entries;
-  for (fs::directory_iterator it(b.folder, fs::directory_options::skip_permission_denied, ec), end; !ec && it != end;
-       it.increment(ec))
-    if (openable(*it) && it->path().filename().string()[0] != '.') entries.push_back(*it);
-  if (ec) ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "%s: %s", b.folder.c_str(), ec.message().c_str());
-  std::sort(entries.begin(), entries.end(), [](const auto& x, const auto& y) {
-    if (x.is_directory() != y.is_directory()) return x.is_directory();
-    return x.path().filename() < y.path().filename();
-  });
-  for (const auto& e : entries) {
-    const std::string name = e.path().filename().string() + (e.is_directory() ? "/" : "");
+  if (b.listed != b.folder || ImGui::GetTime() - b.listedAt > kRelistSeconds) relist(b);
+  if (!b.listError.empty()) ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "%s", b.listError.c_str());
+  std::string enterFolder, openNow;  // acted on after the loop: it reads b.entries
+  for (const auto& e : b.entries) {
+    const char* kind = e.is_directory() ? folderKind(e.path()) : nullptr;
+    const std::string name = e.path().filename().string() + (e.is_directory() ? "/" : "") +
+                             (kind ? std::string("  (") + kind + ")" : std::string());
     if (ImGui::Selectable(name.c_str(), b.path == e.path().string(), ImGuiSelectableFlags_AllowDoubleClick)) {
       b.path = e.path().string();
-      if (ImGui::IsMouseDoubleClicked(0)) {
-        if (e.is_directory()) b.folder = b.path;
-        else openPath(b.path);
-      }
+      if (ImGui::IsMouseDoubleClicked(0)) (e.is_directory() && !kind ? enterFolder : openNow) = b.path;
     }
   }
+  if (!enterFolder.empty()) b.folder = enterFolder;
+  if (!openNow.empty()) openPath(openNow);
   ImGui::EndChild();
   ImGui::SameLine();
   ImGui::BeginChild("recent", ImVec2(0, 0), true);

@@ -92,6 +92,7 @@ void legend(PanelContext& ctx, const PanelRect& c) {
   if (ImGui::Begin("##legend", nullptr, kOverlay)) {
     if (!ctx.colourError.empty()) {
       ImGui::TextColored(ImVec4(1, 0.7f, 0.3f, 1), "%s", ctx.colourError.c_str());
+      ImGui::TextDisabled("drawn by robot; another mode: C, or View > Colour by");
     } else {
       ImGui::TextUnformatted(ctx.legend->title.c_str());
       for (const auto& e : ctx.legend->entries) {
