@@ -241,3 +241,28 @@ TEST(GuiViewer, AnOpeningSessionsProgressSitsUnderTheToolStrip) {
   ASSERT_NE(v.session(), nullptr);
   EXPECT_EQ(v.session()->pointCount(), 840u);
 }
+
+TEST(GuiViewer, ARobotsViewRidesAlongWithTheTimelineUntilTheCameraIsMoved) {
+  auto backend = makeBackend("osmesa", 800, 600);
+  AppState s;
+  s.time = 0;
+  Viewer v(*backend, testOptions(), s);
+  v.open("team");
+  frames(v, 2);
+  ASSERT_NE(v.session(), nullptr);
+  frames(v, 1, {InputEvent::key(input::letter('v'), input::kPress), InputEvent::key(input::letter('v'), input::kRelease)});
+  ASSERT_EQ(v.state().view.rfind("robot:", 0), 0u) << v.state().view;
+  const Eigen::Matrix4d atStart = v.worldToClip();
+  // Stepping the timeline moves the camera with the robot, and the state says where.
+  frames(v, 1, {InputEvent::key(input::kRightArrow, input::kPress), InputEvent::key(input::kRightArrow, input::kRelease)});
+  EXPECT_GT(v.state().time, 0.5);
+  EXPECT_FALSE(v.worldToClip().isApprox(atStart, 1e-9)) << "the camera stayed where the robot was";
+  EXPECT_EQ(v.state().view, "robot:0@1") << "the state names the view it shows";
+  // Once zoomed, the camera is the user's: the timeline no longer moves it.
+  frames(v, 1, {InputEvent::move(400, 300)});
+  frames(v, 1, {InputEvent::scroll(0, 1)});
+  const Eigen::Matrix4d zoomed = v.worldToClip();
+  frames(v, 1, {InputEvent::key(input::kRightArrow, input::kPress), InputEvent::key(input::kRightArrow, input::kRelease)});
+  EXPECT_GT(v.state().time, 1.5);
+  EXPECT_TRUE(v.worldToClip().isApprox(zoomed, 1e-12));
+}

@@ -11,7 +11,7 @@ const std::vector<Shortcut>& shortcuts() {
       {Action::ViewFront, k5, 0, "5", "Front view"},
       {Action::ViewSide, k6, 0, "6", "Side view"},
       {Action::ViewIso, k7, 0, "7", "Isometric view"},
-      {Action::ViewNextRobot, letter('v'), 0, "V", "View from the next robot's sensor (at the timeline's time)"},
+      {Action::ViewNextRobot, letter('v'), 0, "V", "View from the next robot's sensor; it rides along with the timeline until the camera is moved"},
       {Action::ResetView, letter('r'), 0, "R", "Reset the camera"},
       {Action::Focus, letter('f'), 0, "F", "Focus on the selection (the whole cloud when none)"},
       {Action::PlayPause, kSpace, 0, "Space", "Play / pause the log"},

@@ -122,6 +122,9 @@ struct Viewer::Impl {
   // when the frame ends, not at once: a session shown in the middle of the panels would
   // free the session and labeling tools the rest of the frame's panels still point to.
   bool inFrame = false;
+  // The robot whose sensor the camera rides with as the timeline moves (a robot view the
+  // user has not orbited, panned or zoomed away from since); -1: none.
+  int ridingRobot = -1;
   double recolourMs = 0;
   FrameStats stats;
   std::uint64_t frameNo = 0;
@@ -345,6 +348,7 @@ void Viewer::cancelJob(std::uint64_t id) { impl_->jobs.cancel(id); }
 void Viewer::applyView(const std::string& view) {
   Impl& m = *impl_;
   try {
+    m.ridingRobot = -1;
     if (view == "reset") {
       m.scene->resetCamera();
       m.state.view = "iso";
@@ -356,8 +360,10 @@ void Viewer::applyView(const std::string& view) {
       if (box.isEmpty()) box = sceneBounds(*m.session).cast<float>();
       m.scene->focusOn(box);
     } else {
-      m.scene->setView(parseViewSpec(view));
+      const ViewSpec spec = parseViewSpec(view);
+      m.scene->setView(spec);
       m.state.view = view;
+      m.ridingRobot = spec.preset == ViewPreset::Robot ? spec.robot : -1;
     }
     m.state.camera.reset();
     m.forceMotion = false;
@@ -609,6 +615,7 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
       if (ptr.down[0]) m.scene->orbit(-ptr.dx * 200.0 / std::max(1, w), ptr.dy * 200.0 / std::max(1, h));
       else m.scene->pan(ptr.dx / std::max(1, h), -ptr.dy / std::max(1, h));
       m.state.camera.reset();
+      m.ridingRobot = -1;
     }
   }
   if (ptr.wheel != 0 && !toolUsed && !ptr.imguiWantsMouse && inside(layout.centre, ptr.x, ptr.y)) {
@@ -617,6 +624,7 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
       m.contextDirty = true;
     } else {
       m.scene->dolly(std::pow(1.1, ptr.wheel));
+      m.ridingRobot = -1;
       moving = true;
     }
   }
@@ -628,6 +636,18 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
   if (m.player.time() != timeBefore || (m.hasSession && m.player.time() != std::min(m.state.time, m.cut.end()))) {
     m.state.time = m.player.time();
     m.visibleDirty = m.contextDirty = true;
+    if (m.ridingRobot >= 0 && m.hasSession) {  // the camera goes with the robot's sensor
+      ViewSpec spec;
+      spec.preset = ViewPreset::Robot, spec.robot = m.ridingRobot, spec.time = m.state.time;
+      try {
+        m.scene->setView(spec);
+        m.state.view = toString(spec);
+        moving = moving || m.player.playing();  // a replay from the robot is motion: the LOD keeps it fluid
+      } catch (const std::exception& e) {
+        m.ridingRobot = -1;
+        m.log.error("view " + toString(spec) + ": " + e.what());
+      }
+    }
   }
 
   // --- labels -----------------------------------------------------------------------
