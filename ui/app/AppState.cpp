@@ -2,6 +2,7 @@
 
 #include <fstream>
 #include <set>
+#include <utility>
 #include <sstream>
 #include <stdexcept>
 
@@ -38,11 +39,20 @@ bool parseRightTab(const std::string& s, RightTab& out) {
 namespace {
 const char* kSensorKeys[5] = {"down-laser", "up-laser", "stereo", "mirror-laser", "unknown"};
 
+// The "panels" keys, one table for the writer and the reader.
+constexpr std::pair<const char*, bool PanelsOpen::*> kPanelFlags[] = {
+    {"data", &PanelsOpen::data},           {"right", &PanelsOpen::right},         {"timeline", &PanelsOpen::timeline},
+    {"log", &PanelsOpen::log},             {"log_expanded", &PanelsOpen::logExpanded},
+    {"status_bar", &PanelsOpen::statusBar}, {"legend", &PanelsOpen::legend},     {"tool_strip", &PanelsOpen::toolStrip},
+    {"help", &PanelsOpen::help},           {"file_browser", &PanelsOpen::fileBrowser}};
+constexpr std::pair<const char*, float PanelsOpen::*> kPanelWidths[] = {{"data_width", &PanelsOpen::dataWidth},
+                                                                        {"right_width", &PanelsOpen::rightWidth}};
+
 json panelsJson(const PanelsOpen& p) {
-  return {{"data", p.data},         {"right", p.right},       {"timeline", p.timeline},
-          {"log", p.log},           {"log_expanded", p.logExpanded}, {"status_bar", p.statusBar},
-          {"legend", p.legend},     {"tool_strip", p.toolStrip}, {"help", p.help},
-          {"file_browser", p.fileBrowser}, {"data_width", p.dataWidth}, {"right_width", p.rightWidth}};
+  json j;
+  for (const auto& [key, flag] : kPanelFlags) j[key] = p.*flag;
+  for (const auto& [key, width] : kPanelWidths) j[key] = p.*width;
+  return j;
 }
 
 // Reads the keys of `j` into fields, refusing unknown keys so a typo in a state file is
@@ -84,21 +94,12 @@ class Reader {
 PanelsOpen readPanels(const json& j, const std::string& where) {
   PanelsOpen p;
   Reader pr(j, where);
-  pr.get("data", p.data);
-  pr.get("right", p.right);
-  pr.get("timeline", p.timeline);
-  pr.get("log", p.log);
-  pr.get("log_expanded", p.logExpanded);
-  pr.get("status_bar", p.statusBar);
-  pr.get("legend", p.legend);
-  pr.get("tool_strip", p.toolStrip);
-  pr.get("help", p.help);
-  pr.get("file_browser", p.fileBrowser);
-  pr.get("data_width", p.dataWidth);
-  pr.get("right_width", p.rightWidth);
-  for (const auto& [key, width] : {std::pair{"data_width", p.dataWidth}, std::pair{"right_width", p.rightWidth}})
-    if (!(width >= kMinSidePanelWidth && width <= kMaxSidePanelWidth))
+  for (const auto& [key, flag] : kPanelFlags) pr.get(key, p.*flag);
+  for (const auto& [key, width] : kPanelWidths) {
+    pr.get(key, p.*width);
+    if (!(p.*width >= kMinSidePanelWidth && p.*width <= kMaxSidePanelWidth))
       pr.fail(key, "must be in [" + std::to_string(int(kMinSidePanelWidth)) + ", " + std::to_string(int(kMaxSidePanelWidth)) + "] pixels");
+  }
   pr.finish();
   return p;
 }
