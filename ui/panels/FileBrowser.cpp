@@ -25,9 +25,13 @@ struct BrowserState {
   std::string error;
   // The folder's entries as last read (a folder of 10,000 frame files is not re-read and
   // sorted on every frame): read again when the folder changes or kRelistSeconds pass.
+  struct Entry {
+    fs::directory_entry entry;
+    const char* kind = nullptr;  // folderKind of a folder
+  };
   std::string listed;
   double listedAt = -1e9;
-  std::vector<fs::directory_entry> entries;
+  std::vector<Entry> entries;
   std::string listError;
 };
 constexpr double kRelistSeconds = 2.0;
@@ -58,11 +62,12 @@ void relist(BrowserState& b) {
   std::error_code ec;
   for (fs::directory_iterator it(b.folder, fs::directory_options::skip_permission_denied, ec), end; !ec && it != end;
        it.increment(ec))
-    if (openable(*it) && it->path().filename().string()[0] != '.') b.entries.push_back(*it);
+    if (openable(*it) && it->path().filename().string()[0] != '.')
+      b.entries.push_back({*it, it->is_directory() ? folderKind(it->path()) : nullptr});
   if (ec) b.listError = b.folder + ": " + ec.message();
   std::sort(b.entries.begin(), b.entries.end(), [](const auto& x, const auto& y) {
-    if (x.is_directory() != y.is_directory()) return x.is_directory();
-    return x.path().filename() < y.path().filename();
+    if (x.entry.is_directory() != y.entry.is_directory()) return x.entry.is_directory();
+    return x.entry.path().filename() < y.entry.path().filename();
   });
   b.listed = b.folder;
   b.listedAt = ImGui::GetTime();
@@ -106,8 +111,7 @@ void drawFileBrowser(PanelContext& ctx) {
   if (b.listed != b.folder || ImGui::GetTime() - b.listedAt > kRelistSeconds) relist(b);
   if (!b.listError.empty()) ImGui::TextColored(ImVec4(1, 0.5f, 0.4f, 1), "%s", b.listError.c_str());
   std::string enterFolder, openNow;  // acted on after the loop: it reads b.entries
-  for (const auto& e : b.entries) {
-    const char* kind = e.is_directory() ? folderKind(e.path()) : nullptr;
+  for (const auto& [e, kind] : b.entries) {
     const std::string name = e.path().filename().string() + (e.is_directory() ? "/" : "") +
                              (kind ? std::string("  (") + kind + ")" : std::string());
     if (ImGui::Selectable(name.c_str(), b.path == e.path().string(), ImGuiSelectableFlags_AllowDoubleClick)) {
