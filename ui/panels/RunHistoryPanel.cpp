@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -70,17 +71,32 @@ void comparisonTable(RunHistory& history, RunHistoryPanelState& ps, RunHistoryEv
   ImGui::EndDisabled();
 }
 
+// The charts' ground: a w x h box at o, grid lines at 25, 50 and 75 %, "100 %" and "0" at
+// its left edge.
+void percentGround(ImDrawList* dl, ImVec2 o, float w, float h) {
+  dl->AddRectFilled(o, ImVec2(o.x + w, o.y + h), IM_COL32(20, 20, 24, 255));
+  for (int pct = 25; pct < 100; pct += 25) {
+    const float y = o.y + h - h * float(pct) / 100.0f;
+    dl->AddLine(ImVec2(o.x, y), ImVec2(o.x + w, y), IM_COL32(60, 60, 70, 255));
+  }
+  const ImU32 text = ImGui::GetColorU32(ImGuiCol_TextDisabled);
+  dl->AddText(ImVec2(o.x + 3, o.y + 1), text, "100 %");
+  dl->AddText(ImVec2(o.x + 3, o.y + h - ImGui::GetTextLineHeight() - 1), text, "0");
+}
+
+void percentLegend() {
+  ImGui::TextColored(ImVec4(0.31f, 0.78f, 0.47f, 1), "ghosts removed %%");
+  ImGui::SameLine();
+  ImGui::TextColored(ImVec4(0.9f, 0.35f, 0.31f, 1), "other points removed %%");
+}
+
 // Grouped bars: ghosts removed % and other removed % per run, 0..100.
 void removedChart(const RunHistory& history) {
   const auto bars = history.removedBars();
   const float w = ImGui::GetContentRegionAvail().x, h = 120.0f;
   const ImVec2 o = ImGui::GetCursorScreenPos();
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  dl->AddRectFilled(o, ImVec2(o.x + w, o.y + h), IM_COL32(20, 20, 24, 255));
-  for (int pct = 25; pct < 100; pct += 25) {
-    const float y = o.y + h - h * float(pct) / 100.0f;
-    dl->AddLine(ImVec2(o.x, y), ImVec2(o.x + w, y), IM_COL32(60, 60, 70, 255));
-  }
+  percentGround(dl, o, w, h);
   const float slot = bars.empty() ? w : w / float(bars.size());
   const float bw = std::min(18.0f, slot * 0.35f);
   for (std::size_t i = 0; i < bars.size(); ++i) {
@@ -97,18 +113,17 @@ void removedChart(const RunHistory& history) {
     ImGui::SetTooltip("%s: ghosts %.1f %%, other %.1f %%", bars[i].label.c_str(), bars[i].ghostsRemovedPct,
                       bars[i].otherRemovedPct);
   }
-  ImGui::TextColored(ImVec4(0.31f, 0.78f, 0.47f, 1), "ghosts removed %%");
-  ImGui::SameLine();
-  ImGui::TextColored(ImVec4(0.9f, 0.35f, 0.31f, 1), "other points removed %%");
+  percentLegend();
 }
 
-// Ghosts and other points removed % against the swept value.
+// Ghosts and other points removed % against the swept value; hovered, the value nearest
+// the pointer and its figures.
 void sweepPlot(const RunHistoryPanelState& ps) {
   if (ps.sweep.empty()) return;
   const float w = ImGui::GetContentRegionAvail().x, h = 140.0f;
   const ImVec2 o = ImGui::GetCursorScreenPos();
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  dl->AddRectFilled(o, ImVec2(o.x + w, o.y + h), IM_COL32(20, 20, 24, 255));
+  percentGround(dl, o, w, h);
   const double lo = ps.sweep.front().value, hi = ps.sweep.back().value;
   const double span = hi != lo ? hi - lo : 1.0;
   auto at = [&](double v, double pct) {
@@ -126,6 +141,18 @@ void sweepPlot(const RunHistoryPanelState& ps) {
     dl->AddCircleFilled(r[i], 3.0f, kOtherColour);
   }
   ImGui::Dummy(ImVec2(w, h));
+  if (ImGui::IsItemHovered()) {
+    const float mx = ImGui::GetIO().MousePos.x;
+    std::size_t near = 0;
+    for (std::size_t i = 1; i < g.size(); ++i)
+      if (std::abs(g[i].x - mx) < std::abs(g[near].x - mx)) near = i;
+    dl->AddLine(ImVec2(g[near].x, o.y), ImVec2(g[near].x, o.y + h), IM_COL32(160, 160, 170, 255));
+    const SweepPoint& p = ps.sweep[near];
+    ImGui::SetTooltip("%s = %.4g: ghosts removed %.1f %%, other removed %.1f %% (SA %.1f, DA %.1f, %.2f s)",
+                      ps.sweepKey.c_str(), p.value, p.counts.ghostsRemovedPct(), p.counts.otherRemovedPct(), p.counts.sa(),
+                      p.counts.da(), p.seconds);
+  }
+  percentLegend();
   ImGui::TextDisabled("%s %s from %.3g to %.3g", ps.sweepFilter.c_str(), ps.sweepKey.c_str(), lo, hi);
 }
 
