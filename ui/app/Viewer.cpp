@@ -43,6 +43,8 @@ namespace ghostlab::ui {
 namespace {
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+// A gap this much longer than the frame before it: the window waited for input (at rest).
+constexpr double kIdleGapMs = 40;
 
 // Durations in messages; a deterministic (replayed) run leaves wall-clock times out so the
 // same events give the same pixels.
@@ -125,6 +127,7 @@ struct Viewer::Impl {
   // The robot whose sensor the camera rides with as the timeline moves (a robot view the
   // user has not orbited, panned or zoomed away from since); -1: none.
   int ridingRobot = -1;
+  double lastWorkMs = 0;  // the last frame's own time (frame() start to end)
   double recolourMs = 0;
   FrameStats stats;
   std::uint64_t frameNo = 0;
@@ -508,6 +511,8 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
                                                 : std::chrono::duration<double, std::milli>(t0 - m.lastFrameStart).count();
     m.stats.frameMs = ms;
     m.stats.fps = ms > 0 ? 1000.0 / ms : 0;
+    m.stats.workMs = m.options.synchronousJobs ? ms : m.lastWorkMs;
+    m.stats.idle = !m.options.synchronousJobs && ms > m.lastWorkMs + kIdleGapMs;
     // Only frames whose cost was the cloud's (not a recolour or a load) teach the model.
     if (!m.options.synchronousJobs) {
       // (A preview teaches neither: besides its points a progressive render copies buffers
@@ -801,6 +806,7 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
   }
   m.screenshotRequests.clear();
   if (m.options.synchronousJobs) m.jobs.waitAll();  // (what the panels started, applied now)
+  m.lastWorkMs = msSince(t0);
 }
 
 RgbaImage Viewer::capture() { return impl_->backend.readPixels(); }

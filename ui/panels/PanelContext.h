@@ -31,7 +31,11 @@ struct MetricsRow {
 
 /// Frame timing and sizes for the status bar.
 struct FrameStats {
-  double frameMs = 0, fps = 0;
+  double frameMs = 0, fps = 0;  // from one frame's start to the next's
+  // The last frame's own work (its start to its end), and whether the window waited for
+  // input after it (at rest, so frameMs and fps measure the wait, not the drawing).
+  double workMs = 0;
+  bool idle = false;
   double lastRecolourMs = 0;
   std::size_t drawnPoints = 0;
   bool coarse = false;  // the LOD subsample was drawn

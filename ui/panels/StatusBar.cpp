@@ -23,9 +23,12 @@ void drawStatusBar(PanelContext& ctx, const PanelRect& r) {
   if (ctx.stats.coarse) std::snprintf(detail, sizeof detail, " (LOD)");
   else if (ctx.stats.fillSteps)
     std::snprintf(detail, sizeof detail, " (filling in %zu/%zu)", ctx.stats.fillStep, ctx.stats.fillSteps);
-  ImGui::Text("points %zu | drawn %zu%s | selected %zu | labeled %zu | %.1f fps (%.0f ms) | recolour %.1f ms | %s",
-              total, ctx.stats.drawnPoints, detail, ctx.selected, labeled, ctx.stats.fps, ctx.stats.frameMs,
-              ctx.stats.lastRecolourMs, ctx.backend.c_str());
+  // At rest the window waits for input between frames: the rate would be the wait's.
+  char rate[48];
+  if (ctx.stats.idle) std::snprintf(rate, sizeof rate, "at rest (last frame %.0f ms)", ctx.stats.workMs);
+  else std::snprintf(rate, sizeof rate, "%.1f fps (%.0f ms)", ctx.stats.fps, ctx.stats.frameMs);
+  ImGui::Text("points %zu | drawn %zu%s | selected %zu | labeled %zu | %s | recolour %.1f ms | %s", total,
+              ctx.stats.drawnPoints, detail, ctx.selected, labeled, rate, ctx.stats.lastRecolourMs, ctx.backend.c_str());
   ImGui::End();
 }
 
