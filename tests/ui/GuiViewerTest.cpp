@@ -1,7 +1,9 @@
 // The window's logic offscreen (OSMesa): panels, scene, timeline, LOD, jobs, errors.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <future>
+#include <thread>
 #include <stdexcept>
 #include <utility>
 
@@ -265,4 +267,21 @@ TEST(GuiViewer, ARobotsViewRidesAlongWithTheTimelineUntilTheCameraIsMoved) {
   frames(v, 1, {InputEvent::key(input::kRightArrow, input::kPress), InputEvent::key(input::kRightArrow, input::kRelease)});
   EXPECT_GT(v.state().time, 1.5);
   EXPECT_TRUE(v.worldToClip().isApprox(zoomed, 1e-12));
+}
+
+TEST(GuiViewer, AWaitForInputReadsAsAtRestNotAsAFrameRate) {
+  auto backend = makeBackend("osmesa", 640, 480);
+  ViewerOptions o = testOptions();
+  o.synchronousJobs = false;  // the window's clock: intervals are wall time
+  Viewer v(*backend, o);
+  v.open("team");
+  v.waitForJobs();
+  frames(v, 3);
+  EXPECT_FALSE(v.stats().idle);  // frames back to back: a rate
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));  // the window waiting for input
+  v.frame({}, 1.0 / 30);
+  EXPECT_TRUE(v.stats().idle);
+  EXPECT_LT(v.stats().workMs, v.stats().frameMs);
+  v.frame({}, 1.0 / 30);
+  EXPECT_FALSE(v.stats().idle);
 }
