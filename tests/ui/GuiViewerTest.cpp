@@ -11,6 +11,7 @@
 #include <imgui_internal.h>
 
 #include "GuiTestSession.h"
+#include "io/SessionSource.h"
 #include "ui/app/Viewer.h"
 #include "ui/colour/ColourModes.h"
 #include "ui/render/RenderBackend.h"
@@ -284,4 +285,21 @@ TEST(GuiViewer, AWaitForInputReadsAsAtRestNotAsAFrameRate) {
   EXPECT_LT(v.stats().workMs, v.stats().frameMs);
   v.frame({}, 1.0 / 30);
   EXPECT_FALSE(v.stats().idle);
+}
+
+TEST(GuiViewer, TheFloorPlaneShownBeforeAnyFilterIsFittedInTheBackground) {
+  auto backend = makeBackend("osmesa", 640, 480);
+  AppState s;
+  s.showFloorPlane = true;
+  ViewerOptions o = testOptions();
+  o.loader = [](const std::string& source, Progress& p) { return io::loadSession(source, &p); };
+  Viewer v(*backend, o, s);
+  v.open("sim:lap-laser:1");
+  frames(v, 3);
+  bool fitted = false;
+  for (const auto& e : v.log().entries()) fitted |= e.text.rfind("floor plane: ", 0) == 0 && e.level == LogLevel::Info;
+  EXPECT_TRUE(fitted) << "no floor plane fitted";
+  const std::size_t logged = v.log().entries().size();
+  frames(v, 3);  // one fit a session, not one a frame
+  EXPECT_EQ(v.log().entries().size(), logged);
 }

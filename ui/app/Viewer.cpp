@@ -95,6 +95,9 @@ struct Viewer::Impl {
   std::vector<MetricsRow> metrics;
   std::optional<Mask> lastMask;
   std::optional<FloorPlaneStats> planeBefore;
+  // The floor plane fitted for the view when it is shown before any filter ran (a job;
+  // the metrics use the same fit). Reset with planeBefore; one attempt a session.
+  bool planeFitStarted = false;
   std::optional<LabelCounts> truthCounts, handCounts;
 
   MotionCostModel cost;     // one-pass frames (the LOD subsample in motion, small clouds at rest)
@@ -267,6 +270,7 @@ void Viewer::show(std::shared_ptr<Session> s, std::string src) {
   m.metrics.clear();
   m.lastMask.reset();
   m.planeBefore.reset();
+  m.planeFitStarted = false;
   m.editors.sessionChanged();
   m.map.sessionChanged();
   m.liveFramedAt = 0;
@@ -348,6 +352,35 @@ void Viewer::runFilter(const std::string& name) {
 
 void Viewer::cancelJob(std::uint64_t id) { impl_->jobs.cancel(id); }
 
+void Viewer::fitFloorPlane() {
+  Impl& m = *impl_;
+  m.planeFitStarted = true;
+  // As a filter run does: a streaming session is read as a copy of it now.
+  auto shown = m.session;
+  auto session = m.live.streaming(m.source) ? std::make_shared<Session>(*m.session) : m.session;
+  const std::uint64_t id = m.jobs.start("fit the floor plane", [this, shown, session](Progress&) -> JobRunner::Apply {
+    const LabelLayer* truth = session->hasTruth() ? &session->truth()
+                              : session->hasHandLabels() ? &session->handLabels() : nullptr;
+    const FloorPlaneStats fit = measureFloorPlane(session->cloud(), nullptr, truth, FloorPlaneParams{});
+    return [this, shown, fit] {
+      Impl& mm = *impl_;
+      if (shown != mm.session) return;  // another session was opened meanwhile
+      if (!fit.found) {
+        mm.log.warning("floor plane: none found (no plane of enough points in the lowest 0.3 m)");
+        return;
+      }
+      mm.planeBefore = fit;
+      mm.contextDirty = true;
+      char b[96];
+      std::snprintf(b, sizeof b, "floor plane: %.1f %% of the points within 1 cm, mean error %.1f mm", fit.inlierPct,
+                    fit.meanAbsErrorMm);
+      mm.log.info(b);
+    };
+  });
+  if (session != m.session) m.jobsOnCopies.push_back(id);
+  if (m.options.synchronousJobs && !m.inFrame) m.jobs.waitAll();
+}
+
 void Viewer::applyView(const std::string& view) {
   Impl& m = *impl_;
   try {
@@ -413,6 +446,7 @@ void Viewer::afterEditorPanels(double dt) {
                Impl& mm = *impl_;
                mm.scene->pointsMoved();  // the frames moved: same memory, new xyz
                mm.planeBefore.reset();
+               mm.planeFitStarted = false;
                mm.visibleDirty = mm.colourDirty = mm.contextDirty = true;
                mm.bound = Impl::Bound::None;
                mm.scene->focusOn(sceneBounds(*mm.session).cast<float>());  // the view follows
@@ -778,8 +812,8 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
     if (m.state.showFloorPlane && m.planeBefore && m.planeBefore->found) {
       const auto& p = m.planeBefore->plane;
       plane = Eigen::Vector4d(p.normal.x(), p.normal.y(), p.normal.z(), p.offset);
-    } else if (m.state.showFloorPlane && m.hasSession) {
-      m.log.info("floor plane: run a filter first (the plane is fitted with the metrics)");
+    } else if (m.state.showFloorPlane && m.hasSession && !m.planeFitStarted) {
+      fitFloorPlane();
     }
     m.scene->setFloorPlane(plane);
     m.contextDirty = false;

@@ -127,6 +127,8 @@ class Viewer : private ViewerCommands {
   void stateChanged() override;
   /// Acts on the editor and map tabs' events (re-runs, sweeps, map jobs).
   void afterEditorPanels(double dt);
+  /// Fits the floor plane for the view in the background (shown when the fit comes back).
+  void fitFloorPlane();
 
   struct Impl;
   std::unique_ptr<Impl> impl_;
