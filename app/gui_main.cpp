@@ -4,12 +4,16 @@
 // recording offscreen and save the result), --ui-state FILE (start from a saved UI state).
 // With no DISPLAY, or when no window can be made, the headless demo: the default scenario
 // is simulated, its report printed and a snapshot of the whole window written.
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "app/CommandRegistry.h"
 #include "io/SessionSource.h"
@@ -104,6 +108,23 @@ int headlessDemo(const GuiOptions& o, int w, int h, const ui::AppState& state) {
 #endif
 }  // namespace
 
+namespace {
+/// For a PATH that is no file and reads like a mistyped command ("simulte", "evaluate"):
+/// what to say instead of "no such file or directory"; "" otherwise.
+std::string notACommandHint(const std::string& path) {
+  if (path.empty() || path.rfind("sim:", 0) == 0) return {};
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec)) return {};
+  if (!std::all_of(path.begin(), path.end(), [](unsigned char c) { return std::islower(c) || c == '-'; })) return {};
+  std::vector<std::string> names;
+  for (const auto& e : commandRegistry()) names.push_back(e.name);
+  std::sort(names.begin(), names.end());
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  return "'" + path + "' is neither a file nor a command (the commands: " + list + "; `ghostlab --help` says more)";
+}
+}  // namespace
+
 std::function<int()> setupDefault(CLI::App& cli) {
   auto o = std::make_shared<GuiOptions>();
   cli.add_option("path", o->path,
@@ -119,6 +140,10 @@ std::function<int()> setupDefault(CLI::App& cli) {
       ->capture_default_str();
   cli.add_flag("--headless", o->headless, "Run the headless demo even when a display is available");
   return [o]() -> int {
+    if (const std::string hint = notACommandHint(o->path); !hint.empty()) {
+      std::fprintf(stderr, "ghostlab: %s\n", hint.c_str());
+      return kBadInput;
+    }
     int w = 0, h = 0;
     if (!parseSize(o->size, w, h)) {
       std::fprintf(stderr, "ghostlab: --size %s: expected WIDTHxHEIGHT between 64 and 8192\n", o->size.c_str());

@@ -237,5 +237,18 @@ TEST(Launcher, WithoutTheMainProgramBesideItSaysWhatItLookedFor) {
   EXPECT_NE(err.find((dir.path / "ghostlab-main").string() + ": No such file or directory"), std::string::npos) << err;
 }
 
+TEST(DefaultCommand, AMistypedCommandIsNamedAsSuchWithTheCommands) {
+  ScratchDir d("mistyped");
+  const testing::CommandRun r = runGhostlab("simulte", d.path);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("'simulte' is neither a file nor a command"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("simulate"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("no such file"), std::string::npos) << r.err;
+  // A path that is no file is still reported as one.
+  const testing::CommandRun p = runGhostlab("'" + (d.path / "cloud.pcd").string() + "'", d.path);
+  EXPECT_EQ(p.code, 2);
+  EXPECT_NE(p.err.find("no such file or directory"), std::string::npos) << p.err;
+}
+
 }  // namespace
 }  // namespace ghostlab
