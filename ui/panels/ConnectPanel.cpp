@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace ghostlab::ui {
@@ -69,8 +70,13 @@ void drawConnectPanel(PanelContext&, ConnectTab& tab) {
   if (!tab.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", tab.error.c_str());
   ImGui::TextWrapped("%zu frames, %zu points streamed; master lost %zu, back %zu", tab.frames, tab.points, tab.masterLost,
                      tab.masterReconnects);
-  const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit;
-  if (ImGui::BeginTable("robots", 8, flags)) {
+  // Columns at their own widths, scrolled sideways in a narrow panel (squeezed, the
+  // headers read "last... s f"); as tall as its rows.
+  const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit |
+                                ImGuiTableFlags_ScrollX;
+  const float rowH = ImGui::GetTextLineHeightWithSpacing() + 2 * ImGui::GetStyle().CellPadding.y;
+  const float tableH = rowH * float(std::min<std::size_t>(tab.robots.size(), 12) + 1) + ImGui::GetStyle().ScrollbarSize + 4;
+  if (ImGui::BeginTable("robots", 8, flags, ImVec2(0, tableH))) {
     for (const char* h : {"robot", "frames", "points", "msg/s", "latency", "last seen", "state", "faults"})
       ImGui::TableSetupColumn(h);
     ImGui::TableHeadersRow();
