@@ -46,6 +46,15 @@ void drawUntilConverged(Viewer& v, RenderBackend& backend) {
     backend.present();
     v.frame({}, 1.0 / 30.0);
   }
+  // The panels are drawn before the scene in a frame and show the frame before's figures:
+  // the frame that completed the cloud still read "filling in 2/3". The frames after it
+  // (cheap: the complete cloud is kept) bring the status bar up to what the image shows.
+  for (int i = 0; i < 4; ++i) {
+    const bool shownComplete = v.stats().fillSteps == 0 && !v.stats().coarse;  // what the next frame's panels show
+    backend.present();
+    v.frame({}, 1.0 / 30.0);
+    if (shownComplete) break;
+  }
 }
 }  // namespace
 
