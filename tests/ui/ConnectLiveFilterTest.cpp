@@ -211,3 +211,17 @@ TEST(ConnectLiveFilter, IntakeIsBatchedAtTheIntakeInterval) {
   v.frame({}, 1.0 / 30);
   EXPECT_EQ(v.session()->frames().size(), 4u);
 }
+
+TEST(ConnectLiveFilter, AWindowAtRestWaitsNoLongerThanTheIntakeWhileFramesStream) {
+  const Session full = guitest::teamSession();
+  auto backend = makeBackend("osmesa", 640, 480);
+  Viewer v(*backend, options());
+  EXPECT_DOUBLE_EQ(v.idleWaitSeconds(), 0.25);  // nothing streams: a quarter second
+  v.live().intakeInterval = 0.1;
+  v.live().attach(std::make_unique<FeedSource>(full), "live:test");
+  v.frame({}, 1.0 / 30);
+  ASSERT_NE(v.session(), nullptr);
+  // (Waiting the quarter second, a frame streamed in showed up to 250 ms late, so a
+  // window nobody touched showed the team at 4 updates a second.)
+  EXPECT_DOUBLE_EQ(v.idleWaitSeconds(), 0.1);
+}

@@ -847,6 +847,9 @@ RgbaImage Viewer::capture() { return impl_->backend.readPixels(); }
 void Viewer::waitForJobs() { impl_->jobs.waitAll(); }
 bool Viewer::quitRequested() const { return impl_->quit; }
 bool Viewer::busy() const { return impl_->jobs.busy(); }
+double Viewer::idleWaitSeconds() const {
+  return impl_->live.streaming(impl_->source) ? std::min(0.25, impl_->live.intakeInterval) : 0.25;
+}
 std::uint64_t Viewer::frameNumber() const { return impl_->frameNo; }
 AppState& Viewer::state() { return impl_->state; }
 const LogBook& Viewer::log() const { return impl_->log; }

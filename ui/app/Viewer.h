@@ -88,6 +88,10 @@ class Viewer : private ViewerCommands {
   /// Quits as Ctrl+Q does (the window's close button): asks first when labels are unsaved.
   void requestQuit() { quit(); }
   bool busy() const;
+  /// How long a window at rest may wait for input before the next frame: a live stream's
+  /// intake interval while frames stream in (else they would show up to the wait late),
+  /// else a quarter second (autosave, the file browser's listing).
+  double idleWaitSeconds() const;
   std::uint64_t frameNumber() const;
   AppState& state();
   const LogBook& log() const;

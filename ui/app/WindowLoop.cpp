@@ -93,7 +93,7 @@ int runWindow(ViewerOptions vo, const WindowRunOptions& run) {
         if (viewer.quitRequested()) break;
       }
       if (animating(viewer, viewer) || !queue.empty() || frame < 3 || run.frames > 0) glfwPollEvents();
-      else glfwWaitEventsTimeout(0.25);  // idle: no busy loop, wake on input
+      else glfwWaitEventsTimeout(viewer.idleWaitSeconds());  // idle: no busy loop, wake on input
       const auto now = Clock::now();
       const double dt = std::chrono::duration<double>(now - last).count();
       last = now;
