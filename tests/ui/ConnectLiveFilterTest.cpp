@@ -216,7 +216,7 @@ TEST(ConnectLiveFilter, AWindowAtRestWaitsNoLongerThanTheIntakeWhileFramesStream
   const Session full = guitest::teamSession();
   auto backend = makeBackend("osmesa", 640, 480);
   Viewer v(*backend, options());
-  EXPECT_DOUBLE_EQ(v.idleWaitSeconds(), 0.25);  // nothing streams: a quarter second
+  EXPECT_DOUBLE_EQ(v.idleWaitSeconds(), 1.0);  // nothing streams, nothing pending: a second
   v.live().intakeInterval = 0.1;
   v.live().attach(std::make_unique<FeedSource>(full), "live:test");
   v.frame({}, 1.0 / 30);

@@ -15,6 +15,7 @@
 #include "ui/app/Viewer.h"
 #include "ui/colour/ColourModes.h"
 #include "ui/render/RenderBackend.h"
+#include "ui/tools/LabelingTools.h"
 
 using namespace ghostlab;
 using namespace ghostlab::ui;
@@ -302,4 +303,20 @@ TEST(GuiViewer, TheFloorPlaneShownBeforeAnyFilterIsFittedInTheBackground) {
   const std::size_t logged = v.log().entries().size();
   frames(v, 3);  // one fit a session, not one a frame
   EXPECT_EQ(v.log().entries().size(), logged);
+}
+
+TEST(GuiViewer, AtRestTheWindowWaitsLongerWhenNothingNeedsAFrameOnItsOwn) {
+  auto backend = makeBackend("osmesa", 640, 480);
+  Viewer v(*backend, testOptions());
+  v.open("team");
+  frames(v, 2);
+  EXPECT_DOUBLE_EQ(v.idleWaitSeconds(), 1.0);
+  v.state().panels.fileBrowser = true;  // its listing is re-read now and then
+  EXPECT_DOUBLE_EQ(v.idleWaitSeconds(), 0.25);
+  v.state().panels.fileBrowser = false;
+  ASSERT_NE(v.labeling(), nullptr);
+  v.labeling()->selectInBox(Eigen::AlignedBox3f(Eigen::Vector3f(-10, -10, -10), Eigen::Vector3f(10, 10, 10)),
+                            select::SelectMode::Replace, v.state());
+  ASSERT_TRUE(v.labeling()->assign(label::kStatic));  // unsaved labels: the autosave is due in time
+  EXPECT_DOUBLE_EQ(v.idleWaitSeconds(), 0.25);
 }

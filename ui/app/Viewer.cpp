@@ -45,9 +45,10 @@ using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 // A gap this much longer than the frame before it: the window waited for input (at rest).
 constexpr double kIdleGapMs = 40;
-// The longest a window at rest waits for input (the autosave and the file browser's
-// listing need a frame now and then).
-constexpr double kIdleWaitSeconds = 0.25;
+// The longest a window at rest waits for input: with nothing that needs a frame on its
+// own, and while something does (unsaved labels the autosave will write, the file
+// browser's listing).
+constexpr double kIdleWaitSeconds = 1.0, kIdleWaitPendingSeconds = 0.25;
 
 // Durations in messages; a deterministic (replayed) run leaves wall-clock times out so the
 // same events give the same pixels.
@@ -851,7 +852,10 @@ void Viewer::waitForJobs() { impl_->jobs.waitAll(); }
 bool Viewer::quitRequested() const { return impl_->quit; }
 bool Viewer::busy() const { return impl_->jobs.busy(); }
 double Viewer::idleWaitSeconds() const {
-  return impl_->live.streaming(impl_->source) ? std::min(kIdleWaitSeconds, impl_->live.intakeInterval) : kIdleWaitSeconds;
+  const Impl& m = *impl_;
+  if (m.live.streaming(m.source)) return std::min(kIdleWaitPendingSeconds, m.live.intakeInterval);
+  if ((m.labeling && m.labeling->modified()) || m.state.panels.fileBrowser) return kIdleWaitPendingSeconds;
+  return kIdleWaitSeconds;
 }
 std::uint64_t Viewer::frameNumber() const { return impl_->frameNo; }
 AppState& Viewer::state() { return impl_->state; }

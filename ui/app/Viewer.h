@@ -90,7 +90,8 @@ class Viewer : private ViewerCommands {
   bool busy() const;
   /// How long a window at rest may wait for input before the next frame: a live stream's
   /// intake interval while frames stream in (else they would show up to the wait late),
-  /// else a quarter second (autosave, the file browser's listing).
+  /// a quarter second while unsaved labels wait for the autosave or the file browser is
+  /// open (its listing), else a second.
   double idleWaitSeconds() const;
   std::uint64_t frameNumber() const;
   AppState& state();
