@@ -57,20 +57,15 @@ void selectionSection(PanelContext& ctx, LabelingTools& lt) {
   ImGui::SameLine();
   if (ImGui::Button("Grow")) lt.growSelection(s.tools.growRadius, s);
   if (ImGui::TreeNode("3-D box")) {
-    // The fields take the last box when it changes (a footprint dragged, a box selected)
-    // and are the user's to edit in between: copied every frame, an edit was undone at once.
-    static float lo[3] = {0, 0, 0}, hi[3] = {1, 1, 1};
-    static std::optional<Eigen::AlignedBox3f> copied;
-    if (lt.lastBox() && (!copied || !copied->isApprox(*lt.lastBox()))) {
-      copied = lt.lastBox();
-      for (int k = 0; k < 3; ++k) lo[k] = copied->min()[k], hi[k] = copied->max()[k];
-    }
-    ImGui::DragFloat3("min", lo, 0.01f);
-    ImGui::DragFloat3("max", hi, 0.01f);
+    // The session's own fields: a box selected sets them, the user edits them in between
+    // (refilled from the last box every frame, an edit was undone at once).
+    Eigen::AlignedBox3f& box = lt.boxFields();
+    ImGui::DragFloat3("min", box.min().data(), 0.01f);
+    ImGui::DragFloat3("max", box.max().data(), 0.01f);
     if (ImGui::Button("Select in box")) {
       select::SelectMode mode = select::SelectMode::Replace;
       parseSelectMode(s.tools.mode, mode);
-      lt.selectInBox(Eigen::AlignedBox3f(Eigen::Vector3f(lo[0], lo[1], lo[2]), Eigen::Vector3f(hi[0], hi[1], hi[2])), mode, s);
+      lt.selectInBox(Eigen::AlignedBox3f(box), mode, s);
     }
     ImGui::TextDisabled("or drag its footprint with the box tool");
     ImGui::TreePop();

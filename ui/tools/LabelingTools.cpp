@@ -48,7 +48,7 @@ LabelingTools::LabelingTools(Session& session, std::string source, Options optio
   if (state.selectedBox) selection_.combine(select::selectInBox(select::PointSet::of(session_.cloud()),
                                                                 select::SelectionBox::fromAligned(*state.selectedBox)),
                                             select::SelectMode::Add);
-  if (state.selectedBox) lastBox_ = state.selectedBox;  // drawn with the selection it made
+  if (state.selectedBox) lastBox_ = boxFields_ = *state.selectedBox;  // drawn with the selection it made
   brushRadius_ = state.tools.brushRadius;
   parseViewTool(state.tools.tool, active_);
   updateConfusion();
@@ -183,7 +183,7 @@ void LabelingTools::selectInBox(const Eigen::AlignedBox3f& box, select::SelectMo
   const select::Selection hits = select::selectInBox(pointSet(), select::SelectionBox::fromAligned(box));
   selection_.combine(hits, mode);
   selectionChanged(state);
-  lastBox_ = box;
+  lastBox_ = boxFields_ = box;
 }
 
 void LabelingTools::invertSelection(AppState& state) {

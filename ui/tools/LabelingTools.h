@@ -75,6 +75,9 @@ class LabelingTools {
   const std::optional<Eigen::AlignedBox3f>& boxDraft() const { return boxDraft_; }
   /// The box last selected with (drawn until the selection is cleared).
   const std::optional<Eigen::AlignedBox3f>& lastBox() const { return lastBox_; }
+  /// The box the Labels tab's "3-D box" fields edit: this session's own, set to the last
+  /// box whenever one selects, the user's to edit in between.
+  Eigen::AlignedBox3f& boxFields() { return boxFields_; }
 
   // --- the selection ----------------------------------------------------------------
   const select::Selection& selection() const { return selection_; }
@@ -179,6 +182,7 @@ class LabelingTools {
   bool gesture_ = false;  // a press over the view started a gesture
   Eigen::Vector2f boxStart_ = Eigen::Vector2f::Zero();
   std::optional<Eigen::AlignedBox3f> boxDraft_, lastBox_;
+  Eigen::AlignedBox3f boxFields_{Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(1, 1, 1)};
   std::optional<Eigen::AlignedBox3f> bounds_;  // the cloud's, for the box tool (a live cloud grows)
   std::size_t boundsPoints_ = 0;
   select::ScreenPolygon outline_;
