@@ -73,6 +73,8 @@ void printJson(const std::string& path, const Session& s, const SessionCounts& c
     robots.push_back({{"id", r.id},
                       {"name", r.name},
                       {"sensor", toString(r.sensor)},
+                      {"body", {{"size", {r.body.size.x(), r.body.size.y(), r.body.size.z()}},
+                                {"source", r.bodySource.empty() ? "session" : r.bodySource}}},
                       {"frames", rc.frames},
                       {"points", rc.points},
                       {"ghost_points", s.hasTruth() ? json(rc.ghosts) : json(nullptr)},
@@ -96,7 +98,8 @@ void printJson(const std::string& path, const Session& s, const SessionCounts& c
            {"dropped_invalid", c.dropped},
            {"bounds", bounds},
            {"duration_s", s.endTime() - s.startTime()},
-           {"pose_error", poseJson(pe.odometry, pe.estimate)}};
+           {"pose_error", poseJson(pe.odometry, pe.estimate)},
+           {"notes", s.importNotes}};
   std::cout << out.dump(2) << "\n";
 }
 
@@ -111,7 +114,7 @@ void printTable(const std::vector<std::vector<std::string>>& rows) {
   for (const auto& r : rows) {
     std::string line;
     for (std::size_t i = 0; i < r.size(); ++i) {
-      const bool text = i < 3;  // id, name, sensor
+      const bool text = i < 4;  // id, name, sensor, body
       const std::string pad(w[i] - r[i].size(), ' ');
       line += text ? r[i] + pad : pad + r[i];
       if (i + 1 < r.size()) line += "  ";
@@ -132,18 +135,25 @@ std::string poseCell(const PoseErrorStats& p) {
   return fmt("%.3f m", p.meanPosition) + fmt(" / %.2f deg", p.meanHeadingDeg);
 }
 
+/// "0.50 x 0.50 x 0.30 m (URDF)": the body box and where it came from.
+std::string bodyCell(const Robot& r) {
+  char b[96];
+  std::snprintf(b, sizeof b, "%.2f x %.2f x %.2f m", r.body.size.x(), r.body.size.y(), r.body.size.z());
+  return r.bodySource.empty() ? std::string(b) : std::string(b) + " (" + r.bodySource + ")";
+}
+
 void printText(const std::string& path, const Session& s, const SessionCounts& c, const PoseErrorReport& pe) {
   std::printf("%s (%s)\n", path.c_str(), s.name.c_str());
   const bool truth = s.hasTruth();
   std::vector<std::vector<std::string>> rows{
-      {"id", "robot", "sensor", "frames", "points", "ghosts", "dropped", "odometry error", "filtered error"}};
+      {"id", "robot", "sensor", "body", "frames", "points", "ghosts", "dropped", "odometry error", "filtered error"}};
   for (std::size_t i = 0; i < s.robots.size(); ++i) {
     const RobotCounts& rc = c.robots[i];
-    rows.push_back({std::to_string(s.robots[i].id), s.robots[i].name, toString(s.robots[i].sensor),
-                    std::to_string(rc.frames), std::to_string(rc.points), truth ? std::to_string(rc.ghosts) : "-",
+    const Robot& r = s.robots[i];
+    rows.push_back({std::to_string(r.id), r.name, toString(r.sensor), bodyCell(r), std::to_string(rc.frames), std::to_string(rc.points), truth ? std::to_string(rc.ghosts) : "-",
                     std::to_string(rc.dropped), poseCell(pe.robots[i].odometry), poseCell(pe.robots[i].estimate)});
   }
-  rows.push_back({"", "all", "", std::to_string(s.frames().size()), std::to_string(s.pointCount()),
+  rows.push_back({"", "all", "", "", std::to_string(s.frames().size()), std::to_string(s.pointCount()),
                   truth ? std::to_string(c.ghosts) : "-", std::to_string(c.dropped), poseCell(pe.odometry),
                   poseCell(pe.estimate)});
   printTable(rows);
@@ -172,6 +182,7 @@ void printText(const std::string& path, const Session& s, const SessionCounts& c
   } else {
     std::printf("pose error      unknown (no true poses)\n");
   }
+  for (const std::string& n : s.importNotes) std::printf("note            %s\n", n.c_str());
 }
 
 int runInfo(const InfoOptions& o) {

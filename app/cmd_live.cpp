@@ -225,11 +225,13 @@ int runLive(const LiveOptions& o) {
     j["robots"] = nlohmann::json::array();
     for (const auto& r : src->status()) j["robots"].push_back(statusJson(r));
     j["faults"] = faultsJson(src->faults());
+    j["notes"] = src->notes();  // frames sent before the subscription, mounts nobody published
     if (liveFilter) j["filter"] = filterJson(*liveFilter, session);
     if (!recorded.empty()) j["recorded"] = recorded;
     std::printf("%s\n", j.dump(2).c_str());
   } else {
     printStatusTable(*src, session);
+    for (const std::string& n : src->notes()) std::fprintf(stderr, "note: %s\n", n.c_str());
     if (liveFilter) printFilterTable(*liveFilter, session);
     const auto f = src->faults();
     std::printf("live: %zu frames, %zu points in %.1f s (ingest %.0f points/s); faults: %zu malformed, %zu reordered, "

@@ -1,15 +1,20 @@
 # io: readers, writers and live sources. PCL is used for PCD/PLY; its headers stay in .cpp files.
 find_package(PCL 1.13 REQUIRED COMPONENTS common io)
 file(GLOB_RECURSE GHOSTLAB_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-# io/ros/ is built only when ROS 1 is found (io/ros/RosSupport.cmake).
-list(FILTER GHOSTLAB_IO_SOURCES EXCLUDE REGEX "/io/ros/")
+# The ROS 1 transport (bags through rosbag_storage, live topics through roscpp) is built only
+# when ROS 1 is found (io/ros/RosSupport.cmake); the rest of io/ros/ is plain C++ shared with
+# the ROS 2 logs and always built.
+list(FILTER GHOSTLAB_IO_SOURCES EXCLUDE REGEX "/io/ros/Ros(BagLog|BagSource|BagWriter|LiveSource)\\.cpp$")
 add_library(ghostlab_io STATIC ${GHOSTLAB_IO_SOURCES})
 target_include_directories(ghostlab_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(ghostlab_io SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(ghostlab_io PRIVATE ${PCL_DEFINITIONS}
   GHOSTLAB_SOURCE_ASSETS="${GHOSTLAB_SOURCE_ASSETS}")
+# urdfdom reads robots' URDF (bodies, sensor mounts) in io/ros/UrdfBody.cpp.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GHOSTLAB_URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 target_link_libraries(ghostlab_io PUBLIC ghostlab_core nlohmann_json::nlohmann_json
-  PRIVATE ${PCL_LIBRARIES})
+  PRIVATE ${PCL_LIBRARIES} PkgConfig::GHOSTLAB_URDFDOM)
 
 # ROS 1 bags and live topics (optional, detected at configure time).
 include(${CMAKE_CURRENT_SOURCE_DIR}/ros/RosSupport.cmake)

@@ -200,6 +200,9 @@ void readSensor(ObjectReader& r, RobotSpec& robot) {
       r.number("noise_m", s.mirror.rangeNoise);
       break;
     case SensorKind::Unknown:
+    case SensorKind::Laser2D:
+    case SensorKind::Lidar3D:
+    case SensorKind::DepthCamera:
       break;
   }
   r.finish();
@@ -212,7 +215,7 @@ RobotSpec readRobot(ObjectReader r, int index) {
     ObjectReader peek(r.at("sensor"), r.source(), r.key("sensor"));
     std::string k;
     peek.text("kind", k);
-    if (!parseSensorKind(k, kind) || kind == SensorKind::Unknown)
+    if (!parseSensorKind(k, kind) || int(kind) > int(SensorKind::MirrorLaser))
       peek.failKey("kind", "unknown sensor '" + k + "' (expected down-laser, up-laser, stereo or mirror-laser)");
   }
   RobotSpec robot = teamRobot(index, kind);

@@ -13,7 +13,11 @@ enum class SensorKind : std::uint8_t {
   Stereo,       // Bumblebee-2-like RGB-D
   MirrorLaser,  // rotating-mirror 3-D scanner (seed 2)
   Unknown,      // imported data with no sensor description
+  Laser2D,      // a 2-D laser (sensor_msgs/LaserScan) whose scan plane is level
+  Lidar3D,      // a 3-D lidar (an unorganized PointCloud2 from a robot's log)
+  DepthCamera,  // a depth / RGB-D camera (an organized PointCloud2)
 };
+constexpr int kSensorKindCount = 8;
 
 const char* toString(SensorKind k);
 /// Parses the names toString gives; returns false on an unknown name.
@@ -47,6 +51,9 @@ struct Robot {
   std::string name;
   SensorKind sensor = SensorKind::Unknown;
   RobotBody body;
+  /// Where the body came from, for the user: "" for a simulated or saved team (its own), else
+  /// "URDF", "config", "estimated from N sightings" or "default" (imported logs).
+  std::string bodySource;
   Rgb8 displayColour{200, 200, 200};
   /// Sensor frame in the robot body frame.
   Eigen::Isometry3d mount = Eigen::Isometry3d::Identity();

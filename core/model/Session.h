@@ -26,6 +26,9 @@ class Session {
   std::string name;
   std::vector<Robot> robots;  // robots[i].id == i
   std::optional<Room> room;   // known for simulated teams
+  /// What the source noticed while it was read, one line each, for the user (a log cut
+  /// short, frames missed before a log began, a sensor mount nobody published).
+  std::vector<std::string> importNotes;
 
   /// Registers one frame into the fused cloud; returns its index.
   /// Throws std::invalid_argument for a robot index out of range or a truth layer of the

@@ -88,6 +88,9 @@ RobotSpec teamRobot(int index, SensorKind kind) {
       r.sensor.pitchDeg = 0.0;
       break;
     case SensorKind::Unknown:
+    case SensorKind::Laser2D:
+    case SensorKind::Lidar3D:
+    case SensorKind::DepthCamera:
       break;
   }
   return r;
@@ -143,7 +146,10 @@ void validate(const ScenarioSpec& s) {
                 at + "sensor: mirror range, noise and offset");
         break;
       case SensorKind::Unknown:
-        require(false, at + "sensor.kind: a simulated robot needs a sensor");
+      case SensorKind::Laser2D:
+      case SensorKind::Lidar3D:
+      case SensorKind::DepthCamera:
+        require(false, at + "sensor.kind: a simulated robot needs a sensor the simulator has (down-laser, up-laser, stereo, mirror-laser)");
     }
   }
 }

@@ -192,7 +192,10 @@ Session simulate(const ScenarioSpec& spec, std::uint64_t seed, Progress* progres
         case SensorKind::UpLaser: scanLaser(ss.laser, ctx, rng, fd); break;
         case SensorKind::Stereo: scanStereo(ss.stereo, ctx, rng, fd); break;
         case SensorKind::MirrorLaser: scanMirror(ss.mirror, ctx, rng, fd); break;
-        case SensorKind::Unknown: break;
+        case SensorKind::Unknown:
+        case SensorKind::Laser2D:
+        case SensorKind::Lidar3D:
+        case SensorKind::DepthCamera: break;
       }
       const std::size_t d = done.fetch_add(1, std::memory_order_relaxed) + 1;
       if (progress) progress->step(0.9 * double(d) / double(frames));

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "io/ros/LaserScanPoints.h"
+
 namespace ghostlab::io {
 
 std::size_t LiveFaults::totalMalformed() const {
@@ -13,11 +15,13 @@ std::size_t LiveFaults::totalMalformed() const {
 
 LiveIngest::LiveIngest(LiveIngestOptions o) : opt_(o) {}
 
-int LiveIngest::addRobot(const std::string& name, SensorKind sensor, const std::string& bodyFrame) {
+int LiveIngest::addRobot(const std::string& name, SensorKind sensor, const std::string& bodyFrame,
+                         std::optional<RobotBody> body) {
   std::lock_guard lock(mutex_);
   Slot s;
   s.name = name;
   s.sensor = sensor;
+  s.body = body;
   s.bodyFrame = bodyFrame.empty() ? (name.empty() ? "base_link" : name + "/base_link") : bodyFrame;
   s.counts.name = name;
   slots_.push_back(std::move(s));
@@ -58,8 +62,9 @@ void LiveIngest::onTeam(const TeamInfo& team) {
   team_ = team;
 }
 
-void LiveIngest::onCloud(int slot, double stamp, const std::string& frameId, const CloudView& cloud, double now) {
-  Pending p{stamp, now, frameId, {}};
+void LiveIngest::onCloud(int slot, double stamp, const std::string& frameId, const CloudView& cloud, double now,
+                         std::optional<std::uint32_t> seq) {
+  Pending p{stamp, now, frameId, {}, std::nullopt, cloud.height > 1};
   std::optional<CloudFault> fault;
   try {
     p.cloud = decodePointCloud(cloud);  // outside the lock: the ingest thread keeps popping
@@ -68,14 +73,29 @@ void LiveIngest::onCloud(int slot, double stamp, const std::string& frameId, con
   }
   std::lock_guard lock(mutex_);
   Slot& s = slots_.at(std::size_t(slot));
-  seen(s, now);
-  s.arrivals.push_back(now);
-  while (!s.arrivals.empty() && s.arrivals.front() < now - opt_.rateWindow) s.arrivals.pop_front();
   if (fault) {
+    seen(s, now);
+    s.arrivals.push_back(now);
     ++faults_.malformed[*fault];
     ++s.counts.malformed;
     return;
   }
+  enqueue(s, std::move(p), now, seq);
+}
+
+void LiveIngest::onScan(int slot, double stamp, const std::string& frameId, LaserScanData scan, double now,
+                        std::optional<std::uint32_t> seq) {
+  Pending p{stamp, now, frameId, {}, std::move(scan), false};
+  std::lock_guard lock(mutex_);
+  enqueue(slots_.at(std::size_t(slot)), std::move(p), now, seq);
+}
+
+void LiveIngest::enqueue(Slot& s, Pending p, double now, std::optional<std::uint32_t> seq) {
+  seen(s, now);
+  s.arrivals.push_back(now);
+  while (!s.arrivals.empty() && s.arrivals.front() < now - opt_.rateWindow) s.arrivals.pop_front();
+  if (!s.firstSeq && seq) s.firstSeq = seq;
+  const double stamp = p.stamp;
   s.latency.observe(stamp, now);
   if (s.lastReleased && stamp < *s.lastReleased) {
     ++s.counts.late;
@@ -88,6 +108,18 @@ void LiveIngest::onCloud(int slot, double stamp, const std::string& frameId, con
   }
   s.maxArrived = std::max(stamp, s.maxArrived.value_or(stamp));
   s.pending.push_back(std::move(p));
+}
+
+void LiveIngest::onDescription(int slot, const std::string& urdf, const std::string& source) {
+  std::lock_guard lock(mutex_);
+  if (slot < 0) {
+    teamUrdf_ = urdf;
+    teamUrdfSource_ = source;
+    return;
+  }
+  Slot& s = slots_.at(std::size_t(slot));
+  s.urdf = urdf;
+  s.urdfSource = source;
 }
 
 void LiveIngest::noteMasterLost() {
@@ -104,17 +136,31 @@ void LiveIngest::release(Slot& s, std::size_t index) {
   s.pending.erase(s.pending.begin() + std::ptrdiff_t(index));
   if (!origin_) origin_ = team_ ? team_->stampOrigin : p.stamp;
   if (s.robot < 0) {
-    Robot r;
-    if (team_)
-      for (std::size_t k = 0; k < team_->namespaces.size(); ++k)
-        if (team_->namespaces[k] == s.name) r = team_->robots[k];
-    if (r.name.empty()) r.name = s.name;
-    if (r.sensor == SensorKind::Unknown) r.sensor = s.sensor;
-    Eigen::Isometry3d mount;
-    if (tf_.lookup(s.bodyFrame, p.frameId, mount)) r.mount = mount;
+    RobotEvidence e;
+    e.name = s.name;
+    e.bodyFrame = s.bodyFrame;
+    e.configSensor = s.sensor;
+    e.configBody = s.body;
+    e.team = team_ ? &*team_ : nullptr;
+    if (s.urdf) {
+      e.urdf = &*s.urdf;
+      e.urdfSource = *s.urdfSource;
+    } else if (teamUrdf_) {
+      e.urdf = &*teamUrdf_;
+      e.urdfSource = *teamUrdfSource_;
+    }
+    e.sensorTopic = s.sensorTopicHint.empty() ? s.name : s.sensorTopicHint;
+    e.sensorFrame = p.frameId;
+    e.laserScan = p.scan.has_value();
+    e.organized = p.organized;
+    e.firstSeq = s.firstSeq;
+    e.live = true;
+    RobotLogInfo info;
+    Robot r = describeRobot(e, tf_, info, notes_);
     r.id = int(robots_.size());
     s.robot = r.id;
     robots_.push_back(r);
+    robotInfo_.push_back(info);
   }
   s.lastReleased = p.stamp;
 
@@ -147,6 +193,26 @@ void LiveIngest::release(Slot& s, std::size_t index) {
   }
   if (anyClamped) ++s.counts.clampedPoses;
   if (s.truth.at(p.stamp, pose)) m.truth = Pose2::fromIsometry(pose.isometry());
+
+  if (p.scan) {
+    const PoseTrack& motion = !s.estimate.empty() ? s.estimate : s.odom;
+    SensorPoseAt sensorAt;
+    if (!motion.empty())
+      sensorAt = [&](double t, Eigen::Isometry3d& world) {
+        StampedPose sp;
+        if (!motion.at(t, sp)) return false;
+        world = sp.isometry() * rb.mount;
+        return true;
+      };
+    try {
+      ScanPoints scan = laserScanPoints(*p.scan, p.stamp, sensorAt);
+      p.cloud.points = std::move(scan.points);
+      s.counts.droppedInvalid += scan.droppedRanges;
+    } catch (const std::exception&) {
+      ++faults_.malformed[CloudFault::SizeMismatch];
+      ++s.counts.malformed;
+    }
+  }
   // Keep the pose tracks small: nothing earlier than this cloud is needed again.
   s.odom.forgetBefore(p.stamp);
   s.estimate.forgetBefore(p.stamp);
@@ -163,25 +229,22 @@ void LiveIngest::release(Slot& s, std::size_t index) {
 }
 
 void LiveIngest::releaseDue(double now, bool all) {
-  // Each robot whose window has passed for some cloud offers its earliest-stamped cloud;
-  // the earliest of those goes first, so robots interleave in stamp order too.
+  // While some cloud's window has passed, the earliest-stamped pending cloud of any robot goes
+  // next (ties: the robot listed first), so frames leave in stamp order across robots, and
+  // clouds of one stamp in robot order however they arrived (as a recorded log yields them).
   for (;;) {
+    bool anyDue = false;
     Slot* best = nullptr;
     std::size_t bestIndex = 0;
-    for (Slot& s : slots_) {
-      if (s.pending.empty()) continue;
-      bool due = all;
-      for (const Pending& p : s.pending) due = due || now - p.arrival >= opt_.reorderWindow;
-      if (!due) continue;
-      std::size_t first = 0;
-      for (std::size_t i = 1; i < s.pending.size(); ++i)
-        if (s.pending[i].stamp < s.pending[first].stamp) first = i;
-      if (!best || s.pending[first].stamp < best->pending[bestIndex].stamp) {
-        best = &s;
-        bestIndex = first;
+    for (Slot& s : slots_)
+      for (std::size_t i = 0; i < s.pending.size(); ++i) {
+        anyDue = anyDue || all || now - s.pending[i].arrival >= opt_.reorderWindow;
+        if (!best || s.pending[i].stamp < best->pending[bestIndex].stamp) {
+          best = &s;
+          bestIndex = i;
+        }
       }
-    }
-    if (!best) break;
+    if (!anyDue) break;
     release(*best, bestIndex);
   }
 }
@@ -236,6 +299,16 @@ std::vector<RobotLiveStatus> LiveIngest::status(double now) const {
     out.push_back(st);
   }
   return out;
+}
+
+std::vector<std::string> LiveIngest::notes() const {
+  std::lock_guard lock(mutex_);
+  return notes_;
+}
+
+std::vector<RobotLogInfo> LiveIngest::robotInfo() const {
+  std::lock_guard lock(mutex_);
+  return robotInfo_;
 }
 
 LiveFaults LiveIngest::faults() const {

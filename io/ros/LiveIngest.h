@@ -11,8 +11,10 @@
 //     counts a reconnect and restarts its ordering (a restarted robot or replayed log may
 //     begin again at earlier stamps).
 //   - Master loss/return are counted here too, for one report.
-// A robot joins robots() (and so the session) when its first frame is released, with its
-// sensor mount looked up in the tf tree from its body frame to that cloud's frame.
+// A robot joins robots() (and so the session) when its first frame is released, described
+// by describeRobot from what has come in (team message, config, URDF, tf, its first
+// message): the same robot a recorded log of the same messages gives. LaserScans are turned
+// into points when released, de-skewed with the poses that came in by then.
 #include <cstddef>
 #include <deque>
 #include <map>
@@ -25,6 +27,8 @@
 #include "core/model/Robot.h"
 #include "core/model/Session.h"
 #include "io/ros/PointCloudDecoder.h"
+#include "io/ros/RecordedLog.h"
+#include "io/ros/RobotDescription.h"
 #include "io/ros/PoseTrack.h"
 #include "io/ros/RosTeamInfo.h"
 #include "io/ros/TransportLatency.h"
@@ -68,15 +72,23 @@ class LiveIngest {
 
   /// A robot slot (topic-map index order); returns its index. `bodyFrame` names the frame
   /// the mount is looked up from ("" = NAME/base_link).
-  int addRobot(const std::string& name, SensorKind sensor = SensorKind::Unknown, const std::string& bodyFrame = "");
+  int addRobot(const std::string& name, SensorKind sensor = SensorKind::Unknown, const std::string& bodyFrame = "",
+               std::optional<RobotBody> body = {});
   std::size_t slotCount() const;
 
   enum class PoseKind { Odometry, Estimate, Truth };
   void onPose(int slot, PoseKind kind, const StampedPose& pose, double now);
   void onTransform(const std::string& parent, const std::string& child, const Eigen::Isometry3d& parentFromChild);
   void onTeam(const TeamInfo& team);
-  /// Validates and decodes now (the bytes need not outlive the call).
-  void onCloud(int slot, double stamp, const std::string& frameId, const CloudView& cloud, double now);
+  /// Validates and decodes now (the bytes need not outlive the call). `seq` is the header's
+  /// sequence number where the transport has one (ROS 1).
+  void onCloud(int slot, double stamp, const std::string& frameId, const CloudView& cloud, double now,
+               std::optional<std::uint32_t> seq = {});
+  /// A sensor_msgs/LaserScan, turned into points when it is released.
+  void onScan(int slot, double stamp, const std::string& frameId, LaserScanData scan, double now,
+              std::optional<std::uint32_t> seq = {});
+  /// A URDF: the robot's own (`slot` >= 0) or the team's (`slot` < 0, every robot without its own).
+  void onDescription(int slot, const std::string& urdf, const std::string& source);
   void noteMasterLost();
   void noteMasterBack();
 
@@ -91,6 +103,11 @@ class LiveIngest {
   /// hands the session.
   std::vector<Robot> robots() const;
   std::vector<RobotLiveStatus> status(double now) const;
+  /// What the joining robots' descriptions noticed (frames missed before the subscription, a
+  /// sensor mount nobody published), one line each.
+  std::vector<std::string> notes() const;
+  /// Per joined robot (robots() order): where its mount came from, frames missed.
+  std::vector<RobotLogInfo> robotInfo() const;
   LiveFaults faults() const;
   std::size_t releasedFrames() const;
   /// Frames released and not yet popped.
@@ -104,10 +121,16 @@ class LiveIngest {
     double stamp, arrival;
     std::string frameId;
     DecodedCloud cloud;
+    std::optional<LaserScanData> scan;  // a LaserScan, not yet points
+    bool organized = false;
   };
   struct Slot {
     std::string name, bodyFrame;
     SensorKind sensor = SensorKind::Unknown;
+    std::optional<RobotBody> body;
+    std::optional<std::string> urdf, urdfSource;
+    std::optional<std::uint32_t> firstSeq;  // of the first sensor message that arrived
+    std::string sensorTopicHint;
     int robot = -1;  // index in robots_ once joined
     PoseTrack odom, estimate, truth;
     std::vector<Pending> pending;  // unsorted; small
@@ -119,6 +142,8 @@ class LiveIngest {
     RobotLiveStatus counts;
   };
   void seen(Slot& s, double now);
+  /// Queues a decoded cloud or a scan (under the lock).
+  void enqueue(Slot& s, Pending p, double now, std::optional<std::uint32_t> seq);
   void release(Slot& s, std::size_t index);
   void releaseDue(double now, bool all);
 
@@ -128,6 +153,9 @@ class LiveIngest {
   std::vector<Robot> robots_;
   TransformTree tf_;
   std::optional<TeamInfo> team_;
+  std::optional<std::string> teamUrdf_, teamUrdfSource_;
+  std::vector<std::string> notes_;
+  std::vector<RobotLogInfo> robotInfo_;
   std::optional<double> origin_;
   std::deque<std::pair<FrameData, PoseSource>> ready_;
   LiveFaults faults_;

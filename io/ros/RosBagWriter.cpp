@@ -85,6 +85,7 @@ void writeRosBag(const Session& s, const std::string& path, Progress* progress, 
     const bool labels = s.hasTruth();
     const std::uint32_t step = labels ? 24 : 20;
     const auto& frames = s.frames();
+    std::vector<std::uint32_t> seq(s.robots.size(), 0);  // per topic, from 0, as a publisher counts
     for (std::size_t fi = 0; fi < frames.size(); ++fi) {
       const Frame& f = frames[fi];
       const std::size_t r = std::size_t(f.meta.robot);
@@ -117,7 +118,7 @@ void writeRosBag(const Session& s, const std::string& path, Progress* progress, 
       ros1::PointCloud2 pc;
       pc.header.stamp = stamp;
       pc.header.frame_id = (n + "/sensor").c_str();
-      pc.header.seq = std::uint32_t(fi);
+      pc.header.seq = seq[r]++;
       pc.height = 1;
       pc.width = std::uint32_t(f.count);
       pc.is_bigendian = false;

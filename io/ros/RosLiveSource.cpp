@@ -37,6 +37,8 @@ struct RosLiveSource::Impl {
   std::unique_ptr<ros::AsyncSpinner> spinner;
   std::map<std::string, ros::Subscriber> subs;  // by topic
   std::map<std::string, int> slotOfRobotName;
+  std::map<std::string, std::string> typeOf;  // datatype by topic, as the master lists them
+  std::mutex typesMutex;
   std::thread watcher;
   std::mutex wakeMutex;
   std::condition_variable wake;
@@ -58,8 +60,14 @@ int RosLiveSource::Impl::slotFor(std::size_t i) {
   const RobotTopics& r = map.robots[i];
   auto it = slotOfRobotName.find(r.name);
   if (it != slotOfRobotName.end()) return it->second;
-  const int slot = ingest.addRobot(r.name, r.sensor, r.bodyFrame);
+  const int slot = ingest.addRobot(r.name, r.sensor, r.bodyFrame, r.body);
   slotOfRobotName[r.name] = slot;
+  // A URDF on the parameter server (robot_state_publisher's habit): the robot's own, else the team's.
+  std::string urdf;
+  if (!r.name.empty() && ros::param::get("/" + r.name + "/robot_description", urdf) && !urdf.empty())
+    ingest.onDescription(slot, urdf, "parameter /" + r.name + "/robot_description");
+  else if (ros::param::get("/robot_description", urdf) && !urdf.empty())
+    ingest.onDescription(-1, urdf, "parameter /robot_description");
   return slot;
 }
 
@@ -75,6 +83,13 @@ void RosLiveSource::Impl::subscribeAll(bool fresh) {
     for (const auto& t : m->transforms)
       ingest.onTransform(ros1::str(t.header.frame_id), ros1::str(t.child_frame_id), ros1::isometryOf(t.transform));
   };
+  if (want(map.descriptionTopic))
+    subs[map.descriptionTopic] = n.subscribe<ros1::String>(
+        map.descriptionTopic, 2,
+        [this](const boost::shared_ptr<const ros1::String>& m) {
+          ingest.onDescription(-1, ros1::str(m->data), "topic " + map.descriptionTopic);
+        },
+        ros::VoidConstPtr(), hints);
   if (want(map.tfTopic)) subs[map.tfTopic] = (n.subscribe<ros1::TFMessage>(map.tfTopic, kPoseQueue, onTf, ros::VoidConstPtr(), hints));
   if (want(map.tfStaticTopic)) subs[map.tfStaticTopic] = (n.subscribe<ros1::TFMessage>(map.tfStaticTopic, kPoseQueue, onTf, ros::VoidConstPtr(), hints));
   if (want(map.teamTopic)) subs[map.teamTopic] = (n.subscribe<ros1::String>(
@@ -90,14 +105,52 @@ void RosLiveSource::Impl::subscribeAll(bool fresh) {
   for (std::size_t i = 0; i < map.robots.size(); ++i) {
     const int slot = slotFor(i);
     const RobotTopics& r = map.robots[i];
-    for (const std::string& topic : r.clouds)
-      if (want(topic)) subs[topic] = (n.subscribe<ros1::PointCloud2>(
-          topic, kCloudQueue,
-          [this, slot](const boost::shared_ptr<const ros1::PointCloud2>& m) {
-            ingest.onCloud(slot, m->header.stamp.toSec(), ros1::str(m->header.frame_id), ros1::viewOf(*m),
-                           RosLiveSource::now());
+    for (const std::string& topic : r.clouds) {
+      if (!want(topic)) continue;
+      std::string type;
+      {
+        std::lock_guard lock(typesMutex);
+        auto t = typeOf.find(topic);
+        if (t != typeOf.end()) type = t->second;
+      }
+      if (type.empty()) continue;  // not advertised yet: its type says how to subscribe
+      if (type == "sensor_msgs/LaserScan")
+        subs[topic] = n.subscribe<ros1::LaserScan>(
+            topic, kCloudQueue,
+            [this, slot](const boost::shared_ptr<const ros1::LaserScan>& m) {
+              LaserScanData d;
+              d.angleMin = m->angle_min;
+              d.angleMax = m->angle_max;
+              d.angleIncrement = m->angle_increment;
+              d.timeIncrement = m->time_increment;
+              d.scanTime = m->scan_time;
+              d.rangeMin = m->range_min;
+              d.rangeMax = m->range_max;
+              d.ranges.assign(m->ranges.begin(), m->ranges.end());
+              d.intensities.assign(m->intensities.begin(), m->intensities.end());
+              ingest.onScan(slot, m->header.stamp.toSec(), ros1::str(m->header.frame_id), std::move(d),
+                            RosLiveSource::now(), m->header.seq);
+            },
+            ros::VoidConstPtr(), hints);
+      else if (type == "sensor_msgs/PointCloud2")
+        subs[topic] = n.subscribe<ros1::PointCloud2>(
+            topic, kCloudQueue,
+            [this, slot](const boost::shared_ptr<const ros1::PointCloud2>& m) {
+              ingest.onCloud(slot, m->header.stamp.toSec(), ros1::str(m->header.frame_id), ros1::viewOf(*m),
+                             RosLiveSource::now(), m->header.seq);
+            },
+            ros::VoidConstPtr(), hints);
+    }
+    auto descriptionSub = [&](const std::string& topic, int target) {
+      if (!want(topic)) return;
+      subs[topic] = n.subscribe<ros1::String>(
+          topic, 2,
+          [this, target, topic](const boost::shared_ptr<const ros1::String>& m) {
+            ingest.onDescription(target, ros1::str(m->data), "topic " + topic);
           },
-          ros::VoidConstPtr(), hints));
+          ros::VoidConstPtr(), hints);
+    };
+    descriptionSub(r.description, slot);
     auto odomSub = [&](const std::string& topic, LiveIngest::PoseKind kind) {
       if (!want(topic)) return;
       subs[topic] = (n.subscribe<ros1::Odometry>(
@@ -126,8 +179,18 @@ void RosLiveSource::Impl::discover() {
   ros::master::V_TopicInfo info;
   if (!ros::master::getTopics(info)) return;
   std::vector<TopicInfo> topics;
-  for (const auto& t : info) topics.push_back({t.name, t.datatype});
-  if (!opt.config.robots.empty()) return;  // a config fixes the team
+  bool newTypes = false;
+  {
+    std::lock_guard lock(typesMutex);
+    for (const auto& t : info) {
+      topics.push_back({t.name, t.datatype});
+      newTypes |= typeOf.emplace(t.name, t.datatype).second;
+    }
+  }
+  if (!opt.config.robots.empty()) {  // a config fixes the team; its topics are subscribed as they appear
+    if (newTypes) subscribeAll(false);
+    return;
+  }
   // Pose topics may appear after their robot's cloud topic: re-attach on every pass.
   RosTopicMap before = map;
   map.extend(topics);
@@ -135,7 +198,7 @@ void RosLiveSource::Impl::discover() {
   for (std::size_t i = 0; i < before.robots.size() && !changed; ++i)
     changed = before.robots[i].odom != map.robots[i].odom || before.robots[i].pose != map.robots[i].pose ||
               before.robots[i].truth != map.robots[i].truth || before.robots[i].clouds != map.robots[i].clouds;
-  if (changed) subscribeAll(false);
+  if (changed || newTypes) subscribeAll(false);
 }
 
 void RosLiveSource::Impl::watch() {
@@ -222,6 +285,10 @@ bool RosLiveSource::next(FrameData& out, PoseSource& how) {
 bool RosLiveSource::done() const { return impl_->closed && impl_->ingest.readyCount() == 0; }
 
 std::vector<RobotLiveStatus> RosLiveSource::status() const { return impl_->ingest.status(now()); }
+std::vector<std::string> RosLiveSource::notes() const { return impl_->ingest.notes(); }
+void RosLiveSource::finish(Session& session) {
+  for (std::string& n : notes()) session.importNotes.push_back(std::move(n));
+}
 LiveFaults RosLiveSource::faults() const { return impl_->ingest.faults(); }
 MasterStatus RosLiveSource::master() const { return {impl_->masterUp.load(), impl_->uri}; }
 

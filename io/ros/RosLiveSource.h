@@ -48,6 +48,10 @@ class RosLiveSource : public FrameSource {
   void close();
 
   std::vector<RobotLiveStatus> status() const;
+  /// What the joining robots' descriptions noticed (LiveIngest::notes).
+  std::vector<std::string> notes() const;
+  /// Hands notes() to the session (Session::importNotes).
+  void finish(Session& session) override;
   LiveFaults faults() const;
   MasterStatus master() const;
   /// Wall-clock seconds (ROS wall time).

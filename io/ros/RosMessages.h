@@ -32,9 +32,12 @@ bool operator!=(const RosAllocator<T>&, const RosAllocator<U>&) {
 }
 }  // namespace ghostlab::io::ros1
 
+#include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
+#include <sensor_msgs/LaserScan.h>
+#include <sensor_msgs/MultiEchoLaserScan.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <sensor_msgs/PointField.h>
 #include <std_msgs/String.h>
@@ -46,6 +49,9 @@ using PointCloud2 = sensor_msgs::PointCloud2_<Alloc>;
 using PointField = sensor_msgs::PointField_<Alloc>;
 using Odometry = nav_msgs::Odometry_<Alloc>;
 using PoseWithCovarianceStamped = geometry_msgs::PoseWithCovarianceStamped_<Alloc>;
+using PoseStamped = geometry_msgs::PoseStamped_<Alloc>;
+using LaserScan = sensor_msgs::LaserScan_<Alloc>;
+using MultiEchoLaserScan = sensor_msgs::MultiEchoLaserScan_<Alloc>;
 using TransformStamped = geometry_msgs::TransformStamped_<Alloc>;
 using TFMessage = tf2_msgs::TFMessage_<Alloc>;  // same MD5 as tf/tfMessage
 using String = std_msgs::String_<Alloc>;

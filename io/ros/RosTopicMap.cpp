@@ -38,9 +38,13 @@ std::string leafOf(const std::string& topic) {
   return p == std::string::npos ? topic : topic.substr(p + 1);
 }
 
-bool isCloudType(const std::string& t) { return t == "sensor_msgs/PointCloud2"; }
+bool isCloudType(const std::string& t) {
+  return t == "sensor_msgs/PointCloud2" || t == "sensor_msgs/LaserScan" || t == "sensor_msgs/MultiEchoLaserScan";
+}
 bool isOdomType(const std::string& t) { return t == "nav_msgs/Odometry"; }
-bool isPoseType(const std::string& t) { return t == "geometry_msgs/PoseWithCovarianceStamped"; }
+bool isPoseType(const std::string& t) {
+  return t == "geometry_msgs/PoseWithCovarianceStamped" || t == "geometry_msgs/PoseStamped";
+}
 
 std::string robotNameFor(const std::string& ns, const std::string& cloudTopic) {
   if (!ns.empty()) return ns;
@@ -74,6 +78,8 @@ void attachPoseTopics(std::vector<RobotTopics>& robots, const std::vector<TopicI
       }
     } else if (isPoseType(t.datatype) && r->pose.empty()) {
       r->pose = t.topic;
+    } else if (t.datatype == "std_msgs/String" && leaf == "robot_description" && r->description.empty()) {
+      r->description = t.topic;
     }
   }
 }
@@ -92,6 +98,7 @@ TopicRole RosTopicMap::roleOf(const std::string& topic, int& robot) const {
   if (topic == tfTopic) return TopicRole::Tf;
   if (topic == tfStaticTopic) return TopicRole::TfStatic;
   if (topic == teamTopic) return TopicRole::Team;
+  if (topic == descriptionTopic) return TopicRole::Description;
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const RobotTopics& r = robots[i];
     robot = int(i);
@@ -99,6 +106,7 @@ TopicRole RosTopicMap::roleOf(const std::string& topic, int& robot) const {
     if (topic == r.odom) return TopicRole::Odometry;
     if (topic == r.pose) return TopicRole::Pose;
     if (topic == r.truth) return TopicRole::Truth;
+    if (topic == r.description) return TopicRole::Description;
   }
   robot = -1;
   return TopicRole::Ignored;
@@ -150,10 +158,10 @@ RosTopicMap RosTopicMap::make(const RosConfig& config, const std::vector<TopicIn
 }
 
 std::vector<std::string> RosTopicMap::subscribedTopics() const {
-  std::vector<std::string> out{tfTopic, tfStaticTopic, teamTopic};
+  std::vector<std::string> out{tfTopic, tfStaticTopic, teamTopic, descriptionTopic};
   for (const RobotTopics& r : robots) {
     out.insert(out.end(), r.clouds.begin(), r.clouds.end());
-    for (const std::string* t : {&r.odom, &r.pose, &r.truth})
+    for (const std::string* t : {&r.odom, &r.pose, &r.truth, &r.description})
       if (!t->empty()) out.push_back(*t);
   }
   return out;
@@ -205,6 +213,28 @@ RosConfig parseRosConfig(const std::string& text, const std::string& source) {
       str("pose", t.pose);
       str("truth", t.truth);
       str("body_frame", t.bodyFrame);
+      str("description", t.description);
+      if (r.contains("body")) {
+        const auto& b = r["body"];
+        const std::string bw = where + ".body";
+        if (!b.is_object()) throw std::runtime_error(bw + " must be an object");
+        RobotBody body;
+        if (!b.contains("size") || !b["size"].is_array() || b["size"].size() != 3)
+          throw std::runtime_error(bw + ".size must be [length, width, height] in metres");
+        for (int k = 0; k < 3; ++k) {
+          if (!b["size"][k].is_number() || b["size"][k].get<double>() <= 0)
+            throw std::runtime_error(bw + ".size must hold three positive numbers of metres");
+          body.size[k] = b["size"][k].get<float>();
+        }
+        if (b.contains("wheel_clearance")) {
+          if (!b["wheel_clearance"].is_number() || b["wheel_clearance"].get<double>() < 0)
+            throw std::runtime_error(bw + ".wheel_clearance must be a non-negative number of metres");
+          body.wheelClearance = b["wheel_clearance"].get<float>();
+        }
+        body.mastSize = Eigen::Vector3f::Zero();  // the box given is the whole robot
+        body.beaconRadius = body.beaconHeight = 0;
+        t.body = body;
+      }
       std::string sensor;
       str("sensor", sensor);
       if (!sensor.empty() && !parseSensorKind(sensor, t.sensor))

@@ -1,12 +1,14 @@
 #pragma once
 // Which topics belong to which robot. By default robots are found by topic namespace: a
-// sensor_msgs/PointCloud2 on /robot1/points makes robot "robot1", and /robot1/odom
-// (nav_msgs/Odometry), /robot1/amcl_pose (geometry_msgs/PoseWithCovarianceStamped) and
-// /robot1/ground_truth (Odometry with "truth" in its name) attach to it. A JSON config file
+// sensor_msgs/PointCloud2 or LaserScan on /robot1/points makes robot "robot1", and
+// /robot1/odom (nav_msgs/Odometry), /robot1/amcl_pose (geometry_msgs/PoseWithCovarianceStamped
+// or PoseStamped), /robot1/ground_truth (Odometry with "truth" in its name) and
+// /robot1/robot_description (std_msgs/String, the URDF) attach to it. A JSON config file
 // overrides the mapping and the live ingest settings:
 //   { "robots": [ { "name": "alpha", "points": "/a/cloud" | ["/a/c1", "/a/c2"],
 //                   "odom": "/a/odom", "pose": "/a/pose", "truth": "/a/gt",
-//                   "body_frame": "alpha/base_link", "sensor": "Stereo" } ],
+//                   "body_frame": "alpha/base_link", "sensor": "Stereo",
+//                   "body": { "size": [0.5, 0.4, 0.6], "wheel_clearance": 0.05 } } ],
 //     "reorder_window": 0.3, "stale_after": 2.0 }
 // Plain C++ (no ROS headers).
 #include <optional>
@@ -17,7 +19,7 @@
 
 namespace ghostlab::io {
 
-enum class TopicRole : std::uint8_t { Cloud, Odometry, Pose, Truth, Tf, TfStatic, Team, Ignored };
+enum class TopicRole : std::uint8_t { Cloud, Odometry, Pose, Truth, Tf, TfStatic, Team, Description, Ignored };
 
 struct TopicInfo {
   std::string topic;
@@ -26,10 +28,12 @@ struct TopicInfo {
 
 struct RobotTopics {
   std::string name;
-  std::vector<std::string> clouds;
-  std::string odom, pose, truth;  // empty = none
-  std::string bodyFrame;          // empty = the odometry's child_frame_id
+  std::vector<std::string> clouds;  // sensor topics: PointCloud2, LaserScan, MultiEchoLaserScan
+  std::string odom, pose, truth;    // empty = none
+  std::string description;          // the robot's own URDF topic (NS/robot_description), if any
+  std::string bodyFrame;            // empty = the odometry's child_frame_id
   SensorKind sensor = SensorKind::Unknown;
+  std::optional<RobotBody> body;    // from the config ("body": {"size": [l, w, h], ...})
 };
 
 struct RosConfig {
@@ -47,6 +51,7 @@ RosConfig parseRosConfig(const std::string& json, const std::string& source);
 struct RosTopicMap {
   std::vector<RobotTopics> robots;
   std::string tfTopic = "/tf", tfStaticTopic = "/tf_static", teamTopic = "/ghostlab/session";
+  std::string descriptionTopic = "/robot_description";  // the team's URDF when robots share one
 
   /// Role of a topic of the given type, or Ignored; `robot` gets its robot index.
   TopicRole roleOf(const std::string& topic, int& robot) const;

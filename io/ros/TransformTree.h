@@ -17,6 +17,8 @@ class TransformTree {
   /// frames are not connected (or a cycle is met). A frame is connected to itself.
   bool lookup(const std::string& target, const std::string& source, Eigen::Isometry3d& targetFromSource) const;
   bool empty() const { return links_.empty(); }
+  /// The frame has a parent in the tree.
+  bool hasParent(const std::string& child) const { return links_.count(normalise(child)) > 0; }
   static std::string normalise(const std::string& frame);
 
  private:

@@ -136,7 +136,8 @@ TEST(RosBag, BigEndianCloudInABagIsRefusedNamingTopicAndMessage) {
     FAIL() << "a big-endian cloud was accepted";
   } catch (const std::runtime_error& e) {
     const std::string msg = e.what();
-    EXPECT_NE(msg.find(path + ": /robot2/points message 3"), std::string::npos) << msg;
+    // robot2's second cloud: messages are counted on their own topic, from 0.
+    EXPECT_NE(msg.find(path + ": /robot2/points message 1 (stamp 100.6"), std::string::npos) << msg;
     EXPECT_NE(msg.find("big-endian"), std::string::npos) << msg;
   }
 }

@@ -37,7 +37,6 @@ bool parseRightTab(const std::string& s, RightTab& out) {
 }
 
 namespace {
-const char* kSensorKeys[5] = {"down-laser", "up-laser", "stereo", "mirror-laser", "unknown"};
 
 // The "panels" keys, one table for the writer and the reader.
 constexpr std::pair<const char*, bool PanelsOpen::*> kPanelFlags[] = {
@@ -130,7 +129,7 @@ std::string toJson(const AppState& s) {
     j["robots_shown"] = v;
   }
   json sensors;
-  for (int k = 0; k < 5; ++k) sensors[kSensorKeys[k]] = s.sensorShown[std::size_t(k)];
+  for (int k = 0; k < kSensorKindCount; ++k) sensors[toString(SensorKind(k))] = s.sensorShown[std::size_t(k)];
   j["sensors_shown"] = sensors;
   j["labels_shown"] = {{"unknown", s.labelsShown.unknown}, {"static", s.labelsShown.staticPts}, {"ghost", s.labelsShown.ghosts}};
   j["labels_from_hand"] = s.labelsFromHand;
@@ -177,9 +176,9 @@ AppState appStateFromJson(const std::string& text, const std::string& source) {
   s.robotShown.assign(robots.begin(), robots.end());
   if (const json* p = r.sub("sensors_shown")) {
     Reader sr(*p, source + ": sensors_shown");
-    for (int k = 0; k < 5; ++k) {
+    for (int k = 0; k < kSensorKindCount; ++k) {
       bool v = s.sensorShown[std::size_t(k)];
-      sr.get(kSensorKeys[k], v);
+      sr.get(toString(SensorKind(k)), v);
       s.sensorShown[std::size_t(k)] = v;
     }
     sr.finish();

@@ -62,7 +62,7 @@ struct AppState {
   std::string colourMode = "truth";  // a name from ui/colour/ColourModes
   float pointSize = 2.0f;
   std::vector<std::uint8_t> robotShown;  // one per robot (empty = all shown)
-  std::array<bool, 5> sensorShown{true, true, true, true, true};  // by SensorKind
+  std::array<bool, kSensorKindCount> sensorShown{true, true, true, true, true, true, true, true};  // by SensorKind
   LabelClassesShown labelsShown;
   bool labelsFromHand = false;  // label-class visibility uses hand labels (else truth)
   bool showTrajectories = true, showBodies = true, showFloorPlane = false;

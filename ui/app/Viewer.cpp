@@ -293,6 +293,7 @@ void Viewer::show(std::shared_ptr<Session> s, std::string src) {
              std::to_string(m.session->frames().size()) + " frames, " + std::to_string(m.session->robots.size()) +
              " robots");
   if (m.session->pointCount() == 0) m.log.warning(src + ": the session has no points");
+  for (const std::string& note : m.session->importNotes) m.log.warning(src + ": " + note);
   // The loader's temporaries (a simulation, a file's parse) were freed on a job thread:
   // glibc keeps that arena's free pages resident until asked to give them back.
   malloc_trim(0);

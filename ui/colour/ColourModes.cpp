@@ -140,6 +140,9 @@ Rgb8 sensorColour(SensorKind kind) {
     case SensorKind::UpLaser: return {255, 127, 14};
     case SensorKind::Stereo: return {44, 160, 44};
     case SensorKind::MirrorLaser: return {148, 103, 189};
+    case SensorKind::Laser2D: return {23, 190, 207};
+    case SensorKind::Lidar3D: return {214, 39, 40};
+    case SensorKind::DepthCamera: return {188, 189, 34};
     case SensorKind::Unknown: break;
   }
   return {140, 140, 140};
@@ -183,11 +186,10 @@ static void paintBySensor(const Session& s, Colouring& c) {
   std::vector<Rgb8> table(robots.size());
   for (std::size_t f = 0; f < robots.size(); ++f) table[f] = palette::sensorColour(kindOf(robots[f]));
   paintByFrame(s, table, c.rgba);
-  constexpr std::array<SensorKind, 5> kinds{SensorKind::DownLaser, SensorKind::UpLaser, SensorKind::Stereo,
-                                            SensorKind::MirrorLaser, SensorKind::Unknown};
-  std::array<std::size_t, 5> counts{};
+  std::array<std::size_t, kSensorKindCount> counts{};
   for (const Frame& f : s.frames()) counts[std::size_t(kindOf(f.meta.robot))] += f.count;
-  for (SensorKind k : kinds) addEntry(c.legend, palette::sensorColour(k), toString(k), counts[std::size_t(k)]);
+  for (int k = 0; k < kSensorKindCount; ++k)
+    addEntry(c.legend, palette::sensorColour(SensorKind(k)), toString(SensorKind(k)), counts[std::size_t(k)]);
 }
 
 static void paintByHeight(const Session& s, float zMin, float zMax, Colouring& c) {

@@ -76,6 +76,11 @@ void drawDataPanel(PanelContext& ctx, const PanelRect& r) {
       ImGui::Indent(22);
       ImGui::TextDisabled("%s, %zu fr, %zu pts", toString(rb.sensor), frames[std::size_t(rb.id)],
                           points[std::size_t(rb.id)]);
+      if (!rb.bodySource.empty()) {
+        // Imported robots: which message the body came from ("URDF", "config", "default", ...).
+        ImGui::TextDisabled("body %.2f x %.2f x %.2f m (%s)", rb.body.size.x(), rb.body.size.y(),
+                            rb.body.topOfMast() - rb.body.wheelClearance, rb.bodySource.c_str());
+      }
       const double err = meanPoseError(*ses, rb.id);
       if (err >= 0) ImGui::TextDisabled("pose error %.3f m (mean)", err);
       if (ctx.truthCounts && std::size_t(rb.id) < ctx.truthCounts->ghostsOfRobot.size())
@@ -85,7 +90,7 @@ void drawDataPanel(PanelContext& ctx, const PanelRect& r) {
     }
   }
   if (ImGui::CollapsingHeader("Sensors", ImGuiTreeNodeFlags_DefaultOpen)) {
-    for (int k = 0; k < 5; ++k) {
+    for (int k = 0; k < kSensorKindCount; ++k) {
       const auto kind = SensorKind(k);
       bool present = false;
       for (const auto& rb : ses->robots) present |= rb.sensor == kind;

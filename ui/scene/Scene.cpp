@@ -97,7 +97,7 @@ vtkSmartPointer<vtkPolyData> frustumLines(SensorKind kind) {
     lines->InsertNextCell(2, ids);
   };
   const Eigen::Vector3d o = Eigen::Vector3d::Zero();
-  if (kind == SensorKind::Stereo) {
+  if (kind == SensorKind::Stereo || kind == SensorKind::DepthCamera) {
     const double depth = 0.6, hx = std::tan(33.0 * M_PI / 180), hz = std::tan(25.0 * M_PI / 180);
     const Eigen::Vector3d c[4] = {{depth, depth * hx, depth * hz},
                                   {depth, -depth * hx, depth * hz},

@@ -1,0 +1,367 @@
+#include "io/ros/RecordedLogSource.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <optional>
+#include <stdexcept>
+
+#include "io/ros/LaserScanPoints.h"
+#include "io/ros/PoseTrack.h"
+#include "io/ros/RosTeamInfo.h"
+#include "io/ros/TransformTree.h"
+
+namespace ghostlab::io {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+}  // namespace
+
+struct RecordedLogSource::Impl {
+  std::unique_ptr<RecordedLog> log;
+  RecordedLogOptions opt;
+  std::string sessionName;
+  RosTopicMap map;
+  std::vector<Robot> robots;
+  std::vector<RobotLogInfo> info;
+  std::optional<Room> room;
+  std::vector<PoseTrack> odom, pose, truth;
+  std::map<std::string, PoseTrack> bodyTf;  // /tf transforms to a body frame, by child frame
+  std::map<std::string, std::string> descriptions;  // URDF text by topic
+  TransformTree tf;
+  double origin = 0, logStart = kInf;
+  std::unique_ptr<LogCursor> sensors;
+  std::size_t sensorCount = 0;
+  LogImportStats stats;
+  std::vector<std::string> notes;
+
+  [[noreturn]] void fail(const std::string& what) const { throw std::runtime_error(log->path() + ": " + what); }
+  struct Decoded {
+    double logTime = 0, stamp = 0;
+    FrameData data;
+    PoseSource how = PoseSource::AsGiven;
+  };
+  std::deque<Decoded> ready;    // decoded frames of one log instant, in yield order
+  std::optional<Decoded> held;  // the first frame of the next instant
+
+  void open();
+  bool nextMessage(LogMessage& m);
+  Decoded decode(const LogMessage& m);
+  void readPosesAndTf(std::optional<TeamInfo>& team);
+  void setUpRobots(const std::optional<TeamInfo>& team);
+  /// The robot's body pose track: its estimate, else odometry, else /tf to its body frame.
+  const PoseTrack* motionTrack(std::size_t r) const;
+  std::string bodyFrameOf(std::size_t r) const {
+    const RobotTopics& rt = map.robots[r];
+    if (!rt.bodyFrame.empty()) return rt.bodyFrame;
+    return rt.name.empty() ? "base_link" : rt.name + "/base_link";
+  }
+};
+
+void RecordedLogSource::Impl::open() {
+  std::vector<TopicInfo> topics = log->topics();
+  for (TopicInfo& t : topics) t.datatype = rosDatatype(t.datatype);
+  map = RosTopicMap::make(opt.config, topics);
+
+  std::optional<TeamInfo> team;
+  readPosesAndTf(team);
+  if (team && opt.config.robots.empty()) {
+    // A GhostLab bag: keep the exported robot order (namespaces listed in the team info).
+    RosTopicMap ordered = map;
+    ordered.robots.clear();
+    for (const std::string& ns : team->namespaces) {
+      auto r = std::find_if(map.robots.begin(), map.robots.end(), [&](const RobotTopics& x) { return x.name == ns; });
+      if (r == map.robots.end()) {
+        RobotTopics empty;
+        empty.name = ns;
+        ordered.robots.push_back(empty);
+      } else {
+        ordered.robots.push_back(*r);
+      }
+    }
+    for (const RobotTopics& r : map.robots)
+      if (std::find(team->namespaces.begin(), team->namespaces.end(), r.name) == team->namespaces.end())
+        ordered.robots.push_back(r);
+    map = ordered;
+    // Pose tracks were read by the old indices: read again with the final mapping.
+    readPosesAndTf(team);
+  }
+  if (map.robots.empty())
+    fail("no sensor_msgs/PointCloud2 or LaserScan topic found (robots are found by namespace, e.g. /robot1/points)");
+  std::vector<std::string> sensorTopics;
+  for (const RobotTopics& r : map.robots) sensorTopics.insert(sensorTopics.end(), r.clouds.begin(), r.clouds.end());
+  {
+    // The log begins with its first message of any kind we read (for startOffset).
+    LogMessage m;
+    if (log->read(sensorTopics)->next(m)) logStart = std::min(logStart, m.logTime);
+  }
+  setUpRobots(team);
+  for (const std::string& t : sensorTopics) sensorCount += log->messageCount(t);
+  sensors = log->read(sensorTopics);
+}
+
+void RecordedLogSource::Impl::readPosesAndTf(std::optional<TeamInfo>& team) {
+  const std::size_t n = map.robots.size();
+  odom.assign(n, {});
+  pose.assign(n, {});
+  truth.assign(n, {});
+  bodyTf.clear();
+  std::vector<std::string> topics{map.tfTopic, map.tfStaticTopic, map.teamTopic, map.descriptionTopic};
+  for (const RobotTopics& r : map.robots)
+    for (const std::string* t : {&r.odom, &r.pose, &r.truth, &r.description})
+      if (!t->empty()) topics.push_back(*t);
+  auto cursor = log->read(topics);
+  LogMessage m;
+  while (cursor->next(m)) {
+    logStart = std::min(logStart, m.logTime);
+    int robot = -1;
+    const TopicRole role = map.roleOf(m.topic, robot);
+    switch (role) {
+      case TopicRole::Odometry:
+      case TopicRole::Truth:
+        if (m.kind != LogMessageKind::Odometry) fail(m.topic + " is not nav_msgs/Odometry (" + m.datatype + ")");
+        (role == TopicRole::Odometry ? odom : truth)[std::size_t(robot)].add(m.pose);
+        if (role == TopicRole::Odometry && map.robots[std::size_t(robot)].bodyFrame.empty() && !m.childFrame.empty())
+          map.robots[std::size_t(robot)].bodyFrame = m.childFrame;
+        break;
+      case TopicRole::Pose:
+        if (m.kind != LogMessageKind::PoseWithCovarianceStamped && m.kind != LogMessageKind::PoseStamped)
+          fail(m.topic + " is not geometry_msgs/PoseWithCovarianceStamped or PoseStamped (" + m.datatype + ")");
+        pose[std::size_t(robot)].add(m.pose);
+        break;
+      case TopicRole::Tf:
+      case TopicRole::TfStatic:
+        if (m.kind != LogMessageKind::Transforms) break;  // some other type on /tf: not ours to read
+        for (const LogTransform& t : m.transforms) {
+          tf.set(t.parent, t.child, t.parentFromChild);
+          const std::string leaf = t.child.substr(t.child.rfind('/') + 1);
+          if (role == TopicRole::Tf && (leaf == "base_link" || leaf == "base_footprint")) {
+            StampedPose p;
+            p.stamp = t.stamp;
+            p.translation = t.parentFromChild.translation();
+            p.rotation = Eigen::Quaterniond(t.parentFromChild.linear());
+            bodyTf[TransformTree::normalise(t.child)].add(p);
+          }
+        }
+        break;
+      case TopicRole::Team:
+        if (m.kind == LogMessageKind::String) team = decodeTeamInfo(m.text, log->path());
+        break;
+      case TopicRole::Description:
+        if (m.kind == LogMessageKind::String) descriptions[m.topic] = m.text;
+        break;
+      default:
+        break;
+    }
+  }
+}
+
+const PoseTrack* RecordedLogSource::Impl::motionTrack(std::size_t r) const {
+  if (!pose[r].empty()) return &pose[r];
+  if (!odom[r].empty()) return &odom[r];
+  auto it = bodyTf.find(TransformTree::normalise(bodyFrameOf(r)));
+  return it == bodyTf.end() ? nullptr : &it->second;
+}
+
+void RecordedLogSource::Impl::setUpRobots(const std::optional<TeamInfo>& team) {
+  robots.clear();
+  info.assign(map.robots.size(), {});
+  double first = kInf;
+  for (std::size_t i = 0; i < map.robots.size(); ++i) {
+    const RobotTopics& rt = map.robots[i];
+    RobotEvidence e;
+    e.name = rt.name;
+    e.bodyFrame = bodyFrameOf(i);
+    e.configSensor = rt.sensor;
+    e.configBody = rt.body;
+    e.team = team ? &*team : nullptr;
+    // The robot's URDF: its own topic, else the team's /robot_description.
+    for (const std::string* t : {&rt.description, static_cast<const std::string*>(&map.descriptionTopic)})
+      if (!e.urdf && !t->empty() && descriptions.count(*t)) {
+        e.urdf = &descriptions.at(*t);
+        e.urdfSource = log->path() + ": " + *t;
+      }
+    // The first sensor message says which frame the sensor is in, and what it is.
+    if (!rt.clouds.empty()) {
+      auto c = log->read(rt.clouds);
+      LogMessage m;
+      bool found = false;
+      while (!found && c->next(m)) found = opt.startOffset <= 0 || m.logTime >= logStart + opt.startOffset;
+      if (found) {
+        if (m.kind != LogMessageKind::PointCloud2 && m.kind != LogMessageKind::LaserScan)
+          fail(m.topic + " is not sensor_msgs/PointCloud2 or LaserScan (" + m.datatype + ")");
+        first = std::min(first, m.header.stamp);
+        e.sensorTopic = m.topic;
+        e.sensorFrame = m.header.frameId;
+        e.laserScan = m.kind == LogMessageKind::LaserScan;
+        e.organized = m.kind == LogMessageKind::PointCloud2 && m.cloud.height > 1;
+        if (m.header.hasSeq) e.firstSeq = m.header.seq;
+      }
+    }
+    Robot r = describeRobot(e, tf, info[i], notes);
+    r.id = int(i);
+    if (info[i].mountSource == "none") ++stats.missingMounts;
+    robots.push_back(r);
+  }
+  for (const auto* tracks : {&odom, &pose, &truth})
+    for (const PoseTrack& t : *tracks)
+      if (!t.empty()) first = std::min(first, t.firstStamp());
+  origin = team ? team->stampOrigin : (std::isfinite(first) ? first : 0.0);
+  if (team) {
+    room = team->room;
+    sessionName = team->name;
+  }
+  if (sessionName.empty()) sessionName = std::filesystem::path(log->path()).stem().string();
+}
+
+RecordedLogSource::RecordedLogSource(std::unique_ptr<RecordedLog> log, RecordedLogOptions options)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->log = std::move(log);
+  impl_->opt = std::move(options);
+  impl_->open();
+}
+
+RecordedLogSource::~RecordedLogSource() = default;
+
+std::string RecordedLogSource::name() const { return impl_->sessionName; }
+const std::vector<Robot>& RecordedLogSource::robots() const { return impl_->robots; }
+std::optional<Room> RecordedLogSource::room() const { return impl_->room; }
+std::size_t RecordedLogSource::frameCountHint() const { return impl_->sensorCount; }
+const RecordedLog& RecordedLogSource::log() const { return *impl_->log; }
+const RosTopicMap& RecordedLogSource::topics() const { return impl_->map; }
+const LogImportStats& RecordedLogSource::stats() const { return impl_->stats; }
+const std::vector<RobotLogInfo>& RecordedLogSource::robotInfo() const { return impl_->info; }
+double RecordedLogSource::stampOrigin() const { return impl_->origin; }
+
+std::vector<std::string> RecordedLogSource::warnings() const {
+  std::vector<std::string> out = impl_->log->warnings();
+  out.insert(out.end(), impl_->notes.begin(), impl_->notes.end());
+  return out;
+}
+
+void RecordedLogSource::finish(Session& session) {
+  for (std::string& w : warnings()) session.importNotes.push_back(std::move(w));
+}
+
+bool RecordedLogSource::Impl::nextMessage(LogMessage& m) {
+  for (;;) {
+    if (!sensors || !sensors->next(m)) return false;
+    if (opt.startOffset <= 0 || m.logTime >= logStart + opt.startOffset) return true;
+  }
+}
+
+bool RecordedLogSource::next(FrameData& out, PoseSource& how) {
+  // Messages logged at one instant are yielded by (stamp, robot), as the live ingest releases
+  // them, so a log and the same team joined live make their frames in the same order.
+  Impl& d = *impl_;
+  if (d.ready.empty()) {
+    if (d.held) {
+      d.ready.push_back(std::move(*d.held));
+      d.held.reset();
+    } else {
+      LogMessage m;
+      if (!d.nextMessage(m)) return false;
+      d.ready.push_back(d.decode(m));
+    }
+    LogMessage m;
+    while (d.nextMessage(m)) {
+      Impl::Decoded f = d.decode(m);
+      if (f.logTime != d.ready.front().logTime) {
+        d.held = std::move(f);
+        break;
+      }
+      d.ready.push_back(std::move(f));
+    }
+    std::stable_sort(d.ready.begin(), d.ready.end(), [](const Impl::Decoded& a, const Impl::Decoded& b) {
+      return a.stamp != b.stamp ? a.stamp < b.stamp : a.data.meta.robot < b.data.meta.robot;
+    });
+  }
+  out = std::move(d.ready.front().data);
+  how = d.ready.front().how;
+  d.ready.pop_front();
+  return true;
+}
+
+RecordedLogSource::Impl::Decoded RecordedLogSource::Impl::decode(const LogMessage& m) {
+  Impl& d = *this;
+  Decoded frame;
+  frame.logTime = m.logTime;
+  frame.stamp = m.header.stamp;
+  FrameData& out = frame.data;
+  PoseSource& how = frame.how;
+  int robot = -1;
+  d.map.roleOf(m.topic, robot);
+  ++d.stats.clouds;
+  const double ts = m.header.stamp;
+  const std::size_t r = std::size_t(robot);
+  const Robot& rb = d.robots[r];
+  const PoseTrack* motion = d.motionTrack(r);
+  const std::string where = m.topic + " message " + std::to_string(m.index) + " (stamp " + std::to_string(ts) + "): ";
+
+  if (m.kind == LogMessageKind::LaserScan) {
+    ++d.stats.scans;
+    SensorPoseAt sensorAt;
+    if (motion)
+      sensorAt = [&](double t, Eigen::Isometry3d& world) {
+        StampedPose p;
+        if (!motion->at(t, p)) return false;
+        world = p.isometry() * rb.mount;
+        return true;
+      };
+    ScanPoints scan;
+    try {
+      scan = laserScanPoints(m.scan, ts, sensorAt);
+    } catch (const std::exception& e) {
+      d.fail(where + e.what());
+    }
+    out.points = std::move(scan.points);
+    d.stats.droppedRanges += scan.droppedRanges;
+  } else if (m.kind == LogMessageKind::PointCloud2) {
+    DecodedCloud decoded;
+    try {
+      decoded = decodePointCloud(m.cloud);
+    } catch (const CloudError& e) {
+      d.fail(where + e.what());
+    }
+    out.points = std::move(decoded.points);
+    out.truth = std::move(decoded.labels);
+    out.meta.droppedInvalid = decoded.droppedInvalid;
+    d.stats.droppedInvalid += decoded.droppedInvalid;
+  } else {
+    d.fail(m.topic + " is not sensor_msgs/PointCloud2 or LaserScan (" + m.datatype + ")");
+  }
+
+  FrameMeta& meta = out.meta;
+  meta.robot = robot;
+  meta.stamp = ts - d.origin;
+  StampedPose p;
+  bool clamped = false;
+  std::optional<Pose2> odomPose;
+  const PoseTrack* odomTrack = !d.odom[r].empty() ? &d.odom[r] : (d.pose[r].empty() ? motion : nullptr);
+  if (odomTrack && odomTrack->at(ts, p, &clamped)) odomPose = Pose2::fromIsometry(p.isometry());
+  if (d.pose[r].at(ts, p, &clamped)) {
+    how = PoseSource::AsGiven;
+    const Eigen::Isometry3d bodyPose = p.isometry();
+    meta.estimate = Pose2::fromIsometry(bodyPose);
+    meta.covariance = p.covariance;
+    meta.sensorPose = bodyPose * rb.mount;
+    meta.odometry = odomPose.value_or(meta.estimate);
+  } else if (odomPose) {
+    how = PoseSource::Filter;
+    meta.odometry = *odomPose;
+  } else {
+    how = PoseSource::AsGiven;
+    meta.sensorPose = rb.mount;
+  }
+  if (clamped) ++d.stats.clampedPoses;
+  if (d.truth[r].at(ts, p)) meta.truth = Pose2::fromIsometry(p.isometry());
+  d.stats.points += out.points.size();
+  return frame;
+}
+
+}  // namespace ghostlab::io

@@ -1,0 +1,161 @@
+#include "io/ros/RosBagLog.h"
+
+#include <algorithm>
+#include <map>
+#include <stdexcept>
+
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+
+#include "io/ros/RosConvert.h"
+
+namespace ghostlab::io {
+
+namespace {
+
+template <class Header>
+LogHeader headerOf(const Header& h) {
+  LogHeader out;
+  out.stamp = h.stamp.toSec();
+  out.frameId = ros1::str(h.frame_id);
+  out.seq = h.seq;
+  out.hasSeq = true;
+  return out;
+}
+
+template <class Scan>
+void copyScanLimits(const Scan& m, LaserScanData& s) {
+  s.angleMin = m.angle_min;
+  s.angleMax = m.angle_max;
+  s.angleIncrement = m.angle_increment;
+  s.timeIncrement = m.time_increment;
+  s.scanTime = m.scan_time;
+  s.rangeMin = m.range_min;
+  s.rangeMax = m.range_max;
+}
+
+class BagCursor : public LogCursor {
+ public:
+  BagCursor(const rosbag::Bag& bag, const std::vector<std::string>& topics, std::string path)
+      : view_(bag, rosbag::TopicQuery(topics)), it_(view_.begin()), path_(std::move(path)) {}
+
+  bool next(LogMessage& out) override {
+    if (it_ == view_.end()) return false;
+    const rosbag::MessageInstance& m = *it_;
+    out = LogMessage{};
+    out.topic = m.getTopic();
+    out.datatype = m.getDataType();
+    out.logTime = m.getTime().toSec();
+    out.index = counts_[out.topic]++;
+    try {
+      decode(m, out);
+    } catch (const ros::Exception& e) {
+      throw std::runtime_error(path_ + ": " + out.topic + " message " + std::to_string(out.index) + ": " + e.what());
+    }
+    ++it_;
+    return true;
+  }
+
+ private:
+  void decode(const rosbag::MessageInstance& m, LogMessage& out) {
+    const std::string& type = out.datatype;
+    if (type == "sensor_msgs/PointCloud2") {
+      cloud_ = m.instantiate<ros1::PointCloud2>();
+      out.kind = LogMessageKind::PointCloud2;
+      out.header = headerOf(cloud_->header);
+      out.cloud = ros1::viewOf(*cloud_);
+    } else if (type == "sensor_msgs/LaserScan") {
+      auto s = m.instantiate<ros1::LaserScan>();
+      out.kind = LogMessageKind::LaserScan;
+      out.header = headerOf(s->header);
+      copyScanLimits(*s, out.scan);
+      out.scan.ranges.assign(s->ranges.begin(), s->ranges.end());
+      out.scan.intensities.assign(s->intensities.begin(), s->intensities.end());
+    } else if (type == "sensor_msgs/MultiEchoLaserScan") {
+      auto s = m.instantiate<ros1::MultiEchoLaserScan>();
+      out.kind = LogMessageKind::LaserScan;
+      out.header = headerOf(s->header);
+      copyScanLimits(*s, out.scan);
+      const bool intensities = s->intensities.size() == s->ranges.size();
+      for (std::size_t i = 0; i < s->ranges.size(); ++i) {  // the first echo of each beam
+        const auto& echoes = s->ranges[i].echoes;
+        out.scan.ranges.push_back(echoes.empty() ? NAN : echoes.front());
+        if (intensities) {
+          const auto& is = s->intensities[i].echoes;
+          out.scan.intensities.push_back(is.empty() ? 0.0f : is.front());
+        }
+      }
+    } else if (type == "nav_msgs/Odometry") {
+      auto o = m.instantiate<ros1::Odometry>();
+      out.kind = LogMessageKind::Odometry;
+      out.header = headerOf(o->header);
+      out.pose = ros1::stampedPoseOf(out.header.stamp, o->pose.pose, o->pose.covariance);
+      out.childFrame = ros1::str(o->child_frame_id);
+    } else if (type == "geometry_msgs/PoseWithCovarianceStamped") {
+      auto p = m.instantiate<ros1::PoseWithCovarianceStamped>();
+      out.kind = LogMessageKind::PoseWithCovarianceStamped;
+      out.header = headerOf(p->header);
+      out.pose = ros1::stampedPoseOf(out.header.stamp, p->pose.pose, p->pose.covariance);
+    } else if (type == "geometry_msgs/PoseStamped") {
+      auto p = m.instantiate<ros1::PoseStamped>();
+      out.kind = LogMessageKind::PoseStamped;
+      out.header = headerOf(p->header);
+      const std::array<double, 36> zero{};
+      out.pose = ros1::stampedPoseOf(out.header.stamp, p->pose, zero);
+    } else if (type == "tf2_msgs/TFMessage" || type == "tf/tfMessage") {
+      auto t = m.instantiate<ros1::TFMessage>();
+      out.kind = LogMessageKind::Transforms;
+      for (const auto& ts : t->transforms)
+        out.transforms.push_back({ros1::str(ts.header.frame_id), ros1::str(ts.child_frame_id),
+                                  ros1::isometryOf(ts.transform), ts.header.stamp.toSec()});
+    } else if (type == "std_msgs/String") {
+      auto s = m.instantiate<ros1::String>();
+      out.kind = LogMessageKind::String;
+      out.text = ros1::str(s->data);
+    }
+  }
+
+  rosbag::View view_;
+  rosbag::View::iterator it_;
+  std::string path_;
+  std::map<std::string, std::size_t> counts_;
+  boost::shared_ptr<ros1::PointCloud2> cloud_;  // owns the bytes out.cloud points into
+};
+
+}  // namespace
+
+struct RosBagLog::Impl {
+  std::string path;
+  rosbag::Bag bag;
+  std::vector<TopicInfo> topics;
+};
+
+RosBagLog::RosBagLog(const std::string& path) : impl_(std::make_unique<Impl>()) {
+  impl_->path = path;
+  try {
+    impl_->bag.open(path, rosbag::bagmode::Read);
+  } catch (const rosbag::BagException& e) {
+    throw std::runtime_error(path + ": not a readable ROS bag (" + e.what() + ")");
+  }
+  rosbag::View all(impl_->bag);
+  for (const rosbag::ConnectionInfo* c : all.getConnections()) {
+    const TopicInfo t{c->topic, c->datatype};
+    auto& ts = impl_->topics;
+    if (std::none_of(ts.begin(), ts.end(), [&](const TopicInfo& x) { return x.topic == t.topic; })) ts.push_back(t);
+  }
+}
+
+RosBagLog::~RosBagLog() = default;
+
+std::string RosBagLog::path() const { return impl_->path; }
+std::vector<TopicInfo> RosBagLog::topics() const { return impl_->topics; }
+
+std::size_t RosBagLog::messageCount(const std::string& topic) const {
+  return rosbag::View(impl_->bag, rosbag::TopicQuery(topic)).size();
+}
+
+std::unique_ptr<LogCursor> RosBagLog::read(const std::vector<std::string>& topics) const {
+  return std::make_unique<BagCursor>(impl_->bag, topics, impl_->path);
+}
+
+}  // namespace ghostlab::io
