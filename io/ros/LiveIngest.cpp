@@ -153,6 +153,7 @@ void LiveIngest::release(Slot& s, std::size_t index) {
     e.sensorFrame = p.frameId;
     e.laserScan = p.scan.has_value();
     e.organized = p.organized;
+    e.planar = !p.scan && !p.organized && liesInSensorPlane(p.cloud.points);
     e.firstSeq = s.firstSeq;
     e.live = true;
     RobotLogInfo info;

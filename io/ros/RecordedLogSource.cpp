@@ -9,6 +9,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "core/analysis/BodyFromSightings.h"
 #include "io/ros/LaserScanPoints.h"
 #include "io/ros/PoseTrack.h"
 #include "io/ros/RosTeamInfo.h"
@@ -19,6 +20,15 @@ namespace ghostlab::io {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// A 2-D laser published as a PointCloud2 (liesInSensorPlane).
+bool isPlanarCloud(const CloudView& view) {
+  try {
+    return liesInSensorPlane(decodePointCloud(view).points);
+  } catch (const CloudError&) {
+    return false;  // next() names the problem when the frame is read
+  }
+}
 
 }  // namespace
 
@@ -200,6 +210,7 @@ void RecordedLogSource::Impl::setUpRobots(const std::optional<TeamInfo>& team) {
         e.sensorFrame = m.header.frameId;
         e.laserScan = m.kind == LogMessageKind::LaserScan;
         e.organized = m.kind == LogMessageKind::PointCloud2 && m.cloud.height > 1;
+        if (m.kind == LogMessageKind::PointCloud2 && !e.organized) e.planar = isPlanarCloud(m.cloud);
         if (m.header.hasSeq) e.firstSeq = m.header.seq;
       }
     }
@@ -246,6 +257,7 @@ std::vector<std::string> RecordedLogSource::warnings() const {
 
 void RecordedLogSource::finish(Session& session) {
   for (std::string& w : warnings()) session.importNotes.push_back(std::move(w));
+  estimateDefaultBodies(session);  // a body nothing in the log gave, from its sightings
 }
 
 bool RecordedLogSource::Impl::nextMessage(LogMessage& m) {

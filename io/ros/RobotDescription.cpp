@@ -28,6 +28,13 @@ SensorKind laserKind(const Eigen::Isometry3d& mount) {
 
 }  // namespace
 
+bool liesInSensorPlane(const PointBuffer& points) {
+  if (points.size() < 3) return false;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (std::abs(points.xyz[3 * i + 2]) > 1e-3f) return false;
+  return true;
+}
+
 Robot describeRobot(const RobotEvidence& e, TransformTree& tf, RobotLogInfo& info, std::vector<std::string>& notes) {
   Robot r;
   r.name = e.name;
@@ -84,7 +91,7 @@ Robot describeRobot(const RobotEvidence& e, TransformTree& tf, RobotLogInfo& inf
                     " (the first header seq is " + n + ")");
   }
   if (!fromTeam && r.sensor == SensorKind::Unknown && !e.sensorTopic.empty()) {
-    if (e.laserScan) r.sensor = laserKind(r.mount);
+    if (e.laserScan || e.planar) r.sensor = laserKind(r.mount);
     else r.sensor = e.organized ? SensorKind::DepthCamera : SensorKind::Lidar3D;
   }
   if (!fromTeam) {

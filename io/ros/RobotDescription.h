@@ -33,9 +33,14 @@ struct RobotEvidence {
   // The first sensor message:
   std::string sensorTopic, sensorFrame;
   bool laserScan = false, organized = false;
+  bool planar = false;  // a cloud whose points all lie in the sensor's x-y plane: a 2-D laser's
   std::optional<std::uint32_t> firstSeq;
   bool live = false;  // frames before the first were missed by a subscription, not a recorder
 };
+
+/// A cloud of at least 3 points all within 1 mm of the sensor's x-y plane: what a 2-D laser
+/// publishes as a PointCloud2.
+bool liesInSensorPlane(const PointBuffer& points);
 
 /// The robot (id left 0), with its body source, mount and sensor kind. URDF joints are added
 /// to `tf` where tf does not already link the frame; lines for the user go to `notes`.

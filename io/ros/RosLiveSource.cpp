@@ -14,6 +14,7 @@
 #include <ros/master.h>
 #include <ros/ros.h>
 
+#include "core/analysis/BodyFromSightings.h"
 #include "io/ros/RosConvert.h"
 #include "io/ros/RosTeamInfo.h"
 
@@ -288,6 +289,7 @@ std::vector<RobotLiveStatus> RosLiveSource::status() const { return impl_->inges
 std::vector<std::string> RosLiveSource::notes() const { return impl_->ingest.notes(); }
 void RosLiveSource::finish(Session& session) {
   for (std::string& n : notes()) session.importNotes.push_back(std::move(n));
+  estimateDefaultBodies(session);  // a body nothing the team published gave, from its sightings
 }
 LiveFaults RosLiveSource::faults() const { return impl_->ingest.faults(); }
 MasterStatus RosLiveSource::master() const { return {impl_->masterUp.load(), impl_->uri}; }

@@ -104,7 +104,7 @@ TEST(RosRealRobotLog, LaserScansWithOnlyAUrdfGiveNamesKindsBodiesAndMounts) {
   EXPECT_NEAR(src.stampOrigin(), kOrigin + t.frames().front().meta.stamp, 1e-6);
 }
 
-TEST(RosRealRobotLog, CloudsWithTfStaticAndNoUrdfKeepTheDefaultBodyAndSayWhere) {
+TEST(RosRealRobotLog, CloudsWithTfStaticAndNoUrdfGetBodiesEstimatedFromTheirSightings) {
   if (skipWithoutRosbag()) GTEST_SKIP() << "python3-rosbag or python3-numpy is not installed";
   TempDir dir;
   RosBagSource src(writeTeamBag(dir, "cloud.bag", ""));
@@ -112,7 +112,9 @@ TEST(RosRealRobotLog, CloudsWithTfStaticAndNoUrdfKeepTheDefaultBodyAndSayWhere) 
   for (std::size_t i = 0; i < 2; ++i) {
     EXPECT_EQ(src.robots()[i].bodySource, "default");
     EXPECT_EQ(src.robotInfo()[i].mountSource, "tf");
-    EXPECT_EQ(src.robots()[i].sensor, SensorKind::Lidar3D);  // an unorganized PointCloud2
+    // Unorganized clouds, but every point in the sensor's x-y plane: 2-D lasers, down or up
+    // by their mount's pitch.
+    EXPECT_EQ(src.robots()[i].sensor, team().robots[i].sensor);
     EXPECT_TRUE(src.robots()[i].mount.isApprox(team().robots[i].mount, 1e-9));
   }
   const Session s = readAll(src);
@@ -125,6 +127,8 @@ TEST(RosRealRobotLog, CloudsWithTfStaticAndNoUrdfKeepTheDefaultBodyAndSayWhere) 
     for (std::size_t k = 0; k < a.count; ++k) ASSERT_EQ(s.truth().codes[a.offset + k], team().truth().codes[b.offset + k]);
   });
   EXPECT_EQ(frames, team().frames().size());
+  // Nothing in the log gave a body: the session's come from the other robot's sightings.
+  for (const Robot& r : s.robots) EXPECT_EQ(r.bodySource.rfind("estimated from ", 0), 0u) << r.bodySource;
 }
 
 TEST(RosRealRobotLog, ARecordingThatBeganLateSaysHowManyFramesItMissed) {

@@ -1,0 +1,101 @@
+#include "core/analysis/BodyFromSightings.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_set>
+#include <vector>
+
+namespace ghostlab {
+
+namespace {
+
+std::int64_t voxelKey(float x, float y, float z, float r) {
+  const auto c = [r](float v) { return std::int64_t(std::floor(v / r)) & 0x1FFFFF; };
+  return (c(x) << 42) | (c(y) << 21) | c(z);
+}
+
+float quantile(std::vector<float> v, float q) {
+  const std::size_t k = std::min(v.size() - 1, std::size_t(q * float(v.size() - 1) + 0.5f));
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
+  return v[k];
+}
+
+}  // namespace
+
+std::optional<BodySightings> bodyFromSightings(const Session& s, int robot, const BodyFromSightingsParams& p) {
+  const std::size_t nr = s.robots.size();
+  if (robot < 0 || std::size_t(robot) >= nr || nr < 2) return std::nullopt;
+  const float r2 = p.searchRadius * p.searchRadius;
+  const float* xyz = s.cloud().xyz.data();
+
+  // Each frame's robot positions (nullopt where a robot has no pose then).
+  const auto& frames = s.frames();
+  std::vector<std::vector<std::optional<Pose2>>> at(frames.size(), std::vector<std::optional<Pose2>>(nr));
+  for (std::size_t f = 0; f < frames.size(); ++f)
+    for (std::size_t k = 0; k < nr; ++k) {
+      Pose2 pose;
+      if (s.estimatedPoseAt(int(k), frames[f].meta.stamp, pose)) at[f][k] = pose;
+    }
+  auto nearRobot = [&](std::size_t f, std::size_t k, const float* q) {
+    if (!at[f][k]) return false;
+    const double dx = q[0] - at[f][k]->x, dy = q[1] - at[f][k]->y;
+    return dx * dx + dy * dy < double(r2);
+  };
+
+  // Static evidence: voxels holding a point that no robot was near when it was returned.
+  std::unordered_set<std::int64_t> still;
+  for (std::size_t f = 0; f < frames.size(); ++f)
+    for (std::size_t i = frames[f].offset; i < frames[f].offset + frames[f].count; ++i) {
+      const float* q = xyz + 3 * i;
+      bool near = false;
+      for (std::size_t k = 0; k < nr && !near; ++k) near = k != std::size_t(frames[f].meta.robot) && nearRobot(f, k, q);
+      if (!near) still.insert(voxelKey(q[0], q[1], q[2], p.voxel));
+    }
+
+  // Sightings of `robot`, in its body frame.
+  std::vector<float> bx, by, bz;
+  std::size_t seenFrames = 0;
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    if (frames[f].meta.robot == robot || !at[f][std::size_t(robot)]) continue;
+    const Pose2& rp = *at[f][std::size_t(robot)];
+    const double c = std::cos(rp.theta), sn = std::sin(rp.theta);
+    bool seen = false;
+    for (std::size_t i = frames[f].offset; i < frames[f].offset + frames[f].count; ++i) {
+      const float* q = xyz + 3 * i;
+      if (q[2] < p.floorGap || q[2] > p.maxHeight || !nearRobot(f, std::size_t(robot), q)) continue;
+      if (still.count(voxelKey(q[0], q[1], q[2], p.voxel))) continue;
+      const double dx = q[0] - rp.x, dy = q[1] - rp.y;
+      bx.push_back(float(std::abs(c * dx + sn * dy)));
+      by.push_back(float(std::abs(-sn * dx + c * dy)));
+      bz.push_back(q[2]);
+      seen = true;
+    }
+    seenFrames += seen;
+  }
+  if (bx.size() < p.minSightings || seenFrames < p.minFrames) return std::nullopt;
+
+  BodySightings out;
+  out.sightings = bx.size();
+  out.frames = seenFrames;
+  RobotBody& b = out.body;
+  b.size = Eigen::Vector3f(2 * quantile(bx, 1 - p.trim), 2 * quantile(by, 1 - p.trim), quantile(bz, 1 - p.trim));
+  b.wheelClearance = 0;
+  b.mastSize = Eigen::Vector3f::Zero();  // one box: what was seen of the robot, mast and all
+  b.beaconRadius = b.beaconHeight = 0;
+  return out;
+}
+
+std::size_t estimateDefaultBodies(Session& session, const BodyFromSightingsParams& params) {
+  std::size_t changed = 0;
+  for (Robot& r : session.robots) {
+    if (r.bodySource != "default") continue;
+    const auto est = bodyFromSightings(session, r.id, params);
+    if (!est) continue;
+    r.body = est->body;
+    r.bodySource = "estimated from " + std::to_string(est->sightings) + " sightings";
+    ++changed;
+  }
+  return changed;
+}
+
+}  // namespace ghostlab
