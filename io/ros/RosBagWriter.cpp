@@ -62,10 +62,9 @@ void writeRosBag(const Session& s, const std::string& path, Progress* progress, 
     team.data = encodeTeamInfo(info).c_str();
     bag.write("/ghostlab/session", t0, team);
 
-    ros1::TFMessage mounts;
-    for (std::size_t i = 0; i < s.robots.size(); ++i) {
+    auto mountOf = [&](std::size_t i, const ros::Time& stamp) {
       ros1::TransformStamped t;
-      t.header.stamp = t0;
+      t.header.stamp = stamp;
       t.header.frame_id = (ns[i] + "/base_link").c_str();
       t.child_frame_id = (ns[i] + "/sensor").c_str();
       const Eigen::Isometry3d& m = s.robots[i].mount;
@@ -77,8 +76,10 @@ void writeRosBag(const Session& s, const std::string& path, Progress* progress, 
       t.transform.rotation.x = q.x();
       t.transform.rotation.y = q.y();
       t.transform.rotation.z = q.z();
-      mounts.transforms.push_back(t);
-    }
+      return t;
+    };
+    ros1::TFMessage mounts;
+    for (std::size_t i = 0; i < s.robots.size(); ++i) mounts.transforms.push_back(mountOf(i, t0));
     bag.write("/tf_static", t0, mounts);
 
     const FusedCloud& cloud = s.cloud();
@@ -91,6 +92,12 @@ void writeRosBag(const Session& s, const std::string& path, Progress* progress, 
       const std::size_t r = std::size_t(f.meta.robot);
       const ros::Time stamp(origin + f.meta.stamp);
       const std::string& n = ns[r];
+
+      // The mount on /tf with every frame too (the habit of tf1's static_transform_publisher):
+      // a bag cut from the middle, or a team joined late, still has it.
+      ros1::TFMessage mount;
+      mount.transforms.push_back(mountOf(r, stamp));
+      bag.write("/tf", stamp, mount);
 
       ros1::Odometry odom;
       odom.header.stamp = stamp;

@@ -10,6 +10,8 @@
 //                     (sensorPose * mount^-1) with the planar covariance
 //   /NS/ground_truth  nav_msgs/Odometry with the true pose, when known
 //   /tf_static        tf2_msgs/TFMessage: NS/base_link -> NS/sensor (the mount)
+//   /tf               the same mount again with every frame (tf1 habit), so a bag cut from
+//                     the middle or a team joined late still has it
 //   /ghostlab/session std_msgs/String: the team description (RosTeamInfo)
 // Header stamps are `stampOrigin` + the frame's session stamp. Hand labels are not written.
 #include <string>
