@@ -28,6 +28,9 @@ struct Rgb8 {
   bool operator==(const Rgb8&) const = default;
 };
 
+/// The team's colour for robot `index` (eight, then again): simulated and imported robots alike.
+Rgb8 teamColour(int index);
+
 /// Pioneer 3-AT sized body in the robot frame (x forward, z up, origin on the floor
 /// under the body centre), a sensor mast, and a retro-reflective beacon cylinder.
 struct RobotBody {

@@ -55,9 +55,7 @@ RoomSpec defaultRoom() {
 }
 
 RobotSpec teamRobot(int index, SensorKind kind) {
-  static const Rgb8 palette[8] = {{200, 40, 40},  {40, 80, 200},  {40, 160, 60},  {220, 190, 40},
-                                  {160, 60, 180}, {230, 120, 30}, {40, 170, 170}, {120, 120, 120}};
-  const Rgb8 c = palette[index % 8];
+  const Rgb8 c = teamColour(index);
   RobotSpec r;
   r.name = std::string("robot") + std::to_string(index);
   r.displayColour = c;

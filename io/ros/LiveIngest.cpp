@@ -137,6 +137,7 @@ void LiveIngest::release(Slot& s, std::size_t index) {
   if (!origin_) origin_ = team_ ? team_->stampOrigin : p.stamp;
   if (s.robot < 0) {
     RobotEvidence e;
+    e.index = int(robots_.size());
     e.name = s.name;
     e.bodyFrame = s.bodyFrame;
     e.configSensor = s.sensor;

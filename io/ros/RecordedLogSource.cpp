@@ -185,6 +185,7 @@ void RecordedLogSource::Impl::setUpRobots(const std::optional<TeamInfo>& team) {
   for (std::size_t i = 0; i < map.robots.size(); ++i) {
     const RobotTopics& rt = map.robots[i];
     RobotEvidence e;
+    e.index = int(i);
     e.name = rt.name;
     e.bodyFrame = bodyFrameOf(i);
     e.configSensor = rt.sensor;

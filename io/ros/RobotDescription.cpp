@@ -38,6 +38,7 @@ bool liesInSensorPlane(const PointBuffer& points) {
 Robot describeRobot(const RobotEvidence& e, TransformTree& tf, RobotLogInfo& info, std::vector<std::string>& notes) {
   Robot r;
   r.name = e.name;
+  r.displayColour = teamColour(e.index);
   r.sensor = e.configSensor;
   r.bodySource = "default";
   bool fromTeam = false;

@@ -23,6 +23,7 @@ struct RobotLogInfo {
 };
 
 struct RobotEvidence {
+  int index = 0;                      // the robot's place in the team (its colour)
   std::string name;                   // topic namespace or config name
   std::string bodyFrame;              // the frame its pose is of ("NS/base_link")
   SensorKind configSensor = SensorKind::Unknown;

@@ -78,8 +78,10 @@ void drawDataPanel(PanelContext& ctx, const PanelRect& r) {
                           points[std::size_t(rb.id)]);
       if (!rb.bodySource.empty()) {
         // Imported robots: which message the body came from ("URDF", "config", "default", ...).
-        ImGui::TextDisabled("body %.2f x %.2f x %.2f m (%s)", rb.body.size.x(), rb.body.size.y(),
-                            rb.body.topOfMast() - rb.body.wheelClearance, rb.bodySource.c_str());
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        ImGui::TextWrapped("body %.2f x %.2f x %.2f m (%s)", rb.body.size.x(), rb.body.size.y(),
+                           rb.body.topOfMast() - rb.body.wheelClearance, rb.bodySource.c_str());
+        ImGui::PopStyleColor();
       }
       const double err = meanPoseError(*ses, rb.id);
       if (err >= 0) ImGui::TextDisabled("pose error %.3f m (mean)", err);
