@@ -32,6 +32,7 @@ class NoCommands : public ViewerCommands {
   void saveScreenshot(const std::string&) override {}
   void quit() override {}
   void stateChanged() override {}
+  void setRobotBody(int, const RobotBody&) override {}
 };
 
 // A headless ImGui context with one window the tab draws into.

@@ -494,6 +494,19 @@ void Viewer::stateChanged() {
   m.colourDirty = m.visibleDirty = m.contextDirty = true;
 }
 
+void Viewer::setRobotBody(int robot, const RobotBody& body) {
+  Impl& m = *impl_;
+  if (!m.hasSession || robot < 0 || std::size_t(robot) >= m.session->robots.size()) return;
+  if (m.jobs.busy()) {  // a job reads the session's robots: edit once it is done
+    m.log.warning("robot body: a job is running on the session; edit the body again when it is done");
+    return;
+  }
+  Robot& r = m.session->robots[std::size_t(robot)];
+  r.body = body;
+  r.bodySource = "edited";
+  m.contextDirty = true;  // the body boxes; the Data panel shows it "(edited)"
+}
+
 namespace {
 void runAction(Action a, Viewer& v, AppState& s, TimelinePlayer& player, const Session& session, int& robotView,
                std::function<void(const std::string&)> view, std::function<void()> changed,

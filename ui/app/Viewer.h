@@ -130,6 +130,7 @@ class Viewer : private ViewerCommands {
   void saveScreenshot(const std::string& path) override;
   void quit() override;
   void stateChanged() override;
+  void setRobotBody(int robot, const RobotBody& body) override;
   /// Acts on the editor and map tabs' events (re-runs, sweeps, map jobs).
   void afterEditorPanels(double dt);
   /// Fits the floor plane for the view in the background (shown when the fit comes back).

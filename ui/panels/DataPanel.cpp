@@ -82,6 +82,15 @@ void drawDataPanel(PanelContext& ctx, const PanelRect& r) {
         ImGui::TextWrapped("body %.2f x %.2f x %.2f m (%s)", rb.body.size.x(), rb.body.size.y(),
                            rb.body.topOfMast() - rb.body.wheelClearance, rb.bodySource.c_str());
         ImGui::PopStyleColor();
+        // Editable: the box the filters take for this robot (length, width, height, in m).
+        float size[3] = {rb.body.size.x(), rb.body.size.y(), rb.body.size.z()};
+        ImGui::SetNextItemWidth(-1);
+        if (ImGui::DragFloat3("##body", size, 0.01f, 0.05f, 5.0f, "%.2f")) {
+          RobotBody b = rb.body;
+          b.size = Eigen::Vector3f(size[0], size[1], size[2]);
+          ctx.commands.setRobotBody(rb.id, b);
+        }
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("The body box (length, width, height, m) the filters take; drag or double-click to type");
       }
       const double err = meanPoseError(*ses, rb.id);
       if (err >= 0) ImGui::TextDisabled("pose error %.3f m (mean)", err);

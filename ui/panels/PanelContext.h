@@ -57,6 +57,9 @@ class ViewerCommands {
   virtual void quit() = 0;
   /// The state's colour mode, visibility or point size changed: rebuild what depends on it.
   virtual void stateChanged() = 0;
+  /// The user edited an imported robot's body (the Data panel): the filters use it from their
+  /// next run.
+  virtual void setRobotBody(int robot, const RobotBody& body) = 0;
 };
 
 /// A panel's rectangle in window pixels.
