@@ -122,14 +122,17 @@ int runLive(const LiveOptions& o) {
     return kBadInput;
   }
   std::unique_ptr<LiveFilter> liveFilter;
+  auto makeLiveFilter = [&o] {
+    return std::make_unique<LiveFilter>(o.params.empty() ? io::filterFromSpec(o.filter) : io::readFilterParams(o.params),
+                                        LiveFilterOptions{o.filterInterval, 1.0});
+  };
   if (!o.filter.empty() || !o.params.empty()) {
     if (!o.filter.empty() && !o.params.empty()) {
       std::fprintf(stderr, "ghostlab live: give at most one of --filter NAME and --params FILE\n");
       return kBadInput;
     }
     try {
-      liveFilter = std::make_unique<LiveFilter>(o.params.empty() ? io::filterFromSpec(o.filter) : io::readFilterParams(o.params),
-                                                LiveFilterOptions{o.filterInterval, 1.0});
+      liveFilter = makeLiveFilter();
     } catch (const std::exception& e) {
       std::fprintf(stderr, "ghostlab: %s\n", e.what());
       return kBadInput;
@@ -181,7 +184,13 @@ int runLive(const LiveOptions& o) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   src->close();  // what is still in the reorder window is released, not lost
-  drain();
+  std::vector<RobotBody> bodies;
+  for (const Robot& r : session.robots) bodies.push_back(r.body);
+  drain();  // (closing: robots whose bodies nobody published get them from their sightings)
+  bool bodiesChanged = false;
+  for (std::size_t i = 0; i < bodies.size(); ++i)
+    bodiesChanged |= session.robots[i].body.size != bodies[i].size || session.robots[i].body.mastSize != bodies[i].mastSize;
+  if (liveFilter && bodiesChanged) liveFilter = makeLiveFilter();  // the whole log again, with the bodies found
   if (liveFilter && !liveFilter->upToDate(session)) liveFilter->runNow(session, steadySeconds());  // the final run
   const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
   double ingestSpan = 0, ingestRate = 0;

@@ -78,7 +78,10 @@ std::optional<BodySightings> bodyFromSightings(const Session& s, int robot, cons
   out.sightings = bx.size();
   out.frames = seenFrames;
   RobotBody& b = out.body;
-  b.size = Eigen::Vector3f(2 * quantile(bx, 1 - p.trim), 2 * quantile(by, 1 - p.trim), quantile(bz, 1 - p.trim));
+  // A square footprint of the larger half-extent seen: team-mates see a robot from the sides
+  // their paths happen to face, so the narrower extent is what was seen, not what is there.
+  const float half = std::max(quantile(bx, 1 - p.trim), quantile(by, 1 - p.trim));
+  b.size = Eigen::Vector3f(2 * half, 2 * half, quantile(bz, 1 - p.trim));
   b.wheelClearance = 0;
   b.mastSize = Eigen::Vector3f::Zero();  // one box: what was seen of the robot, mast and all
   b.beaconRadius = b.beaconHeight = 0;

@@ -5,8 +5,9 @@
 // lies within `searchRadius` of R's estimated position at its frame's time, above the floor,
 // and its world voxel holds no point from a time when no robot was near it (so walls, boxes
 // and the floor a robot drives past are not taken for its body). The body is the box about
-// R's position holding the sightings between the `trim` and 1 - `trim` quantiles, in R's body
-// frame, standing on the floor.
+// R's position holding the sightings up to the 1 - `trim` quantile of their distance from its
+// centre line, in R's body frame, standing on the floor; the footprint is square, of the larger
+// half-extent seen (team-mates see a robot only from the sides their paths face).
 #include <cstddef>
 #include <optional>
 

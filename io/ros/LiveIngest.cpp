@@ -16,10 +16,11 @@ std::size_t LiveFaults::totalMalformed() const {
 LiveIngest::LiveIngest(LiveIngestOptions o) : opt_(o) {}
 
 int LiveIngest::addRobot(const std::string& name, SensorKind sensor, const std::string& bodyFrame,
-                         std::optional<RobotBody> body) {
+                         std::optional<RobotBody> body, const std::string& sensorTopic) {
   std::lock_guard lock(mutex_);
   Slot s;
   s.name = name;
+  s.sensorTopicHint = sensorTopic;
   s.sensor = sensor;
   s.body = body;
   s.bodyFrame = bodyFrame.empty() ? (name.empty() ? "base_link" : name + "/base_link") : bodyFrame;

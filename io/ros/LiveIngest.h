@@ -73,7 +73,7 @@ class LiveIngest {
   /// A robot slot (topic-map index order); returns its index. `bodyFrame` names the frame
   /// the mount is looked up from ("" = NAME/base_link).
   int addRobot(const std::string& name, SensorKind sensor = SensorKind::Unknown, const std::string& bodyFrame = "",
-               std::optional<RobotBody> body = {});
+               std::optional<RobotBody> body = {}, const std::string& sensorTopic = "");
   std::size_t slotCount() const;
 
   enum class PoseKind { Odometry, Estimate, Truth };

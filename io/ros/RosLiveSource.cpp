@@ -61,7 +61,7 @@ int RosLiveSource::Impl::slotFor(std::size_t i) {
   const RobotTopics& r = map.robots[i];
   auto it = slotOfRobotName.find(r.name);
   if (it != slotOfRobotName.end()) return it->second;
-  const int slot = ingest.addRobot(r.name, r.sensor, r.bodyFrame, r.body);
+  const int slot = ingest.addRobot(r.name, r.sensor, r.bodyFrame, r.body, r.clouds.empty() ? "" : r.clouds.front());
   slotOfRobotName[r.name] = slot;
   // A URDF on the parameter server (robot_state_publisher's habit): the robot's own, else the team's.
   std::string urdf;
