@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 
 #include "core/filters/FilterRegistry.h"
 #include "core/sim/TeamSimulator.h"
@@ -196,5 +197,44 @@ TEST(RosRealRobotLog, FiltersRemoveTheSameGhostsWithoutTheTeamMessage) {
     EXPECT_GT(ra, 0u);
     EXPECT_LE(std::max(ra, rb) - std::min(ra, rb), 1u) << "with the team message " << ra << ", without " << rb;
   }
+}
+
+TEST(RosRealRobotLog, AMultiEchoScanGivesEachBeamsFirstEcho) {
+  if (skipWithoutRosbag()) GTEST_SKIP() << "python3-rosbag or python3-numpy is not installed";
+  TempDir dir;
+  const std::string bag = (dir / "echo.bag").string();
+  const std::string script = (dir / "echo.py").string();
+  {
+    std::ofstream py(script);
+    py << R"(import math, sys, rosbag, rospy
+from nav_msgs.msg import Odometry
+from sensor_msgs.msg import LaserEcho, MultiEchoLaserScan
+with rosbag.Bag(sys.argv[1], "w") as bag:
+    t = rospy.Time.from_sec(50.0)
+    o = Odometry()
+    o.header.stamp, o.header.frame_id, o.child_frame_id = t, "r1/odom", "r1/base_link"
+    o.pose.pose.orientation.w = 1.0
+    bag.write("/r1/odom", o, t)
+    m = MultiEchoLaserScan()
+    m.header.stamp, m.header.frame_id = t, "r1/base_link"
+    m.angle_min, m.angle_increment, m.angle_max = -math.pi / 2, math.pi / 2, math.pi / 2
+    m.range_min, m.range_max = 0.1, 10.0
+    m.ranges = [LaserEcho([1.0, 2.0]), LaserEcho([]), LaserEcho([3.0, 0.5])]
+    m.intensities = [LaserEcho([7.0, 1.0]), LaserEcho([]), LaserEcho([9.0, 1.0])]
+    bag.write("/r1/scan", m, t)
+)";
+  }
+  std::string out;
+  ASSERT_EQ(test::runCommand(test::debianPython() + " " + script + " " + bag, &out), 0) << out;
+  RosBagSource src(bag);
+  ASSERT_EQ(src.robots().size(), 1u);
+  EXPECT_EQ(src.robots()[0].sensor, SensorKind::Laser2D);  // level: the scan is in the body frame
+  const Session s = readAll(src);
+  ASSERT_EQ(s.pointCount(), 2u);  // the beam with no echo is dropped
+  EXPECT_EQ(src.stats().droppedRanges, 1u);
+  EXPECT_NEAR(s.cloud().xyz[1], -1.0, 1e-6);  // -90 deg, first echo 1.0 (not 2.0)
+  EXPECT_NEAR(s.cloud().xyz[4], 3.0, 1e-6);   // +90 deg, first echo 3.0 (not 0.5)
+  EXPECT_FLOAT_EQ(s.cloud().intensity[0], 7.0f);
+  EXPECT_FLOAT_EQ(s.cloud().intensity[1], 9.0f);
 }
 #endif  // GHOSTLAB_WITH_ROS
