@@ -173,29 +173,9 @@ void LiveIngest::release(Slot& s, std::size_t index) {
   m.stamp = p.stamp - *origin_;
   m.droppedInvalid = p.cloud.droppedInvalid;
   const Robot& rb = robots_[std::size_t(s.robot)];
-  PoseSource how = PoseSource::AsGiven;
-  StampedPose pose;
-  bool clamped = false, anyClamped = false;
-  std::optional<Pose2> odom;
-  if (s.odom.at(p.stamp, pose, &clamped, 0.05)) {
-    odom = Pose2::fromIsometry(pose.isometry());
-    anyClamped |= clamped;
-  }
-  if (s.estimate.at(p.stamp, pose, &clamped, 0.05)) {
-    anyClamped |= clamped;
-    const Eigen::Isometry3d body = pose.isometry();
-    m.estimate = Pose2::fromIsometry(body);
-    m.covariance = pose.covariance;
-    m.sensorPose = body * rb.mount;
-    m.odometry = odom.value_or(m.estimate);
-  } else if (odom) {
-    how = PoseSource::Filter;
-    m.odometry = *odom;
-  } else {
-    m.sensorPose = rb.mount;
-  }
-  if (anyClamped) ++s.counts.clampedPoses;
-  if (s.truth.at(p.stamp, pose)) m.truth = Pose2::fromIsometry(pose.isometry());
+  bool clamped = false;
+  const PoseSource how = posesAt(p.stamp, {&s.odom, &s.estimate, &s.truth}, rb.mount, 0.05, m, clamped);
+  if (clamped) ++s.counts.clampedPoses;
 
   if (p.scan) {
     const PoseTrack& motion = !s.estimate.empty() ? s.estimate : s.odom;

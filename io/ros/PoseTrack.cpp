@@ -68,4 +68,32 @@ void PoseTrack::forgetBefore(double stamp) {
   poses_.erase(poses_.begin(), it - 1);
 }
 
+PoseSource posesAt(double stamp, const RobotTracks& t, const Eigen::Isometry3d& mount, double tolerance,
+                   FrameMeta& meta, bool& clamped) {
+  clamped = false;
+  StampedPose p;
+  bool c = false;
+  std::optional<Pose2> odometry;
+  if (t.odometry && t.odometry->at(stamp, p, &c, tolerance)) {
+    odometry = Pose2::fromIsometry(p.isometry());
+    clamped |= c;
+  }
+  PoseSource how = PoseSource::AsGiven;
+  if (t.estimate && t.estimate->at(stamp, p, &c, tolerance)) {
+    clamped |= c;
+    const Eigen::Isometry3d body = p.isometry();
+    meta.estimate = Pose2::fromIsometry(body);
+    meta.covariance = p.covariance;
+    meta.sensorPose = body * mount;
+    meta.odometry = odometry.value_or(meta.estimate);
+  } else if (odometry) {
+    how = PoseSource::Filter;
+    meta.odometry = *odometry;
+  } else {
+    meta.sensorPose = mount;
+  }
+  if (t.truth && t.truth->at(stamp, p)) meta.truth = Pose2::fromIsometry(p.isometry());
+  return how;
+}
+
 }  // namespace ghostlab::io

@@ -9,6 +9,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "core/model/Frame.h"
+#include "core/model/Session.h"
+
 namespace ghostlab::io {
 
 struct StampedPose {
@@ -38,5 +41,19 @@ class PoseTrack {
   mutable std::vector<StampedPose> poses_;
   mutable bool sorted_ = true;
 };
+
+/// A robot's tracks at one frame, for a recorded log and a live team alike.
+struct RobotTracks {
+  const PoseTrack* odometry = nullptr;  // dead reckoning (odometry, or /tf to the body)
+  const PoseTrack* estimate = nullptr;  // a localizer's pose, taken as given
+  const PoseTrack* truth = nullptr;
+};
+
+/// Fills the frame's poses at ROS time `stamp`: the estimate as given (with its covariance)
+/// when there is one, else the odometry for the Kalman filter (PoseSource::Filter), else the
+/// sensor at its mount in the world frame; the true pose when known. Returns how the frame's
+/// pose is to be taken; `clamped` says a stamp lay outside a track by more than `tolerance`.
+PoseSource posesAt(double stamp, const RobotTracks& tracks, const Eigen::Isometry3d& mount, double tolerance,
+                   FrameMeta& meta, bool& clamped);
 
 }  // namespace ghostlab::io

@@ -352,27 +352,10 @@ RecordedLogSource::Impl::Decoded RecordedLogSource::Impl::decode(const LogMessag
   FrameMeta& meta = out.meta;
   meta.robot = robot;
   meta.stamp = ts - d.origin;
-  StampedPose p;
+  const PoseTrack* odometry = !d.odom[r].empty() ? &d.odom[r] : (d.pose[r].empty() ? motion : nullptr);
   bool clamped = false;
-  std::optional<Pose2> odomPose;
-  const PoseTrack* odomTrack = !d.odom[r].empty() ? &d.odom[r] : (d.pose[r].empty() ? motion : nullptr);
-  if (odomTrack && odomTrack->at(ts, p, &clamped)) odomPose = Pose2::fromIsometry(p.isometry());
-  if (d.pose[r].at(ts, p, &clamped)) {
-    how = PoseSource::AsGiven;
-    const Eigen::Isometry3d bodyPose = p.isometry();
-    meta.estimate = Pose2::fromIsometry(bodyPose);
-    meta.covariance = p.covariance;
-    meta.sensorPose = bodyPose * rb.mount;
-    meta.odometry = odomPose.value_or(meta.estimate);
-  } else if (odomPose) {
-    how = PoseSource::Filter;
-    meta.odometry = *odomPose;
-  } else {
-    how = PoseSource::AsGiven;
-    meta.sensorPose = rb.mount;
-  }
+  how = posesAt(ts, {odometry, &d.pose[r], &d.truth[r]}, rb.mount, 1e-6, meta, clamped);
   if (clamped) ++d.stats.clampedPoses;
-  if (d.truth[r].at(ts, p)) meta.truth = Pose2::fromIsometry(p.isometry());
   d.stats.points += out.points.size();
   return frame;
 }
