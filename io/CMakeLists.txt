@@ -11,5 +11,10 @@ target_compile_definitions(ghostlab_io PRIVATE ${PCL_DEFINITIONS}
 target_link_libraries(ghostlab_io PUBLIC ghostlab_core nlohmann_json::nlohmann_json
   PRIVATE ${PCL_LIBRARIES})
 
+# ROS 2 logs (io/ros2/: MCAP, rosbag2 SQLite, CDR): plain C++ on Debian packages, always built.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GHOSTLAB_ROS2_DEPS REQUIRED IMPORTED_TARGET libzstd liblz4 sqlite3 yaml-cpp zlib)
+target_link_libraries(ghostlab_io PRIVATE PkgConfig::GHOSTLAB_ROS2_DEPS)
+
 # ROS 1 bags and live topics (optional, detected at configure time).
 include(${CMAKE_CURRENT_SOURCE_DIR}/ros/RosSupport.cmake)
