@@ -502,7 +502,7 @@ class BlockMergeStream : public McapMessageStream {
   bool next(McapMessage& out) override {
     const auto& blocks = impl_->blocks;
     while (nextBlock_ < blocks.size() && (pending_.empty() || blocks[nextBlock_].start <= pending_.top().logTime)) {
-      load(blocks[nextBlock_], nextBlock_);
+      load(blocks[nextBlock_]);
       ++nextBlock_;
     }
     if (pending_.empty()) return false;
@@ -522,14 +522,15 @@ class BlockMergeStream : public McapMessageStream {
   using Buffer = std::vector<std::uint8_t>;
   struct Pending {
     std::uint64_t logTime, publishTime;
-    std::size_t block, order;
+    std::uint64_t fileOffset;  // of the block: file order among equal times
+    std::size_t order;
     std::uint16_t channel;
     std::uint32_t sequence;
     std::shared_ptr<const Buffer> buffer;
     std::size_t offset, size;
     bool operator>(const Pending& o) const {
       if (logTime != o.logTime) return logTime > o.logTime;
-      if (block != o.block) return block > o.block;
+      if (fileOffset != o.fileOffset) return fileOffset > o.fileOffset;
       return order > o.order;
     }
   };
@@ -541,8 +542,8 @@ class BlockMergeStream : public McapMessageStream {
     return false;
   }
 
-  void pushMessage(const std::shared_ptr<const Buffer>& buf, const std::uint8_t* c, std::size_t n, std::size_t block,
-                   std::size_t order) {
+  void pushMessage(const std::shared_ptr<const Buffer>& buf, const std::uint8_t* c, std::size_t n,
+                   std::uint64_t fileOffset, std::size_t order) {
     Fields f{c, n, 0, "Message"};
     Pending p;
     p.channel = f.u16();
@@ -550,7 +551,7 @@ class BlockMergeStream : public McapMessageStream {
     p.sequence = f.u32();
     p.logTime = f.u64();
     p.publishTime = f.u64();
-    p.block = block;
+    p.fileOffset = fileOffset;
     p.order = order;
     p.buffer = buf;
     p.offset = std::size_t(c - buf->data()) + f.pos;
@@ -558,7 +559,7 @@ class BlockMergeStream : public McapMessageStream {
     pending_.push(std::move(p));
   }
 
-  void load(const Block& b, std::size_t index) {
+  void load(const Block& b) {
     if (!wants(b)) return;
     auto buf = std::make_shared<Buffer>();
     try {
@@ -566,12 +567,12 @@ class BlockMergeStream : public McapMessageStream {
         impl_->readChunk(file_, b, *buf, scratch_);
         std::size_t order = 0;
         forEachRecord(*buf, [&](std::uint8_t op, const std::uint8_t* c, std::size_t n, std::size_t) {
-          if (op == OpMessage) pushMessage(buf, c, n, index, order++);
+          if (op == OpMessage) pushMessage(buf, c, n, b.offset, order++);
         });
       } else {
         file_.read(b.offset, std::size_t(b.length), *buf);
         if ((*buf)[0] != OpMessage) impl_->fail("no Message record at byte " + std::to_string(b.offset));
-        pushMessage(buf, buf->data() + kRecordHeader, buf->size() - kRecordHeader, index, 0);
+        pushMessage(buf, buf->data() + kRecordHeader, buf->size() - kRecordHeader, b.offset, 0);
       }
     } catch (const std::runtime_error& e) {
       const std::string what = e.what();

@@ -1,0 +1,307 @@
+// Writes a GhostLab session (manifest.json + binary PCD frames) as a ROS 2 MCAP log with
+// the reference implementations (@mcap/core's McapWriter, @foxglove/rosmsg2-serialization),
+// then reads the file back with @mcap/core's McapStreamReader to say what a reader must
+// find in it (for a file cut short: what survives the cut).
+//
+//   node write_team_mcap.mjs SESSION OUT.mcap [--compression zstd|lz4|none] [--unchunked]
+//        [--summary full|index|none] [--shuffle] [--cut FRACTION] [--expect OUT.json]
+//        [--jsonl OUT.jsonl] [--chunk-size BYTES]
+//
+// Topics per robot NAME: /NAME/points (PointCloud2: x y z float32, rgb uint32, intensity
+// float32, the frame's sensor-frame points), /NAME/odom (Odometry, the frame's odometry),
+// /NAME/amcl_pose (PoseWithCovarianceStamped, its estimate and covariance), /NAME/goal_pose
+// (PoseStamped, the estimate), /NAME/scan (one LaserScan); /tf (TFMessage: map -> NAME/base_link
+// per frame), /tf_static (the sensor mounts), /ghostlab/note (std_msgs/String).
+import fs from "node:fs";
+import path from "node:path";
+import { McapWriter, McapStreamReader } from "@mcap/core";
+import { MessageWriter, MessageReader } from "@foxglove/rosmsg2-serialization";
+import { parse } from "@foxglove/rosmsg";
+import * as zstd from "@foxglove/wasm-zstd";
+import lz4decompress from "@foxglove/wasm-lz4";
+import lz4js from "lz4js";
+import { schemaText } from "./ros2msg.mjs";
+
+const ORIGIN_S = 1700000000;  // ROS time of the session's stamp 0
+
+function parseArgs(argv) {
+  const a = { compression: "zstd", chunked: true, summary: "full", shuffle: false, cut: 0, chunkSize: 96 * 1024 };
+  a.session = argv[0];
+  a.out = argv[1];
+  for (let i = 2; i < argv.length; ++i) {
+    const k = argv[i];
+    if (k === "--compression") a.compression = argv[++i];
+    else if (k === "--unchunked") a.chunked = false;
+    else if (k === "--summary") a.summary = argv[++i];
+    else if (k === "--shuffle") a.shuffle = true;
+    else if (k === "--cut") a.cut = Number(argv[++i]);
+    else if (k === "--expect") a.expect = argv[++i];
+    else if (k === "--jsonl") a.jsonl = argv[++i];
+    else if (k === "--chunk-size") a.chunkSize = Number(argv[++i]);
+    else throw new Error(`unknown option ${k}`);
+  }
+  if (!a.session || !a.out) throw new Error("usage: write_team_mcap.mjs SESSION OUT.mcap [options]");
+  if (!["zstd", "lz4", "none"].includes(a.compression)) throw new Error(`bad --compression ${a.compression}`);
+  if (!["full", "index", "none"].includes(a.summary)) throw new Error(`bad --summary ${a.summary}`);
+  return a;
+}
+
+function readPcd(file) {
+  const buf = fs.readFileSync(file);
+  const end = buf.indexOf("DATA binary\n");
+  if (end < 0) throw new Error(`${file}: not a binary PCD`);
+  const header = buf.subarray(0, end).toString("latin1");
+  const get = (k) => header.split("\n").find((l) => l.startsWith(k + " ")).split(" ").slice(1);
+  const fields = get("FIELDS"), sizes = get("SIZE").map(Number), types = get("TYPE");
+  const points = Number(get("POINTS")[0]);
+  const step = sizes.reduce((s, x) => s + x, 0);
+  const want = ["x", "y", "z", "rgb", "intensity"];
+  if (fields.join(" ") !== want.join(" ") || step !== 20 || types.join("") !== "FFFUF")
+    throw new Error(`${file}: unexpected fields ${fields} ${types}`);
+  const body = buf.subarray(end + "DATA binary\n".length, end + "DATA binary\n".length + points * step);
+  if (body.length !== points * step) throw new Error(`${file}: short body`);
+  return { points, data: new Uint8Array(body) };
+}
+
+function quatOfMatrix(m) {  // row-major 3x3 -> [x, y, z, w]
+  const [a, b, c, d, e, f, g, h, i] = m;
+  const t = a + e + i;
+  let x, y, z, w;
+  if (t > 0) {
+    const s = Math.sqrt(t + 1) * 2;
+    w = 0.25 * s; x = (h - f) / s; y = (c - g) / s; z = (d - b) / s;
+  } else if (a > e && a > i) {
+    const s = Math.sqrt(1 + a - e - i) * 2;
+    w = (h - f) / s; x = 0.25 * s; y = (b + d) / s; z = (c + g) / s;
+  } else if (e > i) {
+    const s = Math.sqrt(1 + e - a - i) * 2;
+    w = (c - g) / s; x = (b + d) / s; y = 0.25 * s; z = (f + h) / s;
+  } else {
+    const s = Math.sqrt(1 + i - a - e) * 2;
+    w = (d - b) / s; x = (c + g) / s; y = (f + h) / s; z = 0.25 * s;
+  }
+  return [x, y, z, w];
+}
+
+const yawQuat = (theta) => ({ x: 0, y: 0, z: Math.sin(theta / 2), w: Math.cos(theta / 2) });
+const stampOf = (s) => {
+  const ns = BigInt(Math.round((ORIGIN_S + s) * 1e6)) * 1000n;  // microsecond-exact stamps
+  return { ns, msg: { sec: Number(ns / 1000000000n), nanosec: Number(ns % 1000000000n) } };
+};
+function planarCov(c9) {  // 3x3 (x, y, yaw) row-major -> 6x6 at rows/cols 0, 1, 5
+  const out = new Array(36).fill(0);
+  const idx = [0, 1, 5];
+  for (let r = 0; r < 3; ++r) for (let k = 0; k < 3; ++k) out[6 * idx[r] + idx[k]] = c9[3 * r + k];
+  return out;
+}
+
+function buildMessages(session) {
+  const manifest = JSON.parse(fs.readFileSync(path.join(session, "manifest.json"), "utf8"));
+  const msgs = [];  // {topic, type, t (bigint ns), msg}
+  const name = (r) => manifest.robots[r].name;
+  const t0 = stampOf(manifest.frames.length ? manifest.frames[0].stamp : 0);
+  msgs.push({
+    topic: "/tf_static", type: "tf2_msgs/msg/TFMessage", t: t0.ns,
+    msg: {
+      transforms: manifest.robots.map((rb) => {
+        const [x, y, z, w] = quatOfMatrix(rb.mount.rotation);
+        return {
+          header: { stamp: t0.msg, frame_id: `${rb.name}/base_link` }, child_frame_id: `${rb.name}/sensor`,
+          transform: { translation: { x: rb.mount.translation[0], y: rb.mount.translation[1], z: rb.mount.translation[2] },
+                       rotation: { x, y, z, w } },
+        };
+      }),
+    },
+  });
+  msgs.push({ topic: "/ghostlab/note", type: "std_msgs/msg/String", t: t0.ns, msg: { data: `team of ${manifest.robots.length}` } });
+  manifest.robots.forEach((rb, r) => {
+    const ranges = [0.5, 1.25, 2.0, Number.POSITIVE_INFINITY, 3.5].map((v) => v + r);
+    msgs.push({
+      topic: `/${rb.name}/scan`, type: "sensor_msgs/msg/LaserScan", t: t0.ns,
+      msg: { header: { stamp: t0.msg, frame_id: `${rb.name}/laser` }, angle_min: -1.5, angle_max: 1.5, angle_increment: 0.75,
+             time_increment: 0, scan_time: 0.1, range_min: 0.1, range_max: 30, ranges, intensities: [1, 2, 3, 4, 5] },
+    });
+  });
+  for (const f of manifest.frames) {
+    const n = name(f.robot);
+    const st = stampOf(f.stamp);
+    const header = (frame_id) => ({ stamp: st.msg, frame_id });
+    const cloud = readPcd(path.join(session, f.file));
+    msgs.push({
+      topic: `/${n}/points`, type: "sensor_msgs/msg/PointCloud2", t: st.ns,
+      msg: {
+        header: header(`${n}/sensor`), height: 1, width: cloud.points,
+        fields: [
+          { name: "x", offset: 0, datatype: 7, count: 1 }, { name: "y", offset: 4, datatype: 7, count: 1 },
+          { name: "z", offset: 8, datatype: 7, count: 1 }, { name: "rgb", offset: 12, datatype: 6, count: 1 },
+          { name: "intensity", offset: 16, datatype: 7, count: 1 },
+        ],
+        is_bigendian: false, point_step: 20, row_step: 20 * cloud.points, data: cloud.data, is_dense: true,
+      },
+    });
+    const pose = (p) => ({ position: { x: p.x, y: p.y, z: 0 }, orientation: yawQuat(p.theta) });
+    msgs.push({
+      topic: `/${n}/odom`, type: "nav_msgs/msg/Odometry", t: st.ns,
+      msg: { header: header(`${n}/odom`), child_frame_id: `${n}/base_link`,
+             pose: { pose: pose(f.odometry), covariance: planarCov([0.01, 0, 0, 0, 0.01, 0, 0, 0, 0.002]) },
+             twist: { twist: { linear: { x: 0, y: 0, z: 0 }, angular: { x: 0, y: 0, z: 0 } }, covariance: new Array(36).fill(0) } },
+    });
+    msgs.push({
+      topic: `/${n}/amcl_pose`, type: "geometry_msgs/msg/PoseWithCovarianceStamped", t: st.ns,
+      msg: { header: header("map"), pose: { pose: pose(f.estimate), covariance: planarCov(f.covariance) } },
+    });
+    msgs.push({ topic: `/${n}/goal_pose`, type: "geometry_msgs/msg/PoseStamped", t: st.ns,
+                msg: { header: header("map"), pose: pose(f.estimate) } });
+    msgs.push({
+      topic: "/tf", type: "tf2_msgs/msg/TFMessage", t: st.ns,
+      msg: { transforms: [{ header: header("map"), child_frame_id: `${n}/base_link`,
+                            transform: { translation: { x: f.estimate.x, y: f.estimate.y, z: 0 }, rotation: yawQuat(f.estimate.theta) } }] },
+    });
+  }
+  msgs.sort((a, b) => (a.t < b.t ? -1 : a.t > b.t ? 1 : 0));
+  return msgs;
+}
+
+/** Groups of 7 reversed: log times run backwards inside a chunk and chunks overlap in time. */
+function shuffled(msgs) {
+  const out = [];
+  for (let i = 0; i < msgs.length; i += 7) out.push(...msgs.slice(i, i + 7).reverse());
+  return out;
+}
+
+class MemoryWritable {
+  constructor() { this.parts = []; this.size = 0n; }
+  position() { return this.size; }
+  async write(buf) { this.parts.push(Buffer.from(buf)); this.size += BigInt(buf.byteLength); }
+  bytes() { return Buffer.concat(this.parts); }
+}
+
+async function writeMcap(msgs, a) {
+  await zstd.isLoaded;
+  const w = new MemoryWritable();
+  const full = a.summary === "full", index = a.summary !== "none";
+  const compressChunk = a.compression === "none" ? undefined
+    : a.compression === "zstd" ? (d) => ({ compression: "zstd", compressedData: zstd.compress(d, 3) })
+    : (d) => ({ compression: "lz4", compressedData: Uint8Array.from(lz4js.compress(d)) });
+  const writer = new McapWriter({
+    writable: w, useChunks: a.chunked, chunkSize: a.chunkSize, compressChunk,
+    useStatistics: full, useSummaryOffsets: index, useChunkIndex: index, useMessageIndex: index,
+    repeatSchemas: index, repeatChannels: index, useAttachmentIndex: index, useMetadataIndex: index,
+  });
+  await writer.start({ profile: "ros2", library: "ghostlab-test/@mcap/core" });
+  const channels = new Map(), writers = new Map();
+  let seq = 0;
+  for (const m of msgs) {
+    if (!channels.has(m.topic)) {
+      const text = schemaText(m.type);
+      const schemaId = await writer.registerSchema({ name: m.type, encoding: "ros2msg", data: new TextEncoder().encode(text) });
+      channels.set(m.topic, await writer.registerChannel({ topic: m.topic, schemaId, messageEncoding: "cdr", metadata: new Map() }));
+    }
+    if (!writers.has(m.type)) writers.set(m.type, new MessageWriter(parse(schemaText(m.type), { ros2: true })));
+    await writer.addMessage({ channelId: channels.get(m.topic), sequence: seq++, logTime: m.t, publishTime: m.t,
+                              data: writers.get(m.type).writeMessage(m.msg) });
+  }
+  await writer.end();
+  return w.bytes();
+}
+
+/** What @mcap/core's stream reader finds in `bytes`, decoded by rosmsg2-serialization. */
+function expectationOf(bytes) {
+  const reader = new McapStreamReader({
+    decompressHandlers: { zstd: (d, n) => zstd.decompress(d, Number(n)), lz4: (d, n) => lz4decompress(d, Number(n)) },
+  });
+  reader.append(bytes);
+  const schemas = new Map(), channels = new Map(), readers = new Map();
+  const topics = {};
+  let lastTime = -1n, ordered = true;
+  const ex = { topics, messages: 0 };
+  const entries = [];
+  for (;;) {
+    let rec;
+    try {
+      rec = reader.nextRecord();
+    } catch (e) {
+      ex.readerError = String(e.message ?? e);
+      break;
+    }
+    if (!rec) {
+      ex.complete = reader.done();
+      break;
+    }
+    if (rec.type === "Schema") schemas.set(rec.id, rec);
+    else if (rec.type === "Channel") channels.set(rec.id, rec);
+    else if (rec.type === "Message") {
+      const ch = channels.get(rec.channelId), sc = schemas.get(ch.schemaId);
+      if (!readers.has(sc.name)) readers.set(sc.name, new MessageReader(parse(new TextDecoder().decode(sc.data), { ros2: true })));
+      entries.push({ logTime: rec.logTime, topic: ch.topic, type: sc.name, m: readers.get(sc.name).readMessage(rec.data) });
+    }
+  }
+  // What a reader must hand out: log-time order, file order among equal times.
+  entries.sort((x, y) => (x.logTime < y.logTime ? -1 : x.logTime > y.logTime ? 1 : 0));
+  for (const { logTime, topic, type, m } of entries) {
+    {
+      const sc = { name: type }, ch = { topic };
+      const rec = { logTime };
+      const t = (topics[ch.topic] ??= { type: sc.name, count: 0, points: 0, xsum: 0, poses: [], transforms: 0, texts: [], scans: [] });
+      t.count++;
+      ex.messages++;
+      if (rec.logTime < lastTime) ordered = false;
+      lastTime = rec.logTime;
+      const stamp = (h) => h.stamp.sec + h.stamp.nanosec * 1e-9;
+      if (sc.name === "sensor_msgs/msg/PointCloud2") {
+        t.points += m.width * m.height;
+        const dv = new DataView(m.data.buffer, m.data.byteOffset, m.data.byteLength);
+        let xs = 0;
+        for (let i = 0; i < m.width * m.height; ++i) xs += dv.getFloat32(i * m.point_step, true);
+        t.xsum += xs;
+        t.poses.push([stamp(m.header)]);
+      } else if (sc.name === "nav_msgs/msg/Odometry" || sc.name === "geometry_msgs/msg/PoseWithCovarianceStamped") {
+        const p = m.pose.pose, c = m.pose.covariance;
+        t.poses.push([stamp(m.header), p.position.x, p.position.y, p.position.z,
+                      p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z, c[0], c[1], c[5], c[7], c[35]]);
+      } else if (sc.name === "geometry_msgs/msg/PoseStamped") {
+        const p = m.pose;
+        t.poses.push([stamp(m.header), p.position.x, p.position.y, p.position.z,
+                      p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z]);
+      } else if (sc.name === "tf2_msgs/msg/TFMessage") {
+        t.transforms += m.transforms.length;
+        for (const tr of m.transforms)
+          t.poses.push([stamp(tr.header), tr.transform.translation.x, tr.transform.translation.y, tr.transform.translation.z,
+                        tr.transform.rotation.w, tr.transform.rotation.x, tr.transform.rotation.y, tr.transform.rotation.z,
+                        tr.header.frame_id, tr.child_frame_id]);
+      } else if (sc.name === "std_msgs/msg/String") {
+        t.texts.push(m.data);
+      } else if (sc.name === "sensor_msgs/msg/LaserScan") {
+        t.scans.push([stamp(m.header), m.angle_min, m.angle_max, m.angle_increment, ...Array.from(m.ranges).map(String)]);
+      }
+    }
+  }
+  ex.fileOrderIsLogOrder = ordered;
+  return ex;
+}
+
+await zstd.isLoaded;
+await lz4decompress.isLoaded;
+const a = parseArgs(process.argv.slice(2));
+let msgs = buildMessages(a.session);
+if (a.shuffle) msgs = shuffled(msgs);
+let bytes = await writeMcap(msgs, a);
+const whole = expectationOf(bytes);
+if (whole.messages !== msgs.length) throw new Error(`reference reader found ${whole.messages} of ${msgs.length} messages (${whole.readerError ?? "no error"})`);
+if (a.cut > 0) bytes = bytes.subarray(0, Math.floor(bytes.length * a.cut));
+fs.writeFileSync(a.out, bytes);
+const ex = a.cut > 0 ? expectationOf(bytes) : whole;
+ex.written = msgs.length;
+ex.bytes = bytes.length;
+if (a.expect) fs.writeFileSync(a.expect, JSON.stringify(ex));
+if (a.jsonl) {
+  // For the .db3 writer: one message a line, the CDR bytes from the reference serializer.
+  const lines = [];
+  const ws = new Map();
+  for (const m of msgs) {
+    if (!ws.has(m.type)) ws.set(m.type, new MessageWriter(parse(schemaText(m.type), { ros2: true })));
+    lines.push(JSON.stringify({ topic: m.topic, type: m.type, t: m.t.toString(), data: Buffer.from(ws.get(m.type).writeMessage(m.msg)).toString("base64") }));
+  }
+  fs.writeFileSync(a.jsonl, lines.join("\n") + "\n");
+}
+console.log(`${a.out}: ${bytes.length} bytes, ${ex.messages} messages (${a.compression}, ${a.chunked ? "chunked" : "unchunked"}, summary ${a.summary}${a.shuffle ? ", shuffled" : ""}${a.cut ? `, cut at ${a.cut}` : ""})`);
