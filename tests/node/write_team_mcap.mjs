@@ -5,7 +5,8 @@
 //
 //   node write_team_mcap.mjs SESSION OUT.mcap [--compression zstd|lz4|none] [--unchunked]
 //        [--summary full|index|none] [--shuffle] [--cut FRACTION] [--expect OUT.json]
-//        [--jsonl OUT.jsonl] [--chunk-size BYTES]
+//        [--jsonl OUT.jsonl] [--chunk-size BYTES] [--part I/N]
+//        [--fault short-cdr|big-endian|orphan-channel]
 //
 // Topics per robot NAME: /NAME/points (PointCloud2: x y z float32, rgb uint32, intensity
 // float32, the frame's sensor-frame points), /NAME/odom (Odometry, the frame's odometry),
@@ -14,7 +15,8 @@
 // per frame), /tf_static (the sensor mounts), /ghostlab/note (std_msgs/String).
 import fs from "node:fs";
 import path from "node:path";
-import { McapWriter, McapStreamReader } from "@mcap/core";
+import zlib from "node:zlib";
+import { McapWriter, McapStreamReader, McapRecordBuilder } from "@mcap/core";
 import { MessageWriter, MessageReader } from "@foxglove/rosmsg2-serialization";
 import { parse } from "@foxglove/rosmsg";
 import * as zstd from "@foxglove/wasm-zstd";
@@ -38,6 +40,8 @@ function parseArgs(argv) {
     else if (k === "--expect") a.expect = argv[++i];
     else if (k === "--jsonl") a.jsonl = argv[++i];
     else if (k === "--chunk-size") a.chunkSize = Number(argv[++i]);
+    else if (k === "--fault") a.fault = argv[++i];
+    else if (k === "--part") a.part = argv[++i].split("/").map(Number);
     else throw new Error(`unknown option ${k}`);
   }
   if (!a.session || !a.out) throw new Error("usage: write_team_mcap.mjs SESSION OUT.mcap [options]");
@@ -189,7 +193,8 @@ async function writeMcap(msgs, a) {
     repeatSchemas: index, repeatChannels: index, useAttachmentIndex: index, useMetadataIndex: index,
   });
   await writer.start({ profile: "ros2", library: "ghostlab-test/@mcap/core" });
-  const channels = new Map(), writers = new Map();
+  const channels = new Map(), writers = new Map(), seen = {};
+  const faultTopic = (leaf) => msgs.find((m) => m.topic.endsWith("/" + leaf)).topic;
   let seq = 0;
   for (const m of msgs) {
     if (!channels.has(m.topic)) {
@@ -198,11 +203,40 @@ async function writeMcap(msgs, a) {
       channels.set(m.topic, await writer.registerChannel({ topic: m.topic, schemaId, messageEncoding: "cdr", metadata: new Map() }));
     }
     if (!writers.has(m.type)) writers.set(m.type, new MessageWriter(parse(schemaText(m.type), { ros2: true })));
-    await writer.addMessage({ channelId: channels.get(m.topic), sequence: seq++, logTime: m.t, publishTime: m.t,
-                              data: writers.get(m.type).writeMessage(m.msg) });
+    let data = writers.get(m.type).writeMessage(m.msg);
+    const nth = (seen[m.topic] = (seen[m.topic] ?? 0) + 1) - 1;
+    if (a.fault === "short-cdr" && m.topic === faultTopic("odom") && nth === 2) data = data.subarray(0, 60);
+    if (a.fault === "big-endian" && m.topic === faultTopic("amcl_pose") && nth === 2) {
+      data = Uint8Array.from(data);
+      data[1] = 0x00;  // encapsulation 00 00: CDR_BE
+    }
+    await writer.addMessage({ channelId: channels.get(m.topic), sequence: seq++, logTime: m.t, publishTime: m.t, data });
   }
   await writer.end();
   return w.bytes();
+}
+
+/**
+ * Appends to the data section of an unchunked file without summary (which ends in Data End,
+ * Footer, magic): a channel whose schema id no Schema record defines (/ghost9/points, two
+ * messages) and a channel of a type GhostLab does not read (/custom/blob, one message), with
+ * the data-section CRC recomputed. McapWriter refuses to write the first itself.
+ */
+function withOrphanChannels(bytes, t) {
+  const dataEnd = bytes.length - 13 - 29 - 8;
+  if (bytes[dataEnd] !== 0x0f || bytes[dataEnd + 13] !== 0x02) throw new Error("orphan-channel needs --unchunked --summary none");
+  const b = new McapRecordBuilder();
+  b.writeSchema({ id: 77, name: "custom_msgs/msg/Blob", encoding: "ros2msg", data: new TextEncoder().encode("uint8[] data\n") });
+  b.writeChannel({ id: 900, schemaId: 999, topic: "/ghost9/points", messageEncoding: "cdr", metadata: new Map() });
+  b.writeChannel({ id: 901, schemaId: 77, topic: "/custom/blob", messageEncoding: "cdr", metadata: new Map() });
+  const data = Uint8Array.from([0, 1, 0, 0, 4, 0, 0, 0, 1, 2, 3, 4]);
+  for (const channelId of [900, 900, 901]) b.writeMessage({ channelId, sequence: 0, logTime: t, publishTime: t, data });
+  const head = Buffer.concat([bytes.subarray(0, dataEnd), Buffer.from(b.buffer)]);
+  const end = Buffer.alloc(13);
+  end[0] = 0x0f;
+  end.writeBigUInt64LE(4n, 1);
+  end.writeUInt32LE(zlib.crc32(head) >>> 0, 9);
+  return Buffer.concat([head, end, bytes.subarray(dataEnd + 13)]);
 }
 
 /** What @mcap/core's stream reader finds in `bytes`, decoded by rosmsg2-serialization. */
@@ -232,8 +266,20 @@ function expectationOf(bytes) {
     else if (rec.type === "Channel") channels.set(rec.id, rec);
     else if (rec.type === "Message") {
       const ch = channels.get(rec.channelId), sc = schemas.get(ch.schemaId);
+      if (!sc || sc.name.startsWith("custom_msgs/")) {  // no schema, or a type the team never writes
+        ex.skipped = (ex.skipped ?? 0) + 1;
+        continue;
+      }
       if (!readers.has(sc.name)) readers.set(sc.name, new MessageReader(parse(new TextDecoder().decode(sc.data), { ros2: true })));
-      entries.push({ logTime: rec.logTime, topic: ch.topic, type: sc.name, m: readers.get(sc.name).readMessage(rec.data) });
+      let m;
+      try {
+        if (rec.data[1] !== 0x01) throw new Error("not CDR_LE");
+        m = readers.get(sc.name).readMessage(rec.data);
+      } catch (e) {
+        ex.undecodable = [...(ex.undecodable ?? []), `${ch.topic}: ${e.message}`];
+        continue;
+      }
+      entries.push({ logTime: rec.logTime, topic: ch.topic, type: sc.name, m });
     }
   }
   // What a reader must hand out: log-time order, file order among equal times.
@@ -284,10 +330,12 @@ await zstd.isLoaded;
 await lz4decompress.isLoaded;
 const a = parseArgs(process.argv.slice(2));
 let msgs = buildMessages(a.session);
+if (a.part) msgs = msgs.slice(Math.floor((msgs.length * a.part[0]) / a.part[1]), Math.floor((msgs.length * (a.part[0] + 1)) / a.part[1]));
 if (a.shuffle) msgs = shuffled(msgs);
 let bytes = await writeMcap(msgs, a);
+if (a.fault === "orphan-channel") bytes = withOrphanChannels(bytes, msgs[msgs.length - 1].t);
 const whole = expectationOf(bytes);
-if (whole.messages !== msgs.length) throw new Error(`reference reader found ${whole.messages} of ${msgs.length} messages (${whole.readerError ?? "no error"})`);
+if (!a.fault && whole.messages !== msgs.length) throw new Error(`reference reader found ${whole.messages} of ${msgs.length} messages (${whole.readerError ?? "no error"})`);
 if (a.cut > 0) bytes = bytes.subarray(0, Math.floor(bytes.length * a.cut));
 fs.writeFileSync(a.out, bytes);
 const ex = a.cut > 0 ? expectationOf(bytes) : whole;
@@ -295,12 +343,15 @@ ex.written = msgs.length;
 ex.bytes = bytes.length;
 if (a.expect) fs.writeFileSync(a.expect, JSON.stringify(ex));
 if (a.jsonl) {
-  // For the .db3 writer: one message a line, the CDR bytes from the reference serializer.
+  // For the .db3 writer: one message a line, the CDR bytes from the reference serializer
+  // (`data`) and a zstd frame of them (`zdata`, for rosbag2's compression_mode MESSAGE).
   const lines = [];
   const ws = new Map();
   for (const m of msgs) {
     if (!ws.has(m.type)) ws.set(m.type, new MessageWriter(parse(schemaText(m.type), { ros2: true })));
-    lines.push(JSON.stringify({ topic: m.topic, type: m.type, t: m.t.toString(), data: Buffer.from(ws.get(m.type).writeMessage(m.msg)).toString("base64") }));
+    const cdr = ws.get(m.type).writeMessage(m.msg);
+    lines.push(JSON.stringify({ topic: m.topic, type: m.type, t: m.t.toString(), data: Buffer.from(cdr).toString("base64"),
+                                zdata: Buffer.from(zstd.compress(cdr, 3)).toString("base64") }));
   }
   fs.writeFileSync(a.jsonl, lines.join("\n") + "\n");
 }

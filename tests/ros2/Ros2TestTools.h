@@ -75,15 +75,16 @@ inline nlohmann::json writeNodeMcap(const std::filesystem::path& out, const std:
   return nlohmann::json::parse(in);
 }
 
-/// Reads every topic of `log` and compares it with the reference reader's expectation:
+/// Reads the expectation's topics from `log` and compares it with the reference reader's expectation:
 /// message counts, points and the sum of x per cloud topic, every pose, transform, text
 /// and scan; messages must come in log-time order.
 inline void expectLogMatches(const io::RecordedLog& log, const nlohmann::json& ex, bool countsFromLog = true) {
   using nlohmann::json;
-  std::vector<std::string> topics;
-  for (const io::TopicInfo& t : log.topics()) topics.push_back(t.topic);
+  std::vector<std::string> listed, topics;
+  for (const io::TopicInfo& t : log.topics()) listed.push_back(t.topic);
   for (const auto& [topic, e] : ex["topics"].items()) {
-    ASSERT_NE(std::find(topics.begin(), topics.end(), topic), topics.end()) << topic << " not listed";
+    topics.push_back(topic);
+    ASSERT_NE(std::find(listed.begin(), listed.end(), topic), listed.end()) << topic << " not listed";
     if (countsFromLog) EXPECT_EQ(log.messageCount(topic), e["count"].get<std::size_t>()) << topic;
   }
   struct Seen {
@@ -196,6 +197,37 @@ inline void expectLogMatches(const io::RecordedLog& log, const nlohmann::json& e
     EXPECT_EQ(s.pose, e["poses"].size()) << topic;
     EXPECT_EQ(s.texts, e["texts"].get<std::vector<std::string>>()) << topic;
   }
+}
+
+/// Runs write_rosbag2.py (Debian's Python, its own sqlite3 module).
+inline void writePythonRosbag2(const std::string& args) {
+  const std::string cmd = debianPython() + " " GHOSTLAB_TEST_DATA "/ros2/write_rosbag2.py " + args;
+  std::string log;
+  EXPECT_EQ(runCommand(cmd, &log), 0) << cmd << "\n" << log;
+}
+
+/// The message of the exception `f` throws ("" when it throws none), checked to be one line.
+template <class F>
+std::string errorOf(F&& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.find('\n'), std::string::npos) << "not one line: " << what;
+    return what;
+  }
+  return {};
+}
+
+/// Reads every message of every topic of `log`.
+inline std::size_t readAll(const io::RecordedLog& log) {
+  std::vector<std::string> topics;
+  for (const io::TopicInfo& t : log.topics()) topics.push_back(t.topic);
+  auto c = log.read(topics);
+  io::LogMessage m;
+  std::size_t n = 0;
+  while (c->next(m)) ++n;
+  return n;
 }
 
 /// Points per robot namespace in an expectation ("/robot1/points" -> robot1).

@@ -1,0 +1,102 @@
+// rosbag2 folders: SQLite storage written by Python's sqlite3 in rosbag2's own schema (one
+// file, split in three, compression_mode MESSAGE), a lone .db3, and a folder of two MCAP
+// files written by @mcap/core; each read with the same counts, points and poses as the
+// reference reader finds in one MCAP of the same messages. Bad folders refused in one line.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "io/ros2/Db3Log.h"
+#include "io/ros2/Ros2Log.h"
+#include "io/ros2/Rosbag2Log.h"
+#include "tests/ros2/Ros2TestTools.h"
+
+using namespace ghostlab;
+using ghostlab::test::TempDir;
+
+namespace {
+
+/// The team as one MCAP (for the expectation) and as JSON lines of CDR messages.
+nlohmann::json writeTeamMessages(const TempDir& d) {
+  return test::writeNodeMcap(d / "team.mcap", "--compression zstd --summary full --jsonl " + (d / "team.jsonl").string());
+}
+
+TEST(Rosbag2Db3, OneStorageFileFolderAndLoneDb3) {
+  GHOSTLAB_REQUIRE_NODE_MODULES();
+  TempDir d;
+  const nlohmann::json ex = writeTeamMessages(d);
+  test::writePythonRosbag2((d / "team.jsonl").string() + " " + (d / "bag").string());
+  const auto folder = io::openRos2Log(d / "bag");
+  ASSERT_NE(dynamic_cast<io::ros2::Rosbag2Log*>(folder.get()), nullptr);
+  test::expectLogMatches(*folder, ex);
+  EXPECT_EQ(test::pointsByRobot(ex), test::team().pointsPerRobot);
+  const auto lone = io::openRos2Log(d / "bag" / "bag_0.db3");
+  ASSERT_NE(dynamic_cast<io::ros2::Db3Log*>(lone.get()), nullptr);
+  test::expectLogMatches(*lone, ex);
+  EXPECT_TRUE(folder->warnings().empty());
+}
+
+TEST(Rosbag2Db3, SplitIntoThreeStorageFiles) {
+  GHOSTLAB_REQUIRE_NODE_MODULES();
+  TempDir d;
+  const nlohmann::json ex = writeTeamMessages(d);
+  test::writePythonRosbag2((d / "team.jsonl").string() + " " + (d / "split").string() + " --files 3");
+  io::ros2::Rosbag2Log log(d / "split");
+  EXPECT_EQ(log.files().size(), 3u);
+  test::expectLogMatches(log, ex);
+  // Each file alone holds only its part.
+  std::size_t sum = 0;
+  for (const auto& f : log.files()) sum += f->messageCount("/tf");
+  EXPECT_EQ(sum, log.messageCount("/tf"));
+  EXPECT_LT(log.files()[0]->messageCount("/tf"), log.messageCount("/tf"));
+}
+
+TEST(Rosbag2Db3, ZstdCompressedMessages) {
+  GHOSTLAB_REQUIRE_NODE_MODULES();
+  TempDir d;
+  const nlohmann::json ex = writeTeamMessages(d);
+  test::writePythonRosbag2((d / "team.jsonl").string() + " " + (d / "z").string() + " --compress-messages");
+  test::expectLogMatches(*io::openRos2Log(d / "z"), ex);
+}
+
+TEST(Rosbag2Mcap, SplitIntoTwoMcapFiles) {
+  GHOSTLAB_REQUIRE_NODE_MODULES();
+  TempDir d;
+  const nlohmann::json ex = writeTeamMessages(d);
+  std::filesystem::create_directories(d / "m");
+  test::writeNodeMcap(d / "m" / "m_0.mcap", "--compression lz4 --summary full --part 0/2");
+  test::writeNodeMcap(d / "m" / "m_1.mcap", "--compression zstd --summary none --part 1/2");
+  test::writePythonRosbag2((d / "team.jsonl").string() + " " + (d / "m").string() + " --mcap " +
+                           (d / "m" / "m_0.mcap").string() + " " + (d / "m" / "m_1.mcap").string());
+  io::ros2::Rosbag2Log log(d / "m");
+  EXPECT_EQ(log.files().size(), 2u);
+  test::expectLogMatches(log, ex);
+}
+
+TEST(Rosbag2Errors, OneLineNamingThePathAndProblem) {
+  TempDir d;
+  std::filesystem::create_directories(d / "empty");
+  std::string e = test::errorOf([&] { io::openRos2Log(d / "empty"); });
+  EXPECT_NE(e.find((d / "empty").string() + ": not a rosbag2 folder (no metadata.yaml)"), std::string::npos) << e;
+
+  std::filesystem::create_directories(d / "missing");
+  std::ofstream(d / "missing" / "metadata.yaml")
+      << "rosbag2_bagfile_information:\n  version: 8\n  storage_identifier: sqlite3\n  relative_file_paths:\n    - gone_0.db3\n";
+  e = test::errorOf([&] { io::openRos2Log(d / "missing"); });
+  EXPECT_NE(e.find("metadata.yaml: storage file 'gone_0.db3' does not exist"), std::string::npos) << e;
+
+  std::filesystem::create_directories(d / "nokey");
+  std::ofstream(d / "nokey" / "metadata.yaml") << "something_else: 1\n";
+  e = test::errorOf([&] { io::openRos2Log(d / "nokey"); });
+  EXPECT_NE(e.find("key 'rosbag2_bagfile_information' is missing"), std::string::npos) << e;
+
+  std::ofstream(d / "text.db3") << "this is not a database, it is text long enough to have a header page......";
+  e = test::errorOf([&] { io::openRos2Log(d / "text.db3"); });
+  EXPECT_NE(e.find((d / "text.db3").string() + ": not a rosbag2 database"), std::string::npos) << e;
+
+  std::ofstream(d / "notes.txt") << "x";
+  e = test::errorOf([&] { io::openRos2Log(d / "notes.txt"); });
+  EXPECT_NE(e.find("not a ROS 2 log"), std::string::npos) << e;
+}
+
+}  // namespace
