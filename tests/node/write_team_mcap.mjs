@@ -15,7 +15,7 @@
 // per frame), /tf_static (the sensor mounts), /ghostlab/note (std_msgs/String).
 import fs from "node:fs";
 import path from "node:path";
-import zlib from "node:zlib";
+import { crc32 } from "@foxglove/crc";
 import { McapWriter, McapStreamReader, McapRecordBuilder } from "@mcap/core";
 import { MessageWriter, MessageReader } from "@foxglove/rosmsg2-serialization";
 import { parse } from "@foxglove/rosmsg";
@@ -235,7 +235,7 @@ function withOrphanChannels(bytes, t) {
   const end = Buffer.alloc(13);
   end[0] = 0x0f;
   end.writeBigUInt64LE(4n, 1);
-  end.writeUInt32LE(zlib.crc32(head) >>> 0, 9);
+  end.writeUInt32LE(crc32(head), 9);
   return Buffer.concat([head, end, bytes.subarray(dataEnd + 13)]);
 }
 
@@ -283,6 +283,10 @@ function expectationOf(bytes) {
     }
   }
   // What a reader must hand out: log-time order, file order among equal times.
+  for (const e of entries) {
+    if (e.logTime < lastTime) ordered = false;
+    lastTime = e.logTime;
+  }
   entries.sort((x, y) => (x.logTime < y.logTime ? -1 : x.logTime > y.logTime ? 1 : 0));
   for (const { logTime, topic, type, m } of entries) {
     {
@@ -291,8 +295,6 @@ function expectationOf(bytes) {
       const t = (topics[ch.topic] ??= { type: sc.name, count: 0, points: 0, xsum: 0, poses: [], transforms: 0, texts: [], scans: [] });
       t.count++;
       ex.messages++;
-      if (rec.logTime < lastTime) ordered = false;
-      lastTime = rec.logTime;
       const stamp = (h) => h.stamp.sec + h.stamp.nanosec * 1e-9;
       if (sc.name === "sensor_msgs/msg/PointCloud2") {
         t.points += m.width * m.height;
