@@ -1,8 +1,12 @@
 # io: readers, writers and live sources. PCL is used for PCD/PLY; its headers stay in .cpp files.
 find_package(PCL 1.13 REQUIRED COMPONENTS common io)
 file(GLOB_RECURSE GHOSTLAB_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-# io/ros/ is built only when ROS 1 is found (io/ros/RosSupport.cmake).
+# io/ros/ is built only when ROS 1 is found (io/ros/RosSupport.cmake), except its plain-C++
+# files (no ROS headers) that ROS 2 logs (io/ros2/) use as well.
 list(FILTER GHOSTLAB_IO_SOURCES EXCLUDE REGEX "/io/ros/")
+foreach(_plain PointCloudDecoder PoseTrack RosTopicMap TransformTree RosTeamInfo)
+  list(APPEND GHOSTLAB_IO_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/ros/${_plain}.cpp)
+endforeach()
 add_library(ghostlab_io STATIC ${GHOSTLAB_IO_SOURCES})
 target_include_directories(ghostlab_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(ghostlab_io SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
