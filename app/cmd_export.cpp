@@ -1,5 +1,6 @@
 // ghostlab export: write a session (a session dir, KTH folder, PCD/PLY, sim:NAME[:SEED] or,
-// with ROS, a .bag) as a ROS 1 bag, a GhostLab session log or the KTH DynamicMap layout.
+// with ROS, a .bag) as a ROS 1 bag, a ROS 2 log (a lone MCAP or a rosbag2 folder), a
+// GhostLab session log or the KTH DynamicMap layout.
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -10,6 +11,7 @@
 #include "io/KthLayout.h"
 #include "io/SessionSource.h"
 #include "io/SessionWriter.h"
+#include "io/ros2/Ros2LogWriter.h"
 #if GHOSTLAB_WITH_ROS
 #include "io/ros/RosBagSource.h"
 #include "io/ros/RosBagWriter.h"
@@ -52,6 +54,8 @@ int runExport(const ExportOptions& o) {
     ProgressBar bar(progress, "writing " + o.out);
     if (o.format == "session") io::writeSession(session, o.out, &progress);
     else if (o.format == "kth") io::writeKth(session, o.out, &progress);
+    else if (o.format == "mcap") io::writeMcapLog(session, o.out, &progress);
+    else if (o.format == "rosbag2") io::writeRosbag2Log(session, o.out, &progress);
 #if GHOSTLAB_WITH_ROS
     else io::writeRosBag(session, o.out, &progress);
 #endif
@@ -66,12 +70,14 @@ int runExport(const ExportOptions& o) {
 
 RegisterCommand reg("export", 60, [](CLI::App& parent) -> std::function<int()> {
   auto opts = std::make_shared<ExportOptions>();
-  CLI::App* c = parent.add_subcommand("export", "Write a session as a ROS 1 bag, a session log or the KTH DynamicMap layout");
+  CLI::App* c = parent.add_subcommand(
+      "export", "Write a session as a ROS 1 bag, a ROS 2 log (MCAP or rosbag2), a session log or the KTH DynamicMap layout");
   c->add_option("session", opts->session, "Session dir, KTH folder, PCD/PLY, sim:NAME[:SEED] or a .bag")->required();
-  c->add_option("--format", opts->format, "rosbag (FILE.bag), session (directory) or kth (directory)")
+  c->add_option("--format", opts->format,
+                "rosbag (FILE.bag), mcap (FILE.mcap, ROS 2), rosbag2 (directory, ROS 2), session (directory) or kth (directory)")
       ->required()
-      ->check(CLI::IsMember({"rosbag", "session", "kth"}));
-  c->add_option("-o,--output", opts->out, "Output file (rosbag) or directory")->required();
+      ->check(CLI::IsMember({"rosbag", "mcap", "rosbag2", "session", "kth"}));
+  c->add_option("-o,--output", opts->out, "Output file (rosbag, mcap) or directory")->required();
   return [opts] { return runExport(*opts); };
 });
 

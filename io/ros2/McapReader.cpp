@@ -316,7 +316,6 @@ bool McapReader::Impl::openFromSummary(const RandomAccessFile& file) {
   } else {
     // Count from the Message Index records (each entry: log_time + offset, 16 bytes).
     for (const IndexedChunk& ic : chunks) {
-      if (ic.messageIndex.empty() && !ic.block.channels.empty()) return false;
       if (ic.messageIndex.empty()) return false;  // not countable without reading: scan instead
       for (const auto& [ch, off] : ic.messageIndex) {
         std::uint8_t head[kRecordHeader + 2 + 4];

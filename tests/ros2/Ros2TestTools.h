@@ -85,7 +85,9 @@ inline void expectLogMatches(const io::RecordedLog& log, const nlohmann::json& e
   for (const auto& [topic, e] : ex["topics"].items()) {
     topics.push_back(topic);
     ASSERT_NE(std::find(listed.begin(), listed.end(), topic), listed.end()) << topic << " not listed";
-    if (countsFromLog) EXPECT_EQ(log.messageCount(topic), e["count"].get<std::size_t>()) << topic;
+    if (countsFromLog) {
+      EXPECT_EQ(log.messageCount(topic), e["count"].get<std::size_t>()) << topic;
+    }
   }
   struct Seen {
     std::size_t count = 0, points = 0;
