@@ -19,15 +19,6 @@ std::string extensionOf(const std::filesystem::path& p) {
 
 }  // namespace
 
-std::string rosDatatype(const std::string& datatype) {
-  // "pkg/msg/Type" -> "pkg/Type"; anything else (ROS 1 names, "") unchanged.
-  const std::size_t a = datatype.find('/');
-  if (a == std::string::npos) return datatype;
-  const std::size_t b = datatype.find('/', a + 1);
-  if (b == std::string::npos || datatype.compare(a + 1, b - a - 1, "msg") != 0) return datatype;
-  return datatype.substr(0, a) + datatype.substr(b);
-}
-
 bool isRos2LogPath(const std::filesystem::path& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) return std::filesystem::is_regular_file(path / "metadata.yaml", ec);
