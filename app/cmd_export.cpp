@@ -72,7 +72,7 @@ RegisterCommand reg("export", 60, [](CLI::App& parent) -> std::function<int()> {
   auto opts = std::make_shared<ExportOptions>();
   CLI::App* c = parent.add_subcommand(
       "export", "Write a session as a ROS 1 bag, a ROS 2 log (MCAP or rosbag2), a session log or the KTH DynamicMap layout");
-  c->add_option("session", opts->session, "Session dir, KTH folder, PCD/PLY, sim:NAME[:SEED] or a .bag")->required();
+  c->add_option("session", opts->session, "Session dir, KTH folder, PCD/PLY, sim:NAME[:SEED], a .bag or a ROS 2 log (rosbag2 folder, .mcap, .db3)")->required();
   c->add_option("--format", opts->format,
                 "rosbag (FILE.bag), mcap (FILE.mcap, ROS 2), rosbag2 (directory, ROS 2), session (directory) or kth (directory)")
       ->required()

@@ -52,3 +52,24 @@ TEST(ExportCommand, Rosbag2FolderOfASimulatedTeam) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ExportCommand, McapRoundTripKeepsTheTeam) {
+  // GhostLab's MCAP read back by GhostLab: robots, frames, points, ghosts and bounds as the
+  // simulated team had them (the team message carries names, sensors and bodies).
+  ghostlab::testing::ScratchDir d("export-roundtrip");
+  ASSERT_EQ(ghostlab::testing::runGhostlab("export sim:fig8-laser:1 --format rosbag2 -o " + (d / "bag"), d.path).code, 0);
+  const auto a = ghostlab::testing::runGhostlab("info sim:fig8-laser:1 --json", d.path);
+  const auto b = ghostlab::testing::runGhostlab("info " + (d / "bag") + " --json", d.path);
+  ASSERT_EQ(a.code, 0) << a.err;
+  ASSERT_EQ(b.code, 0) << b.err;
+  const auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
+  for (const char* key : {"frames", "points", "ghost_points", "static_points", "bounds"}) EXPECT_EQ(ja[key], jb[key]) << key;
+  ASSERT_EQ(ja["robots"].size(), jb["robots"].size());
+  for (std::size_t r = 0; r < ja["robots"].size(); ++r)
+    for (const char* key : {"name", "sensor", "frames", "points", "ghost_points"})
+      EXPECT_EQ(ja["robots"][r][key], jb["robots"][r][key]) << key;
+}
+
+}  // namespace

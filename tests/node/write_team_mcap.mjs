@@ -6,13 +6,14 @@
 //   node write_team_mcap.mjs SESSION OUT.mcap [--compression zstd|lz4|none] [--unchunked]
 //        [--summary full|index|none] [--shuffle] [--cut FRACTION] [--expect OUT.json]
 //        [--jsonl OUT.jsonl] [--chunk-size BYTES] [--part I/N]
-//        [--fault short-cdr|big-endian|orphan-channel]
+//        [--fault short-cdr|big-endian|orphan-channel] [--plain]
 //
 // Topics per robot NAME: /NAME/points (PointCloud2: x y z float32, rgb uint32, intensity
 // float32, the frame's sensor-frame points), /NAME/odom (Odometry, the frame's odometry),
 // /NAME/amcl_pose (PoseWithCovarianceStamped, its estimate and covariance), /NAME/goal_pose
 // (PoseStamped, the estimate), /NAME/scan (one LaserScan); /tf (TFMessage: map -> NAME/base_link
-// per frame), /tf_static (the sensor mounts), /ghostlab/note (std_msgs/String).
+// per frame), /tf_static (the sensor mounts), /ghostlab/note (std_msgs/String). --plain writes
+// only what a robot team publishes: /NAME/points, /NAME/odom, /NAME/amcl_pose, /tf, /tf_static.
 import fs from "node:fs";
 import path from "node:path";
 import { crc32 } from "@foxglove/crc";
@@ -41,6 +42,7 @@ function parseArgs(argv) {
     else if (k === "--jsonl") a.jsonl = argv[++i];
     else if (k === "--chunk-size") a.chunkSize = Number(argv[++i]);
     else if (k === "--fault") a.fault = argv[++i];
+    else if (k === "--plain") a.plain = true;
     else if (k === "--part") a.part = argv[++i].split("/").map(Number);
     else throw new Error(`unknown option ${k}`);
   }
@@ -332,6 +334,7 @@ await zstd.isLoaded;
 await lz4decompress.isLoaded;
 const a = parseArgs(process.argv.slice(2));
 let msgs = buildMessages(a.session);
+if (a.plain) msgs = msgs.filter((m) => /\/(points|odom|amcl_pose)$/.test(m.topic) || m.topic === "/tf" || m.topic === "/tf_static");
 if (a.part) msgs = msgs.slice(Math.floor((msgs.length * a.part[0]) / a.part[1]), Math.floor((msgs.length * (a.part[0] + 1)) / a.part[1]));
 if (a.shuffle) msgs = shuffled(msgs);
 let bytes = await writeMcap(msgs, a);

@@ -44,15 +44,17 @@ bool openable(const fs::directory_entry& e) {
   if (e.is_directory()) return true;
   std::string ext = e.path().extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return ext == ".pcd" || ext == ".ply" || ext == ".bag" || ext == ".json";
+  return ext == ".pcd" || ext == ".ply" || ext == ".bag" || ext == ".mcap" || ext == ".db3" || ext == ".json";
 }
 
-/// "session" for a GhostLab session folder, "benchmark" for a KTH DynamicMap folder (the
-/// markers io/PathOpener opens them by), else nullptr: a folder to look into.
+/// "session" for a GhostLab session folder, "benchmark" for a KTH DynamicMap folder,
+/// "rosbag2" for a ROS 2 log folder (the markers io/PathOpener opens them by), else nullptr:
+/// a folder to look into.
 const char* folderKind(const fs::path& dir) {
   std::error_code ec;
   if (fs::is_regular_file(dir / "manifest.json", ec)) return "session";
   if (fs::is_directory(dir / "pcd", ec)) return "benchmark";
+  if (fs::is_regular_file(dir / "metadata.yaml", ec)) return "rosbag2";
   return nullptr;
 }
 
