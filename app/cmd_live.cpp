@@ -1,4 +1,5 @@
-// ghostlab live: subscribe to a robot team through a ROS 1 master, fuse frames as they
+// ghostlab live: subscribe to a robot team through a ROS 1 master or a ROS 2 Foxglove
+// WebSocket bridge (--url, io/ros2/FoxgloveLiveSource), fuse frames as they
 // arrive, report per-robot status and faults, optionally record the session log. With
 // --filter/--params a filter runs continuously as the frames come (core/analysis/LiveFilter:
 // per-frame filters incrementally, the others as throttled whole-cloud runs, on this
@@ -12,7 +13,6 @@
 
 #include "app/CommandRegistry.h"
 
-#if GHOSTLAB_WITH_ROS
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -27,6 +27,8 @@
 #include "io/FrameSource.h"
 #include "io/LabelFile.h"
 #include "io/SessionWriter.h"
+#include "io/ros2/FoxgloveLiveSource.h"
+#if GHOSTLAB_WITH_ROS
 #include "io/ros/RosLiveSource.h"
 #endif
 
@@ -34,14 +36,13 @@ namespace ghostlab::app {
 namespace {
 
 struct LiveOptions {
-  std::string master, config, record, filter, params;
+  std::string master, url, config, record, filter, params;
   double filterInterval = 0.5;
   double duration = 0;
   std::size_t expectFrames = 0;
   bool json = false;
 };
 
-#if GHOSTLAB_WITH_ROS
 std::atomic<bool> gStop{false};
 void onSignal(int) { gStop = true; }
 
@@ -102,9 +103,38 @@ void printFilterTable(const LiveFilter& lf, const Session& s) {
   }
 }
 
-void printStatusTable(const io::RosLiveSource& src, const Session& s) {
+/// Where the team comes from: a ROS 1 master or a Foxglove bridge.
+struct Link {
+  const char* kind;
+  std::string uri;
+  bool up = false;
+  std::string fatal;  // the source gave up (a bridge speaking neither subprotocol)
+};
+#if GHOSTLAB_WITH_ROS
+Link linkOf(const io::RosLiveSource& src) {
   const auto m = src.master();
-  std::fprintf(stderr, "master %s (%s): %zu frames, %zu points\n", m.uri.c_str(), m.up ? "up" : "DOWN",
+  return {"master", m.uri, m.up, ""};
+}
+nlohmann::json transportJson(const io::RosLiveSource&) { return nullptr; }
+#endif
+Link linkOf(const io::FoxgloveLiveSource& src) {
+  const auto c = src.connection();
+  return {"bridge", c.url, c.up, c.error};
+}
+nlohmann::json transportJson(const io::FoxgloveLiveSource& src) {
+  const auto c = src.connection();
+  const auto f = src.transportFaults();
+  return {{"subprotocol", c.subprotocol},          {"error", c.error},
+          {"dropped", f.dropped},                  {"unknown_subscription", f.unknownSubscription},
+          {"malformed_frames", f.malformedFrames}, {"undecodable", f.undecodable},
+          {"unadvertised", f.unadvertised},        {"disconnects", f.disconnects},
+          {"reconnects", f.reconnects},            {"last_problem", f.lastProblem}};
+}
+
+template <class Source>
+void printStatusTable(const Source& src, const Session& s) {
+  const Link m = linkOf(src);
+  std::fprintf(stderr, "%s %s (%s): %zu frames, %zu points\n", m.kind, m.uri.c_str(), m.up ? "up" : "DOWN",
                s.frames().size(), s.pointCount());
   std::fprintf(stderr, "  %-16s %7s %10s %7s %9s %9s %s\n", "robot", "frames", "points", "Hz", "latency", "seen", "state");
   for (const auto& r : src.status())
@@ -112,11 +142,13 @@ void printStatusTable(const io::RosLiveSource& src, const Session& s) {
                  r.latency, r.lastSeenAgo, r.stale ? "STALE" : "ok");
 }
 
+template <class Source>
+int fuseLive(const LiveOptions& o, std::unique_ptr<Source>& src, std::unique_ptr<LiveFilter>& liveFilter);
+
 int runLive(const LiveOptions& o) {
-  io::RosLiveOptions lo;
-  lo.masterUri = o.master;
+  io::RosConfig config;
   try {
-    if (!o.config.empty()) lo.config = io::readRosConfig(o.config);
+    if (!o.config.empty()) config = io::readRosConfig(o.config);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ghostlab: %s\n", e.what());
     return kBadInput;
@@ -135,6 +167,27 @@ int runLive(const LiveOptions& o) {
       return kBadInput;
     }
   }
+  if (!o.url.empty()) {
+    if (!o.master.empty()) {
+      std::fprintf(stderr, "ghostlab live: give at most one of --master (ROS 1) and --url (a Foxglove bridge)\n");
+      return kBadInput;
+    }
+    io::FoxgloveLiveOptions fo;
+    fo.url = o.url;
+    fo.config = config;
+    std::unique_ptr<io::FoxgloveLiveSource> src;
+    try {
+      src = std::make_unique<io::FoxgloveLiveSource>(fo);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "ghostlab: %s\n", e.what());
+      return kBadInput;
+    }
+    return fuseLive(o, src, liveFilter);
+  }
+#if GHOSTLAB_WITH_ROS
+  io::RosLiveOptions lo;
+  lo.masterUri = o.master;
+  lo.config = config;
   std::unique_ptr<io::RosLiveSource> src;
   try {
     src = std::make_unique<io::RosLiveSource>(lo);
@@ -142,6 +195,16 @@ int runLive(const LiveOptions& o) {
     std::fprintf(stderr, "ghostlab: %s\n", e.what());
     return kBadInput;
   }
+  return fuseLive(o, src, liveFilter);
+#else
+  std::fprintf(stderr, "ghostlab live: this build has no ROS 1 support (GHOSTLAB_WITH_ROS); use --url ws://HOST:8765 "
+                       "for a ROS 2 Foxglove bridge\n");
+  return kBadInput;
+#endif
+}
+
+template <class Source>
+int fuseLive(const LiveOptions& o, std::unique_ptr<Source>& src, std::unique_ptr<LiveFilter>& liveFilter) {
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
 
@@ -171,6 +234,7 @@ int runLive(const LiveOptions& o) {
     filterIfDue();
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
     if (gStop) break;
+    if (!linkOf(*src).fatal.empty()) break;  // nothing will ever come
     if (o.expectFrames > 0 && session.frames().size() >= o.expectFrames) break;
     if (o.duration > 0 && elapsed >= o.duration) break;
     if (!o.json && Clock::now() - lastReport >= std::chrono::seconds(1)) {
@@ -207,15 +271,20 @@ int runLive(const LiveOptions& o) {
       code = kFailure;
     }
   }
+  const Link link = linkOf(*src);
+  if (!link.fatal.empty()) {
+    std::fprintf(stderr, "ghostlab: %s\n", link.fatal.c_str());
+    code = kFailure;
+  }
   if (o.expectFrames > 0 && session.frames().size() < o.expectFrames) {
     std::fprintf(stderr, "ghostlab live: expected %zu frames, received %zu\n", o.expectFrames, session.frames().size());
     code = kFailure;
   }
-  const auto master = src->master();
   if (o.json) {
     nlohmann::json j;
-    j["master"] = master.uri;
-    j["master_up"] = master.up;
+    j[link.kind] = link.uri;
+    j[std::string(link.kind) + "_up"] = link.up;
+    if (const nlohmann::json t = transportJson(*src); !t.is_null()) j["transport"] = t;
     j["frames"] = session.frames().size();
     j["points"] = session.pointCount();
     j["robots_joined"] = session.robots.size();
@@ -250,17 +319,12 @@ int runLive(const LiveOptions& o) {
   }
   return code;
 }
-#else
-int runLive(const LiveOptions&) {
-  std::fprintf(stderr, "ghostlab live: this build has no ROS 1 support (GHOSTLAB_WITH_ROS)\n");
-  return kBadInput;
-}
-#endif
 
 RegisterCommand reg("live", 70, [](CLI::App& parent) -> std::function<int()> {
   auto opts = std::make_shared<LiveOptions>();
-  CLI::App* c = parent.add_subcommand("live", "Fuse a live robot team from ROS 1 topics (headless)");
+  CLI::App* c = parent.add_subcommand("live", "Fuse a live robot team from ROS 1 topics or a ROS 2 Foxglove bridge (headless)");
   c->add_option("--master", opts->master, "ROS master URI (default: $ROS_MASTER_URI, else http://127.0.0.1:11311)");
+  c->add_option("--url", opts->url, "A Foxglove WebSocket server (foxglove_bridge, ROS 2): ws://HOST:8765");
   c->add_option("--config", opts->config, "JSON topic mapping and ingest settings (robots, reorder_window, stale_after)");
   c->add_option("--record", opts->record, "Write the fused session log to this directory at the end");
   c->add_option("--duration", opts->duration, "Stop after this many seconds (0: until Ctrl-C or --expect-frames)");

@@ -19,6 +19,15 @@ target_link_libraries(ghostlab_io PUBLIC ghostlab_core nlohmann_json::nlohmann_j
 # ROS 2 logs (io/ros2/: MCAP, rosbag2 SQLite, CDR): plain C++ on Debian packages, always built.
 pkg_check_modules(GHOSTLAB_ROS2_DEPS REQUIRED IMPORTED_TARGET libzstd liblz4 sqlite3 yaml-cpp zlib)
 target_link_libraries(ghostlab_io PRIVATE PkgConfig::GHOSTLAB_ROS2_DEPS)
+# The Foxglove WebSocket client (live ROS 2 robots through foxglove_bridge): websocketpp 0.8.2
+# on standalone asio (libwebsocketpp-dev, libasio-dev; header-only). websocketpp 0.8.2 is not
+# valid C++20 (template-ids on constructors), so that one file is compiled as C++17.
+find_path(GHOSTLAB_WEBSOCKETPP_INCLUDE websocketpp/client.hpp REQUIRED)
+find_path(GHOSTLAB_ASIO_INCLUDE asio.hpp REQUIRED)
+find_package(Threads REQUIRED)
+target_include_directories(ghostlab_io SYSTEM PRIVATE ${GHOSTLAB_WEBSOCKETPP_INCLUDE} ${GHOSTLAB_ASIO_INCLUDE})
+target_link_libraries(ghostlab_io PRIVATE Threads::Threads)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/ros2/FoxgloveClient.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")
 
 # ROS 1 bags and live topics (optional, detected at configure time).
 include(${CMAKE_CURRENT_SOURCE_DIR}/ros/RosSupport.cmake)

@@ -1,0 +1,113 @@
+// `ghostlab live --url ws://...` against a real Foxglove WebSocket server started by the test
+// on a loopback port (tests/node/foxglove_team_server.mjs: @foxglove/ws-protocol's
+// FoxgloveServer on `ws`, the protocol foxglove_bridge speaks), publishing a simulated team
+// as CDR: the whole team is fused; the server restarting, a channel unadvertised
+// mid-stream, malformed frames and a message for an unknown subscription are counted and
+// survived; a server speaking neither subprotocol is a clear error.
+#include <gtest/gtest.h>
+
+#include "CommandRun.h"
+#include "tests/ros2/Ros2TestTools.h"
+
+using namespace ghostlab;
+
+namespace {
+
+struct LiveRun {
+  int code = -1;
+  nlohmann::json report;
+  std::string err;
+};
+
+/// Starts the team server with `serverArgs`, runs `ghostlab live --url` expecting the whole
+/// team, returns the JSON report.
+LiveRun liveAgainstServer(const std::string& serverArgs, double duration = 60) {
+  ghostlab::testing::ScratchDir d("live-foxglove");
+  const int port = test::freeLoopbackPort();
+  std::vector<std::string> argv{"node", test::nodeFolder() + "/foxglove_team_server.mjs", test::team().session.string(),
+                                "--port", std::to_string(port)};
+  std::istringstream extra(serverArgs);
+  for (std::string a; extra >> a;) argv.push_back(a);
+  test::ChildProcess server(argv, {}, d / "server.log");
+  for (int i = 0; i < 200 && !test::loopbackPortOpen(port); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  EXPECT_TRUE(test::loopbackPortOpen(port)) << test::readText(d / "server.log");
+  std::size_t frames = 0;
+  for (const auto& [name, n] : test::team().framesPerRobot) frames += n;
+  const auto r = ghostlab::testing::runGhostlab("live --url ws://127.0.0.1:" + std::to_string(port) + " --expect-frames " +
+                                                    std::to_string(frames) + " --duration " + std::to_string(duration) +
+                                                    " --json",
+                                                d.path);
+  LiveRun out;
+  out.code = r.code;
+  out.err = r.err + "\nserver: " + test::readText(d / "server.log");
+  try {
+    out.report = nlohmann::json::parse(r.out);
+  } catch (const std::exception&) {
+    ADD_FAILURE() << "live printed no JSON: " << r.out << out.err;
+  }
+  return out;
+}
+
+void expectWholeTeam(const LiveRun& r) {
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::map<std::string, std::pair<std::size_t, std::size_t>> got, want;
+  for (const auto& rb : r.report["robots"]) got[rb["name"]] = {rb["frames"].get<std::size_t>(), rb["points"].get<std::size_t>()};
+  for (const auto& [name, n] : test::team().framesPerRobot) want[name] = {n, test::team().pointsPerRobot.at(name)};
+  EXPECT_EQ(got, want);
+  EXPECT_EQ(r.report["points"].get<std::size_t>(), test::team().team.pointCount());
+  EXPECT_EQ(r.report["transport"]["subprotocol"], "foxglove.websocket.v1");
+}
+
+TEST(LiveFoxglove, FusesTheWholeTeam) {
+  GHOSTLAB_REQUIRE_NODE_MODULES();
+  const LiveRun r = liveAgainstServer("--speed 20");
+  expectWholeTeam(r);
+  const auto& t = r.report["transport"];
+  for (const char* k : {"dropped", "unknown_subscription", "malformed_frames", "undecodable", "unadvertised", "disconnects"})
+    EXPECT_EQ(t[k], 0) << k;
+  EXPECT_EQ(r.report["faults"]["late"], 0);
+}
+
+TEST(LiveFoxglove, ServerRestartsAndTheRobotsAreKept) {
+  GHOSTLAB_REQUIRE_NODE_MODULES();
+  const LiveRun r = liveAgainstServer("--speed 20 --restart-after 700");
+  expectWholeTeam(r);
+  EXPECT_EQ(r.report["transport"]["disconnects"], 1);
+  EXPECT_EQ(r.report["transport"]["reconnects"], 1);
+  EXPECT_EQ(r.report["robots_joined"], 2);
+  EXPECT_EQ(r.report["faults"]["master_lost"], 1);
+}
+
+TEST(LiveFoxglove, ChannelUnadvertisedMidStream) {
+  GHOSTLAB_REQUIRE_NODE_MODULES();
+  const LiveRun r = liveAgainstServer("--speed 20 --unadvertise-after 300");
+  expectWholeTeam(r);  // the clouds keep coming; the estimate topic still poses them
+  EXPECT_EQ(r.report["transport"]["unadvertised"], 1);
+  EXPECT_NE(r.report["transport"]["last_problem"].get<std::string>().find("/odom) was unadvertised mid-stream"),
+            std::string::npos) << r.report["transport"];
+}
+
+TEST(LiveFoxglove, MalformedFramesAndUnknownSubscriptionsAreCounted) {
+  GHOSTLAB_REQUIRE_NODE_MODULES();
+  const LiveRun r = liveAgainstServer("--speed 20 --garbage");
+  expectWholeTeam(r);
+  EXPECT_EQ(r.report["transport"]["malformed_frames"], 2);  // a truncated binary frame, a text frame that is not JSON
+  EXPECT_EQ(r.report["transport"]["unknown_subscription"], 1);
+}
+
+TEST(LiveFoxglove, ServerSpeakingNeitherSubprotocolIsAClearError) {
+  GHOSTLAB_REQUIRE_NODE_MODULES();
+  const LiveRun r = liveAgainstServer("--no-subprotocol", 20);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("the server speaks neither foxglove.sdk.v1 nor foxglove.websocket.v1"), std::string::npos) << r.err;
+  EXPECT_EQ(r.report["frames"], 0);
+}
+
+TEST(LiveFoxglove, NotAWebSocketUrl) {
+  ghostlab::testing::ScratchDir d("live-url");
+  const auto r = ghostlab::testing::runGhostlab("live --url http://127.0.0.1:8765 --duration 1", d.path);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("http://127.0.0.1:8765: not a ws:// URL"), std::string::npos) << r.err;
+}
+
+}  // namespace

@@ -1,0 +1,121 @@
+// A Foxglove WebSocket server (@foxglove/ws-protocol's FoxgloveServer on the `ws` package,
+// what foxglove_bridge speaks) publishing a simulated team from a GhostLab session: per robot
+// /NAME/points, /NAME/odom, /NAME/amcl_pose, and /tf, /tf_static, CDR-encoded by
+// @foxglove/rosmsg2-serialization with ros2msg schemas. Publishing starts once a client has
+// subscribed to every channel, at the recorded rate times --speed (0: as fast as it can).
+//
+//   node foxglove_team_server.mjs SESSION --port PORT [--speed S] [--no-subprotocol]
+//        [--restart-after N] [--unadvertise-after N] [--garbage]
+//
+// Faults: --no-subprotocol accepts connections but picks no subprotocol; --restart-after N
+// closes the server after N messages and starts a new one on the same port a second later
+// (the rest of the team follows once the client is back); --unadvertise-after N removes the
+// first robot's /odom channel after N messages; --garbage sends, before the team, a truncated
+// binary frame, a message for a subscription nobody holds and a text frame that is not JSON.
+// Prints "listening PORT" and, at the end, "published N".
+import wsProtocol from "@foxglove/ws-protocol";
+import { WebSocketServer } from "ws";
+
+const { FoxgloveServer } = wsProtocol;
+import { MessageWriter } from "@foxglove/rosmsg2-serialization";
+import { parse } from "@foxglove/rosmsg";
+import { schemaText } from "./ros2msg.mjs";
+import { buildMessages } from "./team_messages.mjs";
+
+const a = { speed: 1, restartAfter: -1, unadvertiseAfter: -1 };
+a.session = process.argv[2];
+for (let i = 3; i < process.argv.length; ++i) {
+  const k = process.argv[i];
+  if (k === "--port") a.port = Number(process.argv[++i]);
+  else if (k === "--speed") a.speed = Number(process.argv[++i]);
+  else if (k === "--no-subprotocol") a.noSubprotocol = true;
+  else if (k === "--restart-after") a.restartAfter = Number(process.argv[++i]);
+  else if (k === "--unadvertise-after") a.unadvertiseAfter = Number(process.argv[++i]);
+  else if (k === "--garbage") a.garbage = true;
+  else throw new Error(`unknown option ${k}`);
+}
+
+const msgs = buildMessages(a.session).filter(
+  (m) => /\/(points|odom|amcl_pose)$/.test(m.topic) || m.topic === "/tf" || m.topic === "/tf_static");
+const writers = new Map();
+for (const m of msgs) {
+  if (!writers.has(m.type)) writers.set(m.type, new MessageWriter(parse(schemaText(m.type), { ros2: true })));
+  m.data = writers.get(m.type).writeMessage(m.msg);
+}
+const topics = [...new Map(msgs.map((m) => [m.topic, m.type])).entries()];
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+let server, wss, channelOf, subscribed, sockets;
+function start() {
+  return new Promise((resolve) => {
+    server = new FoxgloveServer({ name: "ghostlab-test-team" });
+    channelOf = new Map();
+    subscribed = new Set();
+    sockets = new Set();
+    for (const [topic, type] of topics)
+      channelOf.set(topic, server.addChannel({ topic, encoding: "cdr", schemaName: type, schema: schemaText(type), schemaEncoding: "ros2msg" }));
+    server.on("subscribe", (id) => subscribed.add(id));
+    server.on("unsubscribe", (id) => subscribed.delete(id));
+    server.on("error", (e) => console.error("server error:", e));
+    wss = new WebSocketServer({
+      port: a.port, host: "127.0.0.1",
+      handleProtocols: (protocols) => (a.noSubprotocol ? false : server.handleProtocols(protocols)),
+    });
+    wss.on("listening", () => resolve());
+    wss.on("connection", (conn, req) => {
+      sockets.add(conn);
+      conn.on("close", () => sockets.delete(conn));
+      server.handleConnection(conn, `${req.socket.remoteAddress}:${req.socket.remotePort}`);
+    });
+  });
+}
+async function stopServer() {
+  for (const s of sockets) s.terminate();
+  await new Promise((r) => wss.close(() => r()));
+}
+async function waitForSubscriptions() {
+  while ([...channelOf.values()].some((id) => !subscribed.has(id))) await sleep(20);
+  await sleep(100);
+}
+
+await start();
+console.log(`listening ${a.port}`);
+await waitForSubscriptions();
+if (a.garbage) {
+  for (const s of sockets) {
+    s.send(Uint8Array.from([1, 0, 0]));  // Message Data cut inside its header
+    const unknown = new Uint8Array(13 + 4);
+    new DataView(unknown.buffer).setUint8(0, 1);
+    new DataView(unknown.buffer).setUint32(1, 4242, true);
+    s.send(unknown);                     // a subscription nobody holds
+    s.send("this is not JSON");
+  }
+}
+let sent = 0;
+const t0 = msgs[0].t;
+const wall0 = process.hrtime.bigint();
+for (const m of msgs) {
+  if (sent === a.restartAfter) {
+    await stopServer();
+    await sleep(1000);
+    await start();
+    await waitForSubscriptions();
+  }
+  if (sent === a.unadvertiseAfter) {
+    const odom = topics.find(([t]) => t.endsWith("/odom"))[0];
+    server.removeChannel(channelOf.get(odom));
+    channelOf.delete(odom);
+  }
+  if (a.speed > 0) {
+    const due = Number(m.t - t0) / 1e6 / a.speed;  // ms after the start
+    const now = Number(process.hrtime.bigint() - wall0) / 1e6;
+    if (due > now) await sleep(due - now);
+  } else if (sent % 16 === 0) {
+    await sleep(0);
+  }
+  if (channelOf.has(m.topic)) server.sendMessage(channelOf.get(m.topic), m.t, m.data);
+  ++sent;
+}
+console.log(`published ${sent}`);
+// Stay up until the test stops us.
+await new Promise(() => {});
