@@ -125,22 +125,23 @@ class Ros2Export {
       w.string(encodeTeamInfo(info));
       emit("/ghostlab/session", "std_msgs/msg/String", t0, w.data());
     }
+    auto mount = [&](CdrWriter& w, std::size_t i, const RosTime& t) {
+      header(w, t, ns_[i] + "/base_link");
+      w.string(ns_[i] + "/sensor");
+      const Eigen::Isometry3d& m = s_.robots[i].mount;
+      const Eigen::Quaterniond q(m.linear());
+      w.f64(m.translation().x());
+      w.f64(m.translation().y());
+      w.f64(m.translation().z());
+      w.f64(q.x());
+      w.f64(q.y());
+      w.f64(q.z());
+      w.f64(q.w());
+    };
     {
       CdrWriter w;
       w.sequenceLength(s_.robots.size());
-      for (std::size_t i = 0; i < s_.robots.size(); ++i) {
-        header(w, t0, ns_[i] + "/base_link");
-        w.string(ns_[i] + "/sensor");
-        const Eigen::Isometry3d& m = s_.robots[i].mount;
-        const Eigen::Quaterniond q(m.linear());
-        w.f64(m.translation().x());
-        w.f64(m.translation().y());
-        w.f64(m.translation().z());
-        w.f64(q.x());
-        w.f64(q.y());
-        w.f64(q.z());
-        w.f64(q.w());
-      }
+      for (std::size_t i = 0; i < s_.robots.size(); ++i) mount(w, i, t0);
       emit("/tf_static", "tf2_msgs/msg/TFMessage", t0, w.data());
     }
 
@@ -157,6 +158,14 @@ class Ros2Export {
       const std::size_t r = std::size_t(f.meta.robot);
       const std::string& n = ns_[r];
       const RosTime t = rosTime(origin_ + f.meta.stamp);
+      {
+        // The mount on /tf with every frame too (as the ROS 1 bag export): a log cut from the
+        // middle, or a team joined late, still has it.
+        CdrWriter w;
+        w.sequenceLength(1);
+        mount(w, r, t);
+        emit("/tf", "tf2_msgs/msg/TFMessage", t, w.data());
+      }
       emit("/" + n + "/odom", "nav_msgs/msg/Odometry", t,
            odometry(t, n + "/odom", n + "/base_link", f.meta.odometry.toIsometry()));
       {

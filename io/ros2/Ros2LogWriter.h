@@ -11,6 +11,8 @@
 //                     pose (sensorPose * mount^-1) with the planar covariance
 //   /NS/ground_truth  nav_msgs/msg/Odometry with the true pose, when known
 //   /tf_static        tf2_msgs/msg/TFMessage: NS/base_link -> NS/sensor (the mount)
+//   /tf               the same mount again with every frame, so a log cut from the middle
+//                     or a team joined late still has it
 //   /ghostlab/session std_msgs/msg/String: the team description (io/ros/RosTeamInfo)
 // Header stamps and log times are `stampOrigin` + the frame's session stamp. Hand labels are
 // not written (as in the ROS 1 bag). Both writers are atomic (io/AtomicFile).

@@ -74,6 +74,7 @@ void expectSessionInLog(const Session& s, const nlohmann::json& j) {
     EXPECT_EQ(j["topics"]["/" + ns[r] + "/odom"]["count"].get<std::size_t>(), frames);
     EXPECT_EQ(j["topics"]["/" + ns[r] + "/ground_truth"]["count"].get<std::size_t>(), frames);
   }
+  EXPECT_EQ(j["topics"]["/tf"]["count"].get<std::size_t>(), s.frames().size());  // the mount with every frame
   const nlohmann::json& mounts = j["topics"]["/tf_static"]["poses"];
   ASSERT_EQ(mounts.size(), s.robots.size());
   for (std::size_t r = 0; r < s.robots.size(); ++r) {
