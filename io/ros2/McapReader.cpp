@@ -558,17 +558,29 @@ class BlockMergeStream : public McapMessageStream {
     pending_.push(std::move(p));
   }
 
+  /// A chunk buffer nobody refers to any more (its capacity kept: no page faults, no zeroing
+  /// for the next chunk), else a new one; the pool grows to the chunks alive at once.
+  std::shared_ptr<Buffer> takeBuffer() {
+    for (const auto& b : pool_)
+      if (b.use_count() == 1) return b;
+    auto b = std::make_shared<Buffer>();
+    if (pool_.size() < 8) pool_.push_back(b);
+    return b;
+  }
+
   void load(const Block& b) {
     if (!wants(b)) return;
-    auto buf = std::make_shared<Buffer>();
+    std::shared_ptr<Buffer> buf;
     try {
       if (b.chunk) {
+        buf = takeBuffer();
         impl_->readChunk(file_, b, *buf, scratch_);
         std::size_t order = 0;
         forEachRecord(*buf, [&](std::uint8_t op, const std::uint8_t* c, std::size_t n, std::size_t) {
           if (op == OpMessage) pushMessage(buf, c, n, b.offset, order++);
         });
       } else {
+        buf = takeBuffer();
         file_.read(b.offset, std::size_t(b.length), *buf);
         if ((*buf)[0] != OpMessage) impl_->fail("no Message record at byte " + std::to_string(b.offset));
         pushMessage(buf, buf->data() + kRecordHeader, buf->size() - kRecordHeader, b.offset, 0);
@@ -587,6 +599,7 @@ class BlockMergeStream : public McapMessageStream {
   std::size_t nextBlock_ = 0;
   std::priority_queue<Pending, std::vector<Pending>, std::greater<Pending>> pending_;
   std::shared_ptr<const Buffer> current_;
+  std::vector<std::shared_ptr<Buffer>> pool_;
   Buffer scratch_;
 };
 

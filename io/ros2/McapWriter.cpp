@@ -100,8 +100,10 @@ std::uint16_t McapWriter::addSchema(const std::string& name, const std::string& 
   return id;
 }
 
-std::uint16_t McapWriter::addChannel(const std::string& topic, std::uint16_t schemaId, const std::string& messageEncoding) {
+std::uint16_t McapWriter::addChannel(const std::string& topic, std::uint16_t schemaId, const std::string& messageEncoding,
+                                     bool bulk) {
   const auto id = std::uint16_t(channelRecords_.size() + 1);
+  group_[id] = bulk ? 1 : 0;
   Record r(OpChannel);
   r.put(id).put(schemaId).str(topic).str(messageEncoding).put(std::uint32_t(0));  // empty metadata map
   std::vector<std::uint8_t> rec = r.done();
@@ -113,37 +115,38 @@ std::uint16_t McapWriter::addChannel(const std::string& topic, std::uint16_t sch
 void McapWriter::addMessage(std::uint16_t channelId, std::uint64_t logTime, std::uint64_t publishTime,
                             const std::uint8_t* data, std::size_t size) {
   if (finished_) throw std::logic_error("McapWriter: message after finish()");
-  if (chunkMessages_.empty()) chunkStart_ = chunkEnd_ = logTime;
-  chunkStart_ = std::min(chunkStart_, logTime);
-  chunkEnd_ = std::max(chunkEnd_, logTime);
-  chunkMessages_[channelId].emplace_back(logTime, chunk_.size());
+  OpenChunk& c = chunks_[group_.count(channelId) ? group_[channelId] : 0];
+  if (c.index.empty()) c.start = c.end = logTime;
+  c.start = std::min(c.start, logTime);
+  c.end = std::max(c.end, logTime);
+  c.index[channelId].emplace_back(logTime, c.records.size());
   const std::vector<std::uint8_t> rec =
       Record(OpMessage).put(channelId).put(std::uint32_t(messages_)).put(logTime).put(publishTime).bytes(data, size).done();
-  chunk_.insert(chunk_.end(), rec.begin(), rec.end());
+  c.records.insert(c.records.end(), rec.begin(), rec.end());
   if (messages_ == 0) start_ = end_ = logTime;
   start_ = std::min(start_, logTime);
   end_ = std::max(end_, logTime);
   ++messages_;
   ++perChannel_[channelId];
-  if (chunk_.size() >= chunkSize_) flushChunk();
+  if (c.records.size() >= chunkSize_) flushChunk(c);
 }
 
-void McapWriter::flushChunk() {
-  if (chunkMessages_.empty()) return;
-  const std::uint32_t crc = crcOf(0, chunk_.data(), chunk_.size());
+void McapWriter::flushChunk(OpenChunk& c) {
+  if (c.index.empty()) return;
+  const std::uint32_t crc = crcOf(0, c.records.data(), c.records.size());
   const bool zstd = zstdLevel_ > 0;
-  const std::vector<std::uint8_t> packed = zstd ? compressZstd(chunk_.data(), chunk_.size(), zstdLevel_) : chunk_;
+  const std::vector<std::uint8_t> packed = zstd ? compressZstd(c.records.data(), c.records.size(), zstdLevel_) : c.records;
   ChunkIndex ci{};
-  ci.start = chunkStart_;
-  ci.end = chunkEnd_;
+  ci.start = c.start;
+  ci.end = c.end;
   ci.offset = position_;
   ci.compression = zstd ? "zstd" : "";
   ci.compressedSize = packed.size();
-  ci.uncompressedSize = chunk_.size();
+  ci.uncompressedSize = c.records.size();
   const std::vector<std::uint8_t> rec = Record(OpChunk)
-                                            .put(chunkStart_)
-                                            .put(chunkEnd_)
-                                            .put(std::uint64_t(chunk_.size()))
+                                            .put(c.start)
+                                            .put(c.end)
+                                            .put(std::uint64_t(c.records.size()))
                                             .put(crc)
                                             .str(ci.compression)
                                             .put(std::uint64_t(packed.size()))
@@ -152,7 +155,7 @@ void McapWriter::flushChunk() {
   emit(rec);
   ci.length = rec.size();
   const std::uint64_t indexStart = position_;
-  for (auto& [channel, entries] : chunkMessages_) {
+  for (auto& [channel, entries] : c.index) {
     std::stable_sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     Record r(OpMessageIndex);
     r.put(channel).put(std::uint32_t(entries.size() * 16));
@@ -162,13 +165,14 @@ void McapWriter::flushChunk() {
   }
   ci.indexLength = position_ - indexStart;
   chunkIndexes_.push_back(std::move(ci));
-  chunk_.clear();
-  chunkMessages_.clear();
+  c.records.clear();
+  c.index.clear();
 }
 
 void McapWriter::finish() {
   if (finished_) return;
-  flushChunk();
+  flushChunk(chunks_[0]);
+  flushChunk(chunks_[1]);
   finished_ = true;
   emit(Record(OpDataEnd).put(dataCrc_).done());
 

@@ -1,7 +1,7 @@
 #pragma once
 // Writes an MCAP file (mcap.dev/spec, major version 0) from the specification: a Header
 // (profile "ros2"), Schema and Channel records in the data section, messages in zstd chunks
-// (each followed by its Message Index records), Data End with the data-section CRC, and a
+// (each followed by its Message Index records; point-cloud channels in chunks of their own), Data End with the data-section CRC, and a
 // summary (schemas, channels, statistics, chunk indexes) with Summary Offset records and the
 // summary CRC, so indexed readers (Foxglove, `ros2 bag`, @mcap/core) seek straight to a time.
 #include <cstddef>
@@ -24,7 +24,10 @@ class McapWriter {
   McapWriter& operator=(const McapWriter&) = delete;
 
   std::uint16_t addSchema(const std::string& name, const std::string& encoding, const std::string& data);
-  std::uint16_t addChannel(const std::string& topic, std::uint16_t schemaId, const std::string& messageEncoding);
+  /// `bulk` channels (point clouds) get chunks of their own, so a reader after the small
+  /// messages (poses, tf) skips the clouds' chunks by the chunk index.
+  std::uint16_t addChannel(const std::string& topic, std::uint16_t schemaId, const std::string& messageEncoding,
+                           bool bulk = false);
   void addMessage(std::uint16_t channelId, std::uint64_t logTime, std::uint64_t publishTime, const std::uint8_t* data,
                   std::size_t size);
   /// Flushes the open chunk and writes Data End, the summary and the footer. Once only.
@@ -36,8 +39,13 @@ class McapWriter {
     std::map<std::uint16_t, std::uint64_t> indexOffsets;
     std::string compression;
   };
+  struct OpenChunk {
+    std::vector<std::uint8_t> records;
+    std::map<std::uint16_t, std::vector<std::pair<std::uint64_t, std::uint64_t>>> index;  // log time, offset
+    std::uint64_t start = 0, end = 0;
+  };
   void emit(const std::vector<std::uint8_t>& bytes);
-  void flushChunk();
+  void flushChunk(OpenChunk& c);
 
   std::function<void(const std::uint8_t*, std::size_t)> sink_;
   std::size_t chunkSize_;
@@ -47,10 +55,8 @@ class McapWriter {
   bool finished_ = false;
   std::vector<std::vector<std::uint8_t>> schemaRecords_, channelRecords_;
   std::vector<ChunkIndex> chunkIndexes_;
-  // The open chunk.
-  std::vector<std::uint8_t> chunk_;
-  std::map<std::uint16_t, std::vector<std::pair<std::uint64_t, std::uint64_t>>> chunkMessages_;
-  std::uint64_t chunkStart_ = 0, chunkEnd_ = 0;
+  OpenChunk chunks_[2];              // small messages, bulk channels
+  std::map<std::uint16_t, int> group_;  // channel -> index in chunks_
   // Statistics.
   std::uint64_t messages_ = 0, start_ = 0, end_ = 0;
   std::map<std::uint16_t, std::uint64_t> perChannel_;

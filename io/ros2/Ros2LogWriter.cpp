@@ -105,7 +105,7 @@ class Ros2Export {
     auto emit = [&](const std::string& topic, const std::string& type, const RosTime& t, const std::vector<std::uint8_t>& d) {
       if (!channels.count(topic)) {
         if (!schemas.count(type)) schemas[type] = mcap.addSchema(type, "ros2msg", ros2::ros2msgSchema(type));
-        channels[topic] = mcap.addChannel(topic, schemas[type], "cdr");
+        channels[topic] = mcap.addChannel(topic, schemas[type], "cdr", type == "sensor_msgs/msg/PointCloud2");
       }
       mcap.addMessage(channels[topic], t.ns(), t.ns(), d.data(), d.size());
       auto& c = counts[topic];
