@@ -65,14 +65,16 @@ TEST(ConnectPanel, StatusTableTexts) {
   EXPECT_EQ(lastSeenText(0.0), "0.0 s ago");
 }
 
-TEST(ConnectPanel, TheTabIsOfferedExactlyInBuildsWithRos) {
+TEST(ConnectPanel, TheTabIsOfferedInEveryBuildTheRos1MasterOnlyWithRos) {
   LiveBinding b;
-#ifdef GHOSTLAB_WITH_ROS
-  EXPECT_TRUE(LiveBinding::available());
+  EXPECT_TRUE(LiveBinding::available());  // a ROS 2 Foxglove bridge needs no ROS install
   EXPECT_EQ(b.tabForPanel(), &b.tab);
+#ifdef GHOSTLAB_WITH_ROS
+  EXPECT_TRUE(b.tab.ros1Available);
+  EXPECT_EQ(b.tab.transport, LiveTransport::Ros1Master);
 #else
-  EXPECT_FALSE(LiveBinding::available());
-  EXPECT_EQ(b.tabForPanel(), nullptr);
+  EXPECT_FALSE(b.tab.ros1Available);
+  EXPECT_EQ(b.tab.transport, LiveTransport::FoxgloveBridge);
 #endif
   EXPECT_FALSE(b.tab.connected);
 }

@@ -13,6 +13,7 @@
 #include "core/filters/FilterRegistry.h"
 #include "ui/jobs/JobRunner.h"
 
+#include "io/ros2/FoxgloveLiveSource.h"
 #ifdef GHOSTLAB_WITH_ROS
 #include "io/ros/RosLiveSource.h"
 #endif
@@ -47,6 +48,7 @@ struct LiveBinding::Impl {
 #ifdef GHOSTLAB_WITH_ROS
   std::unique_ptr<io::RosLiveSource> ros;
 #endif
+  std::unique_ptr<io::FoxgloveLiveSource> foxglove;  // ROS 2 robots through a Foxglove bridge
   std::unique_ptr<io::FrameSource> attached;
   std::string attachedName;
   bool attachPending = false;
@@ -70,6 +72,7 @@ struct LiveBinding::Impl {
 #ifdef GHOSTLAB_WITH_ROS
     if (ros) return ros.get();
 #endif
+    if (foxglove) return foxglove.get();
     return attached.get();
   }
 };
@@ -80,15 +83,15 @@ LiveBinding::LiveBinding() : impl_(std::make_unique<Impl>()) {
     std::snprintf(tab.masterUri, sizeof tab.masterUri, "%s", env);
   for (const std::string& n : filterNames())
     if (n != "pipeline") tab.filterChoices.push_back(n);  // an empty pipeline filters nothing
+#ifndef GHOSTLAB_WITH_ROS
+  tab.ros1Available = false;
+  tab.transport = LiveTransport::FoxgloveBridge;
+#endif
 }
 LiveBinding::~LiveBinding() { disconnect(); }
 
 bool LiveBinding::available() {
-#ifdef GHOSTLAB_WITH_ROS
-  return true;
-#else
-  return false;
-#endif
+  return true;  // a Foxglove bridge (ROS 2) needs no ROS install; a ROS 1 master needs GHOSTLAB_WITH_ROS
 }
 
 std::size_t LiveBinding::pump(io::FrameSource& source, Session& session, std::size_t maxPoints) {
@@ -101,6 +104,8 @@ void LiveBinding::disconnect() {
   if (impl_->ros) impl_->ros->close();
   impl_->ros.reset();
 #endif
+  if (impl_->foxglove) impl_->foxglove->close();
+  impl_->foxglove.reset();
   impl_->attached.reset();
   tab.connected = false;
 }
@@ -138,6 +143,7 @@ void LiveBinding::afterPanels(LiveHost& host) {
 #ifdef GHOSTLAB_WITH_ROS
     if (m.ros) m.ros->close();  // the frames still in the reorder window come out now
 #endif
+    if (m.foxglove) m.foxglove->close();
     if (host.session && host.source == m.sessionName) {
       const std::size_t n = pump(*src, *host.session);
       if (n && host.grew) host.grew(n);
@@ -155,8 +161,23 @@ void LiveBinding::afterPanels(LiveHost& host) {
     host.session = s;
     host.source = m.sessionName;
   };
+  if (tab.connectRequested && !m.source() && tab.transport == LiveTransport::FoxgloveBridge) {
+    io::FoxgloveLiveOptions o;
+    o.url = tab.bridgeUrl;
+    try {
+      m.foxglove = std::make_unique<io::FoxgloveLiveSource>(o);
+      tab.error.clear();
+      tab.connected = true;
+      tab.masterShown = o.url;
+      showNew("live:" + o.url);
+      host.log.info("live: connecting to the Foxglove bridge " + o.url);
+    } catch (const std::exception& e) {
+      tab.error = e.what();
+      host.log.error(std::string("live: ") + e.what());
+    }
+  }
 #ifdef GHOSTLAB_WITH_ROS
-  if (tab.connectRequested && !m.source()) {
+  if (tab.connectRequested && !m.source() && tab.transport == LiveTransport::Ros1Master) {
     io::RosLiveOptions o;
     o.masterUri = tab.masterUri;
     try {
@@ -206,6 +227,19 @@ void LiveBinding::afterPanels(LiveHost& host) {
     tab.masterReconnects = f.masterReconnects;
   }
 #endif
+  if (m.foxglove) {
+    const auto c = m.foxglove->connection();
+    tab.masterUp = c.up;
+    tab.masterShown = c.url;
+    if (!c.error.empty()) tab.error = c.error;  // a bridge speaking neither subprotocol
+    tab.robots.clear();
+    for (const io::RobotLiveStatus& r : m.foxglove->status())
+      tab.robots.push_back({r.name, r.joined, r.stale, r.frames, r.points, r.rateHz, r.latency, r.lastSeenAgo,
+                            r.malformed, r.late, r.reordered, r.reconnects});
+    const auto f = m.foxglove->faults();
+    tab.masterLost = f.masterLost;
+    tab.masterReconnects = f.masterReconnects;
+  }
   if (src && host.session && host.source == m.sessionName) {
     tab.frames = host.session->frames().size();
     tab.points = host.session->pointCount();

@@ -1,5 +1,6 @@
 #pragma once
-// The viewer's side of the Connect tab: the live ROS source (io/ros/RosLiveSource) opened
+// The viewer's side of the Connect tab: the live source (io/ros/RosLiveSource for a ROS 1
+// master, io/ros2/FoxgloveLiveSource for ROS 2 robots through a Foxglove bridge) opened
 // and closed on the tab's request (or a source attached by a benchmark or a test), its
 // frames appended to the session the viewer shows as they arrive (each frame of the window:
 // what is ready, never waiting), the per-robot status table filled from the source, and
@@ -10,7 +11,7 @@
 //   - runs are throttled (per-frame filters incremental, the others whole-cloud runs that
 //     leave the core idle as long as they took), and each result becomes the view's mask
 //     (outcome colours), padded with "kept" for frames that arrived since.
-// Without ROS (GHOSTLAB_WITH_ROS unset) the tab is not offered and nothing here connects.
+// Without ROS 1 (GHOSTLAB_WITH_ROS unset) the tab offers the Foxglove bridge only.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -58,7 +59,7 @@ class LiveBinding {
   LiveBinding(const LiveBinding&) = delete;
   LiveBinding& operator=(const LiveBinding&) = delete;
 
-  /// Built with ROS: the Connect tab is offered.
+  /// The Connect tab is offered (always: a Foxglove bridge needs no ROS install).
   static bool available();
   ConnectTab tab;
   /// Frames are taken from the source at most this often (s; deterministic viewers: every
@@ -68,7 +69,7 @@ class LiveBinding {
   /// The clock of the intake interval and the filter's throttle (tests: a clock they step;
   /// it must outlive the binding). Null: the steady clock.
   void useClock(const Clock* clock);
-  /// The tab for PanelContext (null without ROS).
+  /// The tab for PanelContext.
   ConnectTab* tabForPanel() { return available() ? &tab : nullptr; }
 
   /// After the panels: connect / disconnect as asked, then stream what is ready and keep

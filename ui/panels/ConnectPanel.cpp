@@ -54,9 +54,18 @@ void drawContinuousFilter(ConnectTab& tab) {
 void drawConnectPanel(PanelContext&, ConnectTab& tab) {
   tab.connectRequested = tab.disconnectRequested = false;
   ImGui::BeginDisabled(tab.connected);
+  if (tab.ros1Available) {
+    if (ImGui::RadioButton("ROS 1 (master)", tab.transport == LiveTransport::Ros1Master))
+      tab.transport = LiveTransport::Ros1Master;
+    ImGui::SameLine();
+  }
+  if (ImGui::RadioButton("ROS 2 (Foxglove bridge)", tab.transport == LiveTransport::FoxgloveBridge))
+    tab.transport = LiveTransport::FoxgloveBridge;
   ImGui::SetNextItemWidth(-90);
-  ImGui::InputText("master", tab.masterUri, sizeof tab.masterUri);
+  if (tab.transport == LiveTransport::Ros1Master) ImGui::InputText("master", tab.masterUri, sizeof tab.masterUri);
+  else ImGui::InputText("bridge", tab.bridgeUrl, sizeof tab.bridgeUrl);
   ImGui::EndDisabled();
+  const char* what = tab.transport == LiveTransport::Ros1Master ? "master" : "bridge";
   if (!tab.connected) {
     if (ImGui::Button("Connect")) tab.connectRequested = true;
   } else if (ImGui::Button("Disconnect")) {
@@ -64,11 +73,11 @@ void drawConnectPanel(PanelContext&, ConnectTab& tab) {
   }
   if (tab.connected) {
     ImGui::SameLine();
-    if (tab.masterUp) ImGui::TextColored(ImVec4(0.4f, 1, 0.4f, 1), "master %s up", tab.masterShown.c_str());
-    else ImGui::TextColored(ImVec4(1, 0.5f, 0.3f, 1), "master %s DOWN (waiting)", tab.masterShown.c_str());
+    if (tab.masterUp) ImGui::TextColored(ImVec4(0.4f, 1, 0.4f, 1), "%s %s up", what, tab.masterShown.c_str());
+    else ImGui::TextColored(ImVec4(1, 0.5f, 0.3f, 1), "%s %s DOWN (waiting)", what, tab.masterShown.c_str());
   }
   if (!tab.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", tab.error.c_str());
-  ImGui::TextWrapped("%zu frames, %zu points streamed; master lost %zu, back %zu", tab.frames, tab.points, tab.masterLost,
+  ImGui::TextWrapped("%zu frames, %zu points streamed; %s lost %zu, back %zu", tab.frames, tab.points, what, tab.masterLost,
                      tab.masterReconnects);
   // Columns at their own widths, scrolled sideways in a narrow panel (squeezed, the
   // headers read "last... s f"); as tall as its rows.

@@ -1,12 +1,14 @@
 #pragma once
-// Connect tab (issue 9, live robots): the ROS master URI, connect / disconnect, the master's
+// Connect tab (issue 9, live robots; issue 17: ROS 2): the source (a ROS 1 master URI, or a
+// ROS 2 Foxglove bridge's ws:// URL), connect / disconnect, the master's or bridge's
 // state and a per-robot status table (frames, points, message rate, latency, last seen,
 // stale, faults), and continuous filtering: a filter kept running on the frames as they
 // arrive, the view's outcome colours following (ui/app/LiveBinding, core/analysis/LiveFilter).
 // The viewer's live binding owns the connection and the filter and fills the tables; the tab
-// asks for connect / disconnect through its events. Offered only in builds with ROS
-// (GHOSTLAB_WITH_ROS).
+// asks for connect / disconnect through its events. The Foxglove bridge is offered in every
+// build; the ROS 1 master only in builds with ROS (GHOSTLAB_WITH_ROS).
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -29,8 +31,14 @@ struct ConnectRow {
   std::size_t malformed = 0, late = 0, reordered = 0, reconnects = 0;
 };
 
+/// Where the live team comes from.
+enum class LiveTransport : std::uint8_t { Ros1Master, FoxgloveBridge };
+
 struct ConnectTab {
+  LiveTransport transport = LiveTransport::Ros1Master;  // ROS 2 (Foxglove bridge) in builds without ROS 1
   char masterUri[256] = "http://127.0.0.1:11311";  // $ROS_MASTER_URI when set
+  char bridgeUrl[256] = "ws://127.0.0.1:8765";     // a foxglove_bridge (ROS 2)
+  bool ros1Available = true;                      // the build has ROS 1 (set by the binding)
   bool connected = false;   // a live source is open
   bool masterUp = false;
   std::string masterShown;  // the URI the source talks to
