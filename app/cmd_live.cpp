@@ -145,6 +145,12 @@ void printStatusTable(const Source& src, const Session& s) {
 template <class Source>
 int fuseLive(const LiveOptions& o, std::unique_ptr<Source>& src, std::unique_ptr<LiveFilter>& liveFilter);
 
+/// The continuous filter --filter or --params asks for. Throws for a bad name or file.
+std::unique_ptr<LiveFilter> makeLiveFilter(const LiveOptions& o) {
+  return std::make_unique<LiveFilter>(o.params.empty() ? io::filterFromSpec(o.filter) : io::readFilterParams(o.params),
+                                      LiveFilterOptions{o.filterInterval, 1.0});
+}
+
 int runLive(const LiveOptions& o) {
   io::RosConfig config;
   try {
@@ -154,17 +160,13 @@ int runLive(const LiveOptions& o) {
     return kBadInput;
   }
   std::unique_ptr<LiveFilter> liveFilter;
-  auto makeLiveFilter = [&o] {
-    return std::make_unique<LiveFilter>(o.params.empty() ? io::filterFromSpec(o.filter) : io::readFilterParams(o.params),
-                                        LiveFilterOptions{o.filterInterval, 1.0});
-  };
   if (!o.filter.empty() || !o.params.empty()) {
     if (!o.filter.empty() && !o.params.empty()) {
       std::fprintf(stderr, "ghostlab live: give at most one of --filter NAME and --params FILE\n");
       return kBadInput;
     }
     try {
-      liveFilter = makeLiveFilter();
+      liveFilter = makeLiveFilter(o);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "ghostlab: %s\n", e.what());
       return kBadInput;
@@ -254,7 +256,7 @@ int fuseLive(const LiveOptions& o, std::unique_ptr<Source>& src, std::unique_ptr
   bool bodiesChanged = false;
   for (std::size_t i = 0; i < bodies.size(); ++i)
     bodiesChanged |= session.robots[i].body.size != bodies[i].size || session.robots[i].body.mastSize != bodies[i].mastSize;
-  if (liveFilter && bodiesChanged) liveFilter = makeLiveFilter();  // the whole log again, with the bodies found
+  if (liveFilter && bodiesChanged) liveFilter = makeLiveFilter(o);  // the whole log again, with the bodies found
   if (liveFilter && !liveFilter->upToDate(session)) liveFilter->runNow(session, steadySeconds());  // the final run
   const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
   double ingestSpan = 0, ingestRate = 0;

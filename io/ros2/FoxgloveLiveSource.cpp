@@ -1,5 +1,7 @@
 #include "io/ros2/FoxgloveLiveSource.h"
 
+#include "core/analysis/BodyFromSightings.h"
+
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -298,6 +300,7 @@ bool FoxgloveLiveSource::done() const { return impl_->closed && impl_->ingest.re
 
 void FoxgloveLiveSource::finish(Session& session) {
   for (std::string& n : notes()) session.importNotes.push_back(std::move(n));
+  estimateDefaultBodies(session);  // a body nothing the team published gave, from its sightings
 }
 
 std::vector<RobotLiveStatus> FoxgloveLiveSource::status() const { return impl_->ingest.status(now()); }
