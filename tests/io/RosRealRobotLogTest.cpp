@@ -196,6 +196,8 @@ TEST(RosRealRobotLog, FiltersRemoveTheSameGhostsWithoutTheTeamMessage) {
     const std::size_t ra = ghostsRemoved(a, ma), rb = ghostsRemoved(b, mb);
     EXPECT_GT(ra, 0u);
     EXPECT_LE(std::max(ra, rb) - std::min(ra, rb), 1u) << "with the team message " << ra << ", without " << rb;
+    std::printf("[ team message ] %s: ghosts removed %zu with it, %zu without (of %zu)\n", name.c_str(), ra, rb,
+                a.truth().countGhosts());
   }
 }
 
