@@ -53,9 +53,20 @@ void LiveIngest::onPose(int slot, PoseKind kind, const StampedPose& pose, double
   (kind == PoseKind::Odometry ? s.odom : kind == PoseKind::Estimate ? s.estimate : s.truth).add(pose);
 }
 
-void LiveIngest::onTransform(const std::string& parent, const std::string& child, const Eigen::Isometry3d& t) {
+void LiveIngest::onTransform(const std::string& parent, const std::string& child, const Eigen::Isometry3d& t,
+                             bool moving, double stamp) {
   std::lock_guard lock(mutex_);
   tf_.set(parent, child, t);
+  if (!moving) return;
+  const std::string frame = TransformTree::normalise(child);
+  for (Slot& s : slots_)
+    if (TransformTree::normalise(s.bodyFrame) == frame) {
+      StampedPose p;
+      p.stamp = stamp;
+      p.translation = t.translation();
+      p.rotation = Eigen::Quaterniond(t.linear());
+      s.tfBody.add(p);
+    }
 }
 
 void LiveIngest::onTeam(const TeamInfo& team) {
@@ -174,11 +185,12 @@ void LiveIngest::release(Slot& s, std::size_t index) {
   m.droppedInvalid = p.cloud.droppedInvalid;
   const Robot& rb = robots_[std::size_t(s.robot)];
   bool clamped = false;
-  const PoseSource how = posesAt(p.stamp, {&s.odom, &s.estimate, &s.truth}, rb.mount, 0.05, m, clamped);
+  const PoseTrack& odometry = !s.odom.empty() ? s.odom : s.tfBody;
+  const PoseSource how = posesAt(p.stamp, {&odometry, &s.estimate, &s.truth}, rb.mount, 0.05, m, clamped);
   if (clamped) ++s.counts.clampedPoses;
 
   if (p.scan) {
-    const PoseTrack& motion = !s.estimate.empty() ? s.estimate : s.odom;
+    const PoseTrack& motion = !s.estimate.empty() ? s.estimate : !s.odom.empty() ? s.odom : s.tfBody;
     SensorPoseAt sensorAt;
     if (!motion.empty())
       sensorAt = [&](double t, Eigen::Isometry3d& world) {
@@ -198,6 +210,7 @@ void LiveIngest::release(Slot& s, std::size_t index) {
   }
   // Keep the pose tracks small: nothing earlier than this cloud is needed again.
   s.odom.forgetBefore(p.stamp);
+  s.tfBody.forgetBefore(p.stamp);
   s.estimate.forgetBefore(p.stamp);
   s.truth.forgetBefore(p.stamp);
 

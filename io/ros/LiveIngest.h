@@ -78,7 +78,10 @@ class LiveIngest {
 
   enum class PoseKind { Odometry, Estimate, Truth };
   void onPose(int slot, PoseKind kind, const StampedPose& pose, double now);
-  void onTransform(const std::string& parent, const std::string& child, const Eigen::Isometry3d& parentFromChild);
+  /// A transform; `moving` for /tf (not /tf_static): a transform to a robot's body frame is then
+  /// that robot's dead reckoning at `stamp` when it has no odometry topic.
+  void onTransform(const std::string& parent, const std::string& child, const Eigen::Isometry3d& parentFromChild,
+                   bool moving = false, double stamp = 0);
   void onTeam(const TeamInfo& team);
   /// Validates and decodes now (the bytes need not outlive the call). `seq` is the header's
   /// sequence number where the transport has one (ROS 1).
@@ -133,6 +136,7 @@ class LiveIngest {
     std::string sensorTopicHint;
     int robot = -1;  // index in robots_ once joined
     PoseTrack odom, estimate, truth;
+    PoseTrack tfBody;  // /tf transforms to the body frame (dead reckoning without an odometry topic)
     std::vector<Pending> pending;  // unsorted; small
     std::optional<double> lastReleased, maxArrived;
     double lastSeen = -1;

@@ -80,9 +80,12 @@ void RosLiveSource::Impl::subscribeAll(bool fresh) {
   auto want = [this](const std::string& topic) { return !topic.empty() && !subs.count(topic); };
   ros::NodeHandle& n = *nh;
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
-  auto onTf = [this](const boost::shared_ptr<const ros1::TFMessage>& m) {
-    for (const auto& t : m->transforms)
-      ingest.onTransform(ros1::str(t.header.frame_id), ros1::str(t.child_frame_id), ros1::isometryOf(t.transform));
+  auto tfHandler = [this](bool moving) {
+    return [this, moving](const boost::shared_ptr<const ros1::TFMessage>& m) {
+      for (const auto& t : m->transforms)
+        ingest.onTransform(ros1::str(t.header.frame_id), ros1::str(t.child_frame_id), ros1::isometryOf(t.transform),
+                           moving, t.header.stamp.toSec());
+    };
   };
   if (want(map.descriptionTopic))
     subs[map.descriptionTopic] = n.subscribe<ros1::String>(
@@ -91,8 +94,11 @@ void RosLiveSource::Impl::subscribeAll(bool fresh) {
           ingest.onDescription(-1, ros1::str(m->data), "topic " + map.descriptionTopic);
         },
         ros::VoidConstPtr(), hints);
-  if (want(map.tfTopic)) subs[map.tfTopic] = (n.subscribe<ros1::TFMessage>(map.tfTopic, kPoseQueue, onTf, ros::VoidConstPtr(), hints));
-  if (want(map.tfStaticTopic)) subs[map.tfStaticTopic] = (n.subscribe<ros1::TFMessage>(map.tfStaticTopic, kPoseQueue, onTf, ros::VoidConstPtr(), hints));
+  if (want(map.tfTopic))
+    subs[map.tfTopic] = n.subscribe<ros1::TFMessage>(map.tfTopic, kPoseQueue, tfHandler(true), ros::VoidConstPtr(), hints);
+  if (want(map.tfStaticTopic))
+    subs[map.tfStaticTopic] =
+        n.subscribe<ros1::TFMessage>(map.tfStaticTopic, kPoseQueue, tfHandler(false), ros::VoidConstPtr(), hints);
   if (want(map.teamTopic)) subs[map.teamTopic] = (n.subscribe<ros1::String>(
       map.teamTopic, 10,
       [this](const boost::shared_ptr<const ros1::String>& m) {

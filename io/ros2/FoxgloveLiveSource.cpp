@@ -183,7 +183,8 @@ struct FoxgloveLiveSource::Impl {
       case TopicRole::Tf:
       case TopicRole::TfStatic:
         if (m.kind == LogMessageKind::Transforms)
-          for (const LogTransform& t : m.transforms) ingest.onTransform(t.parent, t.child, t.parentFromChild);
+          for (const LogTransform& t : m.transforms)
+            ingest.onTransform(t.parent, t.child, t.parentFromChild, q.role == TopicRole::Tf, t.stamp);
         break;
       case TopicRole::Team:
         if (m.kind == LogMessageKind::String) {

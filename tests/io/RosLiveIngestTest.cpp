@@ -227,3 +227,23 @@ TEST(RosLiveIngest, RobotsJoinWhenTheirFirstFrameIsReleasedAndMasterLossIsCounte
   EXPECT_NEAR(st[1].rateHz, 0.5, 1e-12);  // one cloud in the 2 s rate window
 }
 #endif  // GHOSTLAB_WITH_ROS
+
+TEST(RosLiveIngest, WithoutAnOdometryTopicTheTfToTheBodyIsItsDeadReckoning) {
+  LiveIngest in({0.1, 10.0, 2.0});
+  const int r = in.addRobot("robot1");
+  for (int k = 0; k <= 10; ++k) {  // robot1/odom -> robot1/base_link on /tf, +x at 2 m/s from t = 10
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.translation().x() = 0.2 * k;
+    in.onTransform("robot1/odom", "robot1/base_link", t, true, 10.0 + 0.1 * k);
+  }
+  Eigen::Isometry3d fixed = Eigen::Isometry3d::Identity();
+  fixed.translation().x() = 9.0;  // a static transform to the body is no motion
+  in.onTransform("robot1/base_footprint", "robot1/base_link", fixed, false);
+  in.onCloud(r, 10.25, "robot1/base_link", TaggedCloud(2, 1).view, 0.0);
+  in.tick(0.2);
+  FrameData f;
+  PoseSource how;
+  ASSERT_TRUE(in.pop(f, how));
+  EXPECT_EQ(how, PoseSource::Filter);  // dead reckoning: the session's Kalman filter runs on it
+  EXPECT_NEAR(f.meta.odometry.x, 0.5, 1e-12);
+}

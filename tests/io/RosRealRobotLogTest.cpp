@@ -239,4 +239,20 @@ with rosbag.Bag(sys.argv[1], "w") as bag:
   EXPECT_FLOAT_EQ(s.cloud().intensity[0], 7.0f);
   EXPECT_FLOAT_EQ(s.cloud().intensity[1], 9.0f);
 }
+
+TEST(RosRealRobotLog, WithoutAnOdometryTopicTheTfToTheBodyGivesThePoses) {
+  if (skipWithoutRosbag()) GTEST_SKIP() << "python3-rosbag or python3-numpy is not installed";
+  TempDir dir;
+  RosBagSource src(writeTeamBag(dir, "tf.bag", "--no-amcl --odom-as-tf"));
+  const Session s = readAll(src);
+  ASSERT_EQ(s.frames().size(), team().frames().size());
+  std::size_t matched = 0;
+  forMatchingFrames(s, team(), [&](const Frame& a, const Frame& b) {
+    ++matched;
+    EXPECT_NEAR(a.meta.odometry.x, b.meta.odometry.x, 1e-9);
+    EXPECT_NEAR(a.meta.odometry.y, b.meta.odometry.y, 1e-9);
+    EXPECT_NEAR(a.meta.odometry.theta, b.meta.odometry.theta, 1e-9);
+  });
+  EXPECT_EQ(matched, team().frames().size());
+}
 #endif  // GHOSTLAB_WITH_ROS

@@ -16,8 +16,9 @@ Per robot NS (the robot's name made a valid ROS name, else robotI):
 collision boxes (base and mast) and the fixed joint base_link -> laser at the mount.
 
 --no-amcl leaves the estimate out: the robots' poses then come from odometry alone.
+--odom-as-tf gives the odometry as /tf (NS/odom -> NS/base_link) instead of /NS/odom.
 Usage: write_team_bag.py SESSION_DIR OUT.bag [--laserscan all|I,J] [--urdf] [--no-tf-static]
-       [--no-amcl] [--fov-deg 180] [--step-deg 1]
+       [--no-amcl] [--odom-as-tf] [--fov-deg 180] [--step-deg 1]
 """
 import argparse
 import json
@@ -192,6 +193,7 @@ def main():
     ap.add_argument("--urdf", action="store_true")
     ap.add_argument("--no-tf-static", action="store_true")
     ap.add_argument("--no-amcl", action="store_true")
+    ap.add_argument("--odom-as-tf", action="store_true")
     ap.add_argument("--fov-deg", type=float, default=180.0)
     ap.add_argument("--step-deg", type=float, default=1.0)
     a = ap.parse_args()
@@ -235,11 +237,19 @@ def main():
             labels = truth[offset:offset + len(pts)] if truth is not None else np.zeros(len(pts), dtype="<u4")
             offset += len(pts)
 
-            o = Odometry()
-            o.header.seq = next_seq(n + "/odom")
-            o.header.stamp, o.header.frame_id, o.child_frame_id = stamp, n + "/odom", n + "/base_link"
-            set_pose(o.pose.pose, f["odometry"])
-            bag.write("/" + n + "/odom", o, stamp)
+            if a.odom_as_tf:
+                ts = TransformStamped()
+                ts.header.stamp, ts.header.frame_id, ts.child_frame_id = stamp, n + "/odom", n + "/base_link"
+                ts.transform.translation.x, ts.transform.translation.y = f["odometry"]["x"], f["odometry"]["y"]
+                q = quat_of_yaw(f["odometry"]["theta"])
+                ts.transform.rotation.x, ts.transform.rotation.y, ts.transform.rotation.z, ts.transform.rotation.w = q
+                bag.write("/tf", TFMessage(transforms=[ts]), stamp)
+            else:
+                o = Odometry()
+                o.header.seq = next_seq(n + "/odom")
+                o.header.stamp, o.header.frame_id, o.child_frame_id = stamp, n + "/odom", n + "/base_link"
+                set_pose(o.pose.pose, f["odometry"])
+                bag.write("/" + n + "/odom", o, stamp)
 
             if not a.no_amcl:
                 write_estimate(bag, n, stamp, f, next_seq)
