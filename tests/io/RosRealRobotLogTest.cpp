@@ -255,4 +255,27 @@ TEST(RosRealRobotLog, WithoutAnOdometryTopicTheTfToTheBodyGivesThePoses) {
   });
   EXPECT_EQ(matched, team().frames().size());
 }
+
+TEST(RosRealRobotLog, ABodyFromTheTopicMappingConfigIsTakenAndNamedSo) {
+  if (skipWithoutRosbag()) GTEST_SKIP() << "python3-rosbag or python3-numpy is not installed";
+  TempDir dir;
+  const std::string bag = writeTeamBag(dir, "urdf.bag", "--urdf");
+  const RosConfig config = parseRosConfig(R"({"robots": [
+      {"name": "robot0", "points": "/robot0/points", "odom": "/robot0/odom", "pose": "/robot0/amcl_pose",
+       "body": {"size": [0.7, 0.6, 0.9], "wheel_clearance": 0.02}},
+      {"name": "robot1", "points": "/robot1/points", "odom": "/robot1/odom", "description": "/robot1/robot_description"}]})",
+                                          "team.json");
+  RosBagSource src(bag, config);
+  ASSERT_EQ(src.robots().size(), 2u);
+  EXPECT_EQ(src.robots()[0].bodySource, "config");  // the config wins over the URDF
+  EXPECT_EQ(src.robots()[0].body.size, Eigen::Vector3f(0.7f, 0.6f, 0.9f));
+  EXPECT_FLOAT_EQ(src.robots()[0].body.wheelClearance, 0.02f);
+  EXPECT_EQ(src.robots()[1].bodySource, "URDF");
+  try {
+    parseRosConfig(R"({"robots": [{"name": "a", "points": "/a/p", "body": {"size": [0.5, -1, 0.3]}}]})", "bad.json");
+    FAIL() << "a negative body size was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "bad.json: robots[0].body.size must hold three positive numbers of metres");
+  }
+}
 #endif  // GHOSTLAB_WITH_ROS
