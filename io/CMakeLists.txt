@@ -12,7 +12,7 @@ target_compile_definitions(ghostlab_io PRIVATE ${PCL_DEFINITIONS}
   GHOSTLAB_SOURCE_ASSETS="${GHOSTLAB_SOURCE_ASSETS}")
 # urdfdom reads robots' URDF (bodies, sensor mounts) in io/ros/UrdfBody.cpp.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(GHOSTLAB_URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+pkg_check_modules(GHOSTLAB_URDFDOM REQUIRED IMPORTED_TARGET urdfdom tinyxml2)
 target_link_libraries(ghostlab_io PUBLIC ghostlab_core nlohmann_json::nlohmann_json
   PRIVATE ${PCL_LIBRARIES} PkgConfig::GHOSTLAB_URDFDOM)
 

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
 namespace ghostlab::io {
@@ -58,6 +59,42 @@ std::optional<Box> stlBounds(const std::filesystem::path& file) {
   return box;
 }
 
+/// Bounds of a COLLADA (.dae) file's geometry: every <mesh>'s POSITION source, scaled by the
+/// file's <unit meter=...>. The scene's node transforms are not applied (meshes exported for
+/// URDFs are placed by the URDF's own origin; a file that moves its geometry in its scene gives
+/// the geometry's own bounds). Read with tinyxml2, the XML parser urdfdom itself uses.
+std::optional<Box> daeBounds(const std::filesystem::path& file) {
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS || !doc.RootElement()) return std::nullopt;
+  const tinyxml2::XMLElement* root = doc.RootElement();
+  double unit = 1.0;
+  if (const auto* asset = root->FirstChildElement("asset"))
+    if (const auto* u = asset->FirstChildElement("unit")) unit = u->DoubleAttribute("meter", 1.0);
+  Box box;
+  const auto* geometries = root->FirstChildElement("library_geometries");
+  for (const auto* g = geometries ? geometries->FirstChildElement("geometry") : nullptr; g;
+       g = g->NextSiblingElement("geometry"))
+    for (const auto* mesh = g->FirstChildElement("mesh"); mesh; mesh = mesh->NextSiblingElement("mesh")) {
+      // <vertices><input semantic="POSITION" source="#ID"/></vertices> names the positions' <source>.
+      const auto* vertices = mesh->FirstChildElement("vertices");
+      std::string id;
+      for (const auto* in = vertices ? vertices->FirstChildElement("input") : nullptr; in;
+           in = in->NextSiblingElement("input"))
+        if (in->Attribute("semantic", "POSITION") && in->Attribute("source")) id = in->Attribute("source");
+      if (id.size() < 2) continue;
+      for (const auto* src = mesh->FirstChildElement("source"); src; src = src->NextSiblingElement("source")) {
+        if (!src->Attribute("id") || id.substr(1) != src->Attribute("id")) continue;
+        const auto* floats = src->FirstChildElement("float_array");
+        if (!floats || !floats->GetText()) continue;
+        std::istringstream values(floats->GetText());
+        Eigen::Vector3d p;
+        while (values >> p.x() >> p.y() >> p.z()) box.extend(unit * p);
+      }
+    }
+  if (box.isEmpty()) return std::nullopt;
+  return box;
+}
+
 std::optional<std::filesystem::path> meshFile(const std::string& uri) {
   std::string path = uri;
   if (path.rfind("file://", 0) == 0) path.erase(0, 7);
@@ -97,9 +134,13 @@ std::optional<Box> shapeBounds(const urdf::Geometry& g, std::string& why) {
       const auto& m = static_cast<const urdf::Mesh&>(g);
       const auto file = meshFile(m.filename);
       std::optional<Box> b;
-      if (file && file->extension() != ".dae" && file->extension() != ".DAE") b = stlBounds(*file);
+      if (file) {
+        std::string ext = file->extension().string();
+        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+        b = ext == ".dae" ? daeBounds(*file) : stlBounds(*file);
+      }
       if (!b) {
-        why = "mesh " + m.filename + " not readable (STL files by path, file:// or package:// are)";
+        why = "mesh " + m.filename + " not readable (STL and COLLADA files by path, file:// or package:// are)";
         return std::nullopt;
       }
       const Eigen::Vector3d s(m.scale.x, m.scale.y, m.scale.z);

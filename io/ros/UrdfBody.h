@@ -5,8 +5,8 @@
 // (Debian's liburdfdom), which stays inside the .cpp.
 //
 // The body is the axis-aligned box, in the base frame, around every collision shape
-// (boxes, cylinders, spheres; a mesh by its file's bounds when the file can be read: STL
-// by path or file://, scaled), made symmetric about the base frame's origin in x and y
+// (boxes, cylinders, spheres; a mesh by its file's bounds when the file can be read: STL or
+// COLLADA by path, file:// or package://, scaled), made symmetric about the base frame's origin in x and y
 // (GhostLab's RobotBody is centred on the robot's position) and standing on the floor:
 // heights count from base_footprint when the URDF has one, else from the base link.
 #include <optional>

@@ -3,6 +3,7 @@
 // joints that hang the sensor frame off the base.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 
@@ -92,6 +93,26 @@ TEST(RosUrdfBody, AMeshGivesItsFilesBoundsAndAnUnreadableOneIsNamed) {
   EXPECT_NEAR(r.body->size.y(), 0.2, 1e-5);
   EXPECT_NEAR(r.body->wheelClearance, 0.05, 1e-5);
   EXPECT_NEAR(r.body->size.z(), 0.40, 1e-5);
+}
+
+TEST(RosUrdfBody, AColladaMeshWrittenByAssimpGivesItsBounds) {
+  // The STL above, turned into COLLADA by assimp (Debian's assimp-utils): a writer we did not write.
+  ASSERT_EQ(std::system("command -v assimp > /dev/null"), 0) << "assimp (assimp-utils) is not installed";
+  test::TempDir dir;
+  const std::string stl = (dir / "hull.stl").string(), dae = (dir / "hull.dae").string();
+  writeStl(stl, {{-0.2f, -0.1f, 0.05f}, {0.3f, 0.1f, 0.05f}, {0.0f, 0.0f, 0.45f}});
+  ASSERT_EQ(std::system(("assimp export " + stl + " " + dae + " > /dev/null").c_str()), 0);
+  const std::string urdf = R"(<robot name="m"><link name="base_link">
+    <collision><geometry><mesh filename=")" + dae + R"(" scale="1 1 2"/></geometry></collision>
+  </link></robot>)";
+  const UrdfRobot r = readUrdf(urdf, "test");
+  EXPECT_EQ(r.shapes, 1u);
+  EXPECT_TRUE(r.skipped.empty()) << r.skipped.front();
+  ASSERT_TRUE(r.body);
+  EXPECT_NEAR(r.body->size.x(), 0.6, 1e-5);  // x [-0.2, 0.3]: symmetric half 0.3
+  EXPECT_NEAR(r.body->size.y(), 0.2, 1e-5);
+  EXPECT_NEAR(r.body->wheelClearance, 0.10, 1e-5);  // z scaled by 2: [0.1, 0.9]
+  EXPECT_NEAR(r.body->size.z(), 0.80, 1e-5);
 }
 
 TEST(RosUrdfBody, NotAUrdfIsOneLineNamingTheSource) {
