@@ -5,7 +5,15 @@
 // subscribed to every channel, at the recorded rate times --speed (0: as fast as it can).
 //
 //   node foxglove_team_server.mjs SESSION --port PORT [--speed S] [--no-subprotocol]
-//        [--restart-after N] [--unadvertise-after N] [--garbage]
+//        [--restart-after N] [--unadvertise-after N] [--garbage] [--start SECONDS]
+//        [--as-robots [--laserscan all|I,J] [--urdf] [--no-tf-static] [--no-amcl] [--fov-deg D] [--step-deg D]]
+//
+// --as-robots publishes the team as write_team_mcap.mjs --as-robots logs it (the same options:
+// what real robots publish, team_messages.mjs's buildRobotTeamMessages). --start SECONDS joins
+// the team that late: the messages logged before the log's first message + SECONDS are not
+// sent, except /tf_static and every */robot_description, which are sent first (transient-local
+// topics, which foxglove_bridge hands to a late subscriber); the rest keep their timing from
+// the log's first message + SECONDS on.
 //
 // Faults: --no-subprotocol accepts connections but picks no subprotocol; --restart-after N
 // closes the server after N messages and starts a new one on the same port a second later
@@ -20,13 +28,17 @@ const { FoxgloveServer } = wsProtocol;
 import { MessageWriter } from "@foxglove/rosmsg2-serialization";
 import { parse } from "@foxglove/rosmsg";
 import { schemaText } from "./ros2msg.mjs";
-import { buildMessages } from "./team_messages.mjs";
+import { buildMessages, buildRobotTeamMessages, robotTeamOption } from "./team_messages.mjs";
 
-const a = { speed: 1, restartAfter: -1, unadvertiseAfter: -1 };
+const a = { speed: 1, restartAfter: -1, unadvertiseAfter: -1, start: 0, robots: {} };
 a.session = process.argv[2];
 for (let i = 3; i < process.argv.length; ++i) {
   const k = process.argv[i];
-  if (k === "--port") a.port = Number(process.argv[++i]);
+  const used = robotTeamOption(process.argv, i, a.robots);
+  if (used) i += used - 1;
+  else if (k === "--as-robots") a.asRobots = true;
+  else if (k === "--start") a.start = Number(process.argv[++i]);
+  else if (k === "--port") a.port = Number(process.argv[++i]);
   else if (k === "--speed") a.speed = Number(process.argv[++i]);
   else if (k === "--no-subprotocol") a.noSubprotocol = true;
   else if (k === "--restart-after") a.restartAfter = Number(process.argv[++i]);
@@ -35,14 +47,18 @@ for (let i = 3; i < process.argv.length; ++i) {
   else throw new Error(`unknown option ${k}`);
 }
 
-const msgs = buildMessages(a.session).filter(
+const logged = a.asRobots ? buildRobotTeamMessages(a.session, a.robots) : buildMessages(a.session).filter(
   (m) => /\/(points|odom|amcl_pose)$/.test(m.topic) || m.topic === "/tf" || m.topic === "/tf_static");
+if (!(a.start >= 0)) throw new Error(`bad --start ${a.start}`);
+const latched = (m) => m.topic === "/tf_static" || m.topic.endsWith("/robot_description");
+const joinAt = logged[0].t + BigInt(Math.round(a.start * 1e9));  // ns
+const msgs = a.start > 0 ? [...logged.filter(latched), ...logged.filter((m) => !latched(m) && m.t >= joinAt)] : logged;
 const writers = new Map();
 for (const m of msgs) {
   if (!writers.has(m.type)) writers.set(m.type, new MessageWriter(parse(schemaText(m.type), { ros2: true })));
   m.data = writers.get(m.type).writeMessage(m.msg);
 }
-const topics = [...new Map(msgs.map((m) => [m.topic, m.type])).entries()];
+const topics = [...new Map(logged.map((m) => [m.topic, m.type])).entries()];
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
 let server, wss, channelOf, subscribed, sockets;
@@ -92,7 +108,7 @@ if (a.garbage) {
   }
 }
 let sent = 0;
-const t0 = msgs[0].t;
+const t0 = a.start > 0 ? joinAt : msgs[0].t;
 const wall0 = process.hrtime.bigint();
 for (const m of msgs) {
   if (sent === a.restartAfter) {
@@ -109,7 +125,7 @@ for (const m of msgs) {
   if (a.speed > 0) {
     const due = Number(m.t - t0) / 1e6 / a.speed;  // ms after the start
     const now = Number(process.hrtime.bigint() - wall0) / 1e6;
-    if (due > now) await sleep(due - now);
+    if (due > now) await sleep(due - now);  // (the latched messages, before t0, go at once)
   } else if (sent % 16 === 0) {
     await sleep(0);
   }

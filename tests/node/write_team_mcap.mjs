@@ -7,6 +7,7 @@
 //        [--summary full|index|none] [--shuffle] [--cut FRACTION] [--expect OUT.json]
 //        [--jsonl OUT.jsonl] [--chunk-size BYTES] [--part I/N]
 //        [--fault short-cdr|big-endian|orphan-channel] [--plain]
+//        [--as-robots [--laserscan all|I,J] [--urdf] [--no-tf-static] [--no-amcl] [--fov-deg D] [--step-deg D]]
 //
 // Topics per robot NAME: /NAME/points (PointCloud2: x y z float32, rgb uint32, intensity
 // float32, the frame's sensor-frame points), /NAME/odom (Odometry, the frame's odometry),
@@ -14,6 +15,9 @@
 // (PoseStamped, the estimate), /NAME/scan (one LaserScan); /tf (TFMessage: map -> NAME/base_link
 // per frame), /tf_static (the sensor mounts), /ghostlab/note (std_msgs/String). --plain writes
 // only what a robot team publishes: /NAME/points, /NAME/odom, /NAME/amcl_pose, /tf, /tf_static.
+// --as-robots writes instead what tests/ros/write_team_bag.py writes as a ROS 1 bag (the team
+// as real robots record it: LaserScan or PointCloud2 robots, a URDF per robot, with or without
+// tf_static and amcl_pose; team_messages.mjs's buildRobotTeamMessages says what).
 import fs from "node:fs";
 import path from "node:path";
 import { crc32 } from "@foxglove/crc";
@@ -24,16 +28,19 @@ import * as zstd from "@foxglove/wasm-zstd";
 import lz4decompress from "@foxglove/wasm-lz4";
 import lz4js from "lz4js";
 import { schemaText } from "./ros2msg.mjs";
-import { buildMessages } from "./team_messages.mjs";
+import { buildMessages, buildRobotTeamMessages, robotTeamOption } from "./team_messages.mjs";
 
 
 function parseArgs(argv) {
-  const a = { compression: "zstd", chunked: true, summary: "full", shuffle: false, cut: 0, chunkSize: 96 * 1024 };
+  const a = { compression: "zstd", chunked: true, summary: "full", shuffle: false, cut: 0, chunkSize: 96 * 1024, robots: {} };
   a.session = argv[0];
   a.out = argv[1];
   for (let i = 2; i < argv.length; ++i) {
     const k = argv[i];
-    if (k === "--compression") a.compression = argv[++i];
+    const used = robotTeamOption(argv, i, a.robots);
+    if (used) i += used - 1;
+    else if (k === "--as-robots") a.asRobots = true;
+    else if (k === "--compression") a.compression = argv[++i];
     else if (k === "--unchunked") a.chunked = false;
     else if (k === "--summary") a.summary = argv[++i];
     else if (k === "--shuffle") a.shuffle = true;
@@ -217,7 +224,7 @@ function expectationOf(bytes) {
 await zstd.isLoaded;
 await lz4decompress.isLoaded;
 const a = parseArgs(process.argv.slice(2));
-let msgs = buildMessages(a.session);
+let msgs = a.asRobots ? buildRobotTeamMessages(a.session, a.robots) : buildMessages(a.session);
 if (a.plain) msgs = msgs.filter((m) => /\/(points|odom|amcl_pose)$/.test(m.topic) || m.topic === "/tf" || m.topic === "/tf_static");
 if (a.part) msgs = msgs.slice(Math.floor((msgs.length * a.part[0]) / a.part[1]), Math.floor((msgs.length * (a.part[0] + 1)) / a.part[1]));
 if (a.shuffle) msgs = shuffled(msgs);
