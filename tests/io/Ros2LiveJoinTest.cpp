@@ -33,6 +33,7 @@ namespace {
 
 struct JoinCase {
   double fraction, speed;
+  int latchedAfter = 0;  // the latched messages come after this many others (0: first)
 };
 
 double rotationDeg(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
@@ -63,10 +64,14 @@ void joinAtEveryOffsetAndSpeed(const std::string& teamArgs, const std::string& s
       << out;
   const double duration = team.endTime() - team.startTime();  // the statics come with the first frames
 
+  // The last case: tf_static and the URDFs reach us after the first instant's sensor messages
+  // (8 messages: odometry, estimate, truth, sensor of each robot), which foxglove_bridge may do
+  // for topics subscribed together; the reorder window still holds the frames until they came.
   for (const JoinCase c : {JoinCase{0, 1}, JoinCase{0.25, 1}, JoinCase{0.5, 1}, JoinCase{0, 4}, JoinCase{0.25, 4},
-                           JoinCase{0.5, 4}}) {
+                           JoinCase{0.5, 4}, JoinCase{0.25, 4, 8}}) {
     const double t0 = c.fraction * duration;
-    const std::string name = "t0-" + std::to_string(int(100 * c.fraction)) + "-x" + std::to_string(int(c.speed));
+    const std::string name = "t0-" + std::to_string(int(100 * c.fraction)) + "-x" + std::to_string(int(c.speed)) +
+                             (c.latchedAfter ? "-latched-late" : "");
     SCOPED_TRACE(name);
     RecordedLogOptions opt;
     opt.startOffset = t0;
@@ -83,6 +88,10 @@ void joinAtEveryOffsetAndSpeed(const std::string& teamArgs, const std::string& s
                                         std::to_string(c.speed), "--start",
                                         start,    "--as-robots"};
     for (const std::string& w : words(teamArgs)) serverArgv.push_back(w);
+    if (c.latchedAfter) {
+      serverArgv.push_back("--latched-after");
+      serverArgv.push_back(std::to_string(c.latchedAfter));
+    }
     const std::string serverLog = (dir / ("server-" + name + ".log")).string();
     ChildProcess server(serverArgv, {}, serverLog);
     for (int i = 0; i < 400 && !test::loopbackPortOpen(port); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(25));

@@ -5,7 +5,7 @@
 // subscribed to every channel, at the recorded rate times --speed (0: as fast as it can).
 //
 //   node foxglove_team_server.mjs SESSION --port PORT [--speed S] [--no-subprotocol]
-//        [--restart-after N] [--unadvertise-after N] [--garbage] [--start SECONDS]
+//        [--restart-after N] [--unadvertise-after N] [--garbage] [--start SECONDS] [--latched-after N]
 //        [--as-robots [--laserscan all|I,J] [--urdf] [--no-tf-static] [--no-amcl] [--fov-deg D] [--step-deg D]]
 //
 // --as-robots publishes the team as write_team_mcap.mjs --as-robots logs it (the same options:
@@ -13,7 +13,9 @@
 // the team that late: the messages logged before the log's first message + SECONDS are not
 // sent, except /tf_static and every */robot_description, which are sent first (transient-local
 // topics, which foxglove_bridge hands to a late subscriber); the rest keep their timing from
-// the log's first message + SECONDS on.
+// the log's first message + SECONDS on. --latched-after N sends those latched messages after
+// the first N others instead (foxglove_bridge may deliver a transient-local topic's message
+// after the first messages of topics subscribed at the same time).
 //
 // Faults: --no-subprotocol accepts connections but picks no subprotocol; --restart-after N
 // closes the server after N messages and starts a new one on the same port a second later
@@ -30,7 +32,7 @@ import { parse } from "@foxglove/rosmsg";
 import { schemaText } from "./ros2msg.mjs";
 import { buildMessages, buildRobotTeamMessages, robotTeamOption } from "./team_messages.mjs";
 
-const a = { speed: 1, restartAfter: -1, unadvertiseAfter: -1, start: 0, robots: {} };
+const a = { speed: 1, restartAfter: -1, unadvertiseAfter: -1, start: 0, latchedAfter: 0, robots: {} };
 a.session = process.argv[2];
 for (let i = 3; i < process.argv.length; ++i) {
   const k = process.argv[i];
@@ -38,6 +40,7 @@ for (let i = 3; i < process.argv.length; ++i) {
   if (used) i += used - 1;
   else if (k === "--as-robots") a.asRobots = true;
   else if (k === "--start") a.start = Number(process.argv[++i]);
+  else if (k === "--latched-after") a.latchedAfter = Number(process.argv[++i]);
   else if (k === "--port") a.port = Number(process.argv[++i]);
   else if (k === "--speed") a.speed = Number(process.argv[++i]);
   else if (k === "--no-subprotocol") a.noSubprotocol = true;
@@ -52,7 +55,8 @@ const logged = a.asRobots ? buildRobotTeamMessages(a.session, a.robots) : buildM
 if (!(a.start >= 0)) throw new Error(`bad --start ${a.start}`);
 const latched = (m) => m.topic === "/tf_static" || m.topic.endsWith("/robot_description");
 const joinAt = logged[0].t + BigInt(Math.round(a.start * 1e9));  // ns
-const msgs = a.start > 0 ? [...logged.filter(latched), ...logged.filter((m) => !latched(m) && m.t >= joinAt)] : logged;
+const rest = logged.filter((m) => !latched(m) && m.t >= joinAt);
+const msgs = [...rest.slice(0, a.latchedAfter), ...logged.filter(latched), ...rest.slice(a.latchedAfter)];
 const writers = new Map();
 for (const m of msgs) {
   if (!writers.has(m.type)) writers.set(m.type, new MessageWriter(parse(schemaText(m.type), { ros2: true })));
@@ -108,7 +112,7 @@ if (a.garbage) {
   }
 }
 let sent = 0;
-const t0 = a.start > 0 ? joinAt : msgs[0].t;
+const t0 = joinAt;
 const wall0 = process.hrtime.bigint();
 for (const m of msgs) {
   if (sent === a.restartAfter) {
