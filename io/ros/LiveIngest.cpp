@@ -116,11 +116,30 @@ void LiveIngest::onDescription(int slot, const std::string& urdf, const std::str
   if (slot < 0) {
     teamUrdf_ = urdf;
     teamUrdfSource_ = source;
+    awaitingTeamUrdf_ = false;
     return;
   }
   Slot& s = slots_.at(std::size_t(slot));
   s.urdf = urdf;
   s.urdfSource = source;
+  s.awaitingUrdf = false;
+}
+
+void LiveIngest::awaitLatched(int slot, bool tfStatic) {
+  std::lock_guard lock(mutex_);
+  if (tfStatic) awaitingTfStatic_ = true;
+  else if (slot < 0) awaitingTeamUrdf_ = !teamUrdf_;
+  else slots_.at(std::size_t(slot)).awaitingUrdf = !slots_.at(std::size_t(slot)).urdf;
+}
+
+void LiveIngest::onTfStatic() {
+  std::lock_guard lock(mutex_);
+  awaitingTfStatic_ = false;
+}
+
+bool LiveIngest::awaitingLatched(const Slot& s) const {
+  if (s.robot >= 0) return false;  // joined: described once, as a recorded log's robot is
+  return awaitingTfStatic_ || s.awaitingUrdf || (awaitingTeamUrdf_ && !s.urdf);
 }
 
 void LiveIngest::noteMasterLost() {
@@ -228,6 +247,9 @@ void LiveIngest::releaseDue(double now, bool all) {
         }
       }
     if (!anyDue) break;
+    // The next frame's robot would join without a latched topic that is on its way: everything
+    // waits for it (the frames stay in stamp order), at most latchedGrace after that frame came.
+    if (!all && awaitingLatched(*best) && now - best->pending[bestIndex].arrival < opt_.latchedGrace) break;
     release(*best, bestIndex);
   }
 }

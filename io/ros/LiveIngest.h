@@ -15,6 +15,11 @@
 // by describeRobot from what has come in (team message, config, URDF, tf, its first
 // message): the same robot a recorded log of the same messages gives. LaserScans are turned
 // into points when released, de-skewed with the poses that came in by then.
+//   - Latched topics: a transport that knows a robot's URDF or /tf_static is subscribed
+//     (awaitLatched) holds the frames of robots not yet joined until it has come, at most
+//     `latchedGrace` seconds after the frame arrived: a late subscriber may get a
+//     transient-local topic's message after the first clouds (foxglove_bridge does), and a
+//     robot described without its mount would stay so.
 #include <cstddef>
 #include <deque>
 #include <map>
@@ -40,6 +45,7 @@ struct LiveIngestOptions {
   double reorderWindow = 0.25;  // s
   double staleAfter = 2.0;      // s
   double rateWindow = 2.0;      // s over which the message rate is measured
+  double latchedGrace = 2.0;    // s a joining robot waits for an awaited latched topic
 };
 
 struct RobotLiveStatus {
@@ -89,6 +95,12 @@ class LiveIngest {
               std::optional<std::uint32_t> seq = {});
   /// A URDF: the robot's own (`slot` >= 0) or the team's (`slot` < 0, every robot without its own).
   void onDescription(int slot, const std::string& urdf, const std::string& source);
+  /// A latched topic is subscribed and its message not yet in: a robot's URDF (`slot` >= 0),
+  /// the team's URDF (`slot` < 0), or /tf_static (`tfStatic`). Robots not yet joined wait for
+  /// it (LiveIngestOptions::latchedGrace); onDescription / onTfStatic end the wait.
+  void awaitLatched(int slot, bool tfStatic = false);
+  /// A /tf_static message came (its transforms go to onTransform).
+  void onTfStatic();
   void noteMasterLost();
   void noteMasterBack();
 
@@ -130,6 +142,7 @@ class LiveIngest {
     std::optional<RobotBody> body;
     std::optional<std::string> urdf, urdfSource;
     std::optional<std::uint32_t> firstSeq;  // of the first sensor message that arrived
+    bool awaitingUrdf = false;              // its URDF topic is subscribed, nothing came yet
     std::string sensorTopicHint;
     int robot = -1;  // index in robots_ once joined
     PoseTrack odom, estimate, truth;
@@ -146,6 +159,8 @@ class LiveIngest {
   void enqueue(Slot& s, Pending p, double now, std::optional<std::uint32_t> seq);
   void release(Slot& s, std::size_t index);
   void releaseDue(double now, bool all);
+  /// A robot not yet joined whose awaited latched topics have not all come (under the lock).
+  bool awaitingLatched(const Slot& s) const;
 
   LiveIngestOptions opt_;
   mutable std::mutex mutex_;
@@ -154,6 +169,7 @@ class LiveIngest {
   TransformTree tf_;
   std::optional<TeamInfo> team_;
   std::optional<std::string> teamUrdf_, teamUrdfSource_;
+  bool awaitingTeamUrdf_ = false, awaitingTfStatic_ = false;
   std::vector<std::string> notes_;
   std::vector<RobotLogInfo> robotInfo_;
   std::optional<double> origin_;

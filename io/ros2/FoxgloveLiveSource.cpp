@@ -99,6 +99,12 @@ struct FoxgloveLiveSource::Impl {
         subOfChannel[id] = sub;
         channelOfSub[sub] = id;
         subscribe.emplace_back(sub, id);
+        // Transient-local topics: the bridge sends their last message on subscribing, maybe
+        // after the first clouds; robots joining meanwhile wait for it (LiveIngest).
+        const TopicRole role = map.roleOf(c.topic, robot);
+        if (role == TopicRole::TfStatic) ingest.awaitLatched(-1, true);
+        else if (role == TopicRole::Description)
+          ingest.awaitLatched(robot >= 0 && std::size_t(robot) < map.robots.size() ? slotFor(std::size_t(robot)) : -1);
       }
     }
     if (!subscribe.empty()) client->send(ros2::foxgloveSubscribe(subscribe));
@@ -184,6 +190,7 @@ struct FoxgloveLiveSource::Impl {
       case TopicRole::TfStatic:
         if (m.kind == LogMessageKind::Transforms)
           for (const LogTransform& t : m.transforms) ingest.onTransform(t.parent, t.child, t.parentFromChild);
+        if (q.role == TopicRole::TfStatic) ingest.onTfStatic();
         break;
       case TopicRole::Team:
         if (m.kind == LogMessageKind::String) {

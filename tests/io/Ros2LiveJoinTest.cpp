@@ -64,11 +64,12 @@ void joinAtEveryOffsetAndSpeed(const std::string& teamArgs, const std::string& s
       << out;
   const double duration = team.endTime() - team.startTime();  // the statics come with the first frames
 
-  // The last case: tf_static and the URDFs reach us after the first instant's sensor messages
-  // (8 messages: odometry, estimate, truth, sensor of each robot), which foxglove_bridge may do
-  // for topics subscribed together; the reorder window still holds the frames until they came.
+  // The last case: tf_static and the URDFs reach us after the first 64 other messages (8
+  // instants of the scan team, about 0.45 s at speed 4: longer than the reorder window), as
+  // foxglove_bridge may hand a transient-local topic to a late subscriber after the first
+  // clouds; the robots must wait for them to join, not join without their mounts.
   for (const JoinCase c : {JoinCase{0, 1}, JoinCase{0.25, 1}, JoinCase{0.5, 1}, JoinCase{0, 4}, JoinCase{0.25, 4},
-                           JoinCase{0.5, 4}, JoinCase{0.25, 4, 8}}) {
+                           JoinCase{0.5, 4}, JoinCase{0.25, 4, 64}}) {
     const double t0 = c.fraction * duration;
     const std::string name = "t0-" + std::to_string(int(100 * c.fraction)) + "-x" + std::to_string(int(c.speed)) +
                              (c.latchedAfter ? "-latched-late" : "");
