@@ -123,6 +123,9 @@ void joinAtEveryOffsetAndSpeed(const std::string& teamArgs, const std::string& s
       const FrameMeta& b = offline.frames()[f].meta;
       ASSERT_EQ(a.robot, b.robot) << f;
       ASSERT_EQ(joined.frames()[f].count, offline.frames()[f].count) << f;
+      // The same instants (each session's time 0 is its own: the first frame live, the log's
+      // first pose offline).
+      EXPECT_NEAR(a.stamp - joined.frames()[0].meta.stamp, b.stamp - offline.frames()[0].meta.stamp, 1e-6) << f;
       worstMm = std::max(worstMm, 1000 * (a.sensorPose.translation() - b.sensorPose.translation()).norm());
       worstDeg = std::max(worstDeg, rotationDeg(a.sensorPose, b.sensorPose));
     }
