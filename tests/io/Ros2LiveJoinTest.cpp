@@ -79,6 +79,9 @@ void joinAtEveryOffsetAndSpeed(const std::string& teamArgs, const std::string& s
     RecordedLogSource offlineSource(openRos2Log(mcap), opt);
     Session offline = readAll(offlineSource);
     ASSERT_GT(offline.frames().size(), 10u);
+    const auto fromT0 = std::count_if(team.frames().begin(), team.frames().end(),
+                                      [&](const Frame& f) { return f.meta.stamp >= team.startTime() + t0; });
+    ASSERT_EQ(offline.frames().size(), std::size_t(fromT0));  // the simulated team's frames from t0
 
     const int port = test::freeLoopbackPort();
     char start[32];
