@@ -8,17 +8,13 @@
 
 #include <rosbag/bag.h>
 
+#include "io/ros/RobotNamespaces.h"
 #include "io/ros/RosConvert.h"
 #include "io/ros/RosTeamInfo.h"
 
 namespace ghostlab::io {
 
 namespace {
-bool validRosName(const std::string& s) {
-  if (s.empty() || !std::isalpha((unsigned char)s[0])) return false;
-  return std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isalnum(c) || c == '_'; });
-}
-
 ros1::PointField field(const char* name, std::uint32_t offset, std::uint8_t type) {
   ros1::PointField f;
   f.name = name;
@@ -29,21 +25,8 @@ ros1::PointField field(const char* name, std::uint32_t offset, std::uint8_t type
 }
 }  // namespace
 
-std::vector<std::string> bagNamespaces(const Session& s) {
-  std::vector<std::string> out;
-  std::set<std::string> used;
-  for (std::size_t i = 0; i < s.robots.size(); ++i) {
-    std::string ns = s.robots[i].name;
-    if (!validRosName(ns) || used.count(ns)) ns = "robot" + std::to_string(i);
-    while (used.count(ns)) ns += "_";
-    used.insert(ns);
-    out.push_back(ns);
-  }
-  return out;
-}
-
 void writeRosBag(const Session& s, const std::string& path, Progress* progress, double origin) {
-  const std::vector<std::string> ns = bagNamespaces(s);
+  const std::vector<std::string> ns = robotNamespaces(s);
   rosbag::Bag bag;
   try {
     bag.open(path, rosbag::bagmode::Write);

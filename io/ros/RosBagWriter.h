@@ -26,8 +26,6 @@ inline constexpr double kDefaultBagStampOrigin = 1.0e9;  // ROS time 0 is invali
 /// Throws std::runtime_error naming the file when it cannot be written.
 void writeRosBag(const Session& session, const std::string& path, Progress* progress = nullptr,
                  double stampOrigin = kDefaultBagStampOrigin);
-
-/// The topic namespace each robot is written under.
-std::vector<std::string> bagNamespaces(const Session& session);
+// Each robot's topic namespace: robotNamespaces (io/ros/RobotNamespaces.h).
 
 }  // namespace ghostlab::io

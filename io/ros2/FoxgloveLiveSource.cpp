@@ -1,7 +1,5 @@
 #include "io/ros2/FoxgloveLiveSource.h"
 
-#include "core/analysis/BodyFromSightings.h"
-
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -10,6 +8,7 @@
 #include <mutex>
 #include <thread>
 
+#include "core/analysis/BodyFromSightings.h"
 #include "io/ros/RosTeamInfo.h"
 #include "io/ros2/CdrMessages.h"
 #include "io/ros2/CdrReader.h"

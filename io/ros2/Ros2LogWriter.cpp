@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "io/AtomicFile.h"
+#include "io/ros/RobotNamespaces.h"
 #include "io/ros/RosTeamInfo.h"
 #include "io/ros2/CdrWriter.h"
 #include "io/ros2/McapWriter.h"
@@ -21,11 +22,6 @@ namespace ghostlab::io {
 namespace {
 
 using ros2::CdrWriter;
-
-bool validRosName(const std::string& s) {
-  if (s.empty() || !std::isalpha((unsigned char)s[0])) return false;
-  return std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isalnum(c) || c == '_'; });
-}
 
 struct RosTime {
   std::int32_t sec = 0;
@@ -94,7 +90,7 @@ void pointField(CdrWriter& w, const char* name, std::uint32_t offset, std::uint8
 /// Collects the messages and writes them to one MCAP file.
 class Ros2Export {
  public:
-  Ros2Export(const Session& s, double origin) : s_(s), origin_(origin), ns_(ros2Namespaces(s)) {}
+  Ros2Export(const Session& s, double origin) : s_(s), origin_(origin), ns_(robotNamespaces(s)) {}
 
   /// Writes the MCAP through `sink`; returns messages per topic (for metadata.yaml).
   std::map<std::string, std::pair<std::string, std::size_t>> write(
@@ -225,19 +221,6 @@ class Ros2Export {
 };
 
 }  // namespace
-
-std::vector<std::string> ros2Namespaces(const Session& s) {
-  std::vector<std::string> out;
-  std::set<std::string> used;
-  for (std::size_t i = 0; i < s.robots.size(); ++i) {
-    std::string ns = s.robots[i].name;
-    if (!validRosName(ns) || used.count(ns)) ns = "robot" + std::to_string(i);
-    while (used.count(ns)) ns += "_";
-    used.insert(ns);
-    out.push_back(ns);
-  }
-  return out;
-}
 
 void writeMcapLog(const Session& s, const std::filesystem::path& file, Progress* progress, double origin) {
   AtomicFile out(file);

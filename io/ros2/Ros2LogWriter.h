@@ -33,8 +33,6 @@ void writeMcapLog(const Session& session, const std::filesystem::path& file, Pro
 /// A rosbag2 folder with one MCAP storage file. Throws std::runtime_error naming the folder.
 void writeRosbag2Log(const Session& session, const std::filesystem::path& folder, Progress* progress = nullptr,
                      double stampOrigin = kDefaultRos2StampOrigin);
-
-/// The topic namespace each robot is written under (the ROS 1 bag's rule).
-std::vector<std::string> ros2Namespaces(const Session& session);
+// Each robot's topic namespace: robotNamespaces (io/ros/RobotNamespaces.h), as for ROS 1 bags.
 
 }  // namespace ghostlab::io

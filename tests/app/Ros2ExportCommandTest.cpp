@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "CommandRun.h"
+#include "io/ros/RobotNamespaces.h"
 #include "io/ros2/Ros2LogWriter.h"
 #include "tests/ros2/Ros2TestTools.h"
 
@@ -24,7 +25,7 @@ nlohmann::json readWithNode(const std::string& file) {
 
 void expectTeam(const nlohmann::json& j) {
   const Session& team = test::team().team;  // fig8-laser, seed 1: what sim:fig8-laser:1 simulates
-  const std::vector<std::string> ns = io::ros2Namespaces(team);
+  const std::vector<std::string> ns = io::robotNamespaces(team);
   for (std::size_t r = 0; r < team.robots.size(); ++r) {
     const std::string& name = team.robots[r].name;
     EXPECT_EQ(j["topics"]["/" + ns[r] + "/points"]["points"].get<std::size_t>(), test::team().pointsPerRobot.at(name)) << name;

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "io/ros2/Ros2Log.h"
+#include "io/ros/RobotNamespaces.h"
 #include "io/ros2/Ros2LogWriter.h"
 #include "io/ros2/Rosbag2Log.h"
 #include "tests/ros2/Ros2TestTools.h"
@@ -37,7 +38,7 @@ void expectSessionInLog(const Session& s, const nlohmann::json& j) {
   EXPECT_GT(j["chunks"].get<int>(), 0);
   EXPECT_EQ(j["statistics"], j["messages"]);
   EXPECT_EQ(j["streamed"], j["messages"]);
-  const std::vector<std::string> ns = io::ros2Namespaces(s);
+  const std::vector<std::string> ns = io::robotNamespaces(s);
   const double origin = io::kDefaultRos2StampOrigin;
   for (std::size_t r = 0; r < s.robots.size(); ++r) {
     const nlohmann::json& pts = j["topics"]["/" + ns[r] + "/points"];
