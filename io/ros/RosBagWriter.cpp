@@ -8,6 +8,7 @@
 
 #include <rosbag/bag.h>
 
+#include "io/ros/FrameCloudLayout.h"
 #include "io/ros/RobotNamespaces.h"
 #include "io/ros/RosConvert.h"
 #include "io/ros/RosTeamInfo.h"
@@ -65,9 +66,8 @@ void writeRosBag(const Session& s, const std::string& path, Progress* progress, 
     for (std::size_t i = 0; i < s.robots.size(); ++i) mounts.transforms.push_back(mountOf(i, t0));
     bag.write("/tf_static", t0, mounts);
 
-    const FusedCloud& cloud = s.cloud();
     const bool labels = s.hasTruth();
-    const std::uint32_t step = labels ? 24 : 20;
+    const std::uint32_t step = framePointStep(labels);
     const auto& frames = s.frames();
     std::vector<std::uint32_t> seq(s.robots.size(), 0);  // per topic, from 0, as a publisher counts
     for (std::size_t fi = 0; fi < frames.size(); ++fi) {
@@ -119,18 +119,7 @@ void writeRosBag(const Session& s, const std::string& path, Progress* progress, 
                    field("intensity", 16, 7)};
       if (labels) pc.fields.push_back(field("label", 20, 2));
       pc.data.assign(std::size_t(pc.row_step), 0);
-      std::uint8_t* out = pc.data.data();
-      for (std::size_t k = 0; k < f.count; ++k) {
-        const std::size_t gi = f.offset + k;
-        std::uint8_t* p = out + k * step;
-        std::memcpy(p, f.localXyz.data() + 3 * k, 12);
-        const std::uint32_t rgb = (std::uint32_t(cloud.rgb[3 * gi]) << 16) |
-                                  (std::uint32_t(cloud.rgb[3 * gi + 1]) << 8) | std::uint32_t(cloud.rgb[3 * gi + 2]);
-        std::memcpy(p + 12, &rgb, 4);
-        const float intensity = cloud.intensityAt(gi);
-        std::memcpy(p + 16, &intensity, 4);
-        if (labels) p[20] = s.truth().codes[gi];
-      }
+      packFramePoints(s, f, labels, pc.data.data());
       bag.write("/" + n + "/points", stamp, pc);
       if (progress && !frames.empty()) progress->step(double(fi + 1) / double(frames.size()));
     }

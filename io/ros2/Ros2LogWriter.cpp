@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "io/AtomicFile.h"
+#include "io/ros/FrameCloudLayout.h"
 #include "io/ros/RobotNamespaces.h"
 #include "io/ros/RosTeamInfo.h"
 #include "io/ros2/CdrWriter.h"
@@ -146,9 +147,8 @@ class Ros2Export {
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(),
                      [&](std::size_t a, std::size_t b) { return frames[a].meta.stamp < frames[b].meta.stamp; });
-    const FusedCloud& cloud = s_.cloud();
     const bool labels = s_.hasTruth();
-    const std::uint32_t step = labels ? 24 : 20;
+    const std::uint32_t step = framePointStep(labels);
     for (std::size_t done = 0; done < order.size(); ++done) {
       const Frame& f = frames[order[done]];
       const std::size_t r = std::size_t(f.meta.robot);
@@ -191,17 +191,7 @@ class Ros2Export {
       w.sequenceLength(std::size_t(step) * f.count);
       std::uint8_t* out = w.reserve(std::size_t(step) * f.count);
       std::memset(out, 0, std::size_t(step) * f.count);
-      for (std::size_t k = 0; k < f.count; ++k) {
-        const std::size_t gi = f.offset + k;
-        std::uint8_t* p = out + k * step;
-        std::memcpy(p, f.localXyz.data() + 3 * k, 12);
-        const std::uint32_t rgb = (std::uint32_t(cloud.rgb[3 * gi]) << 16) |
-                                  (std::uint32_t(cloud.rgb[3 * gi + 1]) << 8) | std::uint32_t(cloud.rgb[3 * gi + 2]);
-        std::memcpy(p + 12, &rgb, 4);
-        const float intensity = cloud.intensityAt(gi);
-        std::memcpy(p + 16, &intensity, 4);
-        if (labels) p[20] = s_.truth().codes[gi];
-      }
+      packFramePoints(s_, f, labels, out);
       w.boolean(true);  // is_dense
       emit("/" + n + "/points", "sensor_msgs/msg/PointCloud2", t, w.data());
       if (progress) progress->step(double(done + 1) / double(order.size()));
