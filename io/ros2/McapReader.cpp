@@ -6,16 +6,16 @@
 #include <stdexcept>
 #include <unordered_map>
 
-#include <zlib.h>
 
 #include "io/ros2/ChunkDecompressor.h"
+#include "io/ros2/McapFormat.h"
 #include "io/ros2/RandomAccessFile.h"
 
 namespace ghostlab::io::ros2 {
 
 namespace {
 
-constexpr std::uint8_t kMagic[8] = {0x89, 'M', 'C', 'A', 'P', 0x30, '\r', '\n'};
+using mcap::kMagic;
 constexpr std::size_t kRecordHeader = 9;  // opcode + uint64 content length
 
 enum Op : std::uint8_t {
@@ -51,16 +51,7 @@ std::uint64_t le64(const std::uint8_t* p) {
   return v;
 }
 
-std::uint32_t crcOf(std::uint32_t crc, const std::uint8_t* p, std::size_t n) {
-  // zlib's crc32 takes a uInt length: feed large buffers in pieces.
-  while (n > 0) {
-    const std::size_t step = std::min<std::size_t>(n, 1u << 30);
-    crc = std::uint32_t(::crc32(crc, p, uInt(step)));
-    p += step;
-    n -= step;
-  }
-  return crc;
-}
+using mcap::crcOf;
 
 /// Reads the fields of one record's content; throws when a field runs past it.
 struct Fields {

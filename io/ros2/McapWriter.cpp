@@ -4,25 +4,17 @@
 #include <cstring>
 #include <stdexcept>
 
-#include <zlib.h>
 
 #include "io/ros2/ChunkDecompressor.h"
+#include "io/ros2/McapFormat.h"
 
 namespace ghostlab::io::ros2 {
 
 namespace {
 
-constexpr std::uint8_t kMagic[8] = {0x89, 'M', 'C', 'A', 'P', 0x30, '\r', '\n'};
+using mcap::kMagic;
 
-std::uint32_t crcOf(std::uint32_t crc, const std::uint8_t* p, std::size_t n) {
-  while (n > 0) {
-    const std::size_t step = std::min<std::size_t>(n, 1u << 30);
-    crc = std::uint32_t(::crc32(crc, p, uInt(step)));
-    p += step;
-    n -= step;
-  }
-  return crc;
-}
+using mcap::crcOf;
 
 /// One record's content, serialized little-endian as the specification lays it out.
 class Record {
