@@ -22,6 +22,7 @@
 #include "io/SessionSource.h"
 #include "io/ros/RecordedLogSource.h"
 #include "io/ros2/Ros2Log.h"
+#include "tests/io/JoinedSessionCheck.h"
 #include "tests/ros2/Ros2TestTools.h"
 
 using namespace ghostlab;
@@ -36,9 +37,6 @@ struct JoinCase {
   int latchedAfter = 0;  // the latched messages come after this many others (0: first)
 };
 
-double rotationDeg(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
-  return Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle() * 180.0 / M_PI;
-}
 
 std::vector<std::string> words(const std::string& s) {
   std::istringstream in(s);
@@ -108,42 +106,7 @@ void joinAtEveryOffsetAndSpeed(const std::string& teamArgs, const std::string& s
                        std::to_string(int(duration / c.speed + 20)), "--json"},
                       {}, liveLog);
     ASSERT_EQ(live.wait(std::chrono::seconds(60)), 0) << test::readText(liveLog) << "\nserver: " << test::readText(serverLog);
-    const Session joined = loadSession(rec.string());
-
-    ASSERT_EQ(joined.frames().size(), offline.frames().size());
-    ASSERT_EQ(joined.pointCount(), offline.pointCount());
-    ASSERT_EQ(joined.robots.size(), offline.robots.size());
-    for (std::size_t r = 0; r < joined.robots.size(); ++r) {
-      EXPECT_EQ(joined.robots[r].name, offline.robots[r].name);
-      EXPECT_EQ(joined.robots[r].sensor, offline.robots[r].sensor);
-      EXPECT_TRUE(joined.robots[r].mount.isApprox(offline.robots[r].mount, 1e-9));
-      EXPECT_EQ(joined.robots[r].body.size, offline.robots[r].body.size);
-      EXPECT_EQ(joined.robots[r].body.mastSize, offline.robots[r].body.mastSize);
-    }
-    double worstMm = 0, worstDeg = 0;
-    for (std::size_t f = 0; f < joined.frames().size(); ++f) {
-      const FrameMeta& a = joined.frames()[f].meta;
-      const FrameMeta& b = offline.frames()[f].meta;
-      ASSERT_EQ(a.robot, b.robot) << f;
-      ASSERT_EQ(joined.frames()[f].count, offline.frames()[f].count) << f;
-      // The same instants (each session's time 0 is its own: the first frame live, the log's
-      // first pose offline).
-      EXPECT_NEAR(a.stamp - joined.frames()[0].meta.stamp, b.stamp - offline.frames()[0].meta.stamp, 1e-6) << f;
-      worstMm = std::max(worstMm, 1000 * (a.sensorPose.translation() - b.sensorPose.translation()).norm());
-      worstDeg = std::max(worstDeg, rotationDeg(a.sensorPose, b.sensorPose));
-    }
-    EXPECT_LT(worstMm, 1.0);
-    EXPECT_LT(worstDeg, 0.05);
-    bool masksEqual = true;
-    for (const std::string filter : {"position", "body", "occupancy"}) {
-      const Mask a = makeFilter(filter)->run(joined), b = makeFilter(filter)->run(offline);
-      masksEqual = masksEqual && a == b;
-      EXPECT_TRUE(a == b) << filter << ": " << std::count(a.begin(), a.end(), 0) << " removed live, "
-                          << std::count(b.begin(), b.end(), 0) << " offline";
-    }
-    std::printf("[ join ros2 %s %s ] frames %zu, points %zu, pose error %.4f mm / %.5f deg, masks %s\n",
-                sensorTopicLeaf.c_str(), name.c_str(), joined.frames().size(), joined.pointCount(), worstMm, worstDeg,
-                masksEqual ? "equal" : "DIFFER");
+    test::expectJoinedEqualsOffline(loadSession(rec.string()), offline, "ros2 " + sensorTopicLeaf + " " + name);
   }
 }
 

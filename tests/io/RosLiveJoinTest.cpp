@@ -17,6 +17,7 @@
 #include "io/SessionSource.h"
 #include "io/SessionWriter.h"
 #include "io/ros/RosBagSource.h"
+#include "tests/io/JoinedSessionCheck.h"
 #include "tests/io/TempDir.h"
 #include "tests/ros/RosTestTools.h"
 
@@ -30,10 +31,6 @@ namespace {
 struct JoinCase {
   double fraction, rate;
 };
-
-double rotationDeg(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
-  return Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle() * 180.0 / M_PI;
-}
 
 void joinAtEveryOffsetAndRate(const std::string& bagArgs, const std::string& sensorTopicLeaf) {
   if (!test::toolExists("rosmaster") || !test::toolExists("rosbag") || !test::pythonHasRosbag())
@@ -87,35 +84,7 @@ void joinAtEveryOffsetAndRate(const std::string& bagArgs, const std::string& sen
                       env, (dir / ("play-" + name + ".log")).string());
     EXPECT_EQ(play.wait(std::chrono::seconds(60)), 0) << test::readText((dir / ("play-" + name + ".log")).string());
     ASSERT_EQ(live.wait(std::chrono::seconds(60)), 0) << test::readText(liveLog);
-    const Session joined = loadSession(rec.string());
-
-    ASSERT_EQ(joined.frames().size(), offline.frames().size());
-    ASSERT_EQ(joined.pointCount(), offline.pointCount());
-    ASSERT_EQ(joined.robots.size(), offline.robots.size());
-    for (std::size_t r = 0; r < joined.robots.size(); ++r) {
-      EXPECT_EQ(joined.robots[r].name, offline.robots[r].name);
-      EXPECT_EQ(joined.robots[r].sensor, offline.robots[r].sensor);
-      EXPECT_TRUE(joined.robots[r].mount.isApprox(offline.robots[r].mount, 1e-9));
-      EXPECT_EQ(joined.robots[r].body.size, offline.robots[r].body.size);
-    }
-    double worstMm = 0, worstDeg = 0;
-    for (std::size_t f = 0; f < joined.frames().size(); ++f) {
-      const FrameMeta& a = joined.frames()[f].meta;
-      const FrameMeta& b = offline.frames()[f].meta;
-      ASSERT_EQ(a.robot, b.robot) << f;
-      ASSERT_EQ(joined.frames()[f].count, offline.frames()[f].count) << f;
-      worstMm = std::max(worstMm, 1000 * (a.sensorPose.translation() - b.sensorPose.translation()).norm());
-      worstDeg = std::max(worstDeg, rotationDeg(a.sensorPose, b.sensorPose));
-    }
-    EXPECT_LT(worstMm, 1.0);
-    EXPECT_LT(worstDeg, 0.05);
-    for (const std::string filter : {"position", "body", "occupancy"}) {
-      const Mask a = makeFilter(filter)->run(joined), b = makeFilter(filter)->run(offline);
-      EXPECT_TRUE(a == b) << filter << ": " << std::count(a.begin(), a.end(), 0) << " removed live, "
-                          << std::count(b.begin(), b.end(), 0) << " offline";
-    }
-    std::printf("[ join %s %s ] frames %zu, points %zu, pose error %.4f mm / %.5f deg\n", sensorTopicLeaf.c_str(),
-                name.c_str(), joined.frames().size(), joined.pointCount(), worstMm, worstDeg);
+    test::expectJoinedEqualsOffline(loadSession(rec.string()), offline, sensorTopicLeaf + " " + name);
   }
 }
 
