@@ -23,7 +23,7 @@ int LiveIngest::addRobot(const std::string& name, SensorKind sensor, const std::
   s.sensorTopicHint = sensorTopic;
   s.sensor = sensor;
   s.body = body;
-  s.bodyFrame = bodyFrame.empty() ? (name.empty() ? "base_link" : name + "/base_link") : bodyFrame;
+  s.bodyFrame = bodyFrame.empty() ? defaultBodyFrame(name) : bodyFrame;
   s.counts.name = name;
   slots_.push_back(std::move(s));
   return int(slots_.size() - 1);

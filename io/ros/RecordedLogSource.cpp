@@ -69,7 +69,7 @@ struct RecordedLogSource::Impl {
   std::string bodyFrameOf(std::size_t r) const {
     const RobotTopics& rt = map.robots[r];
     if (!rt.bodyFrame.empty()) return rt.bodyFrame;
-    return rt.name.empty() ? "base_link" : rt.name + "/base_link";
+    return defaultBodyFrame(rt.name);
   }
 };
 

@@ -39,6 +39,11 @@ struct RobotEvidence {
   bool live = false;  // frames before the first were missed by a subscription, not a recorder
 };
 
+/// The frame a robot's pose is of when nothing names it: "NAME/base_link" ("base_link" unnamed).
+inline std::string defaultBodyFrame(const std::string& robotName) {
+  return robotName.empty() ? "base_link" : robotName + "/base_link";
+}
+
 /// A cloud of at least 3 points all within 1 mm of the sensor's x-y plane: what a 2-D laser
 /// publishes as a PointCloud2.
 bool liesInSensorPlane(const PointBuffer& points);
