@@ -17,7 +17,7 @@ target_link_libraries(ghostlab_io PUBLIC ghostlab_core nlohmann_json::nlohmann_j
   PRIVATE ${PCL_LIBRARIES} PkgConfig::GHOSTLAB_URDFDOM)
 
 # ROS 2 logs (io/ros2/: MCAP, rosbag2 SQLite, CDR): plain C++ on Debian packages, always built.
-pkg_check_modules(GHOSTLAB_ROS2_DEPS REQUIRED IMPORTED_TARGET libzstd liblz4 sqlite3 yaml-cpp zlib)
+pkg_check_modules(GHOSTLAB_ROS2_DEPS REQUIRED IMPORTED_TARGET libzstd liblz4 sqlite3 yaml-cpp libdeflate)
 target_link_libraries(ghostlab_io PRIVATE PkgConfig::GHOSTLAB_ROS2_DEPS)
 # The Foxglove WebSocket client (live ROS 2 robots through foxglove_bridge): websocketpp 0.8.2
 # on standalone asio (libwebsocketpp-dev, libasio-dev; header-only). websocketpp 0.8.2 is not

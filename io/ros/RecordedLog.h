@@ -82,6 +82,10 @@ class LogCursor {
   virtual bool next(LogMessage& out) = 0;
 };
 
+/// How a cursor will be read: to its end (a reader may read ahead on other threads), or for
+/// its first few messages only (it reads no more than it must).
+enum class ReadPattern : std::uint8_t { Stream, Head };
+
 class RecordedLog {
  public:
   virtual ~RecordedLog() = default;
@@ -92,7 +96,8 @@ class RecordedLog {
   /// Messages on a topic (0 if unknown), for progress and frame counts.
   virtual std::size_t messageCount(const std::string& topic) const = 0;
   /// A cursor over the messages of `topics`, in log-time order.
-  virtual std::unique_ptr<LogCursor> read(const std::vector<std::string>& topics) const = 0;
+  virtual std::unique_ptr<LogCursor> read(const std::vector<std::string>& topics,
+                                          ReadPattern pattern = ReadPattern::Stream) const = 0;
   /// Lines worth telling the user about the log as a whole (a log cut short, a message that
   /// was skipped); empty when there is nothing to say.
   virtual std::vector<std::string> warnings() const { return {}; }

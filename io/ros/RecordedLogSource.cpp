@@ -82,24 +82,34 @@ void RecordedLogSource::Impl::open() {
   readPosesAndTf(team);
   if (team && opt.config.robots.empty()) {
     // A GhostLab bag: keep the exported robot order (namespaces listed in the team info).
+    // The pose tracks move with their robots (read once: a second pass would decompress
+    // every chunk of an MCAP log again).
     RosTopicMap ordered = map;
     ordered.robots.clear();
+    std::vector<PoseTrack> o, p, t;
+    auto adopt = [&](const RobotTopics& r, std::optional<std::size_t> from) {
+      ordered.robots.push_back(r);
+      o.push_back(from ? std::move(odom[*from]) : PoseTrack{});
+      p.push_back(from ? std::move(pose[*from]) : PoseTrack{});
+      t.push_back(from ? std::move(truth[*from]) : PoseTrack{});
+    };
     for (const std::string& ns : team->namespaces) {
       auto r = std::find_if(map.robots.begin(), map.robots.end(), [&](const RobotTopics& x) { return x.name == ns; });
       if (r == map.robots.end()) {
         RobotTopics empty;
         empty.name = ns;
-        ordered.robots.push_back(empty);
+        adopt(empty, std::nullopt);
       } else {
-        ordered.robots.push_back(*r);
+        adopt(*r, std::size_t(r - map.robots.begin()));
       }
     }
-    for (const RobotTopics& r : map.robots)
-      if (std::find(team->namespaces.begin(), team->namespaces.end(), r.name) == team->namespaces.end())
-        ordered.robots.push_back(r);
-    map = ordered;
-    // Pose tracks were read by the old indices: read again with the final mapping.
-    readPosesAndTf(team);
+    for (std::size_t i = 0; i < map.robots.size(); ++i)
+      if (std::find(team->namespaces.begin(), team->namespaces.end(), map.robots[i].name) == team->namespaces.end())
+        adopt(map.robots[i], i);
+    map = std::move(ordered);
+    odom = std::move(o);
+    pose = std::move(p);
+    truth = std::move(t);
   }
   if (map.robots.empty())
     fail("no sensor_msgs/PointCloud2 or LaserScan topic found (robots are found by namespace, e.g. /robot1/points)");
@@ -108,7 +118,7 @@ void RecordedLogSource::Impl::open() {
   {
     // The log begins with its first message of any kind we read (for startOffset).
     LogMessage m;
-    if (log->read(sensorTopics)->next(m)) logStart = std::min(logStart, m.logTime);
+    if (log->read(sensorTopics, ReadPattern::Head)->next(m)) logStart = std::min(logStart, m.logTime);
   }
   setUpRobots(team);
   for (const std::string& t : sensorTopics) sensorCount += log->messageCount(t);
@@ -199,7 +209,8 @@ void RecordedLogSource::Impl::setUpRobots(const std::optional<TeamInfo>& team) {
       }
     // The first sensor message says which frame the sensor is in, and what it is.
     if (!rt.clouds.empty()) {
-      auto c = log->read(rt.clouds);
+      // Head: usually the first message, a scan up to startOffset at most.
+      auto c = log->read(rt.clouds, opt.startOffset > 0 ? ReadPattern::Stream : ReadPattern::Head);
       LogMessage m;
       bool found = false;
       while (!found && c->next(m)) found = opt.startOffset <= 0 || m.logTime >= logStart + opt.startOffset;

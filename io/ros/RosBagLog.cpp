@@ -154,7 +154,7 @@ std::size_t RosBagLog::messageCount(const std::string& topic) const {
   return rosbag::View(impl_->bag, rosbag::TopicQuery(topic)).size();
 }
 
-std::unique_ptr<LogCursor> RosBagLog::read(const std::vector<std::string>& topics) const {
+std::unique_ptr<LogCursor> RosBagLog::read(const std::vector<std::string>& topics, ReadPattern) const {
   return std::make_unique<BagCursor>(impl_->bag, topics, impl_->path);
 }
 

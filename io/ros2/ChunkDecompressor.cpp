@@ -6,29 +6,25 @@
 
 #include <lz4frame.h>
 #include <zstd.h>
+#include <zstd_errors.h>
 
 namespace ghostlab::io::ros2 {
 
 namespace {
 
 void zstdDecompress(const std::uint8_t* in, std::size_t inSize, std::vector<std::uint8_t>& out) {
-  std::unique_ptr<ZSTD_DCtx, decltype(&ZSTD_freeDCtx)> ctx(ZSTD_createDCtx(), &ZSTD_freeDCtx);
+  // One shot into the caller's buffer (its size is the chunk's uncompressed_size): no window
+  // buffer of zstd's own and no copy out of it. The frames it holds, one or several, must
+  // fill the buffer exactly; more is dstSize_tooSmall. One context per thread, kept.
+  thread_local std::unique_ptr<ZSTD_DCtx, decltype(&ZSTD_freeDCtx)> ctx(ZSTD_createDCtx(), &ZSTD_freeDCtx);
   if (!ctx) throw std::runtime_error("zstd: out of memory");
-  ZSTD_inBuffer src{in, inSize, 0};
-  ZSTD_outBuffer dst{out.data(), out.size(), 0};
-  std::uint8_t extra = 0;
-  for (;;) {
-    // Once the output is full, decode into a one-byte probe: a byte there is an overflow.
-    ZSTD_outBuffer probe{&extra, 1, 0};
-    ZSTD_outBuffer* o = dst.pos == dst.size ? &probe : &dst;
-    const std::size_t ret = ZSTD_decompressStream(ctx.get(), o, &src);
-    if (ZSTD_isError(ret)) throw std::runtime_error(std::string("zstd: ") + ZSTD_getErrorName(ret));
-    if (o == &probe && probe.pos > 0) throw std::runtime_error("zstd: decompresses to more than uncompressed_size");
-    if (ret == 0 && src.pos == src.size) break;  // last frame complete
-    if (src.pos == src.size && o->pos < o->size) throw std::runtime_error("zstd: data ends inside a frame");
-  }
-  if (dst.pos != out.size())
-    throw std::runtime_error("zstd: decompresses to " + std::to_string(dst.pos) + " bytes, uncompressed_size says " +
+  const std::size_t n = ZSTD_decompressDCtx(ctx.get(), out.data(), out.size(), in, inSize);
+  if (ZSTD_getErrorCode(n) == ZSTD_error_dstSize_tooSmall)
+    throw std::runtime_error("zstd: decompresses to more than uncompressed_size");
+  if (ZSTD_getErrorCode(n) == ZSTD_error_srcSize_wrong) throw std::runtime_error("zstd: data ends inside a frame");
+  if (ZSTD_isError(n)) throw std::runtime_error(std::string("zstd: ") + ZSTD_getErrorName(n));
+  if (n != out.size())
+    throw std::runtime_error("zstd: decompresses to " + std::to_string(n) + " bytes, uncompressed_size says " +
                              std::to_string(out.size()));
 }
 

@@ -182,7 +182,7 @@ std::size_t Db3Log::messageCount(const std::string& topic) const {
   return n;
 }
 
-std::unique_ptr<LogCursor> Db3Log::read(const std::vector<std::string>& topics) const {
+std::unique_ptr<LogCursor> Db3Log::read(const std::vector<std::string>& topics, ReadPattern) const {
   return std::make_unique<Db3Cursor>(path_, zstdMessages_, topics_, topics);
 }
 

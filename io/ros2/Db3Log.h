@@ -20,7 +20,8 @@ class Db3Log : public RecordedLog {
   std::string path() const override;
   std::vector<TopicInfo> topics() const override;
   std::size_t messageCount(const std::string& topic) const override;
-  std::unique_ptr<LogCursor> read(const std::vector<std::string>& topics) const override;
+  std::unique_ptr<LogCursor> read(const std::vector<std::string>& topics,
+                                  ReadPattern pattern = ReadPattern::Stream) const override;
 
   struct Topic {
     std::int64_t id = 0;

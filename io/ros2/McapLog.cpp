@@ -22,14 +22,15 @@ std::string datatypeOf(const McapReader& r, const McapChannel& c) {
 
 class McapLogCursor : public LogCursor {
  public:
-  McapLogCursor(std::shared_ptr<McapReader> reader, const std::vector<std::string>& topics) : reader_(std::move(reader)) {
+  McapLogCursor(std::shared_ptr<McapReader> reader, const std::vector<std::string>& topics, bool readAhead)
+      : reader_(std::move(reader)) {
     std::set<std::uint16_t> ids;
     for (const McapChannel& c : reader_->channels()) {
       if (!readable(*reader_, c) || std::find(topics.begin(), topics.end(), c.topic) == topics.end()) continue;
       ids.insert(c.id);
       channels_.emplace(c.id, Channel{c.topic, datatypeOf(*reader_, c), c.messageEncoding});
     }
-    stream_ = reader_->messages(ids);
+    stream_ = reader_->messages(ids, readAhead);
   }
 
   bool next(LogMessage& out) override {
@@ -90,8 +91,8 @@ std::size_t McapLog::messageCount(const std::string& topic) const {
   return n;
 }
 
-std::unique_ptr<LogCursor> McapLog::read(const std::vector<std::string>& topics) const {
-  return std::make_unique<McapLogCursor>(reader_, topics);
+std::unique_ptr<LogCursor> McapLog::read(const std::vector<std::string>& topics, ReadPattern pattern) const {
+  return std::make_unique<McapLogCursor>(reader_, topics, pattern == ReadPattern::Stream);
 }
 
 std::vector<std::string> McapLog::warnings() const {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstring>
+#include <deque>
+#include <mutex>
 #include <queue>
 #include <stdexcept>
 #include <unordered_map>
@@ -9,6 +11,7 @@
 
 #include "io/ros2/ChunkDecompressor.h"
 #include "io/ros2/McapFormat.h"
+#include "io/ros2/OrderedPrefetch.h"
 #include "io/ros2/RandomAccessFile.h"
 
 namespace ghostlab::io::ros2 {
@@ -143,6 +146,7 @@ struct Block {
   std::uint64_t offset = 0, length = 0;  // the whole record in the file
   std::uint64_t start = 0, end = 0;      // log times of its messages
   std::set<std::uint16_t> channels;      // empty = not known (read the block to find out)
+  std::uint64_t uncompressedSize = 0;    // of a chunk's records, as its index claims (0: not known)
 };
 
 /// Calls `onRecord(op, content, size, offsetInChunk)` for each record of decompressed chunk data.
@@ -174,6 +178,13 @@ struct McapReader::Impl {
   std::vector<Block> blocks;  // sorted by start time, then file position
   std::vector<std::string> warnings;
   bool indexed = false;
+  /// Chunk buffers, kept across the reads of this file (the pose pass, the cloud pass).
+  std::shared_ptr<OrderedPrefetch::Pool> buffers = std::make_shared<OrderedPrefetch::Pool>(16);
+  /// The chunks read last (block index, records), for the reads that start where another
+  /// began: the first message of each robot's clouds, then the cloud pass.
+  mutable std::mutex recentMutex;
+  mutable std::deque<std::pair<std::size_t, std::shared_ptr<const std::vector<std::uint8_t>>>> recent;
+  static constexpr std::size_t kRecentChunks = 4;
 
   [[noreturn]] void fail(const std::string& what) const { throw std::runtime_error(path + ": " + what); }
 
@@ -269,6 +280,12 @@ bool McapReader::Impl::openFromSummary(const RandomAccessFile& file) {
           const std::uint16_t ch = offsets.u16();
           ic.messageIndex[ch] = offsets.u64();
           ic.block.channels.insert(ch);
+        }
+        if (!f.done()) {  // the sizes: a hint for the reader's buffers (the chunk's own header rules)
+          f.u64();        // message_index_length
+          f.str();        // compression
+          f.u64();        // compressed_size
+          ic.block.uncompressedSize = f.u64();
         }
         if (ic.block.offset < 8 || ic.block.offset > fileSize || ic.block.length > fileSize - ic.block.offset ||
             ic.block.length < kRecordHeader)
@@ -394,6 +411,7 @@ void McapReader::Impl::scan(const RandomAccessFile& file) {
       chunk.offset = pos;
       chunk.length = kRecordHeader + len;
       readChunk(file, chunk, records, content);  // content = the whole record
+      chunk.uncompressedSize = records.size();
       crc = crcOf(crc, content.data() + kRecordHeader, std::size_t(len));
     } else if (parse) {
       file.read(pos + kRecordHeader, std::size_t(len), content);
@@ -484,9 +502,11 @@ namespace {
 /// Streams messages of a set of channels, merging blocks by log time.
 class BlockMergeStream : public McapMessageStream {
  public:
-  BlockMergeStream(std::shared_ptr<const McapReader::Impl> impl, std::set<std::uint16_t> wanted)
-      : impl_(std::move(impl)), file_(impl_->path), wanted_(std::move(wanted)) {
+  BlockMergeStream(std::shared_ptr<const McapReader::Impl> impl, std::set<std::uint16_t> wanted, bool readAhead)
+      : impl_(std::move(impl)), file_(impl_->path), wanted_(std::move(wanted)), readAhead_(readAhead) {
     if (file_.size() != impl_->fileSize) impl_->fail("file changed size while open");
+    for (std::size_t i = 0; i < impl_->blocks.size(); ++i)
+      if (wants(impl_->blocks[i])) wantedBlocks_.push_back(i);
   }
 
   bool next(McapMessage& out) override {
@@ -509,7 +529,7 @@ class BlockMergeStream : public McapMessageStream {
   }
 
  private:
-  using Buffer = std::vector<std::uint8_t>;
+  using Buffer = OrderedPrefetch::Buffer;
   struct Pending {
     std::uint64_t logTime, publishTime;
     std::uint64_t fileOffset;  // of the block: file order among equal times
@@ -549,39 +569,73 @@ class BlockMergeStream : public McapMessageStream {
     pending_.push(std::move(p));
   }
 
-  /// A chunk buffer nobody refers to any more (its capacity kept: no page faults, no zeroing
-  /// for the next chunk), else a new one; the pool grows to the chunks alive at once.
-  std::shared_ptr<Buffer> takeBuffer() {
-    for (const auto& b : pool_)
-      if (b.use_count() == 1) return b;
-    auto b = std::make_shared<Buffer>();
-    if (pool_.size() < 8) pool_.push_back(b);
-    return b;
-  }
-
-  void load(const Block& b) {
-    if (!wants(b)) return;
-    std::shared_ptr<Buffer> buf;
+  /// Block `index`'s bytes: a chunk's records decompressed and checked (or the same chunk
+  /// read a moment ago), or a lone Message record. Called from the prefetch workers too.
+  std::shared_ptr<const Buffer> readBlock(std::size_t index, const std::shared_ptr<Buffer>& out, Buffer& scratch) const {
+    const Block& b = impl_->blocks[index];
+    if (b.chunk) {
+      std::lock_guard<std::mutex> lock(impl_->recentMutex);
+      for (const auto& [i, bytes] : impl_->recent)
+        if (i == index) return bytes;
+    }
     try {
       if (b.chunk) {
-        buf = takeBuffer();
-        impl_->readChunk(file_, b, *buf, scratch_);
-        std::size_t order = 0;
-        forEachRecord(*buf, [&](std::uint8_t op, const std::uint8_t* c, std::size_t n, std::size_t) {
-          if (op == OpMessage) pushMessage(buf, c, n, b.offset, order++);
-        });
+        impl_->readChunk(file_, b, *out, scratch);
       } else {
-        buf = takeBuffer();
-        file_.read(b.offset, std::size_t(b.length), *buf);
-        if ((*buf)[0] != OpMessage) impl_->fail("no Message record at byte " + std::to_string(b.offset));
-        pushMessage(buf, buf->data() + kRecordHeader, buf->size() - kRecordHeader, b.offset, 0);
+        file_.read(b.offset, std::size_t(b.length), *out);
+        if ((*out)[0] != OpMessage) impl_->fail("no Message record at byte " + std::to_string(b.offset));
       }
     } catch (const std::runtime_error& e) {
       const std::string what = e.what();
       if (what.rfind(impl_->path + ": ", 0) == 0) throw;
       impl_->fail(std::string(b.chunk ? "chunk" : "Message record") + " at byte " + std::to_string(b.offset) + ": " + what);
     }
-    if (scratch_.capacity() > (std::size_t(64) << 20)) Buffer().swap(scratch_);
+    if (scratch.capacity() > (std::size_t(64) << 20)) Buffer().swap(scratch);
+    if (b.chunk) {
+      std::lock_guard<std::mutex> lock(impl_->recentMutex);
+      impl_->recent.emplace_back(index, out);
+      if (impl_->recent.size() > McapReader::Impl::kRecentChunks) impl_->recent.pop_front();
+    }
+    return out;
+  }
+
+  /// The wanted blocks' bytes in order. Streaming, worker threads read and decompress the
+  /// next few while the caller decodes the messages of this one; a Head read reads each
+  /// block when it comes to it.
+  std::shared_ptr<const Buffer> nextBlockBytes() {
+    if (!readAhead_) return readBlock(wantedBlocks_[taken_++], impl_->buffers->take(), *impl_->buffers->take());
+    if (!prefetch_) {
+      const auto& blocks = impl_->blocks;
+      const std::vector<std::size_t>& wanted = wantedBlocks_;
+      prefetch_ = std::make_unique<OrderedPrefetch>(
+          wanted.size(),
+          [this](std::size_t k, const std::shared_ptr<Buffer>& out, Buffer& scratch) {
+            return readBlock(wantedBlocks_[k], out, scratch);
+          },
+          [&blocks, &wanted](std::size_t k) {
+            // What the index claims, within what decompressChunk would accept (a hint only).
+            const Block& b = blocks[wanted[k]];
+            if (!b.chunk) return OrderedPrefetch::Sizes{std::size_t(b.length), 0};
+            const std::uint64_t claim = std::min({b.uncompressedSize, (b.length + 1) * 70000, std::uint64_t(256) << 20});
+            return OrderedPrefetch::Sizes{std::size_t(claim), std::size_t(b.length)};
+          },
+          OrderedPrefetch::defaultWorkers(), 4, impl_->buffers);
+    }
+    ++taken_;
+    return prefetch_->take();
+  }
+
+  void load(const Block& b) {
+    if (!wants(b)) return;
+    std::shared_ptr<const Buffer> buf = nextBlockBytes();  // of b: load() sees the wanted blocks in order
+    if (b.chunk) {
+      std::size_t order = 0;
+      forEachRecord(*buf, [&](std::uint8_t op, const std::uint8_t* c, std::size_t n, std::size_t) {
+        if (op == OpMessage) pushMessage(buf, c, n, b.offset, order++);
+      });
+    } else {
+      pushMessage(buf, buf->data() + kRecordHeader, buf->size() - kRecordHeader, b.offset, 0);
+    }
   }
 
   std::shared_ptr<const McapReader::Impl> impl_;
@@ -590,8 +644,10 @@ class BlockMergeStream : public McapMessageStream {
   std::size_t nextBlock_ = 0;
   std::priority_queue<Pending, std::vector<Pending>, std::greater<Pending>> pending_;
   std::shared_ptr<const Buffer> current_;
-  std::vector<std::shared_ptr<Buffer>> pool_;
-  Buffer scratch_;
+  bool readAhead_;
+  std::vector<std::size_t> wantedBlocks_;  // indices of the blocks load() reads, in order
+  std::size_t taken_ = 0;                  // of wantedBlocks_
+  std::unique_ptr<OrderedPrefetch> prefetch_;  // last: its workers use the members above
 };
 
 }  // namespace
@@ -619,8 +675,8 @@ std::uint64_t McapReader::messageCount(std::uint16_t channelId) const {
 bool McapReader::indexed() const { return impl_->indexed; }
 const std::vector<std::string>& McapReader::warnings() const { return impl_->warnings; }
 
-std::unique_ptr<McapMessageStream> McapReader::messages(const std::set<std::uint16_t>& channelIds) const {
-  return std::make_unique<BlockMergeStream>(impl_, channelIds);
+std::unique_ptr<McapMessageStream> McapReader::messages(const std::set<std::uint16_t>& channelIds, bool readAhead) const {
+  return std::make_unique<BlockMergeStream>(impl_, channelIds, readAhead);
 }
 
 }  // namespace ghostlab::io::ros2

@@ -68,7 +68,9 @@ class McapReader {
   /// Notes about the file as a whole (cut short, channels without a schema, ...).
   const std::vector<std::string>& warnings() const;
   /// Messages on `channelIds`, in log-time order. Each stream has its own file handle.
-  std::unique_ptr<McapMessageStream> messages(const std::set<std::uint16_t>& channelIds) const;
+  /// `readAhead`: from the second block on, worker threads read and decompress the next few
+  /// blocks while the caller handles this one (off for a caller after the first few messages).
+  std::unique_ptr<McapMessageStream> messages(const std::set<std::uint16_t>& channelIds, bool readAhead = true) const;
 
   struct Impl;
 

@@ -21,8 +21,9 @@ std::string lower(std::string s) {
 /// Merges the files' cursors by log time (file order among equal times).
 class MergedCursor : public LogCursor {
  public:
-  MergedCursor(const std::vector<std::unique_ptr<RecordedLog>>& files, const std::vector<std::string>& topics) {
-    for (const auto& f : files) cursors_.push_back(f->read(topics));
+  MergedCursor(const std::vector<std::unique_ptr<RecordedLog>>& files, const std::vector<std::string>& topics,
+               ReadPattern pattern) {
+    for (const auto& f : files) cursors_.push_back(f->read(topics, pattern));
     heads_.resize(cursors_.size());
     live_.assign(cursors_.size(), true);
     for (std::size_t i = 0; i < cursors_.size(); ++i) live_[i] = cursors_[i]->next(heads_[i]);
@@ -119,8 +120,8 @@ std::size_t Rosbag2Log::messageCount(const std::string& topic) const {
   return n;
 }
 
-std::unique_ptr<LogCursor> Rosbag2Log::read(const std::vector<std::string>& topics) const {
-  return std::make_unique<MergedCursor>(files_, topics);
+std::unique_ptr<LogCursor> Rosbag2Log::read(const std::vector<std::string>& topics, ReadPattern pattern) const {
+  return std::make_unique<MergedCursor>(files_, topics, pattern);
 }
 
 std::vector<std::string> Rosbag2Log::warnings() const { return warnings_; }

@@ -20,7 +20,8 @@ class Rosbag2Log : public RecordedLog {
   std::string path() const override;
   std::vector<TopicInfo> topics() const override;
   std::size_t messageCount(const std::string& topic) const override;
-  std::unique_ptr<LogCursor> read(const std::vector<std::string>& topics) const override;
+  std::unique_ptr<LogCursor> read(const std::vector<std::string>& topics,
+                                  ReadPattern pattern = ReadPattern::Stream) const override;
   std::vector<std::string> warnings() const override;
   /// The storage files, in the order metadata.yaml lists them.
   const std::vector<std::unique_ptr<RecordedLog>>& files() const { return files_; }
