@@ -40,6 +40,7 @@ struct LiveOptions {
   double filterInterval = 0.5;
   double duration = 0;
   std::size_t expectFrames = 0;
+  std::size_t queue = 0;  // --queue: 0 = the source's default
   bool json = false;
 };
 
@@ -125,7 +126,9 @@ nlohmann::json transportJson(const io::FoxgloveLiveSource& src) {
   const auto c = src.connection();
   const auto f = src.transportFaults();
   return {{"subprotocol", c.subprotocol},          {"error", c.error},
-          {"dropped", f.dropped},                  {"unknown_subscription", f.unknownSubscription},
+          {"received", f.received},                {"dropped", f.dropped},
+          {"dropped_clouds", f.droppedClouds},     {"queue_peak", f.queuePeak},
+          {"unknown_subscription", f.unknownSubscription},
           {"malformed_frames", f.malformedFrames}, {"undecodable", f.undecodable},
           {"unadvertised", f.unadvertised},        {"disconnects", f.disconnects},
           {"reconnects", f.reconnects},            {"last_problem", f.lastProblem}};
@@ -180,6 +183,7 @@ int runLive(const LiveOptions& o) {
     io::FoxgloveLiveOptions fo;
     fo.url = o.url;
     fo.config = config;
+    if (o.queue > 0) fo.queueMessages = o.queue;
     std::unique_ptr<io::FoxgloveLiveSource> src;
     try {
       src = std::make_unique<io::FoxgloveLiveSource>(fo);
@@ -343,6 +347,8 @@ RegisterCommand reg("live", 70, [](CLI::App& parent) -> std::function<int()> {
   c->add_option("--filter", opts->filter, "Run this filter (or preset) continuously on the fused frames (position, direction, body: incremental; the others: throttled whole-cloud runs)");
   c->add_option("--params", opts->params, "Same, from a filter parameter file (as `ghostlab filter --params`)");
   c->add_option("--filter-interval", opts->filterInterval, "Seconds at least between continuous filter runs (default 0.5)");
+  c->add_option("--queue", opts->queue,
+                 "Foxglove bridge: messages waiting for the ingest before clouds are dropped (default 1024; poses and tf are kept)");
   c->add_flag("--json", opts->json, "Print the final report as JSON on stdout");
   return [opts] { return runLive(*opts); };
 });

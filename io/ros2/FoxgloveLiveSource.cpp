@@ -1,5 +1,6 @@
 #include "io/ros2/FoxgloveLiveSource.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -143,18 +144,34 @@ struct FoxgloveLiveSource::Impl {
       q.slot = robot >= 0 && std::size_t(robot) < map.robots.size() ? slotFor(std::size_t(robot)) : -1;
     }
     q.arrival = FoxgloveLiveSource::now();
+    const bool bulk = q.role == TopicRole::Cloud;
+    std::size_t waiting = 0;
+    bool dropped = false;
     {
       std::lock_guard lock(queueMutex);
-      if (queue.size() >= opt.queueMessages || queueBytes + d.size > opt.queueBytes) {
-        std::lock_guard l(mutex);
-        ++faults.dropped;
-        return;
+      const bool full = bulk ? queue.size() >= opt.queueMessages || queueBytes + d.size > opt.queueBytes
+                             : queue.size() >= 4 * opt.queueMessages || queueBytes + d.size > opt.queueBytes + (16u << 20);
+      if (full) {
+        dropped = true;
+      } else {
+        q.bytes.assign(d.data, d.data + d.size);
+        queueBytes += d.size;
+        queue.push_back(std::move(q));
+        waiting = queue.size();
       }
-      q.bytes.assign(d.data, d.data + d.size);
-      queueBytes += d.size;
-      queue.push_back(std::move(q));
     }
-    queueWake.notify_one();
+    {
+      std::lock_guard lock(mutex);
+      ++faults.received;
+      faults.queuePeak = std::max(faults.queuePeak, waiting);
+      if (dropped) {
+        ++faults.dropped;
+        if (bulk) ++faults.droppedClouds;
+        faults.lastProblem = opt.url + ": the ingest falls behind the server: " + std::to_string(faults.dropped) +
+                             " messages dropped (queue of " + std::to_string(opt.queueMessages) + " full)";
+      }
+    }
+    if (!dropped) queueWake.notify_one();
   }
 
   void ingestOne(Queued& q) {
@@ -220,6 +237,7 @@ struct FoxgloveLiveSource::Impl {
         queue.pop_front();
         queueBytes -= q.bytes.size();
       }
+      if (opt.beforeIngest) opt.beforeIngest();
       ingestOne(q);
     }
   }
@@ -292,6 +310,8 @@ void FoxgloveLiveSource::close() {
 double FoxgloveLiveSource::now() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
+
+const FoxgloveLiveOptions& FoxgloveLiveSource::options() const { return impl_->opt; }
 
 const std::vector<Robot>& FoxgloveLiveSource::robots() const {
   robots_ = impl_->ingest.robots();

@@ -65,6 +65,8 @@ TEST(LiveFoxglove, FusesTheWholeTeam) {
   const auto& t = r.report["transport"];
   for (const char* k : {"dropped", "unknown_subscription", "malformed_frames", "undecodable", "unadvertised", "disconnects"})
     EXPECT_EQ(t[k], 0) << k;
+  EXPECT_GT(t["received"].get<std::size_t>(), r.report["frames"].get<std::size_t>());  // clouds, poses and tf
+  EXPECT_EQ(t["dropped_clouds"], 0);
   EXPECT_EQ(r.report["faults"]["late"], 0);
 }
 

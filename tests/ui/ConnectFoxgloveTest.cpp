@@ -49,6 +49,9 @@ TEST(ConnectFoxglove, TheTabStreamsARos2TeamThroughABridge) {
   EXPECT_TRUE(tab.error.empty()) << tab.error;
   EXPECT_EQ(tab.frames, frames);
   EXPECT_EQ(tab.points, test::team().team.pointCount());
+  EXPECT_GT(tab.received, frames);  // clouds, poses and tf
+  EXPECT_EQ(tab.dropped, 0u);
+  EXPECT_EQ(tab.queueLimit, 1024u);
   ASSERT_NE(v.session(), nullptr);
   EXPECT_EQ(v.session()->pointCount(), test::team().team.pointCount());
   ASSERT_EQ(tab.robots.size(), test::team().team.robots.size());

@@ -164,6 +164,7 @@ void LiveBinding::afterPanels(LiveHost& host) {
   if (tab.connectRequested && !m.source() && tab.transport == LiveTransport::FoxgloveBridge) {
     io::FoxgloveLiveOptions o;
     o.url = tab.bridgeUrl;
+    o.queueMessages = std::max<std::size_t>(tab.bridgeQueue, 1);
     try {
       m.foxglove = std::make_unique<io::FoxgloveLiveSource>(o);
       tab.error.clear();
@@ -239,6 +240,12 @@ void LiveBinding::afterPanels(LiveHost& host) {
     const auto f = m.foxglove->faults();
     tab.masterLost = f.masterLost;
     tab.masterReconnects = f.masterReconnects;
+    const auto t = m.foxglove->transportFaults();
+    tab.received = t.received;
+    tab.dropped = t.dropped;
+    tab.droppedClouds = t.droppedClouds;
+    tab.queuePeak = t.queuePeak;
+    tab.queueLimit = m.foxglove->options().queueMessages;
   }
   if (src && host.session && host.source == m.sessionName) {
     tab.frames = host.session->frames().size();

@@ -79,6 +79,20 @@ void drawConnectPanel(PanelContext&, ConnectTab& tab) {
   if (!tab.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", tab.error.c_str());
   ImGui::TextWrapped("%zu frames, %zu points streamed; %s lost %zu, back %zu", tab.frames, tab.points, what, tab.masterLost,
                      tab.masterReconnects);
+  if (tab.connected && tab.transport == LiveTransport::FoxgloveBridge) {
+    if (tab.dropped > 0) {
+      ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.5f, 0.3f, 1));
+      ImGui::TextWrapped("%zu of %zu messages dropped (%zu clouds): the ingest falls behind the bridge", tab.dropped,
+                         tab.received, tab.droppedClouds);
+      ImGui::PopStyleColor();
+    } else {
+      ImGui::Text("%zu messages, none dropped", tab.received);
+    }
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("At most %zu messages wait for the ingest (the most so far: %zu); past that the newest clouds\n"
+                        "are dropped and counted, while poses and tf are kept.",
+                        tab.queueLimit, tab.queuePeak);
+  }
   // Columns at their own widths, scrolled sideways in a narrow panel (squeezed, the
   // headers read "last... s f"); as tall as its rows.
   const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit |

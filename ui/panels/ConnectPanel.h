@@ -38,6 +38,7 @@ struct ConnectTab {
   LiveTransport transport = LiveTransport::Ros1Master;  // ROS 2 (Foxglove bridge) in builds without ROS 1
   char masterUri[256] = "http://127.0.0.1:11311";  // $ROS_MASTER_URI when set
   char bridgeUrl[256] = "ws://127.0.0.1:8765";     // a foxglove_bridge (ROS 2)
+  std::size_t bridgeQueue = 1024;  // messages waiting for the ingest before clouds are dropped (`live --queue`)
   bool ros1Available = true;                      // the build has ROS 1 (set by the binding)
   bool connected = false;   // a live source is open
   bool masterUp = false;
@@ -45,6 +46,9 @@ struct ConnectTab {
   std::vector<ConnectRow> robots;
   std::size_t frames = 0, points = 0;  // appended to the viewer's session
   std::size_t masterLost = 0, masterReconnects = 0;
+  // A Foxglove bridge's transport: messages received, dropped because the ingest fell behind
+  // (clouds first), the most that waited at once, and the queue's bound.
+  std::size_t received = 0, dropped = 0, droppedClouds = 0, queuePeak = 0, queueLimit = 0;
   std::string error;
   // Continuous filtering: asked for with the checkbox, the filter by name.
   bool filterContinuously = false;
