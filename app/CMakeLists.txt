@@ -26,7 +26,7 @@ add_dependencies(ghostlab ghostlab_main)  # building `ghostlab` builds what it r
 if(GHOSTLAB_BUILD_BENCH)
   file(GLOB GHOSTLAB_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
   if(NOT GHOSTLAB_WITH_UI)
-    foreach(f UiBench.cpp RenderBench.cpp LiveUiBench.cpp)
+    foreach(f UiBench.cpp RenderBench.cpp LiveUiBench.cpp FoxgloveLiveBench.cpp)
       list(REMOVE_ITEM GHOSTLAB_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/bench/${f})
     endforeach()
   endif()
@@ -37,7 +37,8 @@ if(GHOSTLAB_BUILD_BENCH)
   find_package(octomap REQUIRED)
   # PCL and OctoMap headers stay inside app/bench/*.cpp.
   target_include_directories(ghostlab_bench SYSTEM PRIVATE ${PCL_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
-  target_compile_definitions(ghostlab_bench PRIVATE ${PCL_DEFINITIONS})
+  target_compile_definitions(ghostlab_bench PRIVATE ${PCL_DEFINITIONS}
+    GHOSTLAB_NODE_TOOLS="${PROJECT_SOURCE_DIR}/tests/node")  # the reference Foxglove server, for the live rows
   target_link_libraries(ghostlab_bench PRIVATE ghostlab_io CLI11::CLI11 nlohmann_json::nlohmann_json
     benchmark::benchmark ${PCL_LIBRARIES} ${OCTOMAP_LIBRARIES})
   if(GHOSTLAB_WITH_UI)
