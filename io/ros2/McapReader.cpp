@@ -149,6 +149,12 @@ struct Block {
   std::uint64_t uncompressedSize = 0;    // of a chunk's records, as its index claims (0: not known)
 };
 
+/// A block that cannot be read (a CRC mismatch, data that does not decompress, an index
+/// that points at something else): its messages are skipped, the rest of the log is read.
+struct DamagedBlock : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 /// Calls `onRecord(op, content, size, offsetInChunk)` for each record of decompressed chunk data.
 template <class F>
 void forEachRecord(const std::vector<std::uint8_t>& data, F&& onRecord) {
@@ -180,6 +186,22 @@ struct McapReader::Impl {
   bool indexed = false;
   /// Chunk buffers, kept across the reads of this file (the pose pass, the cloud pass).
   std::shared_ptr<OrderedPrefetch::Pool> buffers = std::make_shared<OrderedPrefetch::Pool>(16);
+  /// What reading found after open (a damaged chunk skipped), without the path.
+  mutable std::mutex readWarningsMutex;
+  mutable std::vector<std::string> readWarnings;
+  void warnOnRead(std::string w) const {
+    std::lock_guard<std::mutex> lock(readWarningsMutex);
+    if (std::find(readWarnings.begin(), readWarnings.end(), w) == readWarnings.end()) readWarnings.push_back(std::move(w));
+  }
+  /// "/robot0/points, /tf" for a block's channels (or "unknown channels").
+  std::string topicsOf(const Block& b) const {
+    std::string out;
+    for (std::uint16_t ch : b.channels) {
+      auto it = channelIndex.find(ch);
+      out += (out.empty() ? "" : ", ") + (it == channelIndex.end() ? "channel " + std::to_string(ch) : channels[it->second].topic);
+    }
+    return out.empty() ? "unknown channels" : out;
+  }
   /// The chunks read last (block index, records), for the reads that start where another
   /// began: the first message of each robot's clouds, then the cloud pass.
   mutable std::mutex recentMutex;
@@ -369,7 +391,8 @@ void McapReader::Impl::readChunk(const RandomAccessFile& file, const Block& b, s
 void McapReader::Impl::scan(const RandomAccessFile& file) {
   std::uint64_t pos = 8;
   std::uint32_t crc = crcOf(0, kMagic, 8);
-  bool ended = false;  // Data End or Footer seen
+  bool ended = false;    // Data End or Footer seen
+  bool damaged = false;  // a chunk was skipped
   std::vector<std::uint8_t> content, records;
   std::string cut;
   while (pos < fileSize) {
@@ -398,7 +421,7 @@ void McapReader::Impl::scan(const RandomAccessFile& file) {
       file.read(pos + kRecordHeader, std::size_t(std::min<std::uint64_t>(len, 4)), content);
       std::uint32_t stored = 0;
       if (content.size() == 4) std::memcpy(&stored, content.data(), 4);
-      if (stored != 0 && stored != crc)
+      if (stored != 0 && stored != crc && !damaged)
         fail("data section CRC mismatch (Data End says " + std::to_string(stored) + ", bytes 0-" + std::to_string(pos) +
              " give " + std::to_string(crc) + ")");
       ended = true;
@@ -410,8 +433,20 @@ void McapReader::Impl::scan(const RandomAccessFile& file) {
       chunk.chunk = true;
       chunk.offset = pos;
       chunk.length = kRecordHeader + len;
-      readChunk(file, chunk, records, content);  // content = the whole record
-      chunk.uncompressedSize = records.size();
+      try {
+        readChunk(file, chunk, records, content);  // content = the whole record
+        chunk.uncompressedSize = records.size();
+      } catch (const std::runtime_error& e) {
+        // A damaged chunk: skipped, and the data section's CRC (which it spoils) not checked.
+        std::string what = e.what();
+        if (what.rfind(path + ": ", 0) == 0) what.erase(0, path.size() + 2);
+        const std::string head = "chunk at byte " + std::to_string(pos);
+        if (what.rfind(head + ": ", 0) == 0) what.insert(head.size(), " (topics unknown: the log has no index)");
+        warnings.push_back(what + "; its messages are skipped, the rest of the log is read");
+        damaged = true;
+        pos += kRecordHeader + len;
+        continue;
+      }
       crc = crcOf(crc, content.data() + kRecordHeader, std::size_t(len));
     } else if (parse) {
       file.read(pos + kRecordHeader, std::size_t(len), content);
@@ -586,9 +621,11 @@ class BlockMergeStream : public McapMessageStream {
         if ((*out)[0] != OpMessage) impl_->fail("no Message record at byte " + std::to_string(b.offset));
       }
     } catch (const std::runtime_error& e) {
-      const std::string what = e.what();
-      if (what.rfind(impl_->path + ": ", 0) == 0) throw;
-      impl_->fail(std::string(b.chunk ? "chunk" : "Message record") + " at byte " + std::to_string(b.offset) + ": " + what);
+      std::string what = e.what();
+      if (what.rfind(impl_->path + ": ", 0) == 0) what.erase(0, impl_->path.size() + 2);
+      if (what.rfind("chunk at byte ", 0) == 0) what.erase(0, what.find(": ") + 2);  // said below
+      throw DamagedBlock(std::string(b.chunk ? "chunk" : "Message record") + " at byte " + std::to_string(b.offset) + " (" +
+                         impl_->topicsOf(b) + "): " + what + "; its messages are skipped, the rest of the log is read");
     }
     if (scratch.capacity() > (std::size_t(64) << 20)) Buffer().swap(scratch);
     if (b.chunk) {
@@ -627,7 +664,13 @@ class BlockMergeStream : public McapMessageStream {
 
   void load(const Block& b) {
     if (!wants(b)) return;
-    std::shared_ptr<const Buffer> buf = nextBlockBytes();  // of b: load() sees the wanted blocks in order
+    std::shared_ptr<const Buffer> buf;
+    try {
+      buf = nextBlockBytes();  // of b: load() sees the wanted blocks in order
+    } catch (const DamagedBlock& e) {
+      impl_->warnOnRead(e.what());
+      return;
+    }
     if (b.chunk) {
       std::size_t order = 0;
       forEachRecord(*buf, [&](std::uint8_t op, const std::uint8_t* c, std::size_t n, std::size_t) {
@@ -673,7 +716,12 @@ std::uint64_t McapReader::messageCount(std::uint16_t channelId) const {
   return it == impl_->counts.end() ? 0 : it->second;
 }
 bool McapReader::indexed() const { return impl_->indexed; }
-const std::vector<std::string>& McapReader::warnings() const { return impl_->warnings; }
+std::vector<std::string> McapReader::warnings() const {
+  std::vector<std::string> out = impl_->warnings;
+  std::lock_guard<std::mutex> lock(impl_->readWarningsMutex);
+  out.insert(out.end(), impl_->readWarnings.begin(), impl_->readWarnings.end());
+  return out;
+}
 
 std::unique_ptr<McapMessageStream> McapReader::messages(const std::set<std::uint16_t>& channelIds, bool readAhead) const {
   return std::make_unique<BlockMergeStream>(impl_, channelIds, readAhead);

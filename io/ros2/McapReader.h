@@ -9,7 +9,8 @@
 // their earliest message is due, so only chunks that overlap in time are held together.
 // Every length is checked against the file's real size before anything is allocated.
 // CRCs are checked where the file gives them (chunk uncompressed_crc; the summary CRC; the
-// data-section CRC of Data End when the data section is scanned).
+// data-section CRC of Data End when the data section is scanned). A damaged chunk (CRC,
+// decompression, an index that points elsewhere) is skipped with a warning; the rest reads.
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -66,7 +67,7 @@ class McapReader {
   /// True when opened from the summary's indexes, false when the data section was scanned.
   bool indexed() const;
   /// Notes about the file as a whole (cut short, channels without a schema, ...).
-  const std::vector<std::string>& warnings() const;
+  std::vector<std::string> warnings() const;
   /// Messages on `channelIds`, in log-time order. Each stream has its own file handle.
   /// `readAhead`: from the second block on, worker threads read and decompress the next few
   /// blocks while the caller handles this one (off for a caller after the first few messages).

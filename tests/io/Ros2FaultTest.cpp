@@ -28,29 +28,43 @@ void flipByteAt(const std::filesystem::path& file, double fraction) {
   f.write(&c, 1);
 }
 
-TEST(Ros2Faults, ChunkCrcMismatchIndexed) {
+/// The log opens and reads with one damaged chunk skipped: one warning naming the file, the
+/// chunk and its topics, and fewer messages than the whole log (but most of them).
+void expectOneChunkSkipped(const io::RecordedLog& log, const std::filesystem::path& file, std::size_t whole,
+                           const std::string& problem, bool indexed = true) {
+  std::size_t read = 0;
+  EXPECT_NO_THROW(read = test::readAll(log));
+  const auto w = log.warnings();
+  ASSERT_EQ(w.size(), 1u);
+  std::cout << "[fault] " << w[0] << "\n";
+  EXPECT_EQ(w[0].rfind(file.string() + ": chunk at byte ", 0), 0u) << w[0];
+  EXPECT_NE(w[0].find(indexed ? "/points" : "(topics unknown: the log has no index)"), std::string::npos) << w[0];
+  EXPECT_NE(w[0].find(problem), std::string::npos) << w[0];
+  EXPECT_NE(w[0].find("its messages are skipped, the rest of the log is read"), std::string::npos) << w[0];
+  EXPECT_LT(read, whole);
+  EXPECT_GT(read, whole / 2);
+}
+
+TEST(Ros2Faults, ChunkCrcMismatchIndexedSkipsTheChunk) {
   GHOSTLAB_REQUIRE_NODE_MODULES();
   TempDir d;
   const auto file = d / "crc.mcap";
   test::writeNodeMcap(file, "--compression none --summary full");
+  const std::size_t whole = test::readAll(*io::openRos2Log(file));
   flipByteAt(file, 0.4);  // inside a chunk's records (uncompressed: point bytes)
   const auto log = io::openRos2Log(file);  // the summary is intact: opens
-  const std::string e = test::errorOf([&] { test::readAll(*log); });
-  std::cout << "[fault] " << e << "\n";
-  EXPECT_NE(e.find(file.string() + ": chunk at byte "), std::string::npos) << e;
-  EXPECT_NE(e.find("CRC mismatch"), std::string::npos) << e;
+  expectOneChunkSkipped(*log, file, whole, "CRC mismatch");
 }
 
-TEST(Ros2Faults, ChunkCrcMismatchScanned) {
+TEST(Ros2Faults, ChunkCrcMismatchScannedSkipsTheChunk) {
   GHOSTLAB_REQUIRE_NODE_MODULES();
   TempDir d;
   const auto file = d / "crc.mcap";
   test::writeNodeMcap(file, "--compression none --summary none");
+  const std::size_t whole = test::readAll(*io::openRos2Log(file));
   flipByteAt(file, 0.4);
-  const std::string e = test::errorOf([&] { io::openRos2Log(file); });
-  std::cout << "[fault] " << e << "\n";
-  EXPECT_NE(e.find(file.string() + ": chunk at byte "), std::string::npos) << e;
-  EXPECT_NE(e.find("CRC mismatch"), std::string::npos) << e;
+  const auto log = io::openRos2Log(file);  // scanned: the chunk is found damaged at open
+  expectOneChunkSkipped(*log, file, whole, "CRC mismatch", false);
 }
 
 TEST(Ros2Faults, DataSectionCrcMismatchScanned) {
@@ -69,12 +83,17 @@ TEST(Ros2Faults, DamagedZstdChunk) {
   TempDir d;
   const auto file = d / "z.mcap";
   test::writeNodeMcap(file, "--compression zstd --summary full");
+  const std::size_t whole = test::readAll(*io::openRos2Log(file));
   flipByteAt(file, 0.3);
   const auto log = io::openRos2Log(file);
-  const std::string e = test::errorOf([&] { test::readAll(*log); });
-  std::cout << "[fault] " << e << "\n";
-  EXPECT_NE(e.find(file.string() + ": chunk at byte "), std::string::npos) << e;
-  EXPECT_TRUE(e.find("CRC mismatch") != std::string::npos || e.find("zstd:") != std::string::npos) << e;
+  // A flipped byte in zstd data: the frame does not decode, or decodes to bytes the CRC refuses.
+  const auto w = [&] {
+    test::readAll(*log);
+    return log->warnings();
+  }();
+  ASSERT_EQ(w.size(), 1u);
+  const std::string problem = w[0].find("zstd:") != std::string::npos ? "zstd:" : "CRC mismatch";
+  expectOneChunkSkipped(*log, file, whole, problem);
 }
 
 TEST(Ros2Faults, ChannelWithoutSchemaIsSkippedWithAWarning) {
