@@ -82,13 +82,17 @@ Rosbag2Log::Rosbag2Log(const std::filesystem::path& folder) : path_(folder.strin
   }
   if (files.empty()) fail("'relative_file_paths' lists no storage file");
   if (!compression.empty() && compression != "zstd") fail("compression_format '" + compression + "' is not read (only zstd)");
-  if (mode == "file")
-    fail("compression_mode FILE (each storage file zstd-compressed whole) is not read: decompress it first "
-         "(`ros2 bag decompress`)");
   const bool zstdMessages = !compression.empty() && mode == "message";
+  const bool zstdFiles = !compression.empty() && mode == "file";
   for (const std::string& rel : files) {
-    const std::filesystem::path file = folder / rel;
+    std::filesystem::path file = folder / rel;
     if (!std::filesystem::is_regular_file(file, ec)) fail("storage file '" + rel + "' does not exist");
+    if (zstdFiles) {
+      copies_.push_back(std::make_unique<ZstdFileCopy>(file));
+      warnings_.push_back(file.string() + ": zstd-compressed whole (compression_mode FILE): read from a decompressed copy (" +
+                          std::to_string((copies_.back()->size() + (1 << 19)) >> 20) + " MB) in the temporary folder");
+      file = copies_.back()->path();
+    }
     const std::string ext = lower(file.extension().string());
     if (ext == ".mcap") {
       if (zstdMessages) fail("compression_mode MESSAGE with MCAP storage is not read");

@@ -59,6 +59,49 @@ TEST(Rosbag2Db3, ZstdCompressedMessages) {
   test::expectLogMatches(*io::openRos2Log(d / "z"), ex);
 }
 
+TEST(Rosbag2Db3, ZstdCompressedFiles) {
+  GHOSTLAB_REQUIRE_NODE_MODULES();
+  TempDir d;
+  const nlohmann::json ex = writeTeamMessages(d);
+  // compression_mode FILE: each .db3 compressed whole by the zstd command.
+  test::writePythonRosbag2((d / "team.jsonl").string() + " " + (d / "zf").string() + " --files 2 --compress-files");
+  ASSERT_TRUE(std::filesystem::exists(d / "zf" / "zf_0.db3.zstd"));
+  std::set<std::filesystem::path> copies;
+  {
+    io::ros2::Rosbag2Log log(d / "zf");
+    test::expectLogMatches(log, ex);
+    const auto w = log.warnings();
+    ASSERT_EQ(w.size(), 2u);
+    EXPECT_NE(w[0].find("zf_0.db3.zstd: zstd-compressed whole (compression_mode FILE): read from a decompressed copy"),
+              std::string::npos) << w[0];
+    for (const auto& f : log.files()) copies.insert(f->path());
+  }
+  ASSERT_EQ(copies.size(), 2u);
+  for (const auto& c : copies) EXPECT_FALSE(std::filesystem::exists(c)) << c << " outlived the log";
+}
+
+TEST(Rosbag2Mcap, ZstdCompressedMcapFile) {
+  GHOSTLAB_REQUIRE_NODE_MODULES();
+  TempDir d;
+  const nlohmann::json ex = writeTeamMessages(d);
+  std::filesystem::create_directories(d / "mz");
+  test::writeNodeMcap(d / "mz" / "mz_0.mcap", "--compression none --summary full");
+  test::writePythonRosbag2((d / "team.jsonl").string() + " " + (d / "mz").string() + " --compress-files --mcap " +
+                           (d / "mz" / "mz_0.mcap").string());
+  test::expectLogMatches(*io::openRos2Log(d / "mz"), ex);
+}
+
+TEST(Rosbag2Errors, ACompressedStorageFileThatIsNotZstd) {
+  TempDir d;
+  std::filesystem::create_directories(d / "bad");
+  std::ofstream(d / "bad" / "bad_0.db3.zstd") << "not zstd at all";
+  std::ofstream(d / "bad" / "metadata.yaml")
+      << "rosbag2_bagfile_information:\n  version: 8\n  storage_identifier: sqlite3\n  compression_format: zstd\n"
+         "  compression_mode: FILE\n  relative_file_paths:\n    - bad_0.db3.zstd\n";
+  const std::string e = test::errorOf([&] { io::openRos2Log(d / "bad"); });
+  EXPECT_NE(e.find("bad_0.db3.zstd: not zstd data or damaged"), std::string::npos) << e;
+}
+
 TEST(Rosbag2Mcap, SplitIntoTwoMcapFiles) {
   GHOSTLAB_REQUIRE_NODE_MODULES();
   TempDir d;

@@ -1,20 +1,23 @@
 #!/usr/bin/env python3
 """Writes a rosbag2 folder the way rosbag2 does, with Python's own sqlite3.
 
-  write_rosbag2.py MESSAGES.jsonl OUTDIR [--files N] [--compress-messages]
-  write_rosbag2.py MESSAGES.jsonl OUTDIR --mcap FILE [FILE ...]
+  write_rosbag2.py MESSAGES.jsonl OUTDIR [--files N] [--compress-messages | --compress-files]
+  write_rosbag2.py MESSAGES.jsonl OUTDIR [--compress-files] --mcap FILE [FILE ...]
 
 MESSAGES.jsonl holds one message a line: {"topic", "type", "t" (ns), "data" (base64 CDR),
 "zdata" (base64 zstd frame of it)}. With SQLite storage the messages are split by time into N
 storage files OUTDIR/NAME_<i>.db3 in rosbag2's schema (Jazzy's: schema, metadata, topics,
 messages tables, timestamp index); --compress-messages stores zdata (compression_mode
-MESSAGE). With --mcap the given files (already in OUTDIR) are listed as MCAP storage.
+MESSAGE); --compress-files compresses each storage file whole with the zstd command, as
+rosbag2's compression_mode FILE does (NAME_0.db3.zstd). With --mcap the given files (already
+in OUTDIR) are listed as MCAP storage.
 metadata.yaml (version 8) lists the files, topics and counts.
 """
 import base64
 import json
 import os
 import sqlite3
+import subprocess
 import sys
 
 QOS = "- history: 3\n  depth: 0\n  reliability: 1\n  durability: 2\n"
@@ -22,13 +25,15 @@ QOS = "- history: 3\n  depth: 0\n  reliability: 1\n  durability: 2\n"
 
 def main(argv):
     jsonl, outdir = argv[0], argv[1]
-    files, compress, mcap = 1, False, []
+    files, compress, compress_files, mcap = 1, False, False, []
     i = 2
     while i < len(argv):
         if argv[i] == "--files":
             files = int(argv[i + 1]); i += 2
         elif argv[i] == "--compress-messages":
             compress = True; i += 1
+        elif argv[i] == "--compress-files":
+            compress_files = True; i += 1
         elif argv[i] == "--mcap":
             mcap = argv[i + 1:]; break
         else:
@@ -76,6 +81,11 @@ def main(argv):
             db.commit()
             db.close()
             entries.append((rel, int(part[0]["t"]), int(part[-1]["t"]), len(part)))
+    if compress_files:
+        for k, (rel, a, b, n) in enumerate(entries):
+            src = os.path.join(outdir, rel)  # rosbag2 names them .zstd (the command's own suffix is .zst)
+            subprocess.run(["zstd", "-q", "--rm", "-f", src, "-o", src + ".zstd"], check=True)
+            entries[k] = (rel + ".zstd", a, b, n)
     first, last = int(msgs[0]["t"]), int(msgs[-1]["t"])
     y = ["rosbag2_bagfile_information:", "  version: 8",
          "  storage_identifier: %s" % ("mcap" if mcap else "sqlite3"),
@@ -86,8 +96,9 @@ def main(argv):
         y += ["    - topic_metadata:", "        name: %s" % t, "        type: %s" % ty,
               "        serialization_format: cdr", "        offered_qos_profiles: \"%s\"" % QOS.replace("\n", "\\n"),
               "        type_description_hash: \"\"", "      message_count: %d" % counts[t]]
-    y += ["  compression_format: \"%s\"" % ("zstd" if compress else ""),
-          "  compression_mode: \"%s\"" % ("MESSAGE" if compress else ""), "  relative_file_paths:"]
+    y += ["  compression_format: \"%s\"" % ("zstd" if compress or compress_files else ""),
+          "  compression_mode: \"%s\"" % ("MESSAGE" if compress else "FILE" if compress_files else ""),
+          "  relative_file_paths:"]
     y += ["    - %s" % e[0] for e in entries]
     y += ["  files:"]
     for rel, a, b, n in entries:
