@@ -61,38 +61,39 @@ void OrderedPrefetch::prepare(std::size_t job) {
   workReady_.notify_all();
 }
 
+bool OrderedPrefetch::claimable() const {
+  return claimed_ < jobs_ && claimed_ < taken_ + window_ && slots_[claimed_ % window_].prepared;
+}
+
+void OrderedPrefetch::runClaimed(std::unique_lock<std::mutex>& lock) {
+  const std::size_t k = claimed_++;
+  Slot& claimedSlot = slots_[k % window_];
+  std::shared_ptr<Buffer> out = std::move(claimedSlot.out);
+  std::shared_ptr<Buffer> scratch = std::move(claimedSlot.scratch);
+  lock.unlock();
+  std::shared_ptr<const Buffer> result;
+  std::exception_ptr error;
+  try {
+    result = job_(k, out, *scratch);
+  } catch (...) {
+    error = std::current_exception();
+  }
+  out.reset();  // back to the pool unless it is the result
+  scratch.reset();
+  lock.lock();
+  Slot& s = slots_[k % window_];
+  s.result = std::move(result);
+  s.error = error;
+  s.ready = true;
+  resultReady_.notify_all();
+}
+
 void OrderedPrefetch::work() {
+  std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
-    std::size_t k;
-    std::shared_ptr<Buffer> out, scratch;
-    {
-      std::unique_lock<std::mutex> lock(mutex_);
-      workReady_.wait(lock, [&] {
-        return stopping_ || claimed_ >= jobs_ || (claimed_ < taken_ + window_ && slots_[claimed_ % window_].prepared);
-      });
-      if (stopping_ || claimed_ >= jobs_) return;
-      k = claimed_++;
-      Slot& s = slots_[k % window_];
-      out = std::move(s.out);
-      scratch = std::move(s.scratch);
-    }
-    std::shared_ptr<const Buffer> result;
-    std::exception_ptr error;
-    try {
-      result = job_(k, out, *scratch);
-    } catch (...) {
-      error = std::current_exception();
-    }
-    out.reset();  // back to the pool unless it is the result
-    scratch.reset();
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      Slot& s = slots_[k % window_];
-      s.result = std::move(result);
-      s.error = error;
-      s.ready = true;
-    }
-    resultReady_.notify_all();
+    workReady_.wait(lock, [&] { return stopping_ || claimed_ >= jobs_ || claimable(); });
+    if (stopping_ || claimed_ >= jobs_) return;
+    runClaimed(lock);
   }
 }
 
@@ -103,8 +104,13 @@ std::shared_ptr<const OrderedPrefetch::Buffer> OrderedPrefetch::take() {
   {
     std::unique_lock<std::mutex> lock(mutex_);
     if (taken_ >= jobs_) return nullptr;
+    // Waiting, the caller runs a job that is due too (one beyond those in flight): its core
+    // works instead of idling, and no worker thread has to take turns with it.
+    while (!slots_[taken_ % window_].ready) {
+      if (claimable()) runClaimed(lock);
+      else resultReady_.wait(lock);
+    }
     Slot& s = slots_[taken_ % window_];
-    resultReady_.wait(lock, [&] { return s.ready; });
     buffer = std::move(s.result);
     error = s.error;
     s = Slot{};

@@ -9,6 +9,9 @@
 // hands its pages back to the kernel when the buffer is freed, so every chunk would fault
 // its memory in anew (measured: 2.4x the page faults of a plain sequential read).
 //
+// A consumer that waits for a result runs the next due job itself meanwhile, so one worker
+// beside it keeps two cores busy without the two taking turns on one.
+//
 // A job that throws hands its exception to the consumer in its turn: errors surface in the
 // order a sequential read would meet them.
 #include <condition_variable>
@@ -76,6 +79,9 @@ class OrderedPrefetch {
     std::exception_ptr error;
   };
   void prepare(std::size_t job);  // on the consumer's thread
+  bool claimable() const;         // under the lock: the next job may start
+  /// Runs the next job (claimed under `lock`, run without it, its result stored under it).
+  void runClaimed(std::unique_lock<std::mutex>& lock);
   void work();
 
   const std::size_t jobs_, window_;
