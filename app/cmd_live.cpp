@@ -54,6 +54,7 @@ nlohmann::json statusJson(const io::RobotLiveStatus& s) {
           {"last_seen_s", s.lastSeenAgo},
           {"pending", s.pending},     {"reordered", s.reordered},   {"late", s.late},
           {"malformed", s.malformed}, {"stale_events", s.staleEvents}, {"reconnects", s.reconnects},
+          {"stamp_jumps", s.stampJumps}, {"clock_jumps", s.clockJumps},
           {"dropped_invalid", s.droppedInvalid}, {"clamped_poses", s.clampedPoses}};
 }
 
@@ -62,6 +63,7 @@ nlohmann::json faultsJson(const io::LiveFaults& f) {
   for (const auto& [k, v] : f.malformed) m[io::toString(k)] = v;
   return {{"malformed", m},          {"malformed_total", f.totalMalformed()}, {"reordered", f.reordered},
           {"late", f.late},          {"stale_events", f.staleEvents},        {"reconnects", f.reconnects},
+          {"stamp_jumps", f.stampJumps}, {"clock_jumps", f.clockJumps},
           {"master_lost", f.masterLost}, {"master_reconnects", f.masterReconnects}};
 }
 
@@ -319,9 +321,9 @@ int fuseLive(const LiveOptions& o, std::unique_ptr<Source>& src, std::unique_ptr
     if (liveFilter) printFilterTable(*liveFilter, session);
     const auto f = src->faults();
     std::printf("live: %zu frames, %zu points in %.1f s (ingest %.0f points/s); faults: %zu malformed, %zu reordered, "
-                "%zu late, %zu stale, %zu reconnects, master lost %zu / back %zu%s%s\n",
+                "%zu late, %zu stamp jumps, %zu stale, %zu reconnects, master lost %zu / back %zu%s%s\n",
                 session.frames().size(), session.pointCount(), elapsed, ingestRate, f.totalMalformed(), f.reordered,
-                f.late, f.staleEvents, f.reconnects, f.masterLost, f.masterReconnects,
+                f.late, f.stampJumps, f.staleEvents, f.reconnects, f.masterLost, f.masterReconnects,
                 recorded.empty() ? "" : "; recorded to ", recorded.c_str());
     if (liveFilter) {
       const auto counts = countByRobot(session, liveFilter->maskFor(session.pointCount()));

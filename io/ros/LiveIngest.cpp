@@ -25,6 +25,8 @@ int LiveIngest::addRobot(const std::string& name, SensorKind sensor, const std::
   s.body = body;
   s.bodyFrame = bodyFrame.empty() ? defaultBodyFrame(name) : bodyFrame;
   s.counts.name = name;
+  for (StampJumpGuard* g : {&s.cloudStamps, &s.odomStamps, &s.estimateStamps, &s.truthStamps})
+    *g = StampJumpGuard(opt_.maxStampJump);
   slots_.push_back(std::move(s));
   return int(slots_.size() - 1);
 }
@@ -42,6 +44,7 @@ void LiveIngest::seen(Slot& s, double now) {
     s.lastReleased.reset();  // a restarted robot may begin again at earlier stamps
     s.maxArrived.reset();
     s.latency.restart();
+    for (StampJumpGuard* g : {&s.cloudStamps, &s.odomStamps, &s.estimateStamps, &s.truthStamps}) g->reset();
   }
   s.lastSeen = std::max(s.lastSeen, now);
 }
@@ -50,7 +53,22 @@ void LiveIngest::onPose(int slot, PoseKind kind, const StampedPose& pose, double
   std::lock_guard lock(mutex_);
   Slot& s = slots_.at(std::size_t(slot));
   seen(s, now);
-  (kind == PoseKind::Odometry ? s.odom : kind == PoseKind::Estimate ? s.estimate : s.truth).add(pose);
+  StampJumpGuard& guard = kind == PoseKind::Odometry ? s.odomStamps : kind == PoseKind::Estimate ? s.estimateStamps : s.truthStamps;
+  PoseTrack& track = kind == PoseKind::Odometry ? s.odom : kind == PoseKind::Estimate ? s.estimate : s.truth;
+  switch (guard.check(pose.stamp)) {
+    case StampJumpGuard::Verdict::Refuse:
+      ++s.counts.stampJumps;
+      ++faults_.stampJumps;
+      return;
+    case StampJumpGuard::Verdict::NewBase:
+      ++s.counts.clockJumps;
+      ++faults_.clockJumps;
+      track = PoseTrack{};  // the old time base's poses would place nothing of the new one
+      break;
+    case StampJumpGuard::Verdict::Accept:
+      break;
+  }
+  track.add(pose);
 }
 
 void LiveIngest::onTransform(const std::string& parent, const std::string& child, const Eigen::Isometry3d& t,
@@ -108,6 +126,21 @@ void LiveIngest::enqueue(Slot& s, Pending p, double now, std::optional<std::uint
   while (!s.arrivals.empty() && s.arrivals.front() < now - opt_.rateWindow) s.arrivals.pop_front();
   if (!s.firstSeq && seq) s.firstSeq = seq;
   const double stamp = p.stamp;
+  switch (s.cloudStamps.check(stamp)) {
+    case StampJumpGuard::Verdict::Refuse:
+      ++s.counts.stampJumps;
+      ++faults_.stampJumps;
+      return;
+    case StampJumpGuard::Verdict::NewBase:
+      ++s.counts.clockJumps;
+      ++faults_.clockJumps;
+      s.lastReleased.reset();  // the ordering starts again in the new time base
+      s.maxArrived.reset();
+      s.latency.restart();
+      break;
+    case StampJumpGuard::Verdict::Accept:
+      break;
+  }
   s.latency.observe(stamp, now);
   if (s.lastReleased && stamp < *s.lastReleased) {
     ++s.counts.late;

@@ -10,6 +10,10 @@
 //   - Staleness: a robot silent for `staleAfter` seconds is marked stale; its next message
 //     counts a reconnect and restarts its ordering (a restarted robot or replayed log may
 //     begin again at earlier stamps).
+//   - Stamp jumps: a cloud or pose stamped more than `maxStampJump` seconds from its stream's
+//     last one (hours forward or back) is refused and counted ("stamp jumps"), unless three
+//     in a row agree: then that is the stream's new time base ("clock jumps"; the cloud
+//     ordering restarts). See io/ros/StampJumpGuard.
 //   - Master loss/return are counted here too, for one report.
 // A robot joins robots() (and so the session) when its first frame is released, described
 // by describeRobot from what has come in (team message, config, URDF, tf, its first
@@ -36,6 +40,7 @@
 #include "io/ros/RobotDescription.h"
 #include "io/ros/PoseTrack.h"
 #include "io/ros/RosTeamInfo.h"
+#include "io/ros/StampJumpGuard.h"
 #include "io/ros/TransportLatency.h"
 #include "io/ros/TransformTree.h"
 
@@ -46,6 +51,7 @@ struct LiveIngestOptions {
   double staleAfter = 2.0;      // s
   double rateWindow = 2.0;      // s over which the message rate is measured
   double latchedGrace = 2.0;    // s a joining robot waits for an awaited latched topic
+  double maxStampJump = 600.0;  // s between a stream's consecutive stamps before one is refused
 };
 
 struct RobotLiveStatus {
@@ -61,6 +67,7 @@ struct RobotLiveStatus {
   double lastSeenAgo = -1;         // s since the last message (-1: never)
   std::size_t pending = 0;         // waiting in the reorder window
   std::size_t reordered = 0, late = 0, malformed = 0, staleEvents = 0, reconnects = 0;
+  std::size_t stampJumps = 0, clockJumps = 0;  // refused stamps; new time bases accepted
   std::size_t droppedInvalid = 0;  // NaN points dropped
   std::size_t clampedPoses = 0;    // clouds stamped outside the robot's pose track
 };
@@ -68,6 +75,7 @@ struct RobotLiveStatus {
 struct LiveFaults {
   std::map<CloudFault, std::size_t> malformed;  // by kind
   std::size_t reordered = 0, late = 0, staleEvents = 0, reconnects = 0;
+  std::size_t stampJumps = 0, clockJumps = 0;
   std::size_t masterLost = 0, masterReconnects = 0;
   std::size_t totalMalformed() const;
 };
@@ -150,6 +158,7 @@ class LiveIngest {
     int robot = -1;  // index in robots_ once joined
     PoseTrack odom, estimate, truth;
     PoseTrack tfBody;  // /tf transforms to the body frame (dead reckoning without an odometry topic)
+    StampJumpGuard cloudStamps, odomStamps, estimateStamps, truthStamps;
     std::vector<Pending> pending;  // unsorted; small
     std::optional<double> lastReleased, maxArrived;
     double lastSeen = -1;

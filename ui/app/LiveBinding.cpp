@@ -222,7 +222,7 @@ void LiveBinding::afterPanels(LiveHost& host) {
     tab.robots.clear();
     for (const io::RobotLiveStatus& r : m.ros->status())
       tab.robots.push_back({r.name, r.joined, r.stale, r.frames, r.points, r.rateHz, r.latency, r.lastSeenAgo,
-                            r.malformed, r.late, r.reordered, r.reconnects});
+                            r.malformed, r.late, r.reordered, r.reconnects, r.stampJumps});
     const auto f = m.ros->faults();
     tab.masterLost = f.masterLost;
     tab.masterReconnects = f.masterReconnects;
@@ -236,7 +236,7 @@ void LiveBinding::afterPanels(LiveHost& host) {
     tab.robots.clear();
     for (const io::RobotLiveStatus& r : m.foxglove->status())
       tab.robots.push_back({r.name, r.joined, r.stale, r.frames, r.points, r.rateHz, r.latency, r.lastSeenAgo,
-                            r.malformed, r.late, r.reordered, r.reconnects});
+                            r.malformed, r.late, r.reordered, r.reconnects, r.stampJumps});
     const auto f = m.foxglove->faults();
     tab.masterLost = f.masterLost;
     tab.masterReconnects = f.masterReconnects;

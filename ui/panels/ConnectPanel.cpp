@@ -121,7 +121,11 @@ void drawConnectPanel(PanelContext&, ConnectTab& tab) {
       if (r.stale) ImGui::TextColored(ImVec4(1, 0.5f, 0.3f, 1), "stale");
       else ImGui::TextUnformatted(r.joined ? "live" : "waiting");
       ImGui::TableNextColumn();
-      ImGui::Text("%zu bad, %zu late, %zu reord, %zu reconn", r.malformed, r.late, r.reordered, r.reconnects);
+      if (r.stampJumps > 0)
+        ImGui::Text("%zu bad, %zu late, %zu reord, %zu reconn, %zu jumps", r.malformed, r.late, r.reordered, r.reconnects,
+                    r.stampJumps);
+      else
+        ImGui::Text("%zu bad, %zu late, %zu reord, %zu reconn", r.malformed, r.late, r.reordered, r.reconnects);
     }
     ImGui::EndTable();
   }

@@ -29,6 +29,7 @@ struct ConnectRow {
   std::size_t frames = 0, points = 0;
   double rateHz = 0, latency = 0, lastSeenAgo = -1;
   std::size_t malformed = 0, late = 0, reordered = 0, reconnects = 0;
+  std::size_t stampJumps = 0;  // stamps refused for jumping (hours forward or back)
 };
 
 /// Where the live team comes from.
