@@ -7,6 +7,8 @@
 // kept/removed and ghost counts per robot go into the status and the report, and the final
 // mask is recorded beside the session (DIR/filter/mask.label + params.json, the form
 // `ghostlab filter -o` writes).
+#include <sys/resource.h>
+
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -65,6 +67,13 @@ nlohmann::json faultsJson(const io::LiveFaults& f) {
           {"late", f.late},          {"stale_events", f.staleEvents},        {"reconnects", f.reconnects},
           {"stamp_jumps", f.stampJumps}, {"clock_jumps", f.clockJumps},
           {"master_lost", f.masterLost}, {"master_reconnects", f.masterReconnects}};
+}
+
+/// The process's peak resident memory (MB, getrusage's ru_maxrss).
+double peakRssMb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_maxrss) / 1024.0;
 }
 
 double steadySeconds() {
@@ -308,6 +317,7 @@ int fuseLive(const LiveOptions& o, std::unique_ptr<Source>& src, std::unique_ptr
     j["elapsed_s"] = elapsed;
     j["ingest_span_s"] = ingestSpan;
     j["ingest_points_per_s"] = ingestRate;
+    j["peak_rss_mb"] = peakRssMb();
     j["robots"] = nlohmann::json::array();
     for (const auto& r : src->status()) j["robots"].push_back(statusJson(r));
     j["faults"] = faultsJson(src->faults());

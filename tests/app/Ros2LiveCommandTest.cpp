@@ -97,6 +97,62 @@ TEST(LiveFoxglove, MalformedFramesAndUnknownSubscriptionsAreCounted) {
   EXPECT_EQ(r.report["transport"]["unknown_subscription"], 1);
 }
 
+TEST(LiveFoxglove, UnderAbuseEverythingAcceptedIsFusedAndEverythingRefusedCounted) {
+  // 20 server restarts (with garbage after each), stamps of the first robot jumping 3 hours
+  // forward and back every 25th message, the second robot vanishing mid-frame after 700
+  // messages, at 20x the recorded rate.
+  GHOSTLAB_REQUIRE_NODE_MODULES();
+  const std::string abuse = "--speed 20 --restart-every 75 --jump-stamps 25 --vanish-after 700 --garbage";
+  std::string counts;
+  ASSERT_EQ(test::runCommand("cd " + test::nodeFolder() + " && node foxglove_team_server.mjs " +
+                                 test::team().session.string() + " --port 1 " + abuse + " --count-only",
+                             &counts),
+            0) << counts;
+  std::map<std::string, std::string> c;
+  {
+    std::istringstream in(counts);
+    for (std::string k, v; in >> k >> v;) c[k] = v;
+  }
+  auto n = [&](const char* k) { return std::stoul(c.at(k)); };
+  const std::size_t frames = n("clouds") - n("jumped_clouds");
+  ghostlab::testing::ScratchDir d("live-abuse");
+  const int port = test::freeLoopbackPort();
+  std::vector<std::string> argv{"node", test::nodeFolder() + "/foxglove_team_server.mjs", test::team().session.string(),
+                                "--port", std::to_string(port)};
+  std::istringstream extra(abuse);
+  for (std::string x; extra >> x;) argv.push_back(x);
+  test::ChildProcess server(argv, {}, d / "server.log");
+  for (int i = 0; i < 200 && !test::loopbackPortOpen(port); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  ASSERT_TRUE(test::loopbackPortOpen(port)) << test::readText(d / "server.log");
+  const auto r = ghostlab::testing::runGhostlab("live --url ws://127.0.0.1:" + std::to_string(port) + " --expect-frames " +
+                                                    std::to_string(frames) + " --duration 150 --json",
+                                                d.path);
+  ASSERT_EQ(r.code, 0) << r.err << test::readText(d / "server.log");
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  std::printf("abuse: %s; fused %zu frames, %zu points; transport %s; faults %s; peak RSS %.0f MB\n", counts.c_str(),
+              j["frames"].get<std::size_t>(), j["points"].get<std::size_t>(), j["transport"].dump().c_str(),
+              j["faults"].dump().c_str(), j["peak_rss_mb"].get<double>());
+  // The session is exactly the frames that were accepted.
+  EXPECT_EQ(j["frames"].get<std::size_t>(), frames);
+  EXPECT_EQ(j["points"].get<std::size_t>(), test::team().team.pointCount() - n("jumped_points") - n("vanished_points"));
+  std::map<std::string, std::size_t> got;
+  for (const auto& rb : j["robots"]) got[rb["name"]] = rb["frames"].get<std::size_t>();
+  EXPECT_EQ(got.at(c.at("first")), test::team().framesPerRobot.at(c.at("first")) - n("jumped_clouds"));
+  EXPECT_EQ(got.at(c.at("second")), test::team().framesPerRobot.at(c.at("second")) - n("vanished_clouds"));
+  // Everything refused is counted.
+  const auto& t = j["transport"];
+  EXPECT_EQ(t["disconnects"].get<std::size_t>(), n("restarts"));
+  EXPECT_EQ(t["reconnects"].get<std::size_t>(), n("restarts"));
+  EXPECT_EQ(t["malformed_frames"].get<std::size_t>(), 2 * (n("restarts") + 1));
+  EXPECT_EQ(t["unknown_subscription"].get<std::size_t>(), n("restarts") + 1);
+  EXPECT_EQ(t["dropped"], 0);
+  EXPECT_EQ(j["faults"]["stamp_jumps"].get<std::size_t>(), n("jumped"));
+  EXPECT_EQ(j["faults"]["late"], 0);
+  EXPECT_EQ(j["faults"]["clock_jumps"], 0);
+  EXPECT_EQ(j["robots_joined"], 2);
+  EXPECT_LT(j["peak_rss_mb"].get<double>(), 1024.0);
+}
+
 TEST(LiveFoxglove, ServerSpeakingNeitherSubprotocolIsAClearError) {
   GHOSTLAB_REQUIRE_NODE_MODULES();
   const LiveRun r = liveAgainstServer("--no-subprotocol", 20);

@@ -5,7 +5,8 @@
 // subscribed to every channel, at the recorded rate times --speed (0: as fast as it can).
 //
 //   node foxglove_team_server.mjs SESSION --port PORT [--speed S] [--no-subprotocol]
-//        [--restart-after N] [--unadvertise-after N] [--garbage] [--start SECONDS] [--latched-after N]
+//        [--restart-after N] [--restart-every N] [--unadvertise-after N] [--garbage] [--start SECONDS]
+//        [--latched-after N] [--jump-stamps K] [--vanish-after N]
 //        [--as-robots [--laserscan all|I,J] [--urdf] [--no-tf-static] [--no-amcl] [--fov-deg D] [--step-deg D]]
 //
 // --as-robots publishes the team as write_team_mcap.mjs --as-robots logs it (the same options:
@@ -21,8 +22,16 @@
 // closes the server after N messages and starts a new one on the same port a second later
 // (the rest of the team follows once the client is back); --unadvertise-after N removes the
 // first robot's /odom channel after N messages; --garbage sends, before the team, a truncated
-// binary frame, a message for a subscription nobody holds and a text frame that is not JSON.
-// Prints "listening PORT" and, at the end, "published N".
+// binary frame, a message for a subscription nobody holds and a text frame that is not JSON
+// (after every restart too); --restart-every N restarts the server after every N messages;
+// --jump-stamps K stamps every K-th message with a header of the first robot 3 hours later,
+// the next such one 3 hours earlier, and so on; --vanish-after N sends nothing more of the
+// second robot after the first N messages (it vanishes mid-frame: its odometry of a stamp
+// may have gone, its cloud not).
+// Prints "listening PORT" and, at the end, "published N clouds C jumped J jumped_clouds JC
+// vanished V vanished_clouds VC" (jumped: messages sent with a jumped stamp; vanished:
+// messages not sent; points: of those clouds). --count-only prints that line (and the
+// restarts) for the options given and exits without serving.
 import wsProtocol from "@foxglove/ws-protocol";
 import { WebSocketServer } from "ws";
 
@@ -32,7 +41,8 @@ import { parse } from "@foxglove/rosmsg";
 import { schemaText } from "./ros2msg.mjs";
 import { buildMessages, buildRobotTeamMessages, robotTeamOption } from "./team_messages.mjs";
 
-const a = { speed: 1, restartAfter: -1, unadvertiseAfter: -1, start: 0, latchedAfter: 0, robots: {} };
+const a = { speed: 1, restartAfter: -1, restartEvery: 0, unadvertiseAfter: -1, start: 0, latchedAfter: 0, jumpStamps: 0,
+  vanishAfter: -1, robots: {} };
 a.session = process.argv[2];
 for (let i = 3; i < process.argv.length; ++i) {
   const k = process.argv[i];
@@ -45,6 +55,10 @@ for (let i = 3; i < process.argv.length; ++i) {
   else if (k === "--speed") a.speed = Number(process.argv[++i]);
   else if (k === "--no-subprotocol") a.noSubprotocol = true;
   else if (k === "--restart-after") a.restartAfter = Number(process.argv[++i]);
+  else if (k === "--restart-every") a.restartEvery = Number(process.argv[++i]);
+  else if (k === "--jump-stamps") a.jumpStamps = Number(process.argv[++i]);
+  else if (k === "--vanish-after") a.vanishAfter = Number(process.argv[++i]);
+  else if (k === "--count-only") a.countOnly = true;
   else if (k === "--unadvertise-after") a.unadvertiseAfter = Number(process.argv[++i]);
   else if (k === "--garbage") a.garbage = true;
   else throw new Error(`unknown option ${k}`);
@@ -57,6 +71,26 @@ const latched = (m) => m.topic === "/tf_static" || m.topic.endsWith("/robot_desc
 const joinAt = logged[0].t + BigInt(Math.round(a.start * 1e9));  // ns
 const rest = logged.filter((m) => !latched(m) && m.t >= joinAt);
 const msgs = [...rest.slice(0, a.latchedAfter), ...logged.filter(latched), ...rest.slice(a.latchedAfter)];
+// Robots by namespace, in the order their clouds first appear.
+const robotOf = (topic) => topic.split("/")[1];
+const robotNames = [...new Set(logged.filter((m) => m.topic.endsWith("/points") || m.topic.endsWith("/scan")).map((m) => robotOf(m.topic)))];
+const isCloud = (m) => m.topic.endsWith("/points") || m.topic.endsWith("/scan");
+const pointsOf = (m) => (m.msg.width ?? 0) * (m.msg.height ?? 1);
+let jumped = 0, jumpedClouds = 0, jumpedPoints = 0;
+if (a.jumpStamps > 0) {
+  let k = 0;
+  for (const m of msgs) {
+    if (robotOf(m.topic) !== robotNames[0] || !m.msg.header || latched(m)) continue;
+    if (++k % a.jumpStamps !== 0) continue;
+    const shift = (k / a.jumpStamps) % 2 === 1 ? 10800 : -10800;  // 3 hours forward, then back
+    m.msg = { ...m.msg, header: { ...m.msg.header, stamp: { ...m.msg.header.stamp, sec: m.msg.header.stamp.sec + shift } } };
+    ++jumped;
+    if (isCloud(m)) {
+      ++jumpedClouds;
+      jumpedPoints += pointsOf(m);
+    }
+  }
+}
 const writers = new Map();
 for (const m of msgs) {
   if (!writers.has(m.type)) writers.set(m.type, new MessageWriter(parse(schemaText(m.type), { ros2: true })));
@@ -98,10 +132,26 @@ async function waitForSubscriptions() {
   await sleep(100);
 }
 
-await start();
-console.log(`listening ${a.port}`);
-await waitForSubscriptions();
-if (a.garbage) {
+if (a.countOnly) {
+  let vanished = 0, vanishedClouds = 0, vanishedPoints = 0, clouds = 0, restarts = 0;
+  msgs.forEach((m, sent) => {
+    if (sent === a.restartAfter || (a.restartEvery > 0 && sent > 0 && sent % a.restartEvery === 0)) ++restarts;
+    if (a.vanishAfter >= 0 && sent >= a.vanishAfter && robotNames.length > 1 && robotOf(m.topic) === robotNames[1]) {
+      ++vanished;
+      if (isCloud(m)) {
+        ++vanishedClouds;
+        vanishedPoints += pointsOf(m);
+      }
+    } else if (isCloud(m)) {
+      ++clouds;
+    }
+  });
+  console.log(`published ${msgs.length - vanished} clouds ${clouds} jumped ${jumped} jumped_clouds ${jumpedClouds} ` +
+              `jumped_points ${jumpedPoints} vanished ${vanished} vanished_clouds ${vanishedClouds} ` +
+              `vanished_points ${vanishedPoints} restarts ${restarts} first ${robotNames[0]} second ${robotNames[1]}`);
+  process.exit(0);
+}
+function sendGarbage() {
   for (const s of sockets) {
     s.send(Uint8Array.from([1, 0, 0]));  // Message Data cut inside its header
     const unknown = new Uint8Array(13 + 4);
@@ -111,15 +161,20 @@ if (a.garbage) {
     s.send("this is not JSON");
   }
 }
-let sent = 0;
+await start();
+console.log(`listening ${a.port}`);
+await waitForSubscriptions();
+if (a.garbage) sendGarbage();
+let sent = 0, clouds = 0, vanished = 0, vanishedClouds = 0;
 const t0 = joinAt;
 const wall0 = process.hrtime.bigint();
 for (const m of msgs) {
-  if (sent === a.restartAfter) {
+  if (sent === a.restartAfter || (a.restartEvery > 0 && sent > 0 && sent % a.restartEvery === 0)) {
     await stopServer();
-    await sleep(1000);
+    await sleep(a.restartEvery > 0 ? 200 : 1000);
     await start();
     await waitForSubscriptions();
+    if (a.garbage) sendGarbage();
   }
   if (sent === a.unadvertiseAfter) {
     const odom = topics.find(([t]) => t.endsWith("/odom"))[0];
@@ -133,9 +188,16 @@ for (const m of msgs) {
   } else if (sent % 16 === 0) {
     await sleep(0);
   }
+  if (a.vanishAfter >= 0 && sent >= a.vanishAfter && robotNames.length > 1 && robotOf(m.topic) === robotNames[1]) {
+    ++vanished;
+    if (isCloud(m)) ++vanishedClouds;
+    ++sent;
+    continue;
+  }
   if (channelOf.has(m.topic)) server.sendMessage(channelOf.get(m.topic), m.t, m.data);
+  if (isCloud(m)) ++clouds;
   ++sent;
 }
-console.log(`published ${sent}`);
+console.log(`published ${sent - vanished} clouds ${clouds} jumped ${jumped} jumped_clouds ${jumpedClouds} vanished ${vanished} vanished_clouds ${vanishedClouds}`);
 // Stay up until the test stops us.
 await new Promise(() => {});
