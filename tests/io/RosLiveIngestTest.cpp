@@ -1,6 +1,5 @@
 // Live ingest faults without a master: reorder window, late messages, malformed clouds,
 // stale robots and reconnects, master loss; poses interpolated at the cloud stamps.
-#if GHOSTLAB_WITH_ROS
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -226,7 +225,6 @@ TEST(RosLiveIngest, RobotsJoinWhenTheirFirstFrameIsReleasedAndMasterLossIsCounte
   EXPECT_TRUE(st[0].joined);
   EXPECT_NEAR(st[1].rateHz, 0.5, 1e-12);  // one cloud in the 2 s rate window
 }
-#endif  // GHOSTLAB_WITH_ROS
 
 TEST(RosLiveIngest, WithoutAnOdometryTopicTheTfToTheBodyIsItsDeadReckoning) {
   LiveIngest in({0.1, 10.0, 2.0});
