@@ -49,25 +49,27 @@ void LiveIngest::seen(Slot& s, double now) {
   s.lastSeen = std::max(s.lastSeen, now);
 }
 
+StampJumpGuard::Verdict LiveIngest::checkStamp(Slot& s, StampJumpGuard& guard, double stamp) {
+  const StampJumpGuard::Verdict v = guard.check(stamp);
+  if (v == StampJumpGuard::Verdict::Refuse) {
+    ++s.counts.stampJumps;
+    ++faults_.stampJumps;
+  } else if (v == StampJumpGuard::Verdict::NewBase) {
+    ++s.counts.clockJumps;
+    ++faults_.clockJumps;
+  }
+  return v;
+}
+
 void LiveIngest::onPose(int slot, PoseKind kind, const StampedPose& pose, double now) {
   std::lock_guard lock(mutex_);
   Slot& s = slots_.at(std::size_t(slot));
   seen(s, now);
   StampJumpGuard& guard = kind == PoseKind::Odometry ? s.odomStamps : kind == PoseKind::Estimate ? s.estimateStamps : s.truthStamps;
   PoseTrack& track = kind == PoseKind::Odometry ? s.odom : kind == PoseKind::Estimate ? s.estimate : s.truth;
-  switch (guard.check(pose.stamp)) {
-    case StampJumpGuard::Verdict::Refuse:
-      ++s.counts.stampJumps;
-      ++faults_.stampJumps;
-      return;
-    case StampJumpGuard::Verdict::NewBase:
-      ++s.counts.clockJumps;
-      ++faults_.clockJumps;
-      track = PoseTrack{};  // the old time base's poses would place nothing of the new one
-      break;
-    case StampJumpGuard::Verdict::Accept:
-      break;
-  }
+  const StampJumpGuard::Verdict v = checkStamp(s, guard, pose.stamp);
+  if (v == StampJumpGuard::Verdict::Refuse) return;
+  if (v == StampJumpGuard::Verdict::NewBase) track = PoseTrack{};  // the old time base's poses place nothing now
   track.add(pose);
 }
 
@@ -126,20 +128,12 @@ void LiveIngest::enqueue(Slot& s, Pending p, double now, std::optional<std::uint
   while (!s.arrivals.empty() && s.arrivals.front() < now - opt_.rateWindow) s.arrivals.pop_front();
   if (!s.firstSeq && seq) s.firstSeq = seq;
   const double stamp = p.stamp;
-  switch (s.cloudStamps.check(stamp)) {
-    case StampJumpGuard::Verdict::Refuse:
-      ++s.counts.stampJumps;
-      ++faults_.stampJumps;
-      return;
-    case StampJumpGuard::Verdict::NewBase:
-      ++s.counts.clockJumps;
-      ++faults_.clockJumps;
-      s.lastReleased.reset();  // the ordering starts again in the new time base
-      s.maxArrived.reset();
-      s.latency.restart();
-      break;
-    case StampJumpGuard::Verdict::Accept:
-      break;
+  const StampJumpGuard::Verdict v = checkStamp(s, s.cloudStamps, stamp);
+  if (v == StampJumpGuard::Verdict::Refuse) return;
+  if (v == StampJumpGuard::Verdict::NewBase) {
+    s.lastReleased.reset();  // the ordering starts again in the new time base
+    s.maxArrived.reset();
+    s.latency.restart();
   }
   s.latency.observe(stamp, now);
   if (s.lastReleased && stamp < *s.lastReleased) {

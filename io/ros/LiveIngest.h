@@ -168,6 +168,8 @@ class LiveIngest {
     RobotLiveStatus counts;
   };
   void seen(Slot& s, double now);
+  /// The guard's verdict on a stamp of the robot's, counted (under the lock).
+  StampJumpGuard::Verdict checkStamp(Slot& s, StampJumpGuard& guard, double stamp);
   /// Queues a decoded cloud or a scan (under the lock).
   void enqueue(Slot& s, Pending p, double now, std::optional<std::uint32_t> seq);
   void release(Slot& s, std::size_t index);

@@ -19,9 +19,9 @@ struct LiveRun {
   std::string err;
 };
 
-/// Starts the team server with `serverArgs`, runs `ghostlab live --url` expecting the whole
-/// team, returns the JSON report.
-LiveRun liveAgainstServer(const std::string& serverArgs, double duration = 60) {
+/// Starts the team server with `serverArgs`, runs `ghostlab live --url` expecting
+/// `expectFrames` frames (0: the whole team), returns the JSON report.
+LiveRun liveAgainstServer(const std::string& serverArgs, double duration = 60, std::size_t expectFrames = 0) {
   ghostlab::testing::ScratchDir d("live-foxglove");
   const int port = test::freeLoopbackPort();
   std::vector<std::string> argv{"node", test::nodeFolder() + "/foxglove_team_server.mjs", test::team().session.string(),
@@ -31,8 +31,9 @@ LiveRun liveAgainstServer(const std::string& serverArgs, double duration = 60) {
   test::ChildProcess server(argv, {}, d / "server.log");
   for (int i = 0; i < 200 && !test::loopbackPortOpen(port); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(25));
   EXPECT_TRUE(test::loopbackPortOpen(port)) << test::readText(d / "server.log");
-  std::size_t frames = 0;
-  for (const auto& [name, n] : test::team().framesPerRobot) frames += n;
+  std::size_t frames = expectFrames;
+  if (frames == 0)
+    for (const auto& [name, n] : test::team().framesPerRobot) frames += n;
   const auto r = ghostlab::testing::runGhostlab("live --url ws://127.0.0.1:" + std::to_string(port) + " --expect-frames " +
                                                     std::to_string(frames) + " --duration " + std::to_string(duration) +
                                                     " --json",
@@ -115,20 +116,9 @@ TEST(LiveFoxglove, UnderAbuseEverythingAcceptedIsFusedAndEverythingRefusedCounte
   }
   auto n = [&](const char* k) { return std::stoul(c.at(k)); };
   const std::size_t frames = n("clouds") - n("jumped_clouds");
-  ghostlab::testing::ScratchDir d("live-abuse");
-  const int port = test::freeLoopbackPort();
-  std::vector<std::string> argv{"node", test::nodeFolder() + "/foxglove_team_server.mjs", test::team().session.string(),
-                                "--port", std::to_string(port)};
-  std::istringstream extra(abuse);
-  for (std::string x; extra >> x;) argv.push_back(x);
-  test::ChildProcess server(argv, {}, d / "server.log");
-  for (int i = 0; i < 200 && !test::loopbackPortOpen(port); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(25));
-  ASSERT_TRUE(test::loopbackPortOpen(port)) << test::readText(d / "server.log");
-  const auto r = ghostlab::testing::runGhostlab("live --url ws://127.0.0.1:" + std::to_string(port) + " --expect-frames " +
-                                                    std::to_string(frames) + " --duration 150 --json",
-                                                d.path);
-  ASSERT_EQ(r.code, 0) << r.err << test::readText(d / "server.log");
-  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const LiveRun r = liveAgainstServer(abuse, 150, frames);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json& j = r.report;
   std::printf("abuse: %s; fused %zu frames, %zu points; transport %s; faults %s; peak RSS %.0f MB\n", counts.c_str(),
               j["frames"].get<std::size_t>(), j["points"].get<std::size_t>(), j["transport"].dump().c_str(),
               j["faults"].dump().c_str(), j["peak_rss_mb"].get<double>());
