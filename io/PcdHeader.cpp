@@ -1,5 +1,6 @@
 #include "io/PcdHeader.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -73,6 +74,99 @@ char typeLetter(FieldType t) {
     case FieldType::Int8: case FieldType::Int16: case FieldType::Int32: return 'I';
     default: return 'U';
   }
+}
+
+/// The value of an ascii data word for a field of type `t`, or the reason it is not one.
+/// Floats take what PCL writes ("nan", "inf", "-1.5e-3"); whole-number fields take only
+/// whole numbers inside their type's range (PCL itself reads "five" as 0 without a word).
+std::string asciiValueProblem(const std::string& word, FieldType t) {
+  const std::string s = !word.empty() && word[0] == '+' ? word.substr(1) : word;
+  const char* end = s.data() + s.size();
+  if (t == FieldType::Float32 || t == FieldType::Float64) {
+    double v = 0;
+    const auto r = std::from_chars(s.data(), end, v);
+    if (r.ec == std::errc::result_out_of_range) return "is out of range";
+    if (r.ec != std::errc() || r.ptr != end || s.empty()) return "is not a number";
+    return {};
+  }
+  long long v = 0;
+  const auto r = std::from_chars(s.data(), end, v);
+  if (r.ec != std::errc() || r.ptr != end || s.empty()) {
+    double d = 0;
+    const auto rd = std::from_chars(s.data(), end, d);
+    return rd.ec == std::errc() && rd.ptr == end && !s.empty() ? "is not a whole number" : "is not a number";
+  }
+  long long lo = 0, hi = 0;
+  switch (t) {
+    case FieldType::Int8: lo = -128, hi = 127; break;
+    case FieldType::Int16: lo = -32768, hi = 32767; break;
+    case FieldType::Int32: lo = -2147483648LL, hi = 2147483647LL; break;
+    case FieldType::UInt8: hi = 255; break;
+    case FieldType::UInt16: hi = 65535; break;
+    default: hi = 4294967295LL; break;
+  }
+  if (v < lo || v > hi) return "is out of range for its type";
+  return {};
+}
+
+const char* typeName(FieldType t) {
+  switch (t) {
+    case FieldType::Float32: return "F 4";
+    case FieldType::Float64: return "F 8";
+    case FieldType::Int8: return "I 1";
+    case FieldType::Int16: return "I 2";
+    case FieldType::Int32: return "I 4";
+    case FieldType::UInt8: return "U 1";
+    case FieldType::UInt16: return "U 2";
+    default: return "U 4";
+  }
+}
+
+/// Checks the ascii body after the DATA line (file line `lineNo`): at least `points` data
+/// lines, each with one value per field element, each value one its field's type can hold.
+/// A bad value is named by the file's line and column (1-based, as editors count them).
+template <class Fail>
+void checkAsciiBody(std::istream& in, const PcdHeader& h, int lineNo, const Fail& fail) {
+  struct Slot {
+    const PointField* field;
+    std::uint32_t element;
+  };
+  std::vector<Slot> slots;
+  for (const PointField& f : h.fields)
+    for (std::uint32_t e = 0; e < f.count; ++e) slots.push_back({&f, e});
+  std::size_t lines = 0;
+  std::string line;
+  while (lines < h.points && std::getline(in, line)) {
+    ++lineNo;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const std::string at = "line " + std::to_string(lineNo);
+    std::size_t pos = 0, n = 0;
+    std::vector<std::pair<std::string, std::size_t>> words;  // word, 0-based column
+    while (true) {
+      pos = line.find_first_not_of(" \t", pos);
+      if (pos == std::string::npos) break;
+      const std::size_t stop = std::min(line.find_first_of(" \t", pos), line.size());
+      words.emplace_back(line.substr(pos, stop - pos), pos);
+      pos = stop;
+    }
+    if (words.empty()) continue;
+    if (words.size() != slots.size())
+      throw fail(at + ": ascii data line " + std::to_string(lines + 1) + " has " + std::to_string(words.size()) +
+                 " values, expected " + std::to_string(slots.size()));
+    for (const auto& [word, column] : words) {
+      const Slot& slot = slots[n++];
+      const std::string problem = asciiValueProblem(word, slot.field->type);
+      if (problem.empty()) continue;
+      std::string field = slot.field->name;
+      if (slot.field->count > 1) field += "[" + std::to_string(slot.element) + "]";
+      throw fail(at + ", column " + std::to_string(column + 1) + ": '" + quoted(word) + "' " + problem + " (field " +
+                 field + ", TYPE " + typeName(slot.field->type) + ", point " + std::to_string(lines + 1) + ")");
+    }
+    ++lines;
+  }
+  if (lines < h.points)
+    throw fail("truncated: the header promises " + std::to_string(h.points) + " points but the file has " +
+               std::to_string(lines) + " data lines");
 }
 
 }  // namespace
@@ -213,23 +307,7 @@ PcdHeader readPcdHeader(const fs::path& file) {
                    std::to_string(body - 8));
     }
   } else {
-    const std::size_t valuesPerLine = [&] {
-      std::size_t n = 0;
-      for (const PointField& f : h.fields) n += f.count;
-      return n;
-    }();
-    std::size_t lines = 0;
-    while (lines < h.points && std::getline(in, line)) {
-      const auto w = splitWords(line);
-      if (w.empty()) continue;
-      if (w.size() != valuesPerLine)
-        throw fail("ascii data line " + std::to_string(lines + 1) + " has " + std::to_string(w.size()) + " values, expected " +
-                   std::to_string(valuesPerLine));
-      ++lines;
-    }
-    if (lines < h.points)
-      throw fail("truncated: the header promises " + std::to_string(h.points) + " points but the file has " +
-                 std::to_string(lines) + " data lines");
+    checkAsciiBody(in, h, lineNo, fail);
   }
   return h;
 }

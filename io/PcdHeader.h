@@ -26,8 +26,8 @@ struct PcdHeader {
 
 /// Reads and checks the header, and checks that the body is as long as the header says
 /// (binary: points * pointStep bytes; binary_compressed: the size words and the compressed
-/// block; ascii: at least `points` data lines). Throws std::runtime_error
-/// "<file>: <problem>".
+/// block; ascii: at least `points` data lines, each value one its field's type holds, a bad
+/// one named by line and column). Throws std::runtime_error "<file>: <problem>".
 PcdHeader readPcdHeader(const std::filesystem::path& file);
 
 /// The header text for a table written with the given encoding (ends with the DATA line).

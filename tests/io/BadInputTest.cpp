@@ -162,6 +162,30 @@ TEST(BadInput, TruncatedAsciiPcd) {
   expectMentions(openError(d / "a.pcd"), "truncated");
 }
 
+TEST(BadInput, AsciiPcdValueThatIsNoNumber) {
+  // PCL reads "five" as 0 without a word; the check names the file, line and column.
+  TempDir d;
+  const std::string head = "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n";
+  spit(d / "a.pcd", head + "1 2 3\n4 five 6\n");
+  const std::string msg = openError(d / "a.pcd");
+  expectMentions(msg, (d / "a.pcd").string() + ": line 11, column 3: 'five' is not a number");
+  expectMentions(msg, "field y");
+  // The line counts header comments and blank lines as an editor does; tabs are separators.
+  spit(d / "b.pcd", "# made by hand\n" + head + "\n1 2 3\n4\t5  6x\n");
+  expectMentions(openError(d / "b.pcd"), "line 13, column 6: '6x' is not a number (field z");
+  // Whole-number fields take only whole numbers in their range.
+  const std::string ints = "VERSION .7\nFIELDS x y z label\nSIZE 4 4 4 1\nTYPE F F F U\nCOUNT 1 1 1 1\nWIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n";
+  spit(d / "c.pcd", ints + "1 2 3 1.5\n");
+  expectMentions(openError(d / "c.pcd"), "line 10, column 7: '1.5' is not a whole number (field label, TYPE U 1");
+  spit(d / "e.pcd", ints + "1 2 3 256\n");
+  expectMentions(openError(d / "e.pcd"), "'256' is out of range");
+  // What PCL writes still reads: nan, exponents, a leading '+'.
+  spit(d / "ok.pcd", ints + "nan +2 -3e-1 255\n");
+  expectMentions(openError(d / "ok.pcd"), "no valid point");  // its only point is NaN, read as such
+  spit(d / "ok2.pcd", ints + "1 +2 -3e-1 255\n");
+  EXPECT_EQ(openPath(d / "ok2.pcd").pointCount(), 1u);
+}
+
 TEST(BadInput, CloudWithoutAnyValidPoint) {
   TempDir d;
   pcl::PointCloud<pcl::PointXYZ> c(4, 2);
