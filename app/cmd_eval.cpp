@@ -62,6 +62,7 @@ int run(const EvalOptions& o) {
   plane.fit.iterations = o.iterations;
   plane.fit.threshold = float(o.threshold);
   plane.fit.seed = o.seed;
+  plane.up = session.up;
   const FloorPlaneStats before = measureFloorPlane(session.cloud(), nullptr, truth, plane);
   std::vector<FilterEvaluation> evs;
   for (const auto& f : filters) evs.push_back(evaluateFilter(session, *f, *truth, before, plane));

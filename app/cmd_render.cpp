@@ -9,6 +9,7 @@
 #include <string>
 
 #include "app/CommandRegistry.h"
+#include "core/model/WorldUp.h"
 #include "app/ProgressBar.h"
 #include "core/filters/Filter.h"
 #include "io/FilterParamsReader.h"
@@ -26,7 +27,8 @@ namespace {
 struct RenderOptions {
   std::string path;
   std::string out;
-  std::string view = "iso";
+  std::string view;         // "" = the session's first look (firstLookView)
+  std::string up;           // "" = the source's
   std::string colourBy;
   std::string filter;
   std::string params;
@@ -71,7 +73,8 @@ int runUiRender(const RenderOptions& o, int w, int h) {
   run.width = w;
   run.height = h;
   if (!o.uiState.empty()) run.state = ui::readAppState(o.uiState);
-  if (o.view != "iso" || o.uiState.empty()) run.state.view = o.view;
+  if (!o.view.empty()) run.state.view = o.view;
+  if (!o.up.empty()) run.state.up = o.up;
   if (!o.colourBy.empty()) run.state.colourMode = o.colourBy;
   if (o.pointSize != 2) run.state.pointSize = o.pointSize;
   if (o.until) run.state.time = *o.until;
@@ -86,7 +89,11 @@ int runRender(const RenderOptions& o) {
   if (o.backend != "osmesa" && o.backend != "egl")
     throw std::invalid_argument("--backend '" + o.backend + "': expected osmesa or egl");
   if (o.ui || !o.play.empty()) return runUiRender(o, w, h);
-  const ui::ViewSpec view = ui::parseViewSpec(o.view);
+  UpConvention up = UpConvention::ZUp;
+  if (!o.up.empty() && !parseUpConvention(o.up, up))
+    throw std::invalid_argument("--up '" + o.up + "': expected " + upConventionNames());
+  std::optional<ui::ViewSpec> view;
+  if (!o.view.empty()) view = ui::parseViewSpec(o.view);
   std::optional<ui::ColourMode> mode;
   if (!o.colourBy.empty()) mode = ui::parseColourMode(o.colourBy);
   std::unique_ptr<Filter> filter;
@@ -98,8 +105,8 @@ int runRender(const RenderOptions& o) {
   } else if (!o.filter.empty()) {
     filter = io::filterFromSpec(o.filter);
   }
-  if (!mode) mode = filter ? ui::ColourMode::FilterOutcome : ui::ColourMode::Robot;
-  if (*mode == ui::ColourMode::FilterOutcome && !filter)
+  if (!mode && filter) mode = ui::ColourMode::FilterOutcome;
+  if (mode && *mode == ui::ColourMode::FilterOutcome && !filter)
     throw std::invalid_argument("--color-by outcome needs --filter NAME or --params FILE");
   const auto outDir = std::filesystem::path(o.out).parent_path();
   if (!outDir.empty() && !std::filesystem::is_directory(outDir))
@@ -111,6 +118,9 @@ int runRender(const RenderOptions& o) {
     ProgressBar bar(progress, "loading " + o.path);
     session = io::loadSession(o.path, &progress);
   }
+  if (!o.up.empty()) session.up = up;
+  if (!mode) mode = ui::firstLookColourMode(session);  // as the window opens it
+  if (!view) view = ui::firstLookView(session);
   std::optional<Mask> keep;
   if (filter) {
     ProgressBar bar(progress, "filtering with " + o.filter);
@@ -126,7 +136,7 @@ int runRender(const RenderOptions& o) {
   ui::Scene scene(session);
   scene.setColouring(std::move(colouring));
   scene.setPointSize(o.pointSize);
-  scene.setView(view);
+  scene.setView(*view);
   scene.showLegend(!o.noLegend);
   scene.showTrajectories(o.trajectories);
   if (o.robotsAt) scene.showRobotsAt(*o.robotsAt);
@@ -165,9 +175,15 @@ RegisterCommand reg("render", 60, [](CLI::App& parent) -> std::function<int()> {
   CLI::App* c = parent.add_subcommand("render", "Render a session offscreen (no display needed) to a PNG");
   c->add_option("path", o->path, "Session folder, benchmark folder, PCD, PLY, or sim:SCENARIO[:SEED]")->required();
   c->add_option("-o,--output", o->out, "PNG file to write")->required();
-  c->add_option("--view", o->view, "top, front, side, iso or robot:ID@TIME")->capture_default_str();
+  c->add_option("--view", o->view,
+                "top, front, side, iso or robot:ID@TIME (default: iso; a depth camera's cloud: front, from its sensor)");
+  c->add_option("--up", o->up,
+                "The world's up: z, y or optical (y down, z forward); default: the source's (optical for an "
+                "organized cloud with the identity VIEWPOINT, else z unless the floor says otherwise)");
   c->add_option("--color-by", o->colourBy,
-                "robot, sensor, height, rgb, truth, labels or outcome (default: robot; outcome with --filter)");
+                "robot, sensor, height, rgb, intensity, truth, labels or outcome (default: the session's first look, "
+                "as the window opens it: truth, else hand labels, else rgb, else intensity, else height; outcome "
+                "with --filter)");
   c->add_option("--filter", o->filter,
                 "Run this filter (a name, a preset or a parameter file); colour by its outcome against the truth");
   c->add_option("--params", o->params, "The filter's parameters (JSON, as `ghostlab filter` and the GUI save them)");

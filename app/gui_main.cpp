@@ -38,6 +38,7 @@ struct GuiOptions {
   std::string record;
   std::string play;
   std::string uiState;
+  std::string up;
   std::string size = "1280x800";
   std::string backend = "osmesa";
   bool headless = false;
@@ -135,6 +136,7 @@ std::function<int()> setupDefault(CLI::App& cli) {
   cli.add_option("--record", o->record, "Write the window's input events to this file (JSON Lines)");
   cli.add_option("--play", o->play, "Replay a recording offscreen and write --screenshot (default: FILE.png)");
   cli.add_option("--ui-state", o->uiState, "Start from this UI state (JSON: panels, colour mode, camera, selection)");
+  cli.add_option("--up", o->up, "The world's up: z, y or optical (y down, z forward); default: the source's");
   cli.add_option("--size", o->size, "Window size WIDTHxHEIGHT")->capture_default_str();
   cli.add_option("--backend", o->backend, "Offscreen backend for --play and the headless demo: osmesa or egl")
       ->capture_default_str();
@@ -155,6 +157,13 @@ std::function<int()> setupDefault(CLI::App& cli) {
     if (!o->uiState.empty()) {
       stateJson = readText(o->uiState);
       state = ui::appStateFromJson(stateJson, o->uiState);
+    }
+    if (!o->up.empty()) {
+      if (UpConvention u; !parseUpConvention(o->up, u)) {
+        std::fprintf(stderr, "ghostlab: --up %s: expected %s\n", o->up.c_str(), upConventionNames());
+        return kBadInput;
+      }
+      state.up = o->up;
     }
     if (!o->play.empty()) {
       const ui::InputRecording rec = ui::readRecording(o->play);

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <stdexcept>
 
+#include "core/analysis/UpFromFloor.h"
 #include "io/PcdReader.h"
 #include "io/PlyReader.h"
 #include "io/PointDecoding.h"
@@ -17,6 +18,8 @@ struct CloudFileReader::State {
   std::vector<Robot> robots;
   FrameData frame;
   bool taken = false;
+  bool organized = false;          // HEIGHT > 1: an image of points (a depth camera's)
+  bool identityViewpoint = true;   // no VIEWPOINT, or the identity
 };
 
 CloudFileReader::CloudFileReader(fs::path file) : s_(std::make_unique<State>()) {
@@ -31,10 +34,13 @@ CloudFileReader::CloudFileReader(fs::path file) : s_(std::make_unique<State>()) 
   if (d.points.empty())
     throw std::runtime_error(s_->file.string() + ": no valid point (" + std::to_string(d.droppedInvalid) + " of " +
                              std::to_string(t.size()) + " are NaN or infinite)");
+  s_->organized = t.height > 1;
+  s_->identityViewpoint = t.viewpoint.isApprox(Eigen::Isometry3d::Identity(), 1e-9);
   Robot r;
   r.id = 0;
   r.name = "sensor";
-  r.sensor = SensorKind::Unknown;
+  r.sensor = s_->organized ? SensorKind::DepthCamera : SensorKind::Unknown;
+  r.hasBody = false;  // a cloud file says nothing of a robot carrying its sensor
   s_->robots.push_back(r);
   FrameMeta& m = s_->frame.meta;
   m.robot = 0;
@@ -56,6 +62,15 @@ bool CloudFileReader::next(FrameData& out, PoseSource& how) {
   how = PoseSource::AsGiven;
   s_->taken = true;
   return true;
+}
+
+void CloudFileReader::finish(Session& session) {
+  // An organized cloud with the identity VIEWPOINT is what depth-camera drivers and PCL's
+  // grabbers write: the optical frame (z forward, y down). Any other cloud with the
+  // identity viewpoint lets its floor tell; one with a real viewpoint is a z-up world's.
+  if (!s_->identityViewpoint) session.up = UpConvention::ZUp;
+  else if (s_->organized) session.up = UpConvention::Optical;
+  else session.up = upFromFloor(session.cloud());
 }
 
 }  // namespace ghostlab::io

@@ -3,6 +3,8 @@
 // gives (the frame's sensor pose is the identity, so world = file coordinates); organized
 // depth-camera clouds lose their invalid (NaN) pixels, counted in FrameMeta::droppedInvalid;
 // packed rgb/rgba colours are unpacked. A cloud with no valid point at all is an error.
+// No robot carries the sensor (Robot::hasBody false); an organized cloud's sensor is a
+// depth camera.
 #include <filesystem>
 #include <memory>
 
@@ -22,6 +24,10 @@ class CloudFileReader final : public FrameSource {
   bool next(FrameData& out, PoseSource& how) override;
   std::size_t frameCountHint() const override { return 1; }
   std::size_t pointCountHint() const override;
+  /// Sets the session's up: the optical frame for an organized cloud with the identity
+  /// VIEWPOINT (a depth camera's), what the floor says for other identity-viewpoint clouds
+  /// (core/analysis/UpFromFloor), z otherwise.
+  void finish(Session& session) override;
 
  private:
   struct State;

@@ -55,6 +55,7 @@ KthReader::KthReader(fs::path dir) : s_(std::make_unique<State>()) {
   r.id = 0;
   r.name = "robot0";
   r.sensor = SensorKind::Unknown;
+  r.hasBody = false;  // scans without robot ids: a sensor moving, no body known
   s_->robots.push_back(r);
 
   s_->gtFile = s_->dir / "gt_cloud.pcd";

@@ -51,7 +51,7 @@ json robotJson(const Robot& r) {
   const std::string where = "robot " + std::to_string(r.id);
   json colours = json::array();
   for (const Rgb8& c : r.body.colours) colours.push_back(rgb(c));
-  return json{{"id", r.id},
+  json j{{"id", r.id},
               {"name", r.name},
               {"sensor", toString(r.sensor)},
               {"display_colour", rgb(r.displayColour)},
@@ -63,6 +63,8 @@ json robotJson(const Robot& r) {
                 {"beacon_radius", r.body.beaconRadius},
                 {"beacon_height", r.body.beaconHeight},
                 {"colours", colours}}}};
+  if (!r.hasBody) j["has_body"] = false;  // a lone sensor; left out (true) for robots
+  return j;
 }
 
 json roomJson(const Room& room) {
@@ -116,6 +118,10 @@ class ManifestParser {
       r_.fail("robots", "lists " + std::to_string(robots.size()) + " robots (at most " + std::to_string(label::kMaxRobots) + ")");
     for (std::size_t i = 0; i < robots.size(); ++i) m.robots.push_back(robot(robots[i], JsonReader::index("robots", i), i));
     if (r_.has(doc, "room")) m.room = room(r_.object(doc, "", "room"), "room");
+    if (r_.has(doc, "up")) {
+      const std::string up = r_.string(doc, "", "up");
+      if (!parseUpConvention(up, m.up)) r_.fail("up", "is '" + up + "', expected " + upConventionNames());
+    }
     if (r_.has(doc, "labels")) {
       const json& l = r_.object(doc, "", "labels");
       if (r_.has(l, "truth")) m.truthLabels = r_.string(l, "labels", "truth");
@@ -195,6 +201,10 @@ class ManifestParser {
     if (!parseSensorKind(sensor, r.sensor)) r_.fail(JsonReader::join(p, "sensor"), "is '" + sensor + "', not a known sensor kind");
     r.displayColour = rgb(j, p, "display_colour");
     r.mount = isometry(j, p, "mount");
+    if (r_.has(j, "has_body")) {
+      if (!j["has_body"].is_boolean()) r_.fail(JsonReader::join(p, "has_body"), "must be true or false");
+      r.hasBody = j["has_body"].get<bool>();
+    }
     const json& b = r_.object(j, p, "body");
     const Path bp = JsonReader::join(p, "body");
     r.body.size = vec3f(b, bp, "size");
@@ -262,6 +272,7 @@ std::string formatManifest(const SessionManifest& m) {
   for (const Robot& r : m.robots) robots.push_back(robotJson(r));
   doc["robots"] = robots;
   if (m.room) doc["room"] = roomJson(*m.room);
+  if (m.up != UpConvention::ZUp) doc["up"] = toString(m.up);
   json labels = json::object();
   if (!m.truthLabels.empty()) labels["truth"] = m.truthLabels;
   if (!m.handLabels.empty()) labels["hand"] = m.handLabels;

@@ -10,6 +10,7 @@
 #include "core/model/Frame.h"
 #include "core/model/Robot.h"
 #include "core/model/Room.h"
+#include "core/model/WorldUp.h"
 
 namespace ghostlab::io {
 
@@ -26,6 +27,7 @@ struct SessionManifest {
   std::string name;
   std::vector<Robot> robots;
   std::optional<Room> room;
+  UpConvention up = UpConvention::ZUp;  // "up": written when not z
   std::vector<ManifestFrame> frames;
   std::size_t points = 0;     // sum of the frames' points
   std::string truthLabels;    // relative path of the truth .label file, empty if none

@@ -89,6 +89,7 @@ bool SessionReader::next(FrameData& out, PoseSource& how) {
 }
 
 void SessionReader::finish(Session& session) {
+  session.up = s_->manifest.up;
   if (s_->manifest.handLabels.empty()) return;
   const fs::path file = s_->dir / s_->manifest.handLabels;
   LabelLayer hand = readLabelFile(file, s_->manifest.points);

@@ -52,6 +52,7 @@ void writeSession(const Session& s, const fs::path& dir, Progress* progress) {
   m.name = s.name;
   m.robots = s.robots;
   m.room = s.room;
+  m.up = s.up;
   m.points = s.pointCount();
   for (std::size_t i = 0; i < s.frames().size(); ++i)
     m.frames.push_back({s.frames()[i].meta, frameFileName(i), s.frames()[i].count});

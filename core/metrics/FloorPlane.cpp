@@ -18,6 +18,10 @@ FloorPlaneStats measureFloorPlane(const FusedCloud& cloud, const Mask* keep, con
   FloorPlaneStats st;
   const std::size_t n = cloud.size();
   const float* xyz = cloud.xyz.data();
+  const UpFrame frame = upFrame(params.up);
+  const int axis = frame.upAxis();
+  const float sign = frame.upSign();
+  auto height = [&](std::size_t i) { return sign * xyz[3 * i + std::size_t(axis)]; };
   auto kept = [&](std::size_t i) { return !keep || (*keep)[i] != 0; };
   // The floor's lowest points: the 0.1 % quantile of kept z (on at most ~100 K samples).
   std::vector<float> zs;
@@ -27,14 +31,16 @@ FloorPlaneStats measureFloorPlane(const FusedCloud& cloud, const Mask* keep, con
   if (keptCount < 3) return st;
   const std::size_t stride = std::max<std::size_t>(1, keptCount / 100000);
   for (std::size_t i = 0, k = 0; i < n; ++i)
-    if (kept(i) && k++ % stride == 0) zs.push_back(xyz[3 * i + 2]);
+    if (kept(i) && k++ % stride == 0) zs.push_back(height(i));
   const std::size_t q = zs.size() / 1000;
   std::nth_element(zs.begin(), zs.begin() + std::ptrdiff_t(q), zs.end());
   const float top = zs[q] + params.band;
 
   std::vector<std::uint8_t> use(n, 0);
-  for (std::size_t i = 0; i < n; ++i) use[i] = kept(i) && xyz[3 * i + 2] <= top;
-  const PlaneFitResult fit = fitPlane(xyz, n, use.data(), params.fit);
+  for (std::size_t i = 0; i < n; ++i) use[i] = kept(i) && height(i) <= top;
+  PlaneFitParams fitParams = params.fit;
+  fitParams.up = frame.up.cast<float>();
+  const PlaneFitResult fit = fitPlane(xyz, n, use.data(), fitParams);
   if (!fit.found) return st;
   st.found = true;
   st.plane = fit.model;

@@ -1,9 +1,10 @@
 #pragma once
 // The floor plane by seeded RANSAC over the kept points (seed 1's plane metrics).
-// Candidates: kept points within `band` metres above the lowest kept points (the 0.1 %
-// quantile of z, so a stray point below the floor does not move the band), planes within
-// `maxTiltDeg` of horizontal. The plane is ax + by + cz - d = 0 with (a, b, c) a unit normal
-// pointing UP (c > 0). Sign convention of the error: e(p) = a x + b y + c z - d, in mm,
+// Heights are along the session's up (Session::up: z for robot teams, -y for a depth
+// camera's optical frame). Candidates: kept points within `band` metres above the lowest
+// kept points (the 0.1 % quantile of height, so a stray point below the floor does not move
+// the band), planes within `maxTiltDeg` of horizontal. The plane is ax + by + cz - d = 0
+// with (a, b, c) a unit normal pointing UP ((a, b, c) . up > 0). Sign convention of the error: e(p) = a x + b y + c z - d, in mm,
 // positive for a point ABOVE the plane. Inliers are kept points with |e| <= threshold,
 // measured against RANSAC's best 3-point model (not the least-squares refit, whose mean
 // signed error would be zero by construction).
@@ -15,12 +16,15 @@
 #include "core/metrics/PlaneFit.h"
 #include "core/model/FusedCloud.h"
 #include "core/model/Labels.h"
+#include "core/model/WorldUp.h"
 
 namespace ghostlab {
 
 struct FloorPlaneParams {
   PlaneFitParams fit{1000, 0.01f, 1, 65536, 15.0f};
   float band = 0.3f;  // candidates this far above the floor's lowest points (m)
+  /// The session's up (Session::up): "above", "horizontal" and the normal's sign follow it.
+  UpConvention up = UpConvention::ZUp;
 };
 
 struct FloorPlaneStats {

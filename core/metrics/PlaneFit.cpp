@@ -15,12 +15,13 @@ namespace ghostlab {
 
 namespace {
 
-bool planeThrough(const Eigen::Vector3f& a, const Eigen::Vector3f& b, const Eigen::Vector3f& c, Plane& out) {
+bool planeThrough(const Eigen::Vector3f& a, const Eigen::Vector3f& b, const Eigen::Vector3f& c,
+                  const Eigen::Vector3f& up, Plane& out) {
   Eigen::Vector3f nrm = (b - a).cross(c - a);
   const float len = nrm.norm();
   if (!(len > 1e-9f)) return false;
   nrm /= len;
-  if (nrm.z() < 0) nrm = -nrm;
+  if (nrm.dot(up) < 0) nrm = -nrm;
   out.normal = nrm;
   out.offset = nrm.dot(a);
   return true;
@@ -73,8 +74,8 @@ PlaneFitResult fitPlane(const float* xyz, std::size_t n, const std::uint8_t* use
     if (a == b || b == c || a == c) continue;
     auto P = [&](std::size_t i) { return Eigen::Vector3f(pts[3 * i], pts[3 * i + 1], pts[3 * i + 2]); };
     Plane pl;
-    if (!planeThrough(P(a), P(b), P(c), pl)) continue;
-    if (pl.normal.z() < cosTilt) continue;
+    if (!planeThrough(P(a), P(b), P(c), params.up, pl)) continue;
+    if (pl.normal.dot(params.up) < cosTilt) continue;
     hyp[h] = pl;
     valid[h] = 1;
   }
@@ -124,7 +125,7 @@ PlaneFitResult fitPlane(const float* xyz, std::size_t n, const std::uint8_t* use
     const Eigen::Matrix3d cov = acc.ss / acc.n - mean * mean.transpose();
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
     Eigen::Vector3d nrm = es.eigenvectors().col(0).normalized();
-    if (nrm.z() < 0) nrm = -nrm;
+    if (nrm.dot(params.up.cast<double>()) < 0) nrm = -nrm;
     res.refined.normal = nrm.cast<float>();
     res.refined.offset = float(nrm.dot(mean));
   }

@@ -28,7 +28,8 @@ struct PlaneFitParams {
   float threshold = 0.01f;        // inlier distance (m)
   std::uint64_t seed = 1;
   int scoringSamples = 65536;     // hypotheses scored on this many candidates; 0 = all
-  float maxTiltDeg = 0.0f;        // > 0: only planes whose normal is within this of +z
+  float maxTiltDeg = 0.0f;        // > 0: only planes whose normal is within this of `up`
+  Eigen::Vector3f up = Eigen::Vector3f::UnitZ();  // unit; normals are oriented towards it
 };
 
 struct PlaneFitResult {
@@ -40,7 +41,7 @@ struct PlaneFitResult {
 };
 
 /// Fits a plane to the points i with use[i] != 0 (all points when use is null). Normals
-/// are oriented with z >= 0 (upwards for a floor). Throws std::invalid_argument for
+/// are oriented with normal . up >= 0 (upwards for a floor). Throws std::invalid_argument for
 /// iterations < 1 or threshold <= 0.
 PlaneFitResult fitPlane(const float* xyz, std::size_t n, const std::uint8_t* use, const PlaneFitParams& params);
 

@@ -58,6 +58,10 @@ struct Robot {
   /// "URDF", "config", "estimated from N sightings" or "default" (imported logs).
   std::string bodySource;
   Rgb8 displayColour{200, 200, 200};
+  /// False for a sensor that no robot carries as far as the source knows (a lone PCD/PLY,
+  /// a folder of scans without robot ids): the view draws a small sensor marker at its
+  /// frames' sensor poses, no body box.
+  bool hasBody = true;
   /// Sensor frame in the robot body frame.
   Eigen::Isometry3d mount = Eigen::Isometry3d::Identity();
 };

@@ -1,6 +1,7 @@
 #include "core/model/Session.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -60,6 +61,7 @@ std::size_t Session::append(FrameData&& data, PoseSource source) {
 
   cloud_.xyz.resize(cloud_.xyz.size() + 3 * n);
   if (data.points.hasColour()) {
+    hasColour_ = true;
     cloud_.rgb.insert(cloud_.rgb.end(), data.points.rgb.begin(), data.points.rgb.end());
   } else {
     cloud_.rgb.resize(cloud_.rgb.size() + 3 * n, std::uint8_t(180));
@@ -86,6 +88,12 @@ std::size_t Session::append(FrameData&& data, PoseSource source) {
   framesOfRobot_[std::size_t(r)].push_back(frameIndex);
   frames_.push_back(std::move(f));
   return frameIndex;
+}
+
+bool Session::intensityVaries() const {
+  const auto& in = cloud_.intensity;
+  auto first = std::find_if(in.begin(), in.end(), [](float x) { return std::isfinite(x); });
+  return first != in.end() && std::any_of(first, in.end(), [v = *first](float x) { return std::isfinite(x) && x != v; });
 }
 
 std::size_t Session::frameOfPoint(std::size_t point) const {

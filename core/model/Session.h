@@ -13,6 +13,7 @@
 #include "core/model/Labels.h"
 #include "core/model/Robot.h"
 #include "core/model/Room.h"
+#include "core/model/WorldUp.h"
 
 namespace ghostlab {
 
@@ -26,6 +27,9 @@ class Session {
   std::string name;
   std::vector<Robot> robots;  // robots[i].id == i
   std::optional<Room> room;   // known for simulated teams
+  /// Which way is up in the world frame: the source's convention (io finds it), or what
+  /// the user set (--up, View > Up).
+  UpConvention up = UpConvention::ZUp;
   /// What the source noticed while it was read, one line each, for the user (a log cut
   /// short, frames missed before a log began, a sensor mount nobody published).
   std::vector<std::string> importNotes;
@@ -40,6 +44,12 @@ class Session {
   const std::vector<Frame>& frames() const { return frames_; }
   const FusedCloud& cloud() const { return cloud_; }
   std::size_t pointCount() const { return cloud_.size(); }
+
+  /// True once a frame brought its own colours (rgb): the others' points are grey.
+  bool hasColour() const { return hasColour_; }
+  /// True when some point's intensity differs from another's (a stored intensity that is
+  /// 0 everywhere, or one value everywhere, says nothing).
+  bool intensityVaries() const;
 
   bool hasTruth() const { return hasTruth_; }
   const LabelLayer& truth() const { return truth_; }
@@ -76,7 +86,7 @@ class Session {
   std::vector<Frame> frames_;
   FusedCloud cloud_;
   LabelLayer truth_, hand_;
-  bool hasTruth_ = false, hasHand_ = false;
+  bool hasTruth_ = false, hasHand_ = false, hasColour_ = false;
   std::vector<PoseFilter> filters_;          // one per robot
   std::vector<std::optional<Pose2>> lastOdom_;  // last odometry seen per robot
   std::vector<std::vector<std::size_t>> framesOfRobot_;

@@ -89,6 +89,29 @@ TEST(FloorPlane, SignedErrorIsPositiveAboveThePlane) {
   EXPECT_NEAR(improvementPctBigger(50.0, 60.0), 20.0, 1e-12);
 }
 
+TEST(FloorPlane, FollowsTheSessionsUp) {
+  // The same floor in a camera's optical frame, (x, y, z) -> (x, -z, y): the fit along -y
+  // finds it with its normal up (-y) and the same signed errors; the fit along z does not.
+  FusedCloud c, optical;
+  LabelLayer truth;
+  floorWithBump(c, truth, +1.0f);
+  optical.xyz.resize(c.xyz.size());
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    optical.xyz[3 * i] = c.xyz[3 * i];
+    optical.xyz[3 * i + 1] = -c.xyz[3 * i + 2];
+    optical.xyz[3 * i + 2] = c.xyz[3 * i + 1];
+  }
+  FloorPlaneParams p;
+  p.up = UpConvention::Optical;
+  const FloorPlaneStats st = measureFloorPlane(optical, nullptr, &truth, p);
+  ASSERT_TRUE(st.found);
+  EXPECT_NEAR(st.plane.normal.y(), -1.0f, 1e-6f);
+  EXPECT_EQ(st.inliers, 6661u);
+  EXPECT_NEAR(st.meanErrorMm, 850.0 / 6661.0, 1e-4);
+  const FloorPlaneStats zUp = measureFloorPlane(optical, nullptr, &truth, FloorPlaneParams{});
+  EXPECT_LT(zUp.inliers, 6661u / 10);
+}
+
 TEST(FloorPlane, SignedErrorIsNegativeBelowThePlane) {
   FusedCloud c;
   LabelLayer truth;

@@ -71,6 +71,44 @@ TEST(CloudFileReader, OrganizedNaNBinaryCompressedRgbaPcd) {
   EXPECT_EQ(k, valid);
 }
 
+TEST(CloudFileReader, ADepthCamerasCloudIsInTheOpticalFrameAndNoRobotCarriesIt) {
+  // Organized with the identity VIEWPOINT, as depth-camera drivers write it: y down, z forward.
+  TempDir d;
+  std::size_t valid = 0;
+  auto cloud = depthImage(valid);
+  ASSERT_EQ(pcl::io::savePCDFileBinaryCompressed((d / "depth.pcd").string(), cloud), 0);
+  const Session s = openPath(d / "depth.pcd");
+  EXPECT_EQ(s.up, UpConvention::Optical);
+  ASSERT_EQ(s.robots.size(), 1u);
+  EXPECT_FALSE(s.robots[0].hasBody);
+  EXPECT_EQ(s.robots[0].sensor, SensorKind::DepthCamera);
+  EXPECT_TRUE(s.hasColour());
+  // The same image with a real sensor pose is a world's cloud: z up.
+  cloud.sensor_origin_ = Eigen::Vector4f(1, 2, 0.5f, 0);
+  ASSERT_EQ(pcl::io::savePCDFileBinaryCompressed((d / "posed.pcd").string(), cloud), 0);
+  EXPECT_EQ(openPath(d / "posed.pcd").up, UpConvention::ZUp);
+}
+
+TEST(CloudFileReader, AnUnorganizedCloudsUpIsWhatItsFloorSays) {
+  // A floor under z (a room scan): z up. The same scene turned into the optical frame
+  // (x, y, z) -> (x, -z, y): the floor lies under -y, and the cloud reads optical.
+  TempDir d;
+  pcl::PointCloud<pcl::PointXYZ> zUp, optical;
+  auto add = [&](float x, float y, float z) {
+    zUp.push_back(pcl::PointXYZ(x, y, z));
+    optical.push_back(pcl::PointXYZ(x, -z, y));
+  };
+  for (float x = -2; x <= 2; x += 0.05f)
+    for (float y = 0.5f; y <= 4; y += 0.05f) add(x, y, -0.8f);  // the floor, 0.8 m below the sensor
+  for (float x = -0.3f; x <= 0.3f; x += 0.05f)
+    for (float z = -0.8f; z <= 0.4f; z += 0.05f) add(x, 2.0f, z);  // a post
+  ASSERT_EQ(pcl::io::savePLYFileBinary((d / "z.ply").string(), zUp), 0);
+  ASSERT_EQ(pcl::io::savePLYFileBinary((d / "optical.ply").string(), optical), 0);
+  EXPECT_EQ(openPath(d / "z.ply").up, UpConvention::ZUp);
+  EXPECT_EQ(openPath(d / "optical.ply").up, UpConvention::Optical);
+  EXPECT_FALSE(openPath(d / "z.ply").robots[0].hasBody);
+}
+
 TEST(CloudFileReader, FloatPackedRgbAsciiPcd) {
   // Old-style clouds carry rgb as a float whose bits are 0x00RRGGBB.
   TempDir d;

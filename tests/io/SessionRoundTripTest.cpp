@@ -28,6 +28,18 @@ TEST(SessionRoundTrip, WriteThenReadIsBitForBit) {
   test::expectSameSession(s, back);
 }
 
+TEST(SessionRoundTrip, KeepsTheUpAndASensorWithoutABody) {
+  TempDir d;
+  Session s = test::handBuiltSession();
+  s.up = UpConvention::Optical;
+  s.robots[1].hasBody = false;
+  writeSession(s, d / "session");
+  const Session back = readSession(d / "session");
+  EXPECT_EQ(back.up, UpConvention::Optical);
+  EXPECT_TRUE(back.robots[0].hasBody);
+  EXPECT_FALSE(back.robots[1].hasBody);
+}
+
 TEST(SessionRoundTrip, SecondWriteOfReadSessionIsIdentical) {
   TempDir d;
   const Session s = test::handBuiltSession(false);

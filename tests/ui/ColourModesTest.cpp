@@ -24,8 +24,81 @@ Session fivePoints() {
                         {{3, 1, 1.0f}, 1, label::kUnknown}});
 }
 
+/// One frame of one robot: points at the given heights, with colours and intensities when given.
+Session cloudOnly(std::vector<float> z, bool colour, std::vector<float> intensity) {
+  Session s;
+  s.name = "cloud";
+  Robot r;
+  r.name = "sensor";
+  r.hasBody = false;
+  s.robots.push_back(r);
+  FrameData fd;
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    fd.points.xyz.insert(fd.points.xyz.end(), {float(i), 0.0f, z[i]});
+    if (colour) fd.points.rgb.insert(fd.points.rgb.end(), {10, 200, 30});
+  }
+  fd.points.intensity = std::move(intensity);
+  s.append(std::move(fd), PoseSource::AsGiven);
+  return s;
+}
+
+TEST(ColourModes, TheFirstLookIsTheMostTellingModeTheSessionCanShow) {
+  // Truth first; then hand labels once a point is labelled; then the sensor's own colours;
+  // then intensity where it varies; else height.
+  Session team = fivePoints();
+  EXPECT_EQ(firstLookColourMode(team), ColourMode::TruthGhosts);
+  Session plain = cloudOnly({0, 1, 2}, false, {});
+  EXPECT_EQ(firstLookColourMode(plain), ColourMode::Height);
+  EXPECT_EQ(firstLookColourMode(cloudOnly({0, 1, 2}, false, {5, 5, 5})), ColourMode::Height);  // one value: says nothing
+  EXPECT_EQ(firstLookColourMode(cloudOnly({0, 1, 2}, false, {5, 9, 5})), ColourMode::Intensity);
+  EXPECT_EQ(firstLookColourMode(cloudOnly({0, 1, 2}, true, {5, 9, 5})), ColourMode::Rgb);
+  plain.editHandLabels();  // a layer of unknowns is no labelling yet
+  EXPECT_EQ(firstLookColourMode(plain), ColourMode::Height);
+  plain.editHandLabels().codes[1] = label::kStatic;
+  EXPECT_EQ(firstLookColourMode(plain), ColourMode::HandLabels);
+}
+
+TEST(ColourModes, IntensitySpansItsPercentilesOnTheRamp) {
+  std::vector<float> in(101);
+  for (int i = 0; i <= 100; ++i) in[std::size_t(i)] = float(i);
+  in[100] = 1e6f;  // one retro-reflector return does not squash the rest
+  const Session s = cloudOnly(std::vector<float>(101, 0.0f), false, in);
+  const Colouring c = colourBy(s, ColourMode::Intensity);
+  EXPECT_EQ(c.legend.title, "Intensity");
+  EXPECT_EQ(colourOf(c, 0), palette::heightRamp(0));
+  EXPECT_EQ(colourOf(c, 100), palette::heightRamp(1));
+  EXPECT_NE(colourOf(c, 50), palette::heightRamp(0));
+  EXPECT_NE(colourOf(c, 50), palette::heightRamp(1));
+}
+
+TEST(ColourModes, GhostsOfAGreyRobotAreVividNotGreyOnGrey) {
+  // An imported robot nobody gave a colour (the benchmark layout's robot0) is grey: its
+  // ghosts take its team colour, which stands out from the muted static points.
+  Session s = fivePoints();
+  s.robots[0].displayColour = Rgb8{200, 200, 200};
+  const Colouring c = colourBy(s, ColourMode::TruthGhosts);
+  EXPECT_EQ(colourOf(c, 3), teamColour(0));  // a ghost of robot 0
+  EXPECT_EQ(colourOf(c, 1), kBlue);          // a saturated display colour stays
+  EXPECT_EQ(palette::vividRobotColour(s, 1), kBlue);
+}
+
+TEST(ColourModes, HeightFollowsTheSessionsUp) {
+  // In a camera's optical frame up is -y: the point with the smallest y is the highest.
+  Session s;
+  Robot r;
+  r.hasBody = false;
+  s.robots.push_back(r);
+  FrameData fd;
+  fd.points.xyz = {0, 1.0f, 2, 0, -1.0f, 2, 0, 0.0f, 5};
+  s.append(std::move(fd), PoseSource::AsGiven);
+  s.up = UpConvention::Optical;
+  const Colouring c = colourBy(s, ColourMode::Height);
+  EXPECT_EQ(colourOf(c, 0), palette::heightRamp(0));
+  EXPECT_EQ(colourOf(c, 1), palette::heightRamp(1));
+}
+
 TEST(ColourModes, NamesRoundTripAndUnknownNamesAreRejected) {
-  EXPECT_EQ(allColourModes().size(), 7u);
+  EXPECT_EQ(allColourModes().size(), 8u);
   for (ColourMode m : allColourModes()) EXPECT_EQ(parseColourMode(toString(m)), m);
   EXPECT_THROW(parseColourMode("rainbow"), std::invalid_argument);
 }

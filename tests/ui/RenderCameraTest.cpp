@@ -9,6 +9,40 @@
 namespace ghostlab::ui {
 namespace {
 
+TEST(RenderCamera, PresetsTurnWithTheWorldsUp) {
+  // A depth camera's optical frame: up is -y, the front view looks along +z (from the
+  // sensor's side), the top view looks down +y with +z (away from the sensor) at the top.
+  const Eigen::AlignedBox3d box(Eigen::Vector3d(-2, -1.5, 0.5), Eigen::Vector3d(2, 0.8, 4));
+  const CameraPose front = framePreset(ViewPreset::Front, box, 4.0 / 3.0, 30, UpConvention::Optical);
+  EXPECT_NEAR((front.focalPoint - front.position).normalized().dot(Eigen::Vector3d(0, 0, 1)), 1, 1e-9);
+  EXPECT_NEAR(front.viewUp.dot(Eigen::Vector3d(0, -1, 0)), 1, 1e-9);
+  const CameraPose top = framePreset(ViewPreset::Top, box, 4.0 / 3.0, 30, UpConvention::Optical);
+  EXPECT_NEAR((top.focalPoint - top.position).normalized().dot(Eigen::Vector3d(0, 1, 0)), 1, 1e-9);
+  EXPECT_NEAR(top.viewUp.dot(Eigen::Vector3d(0, 0, 1)), 1, 1e-9);
+  const CameraPose side = framePreset(ViewPreset::Side, box, 4.0 / 3.0, 30, UpConvention::Optical);
+  EXPECT_NEAR((side.focalPoint - side.position).normalized().dot(Eigen::Vector3d(-1, 0, 0)), 1, 1e-9);
+  EXPECT_NEAR(side.viewUp.dot(Eigen::Vector3d(0, -1, 0)), 1, 1e-9);
+}
+
+TEST(RenderCamera, ALoneCamerasCloudOpensFromItsSensorAndItsSensorViewLooksAlongItsAxis) {
+  Session s;
+  Robot r;
+  r.hasBody = false;
+  s.robots.push_back(r);
+  FrameData fd;
+  fd.points.xyz = {0, 0, 2, 1, 0.5f, 3};
+  fd.meta.sensorPose = Eigen::Isometry3d::Identity();
+  fd.meta.sensorPose.translation() = Eigen::Vector3d(0.1, 0.2, 0.3);
+  s.append(std::move(fd), PoseSource::AsGiven);
+  EXPECT_EQ(firstLookView(s).preset, ViewPreset::Iso);  // z up: the robot teams' iso view
+  s.up = UpConvention::Optical;
+  EXPECT_EQ(firstLookView(s).preset, ViewPreset::Front);
+  const CameraPose c = robotSensorView(s, 0, 0);
+  EXPECT_TRUE(c.position.isApprox(Eigen::Vector3d(0.1, 0.2, 0.3)));
+  EXPECT_NEAR((c.focalPoint - c.position).normalized().dot(Eigen::Vector3d(0, 0, 1)), 1, 1e-9);
+  EXPECT_NEAR(c.viewUp.dot(Eigen::Vector3d(0, -1, 0)), 1, 1e-9);
+}
+
 TEST(RenderCamera, ParsesEveryViewForm) {
   EXPECT_EQ(parseViewSpec("top").preset, ViewPreset::Top);
   EXPECT_EQ(parseViewSpec("front").preset, ViewPreset::Front);

@@ -138,6 +138,7 @@ std::string toJson(const AppState& s) {
   j["play_speed"] = s.playSpeed;
   j["playing"] = s.playing;
   j["view"] = s.view;
+  if (!s.up.empty()) j["up"] = s.up;
   if (s.camera) {
     const auto& c = *s.camera;
     j["camera"] = {{"position", {c.position.x(), c.position.y(), c.position.z()}},
@@ -203,6 +204,9 @@ AppState appStateFromJson(const std::string& text, const std::string& source) {
   if (!(s.playSpeed > 0 && s.playSpeed <= 100)) r.fail("play_speed", "must be in (0, 100]");
   r.get("playing", s.playing);
   r.get("view", s.view);
+  r.get("up", s.up);
+  if (UpConvention u; !s.up.empty() && !parseUpConvention(s.up, u))
+    r.fail("up", "unknown up \"" + s.up + "\" (" + upConventionNames() + ")");
   if (const json* p = r.sub("camera")) {
     Reader cr(*p, source + ": camera");
     CameraPose c;

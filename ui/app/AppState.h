@@ -59,7 +59,9 @@ struct ToolState {
 struct AppState {
   PanelsOpen panels;
   RightTab rightTab = RightTab::Filters;
-  std::string colourMode = "truth";  // a name from ui/colour/ColourModes
+  /// A name from ui/colour/ColourModes; "" = the shown session's first look
+  /// (firstLookColourMode), chosen anew for each session opened until the user picks one.
+  std::string colourMode;
   float pointSize = 2.0f;
   std::vector<std::uint8_t> robotShown;  // one per robot (empty = all shown)
   std::array<bool, kSensorKindCount> sensorShown{true, true, true, true, true, true, true, true};  // by SensorKind
@@ -69,7 +71,11 @@ struct AppState {
   double time = 1e30;          // timeline cut (s); clamped to the session's span
   double playSpeed = 1.0;
   bool playing = false;
-  std::string view = "iso";    // preset: top, front, side, iso, robot:ID@T (ui/scene/CameraPose.h)
+  /// Preset: top, front, side, iso, robot:ID@T (ui/scene/CameraPose.h); "" = the shown
+  /// session's first look (firstLookView: iso, or front for a lone camera's cloud).
+  std::string view;
+  /// The world's up: "" = the source's (io finds it), else z, y or optical (--up, View > Up).
+  std::string up;
   std::optional<CameraPose> camera;  // explicit camera (overrides `view`)
   /// Selection: explicit point indices, or the points inside a box (both may be given).
   std::vector<std::uint32_t> selectedPoints;

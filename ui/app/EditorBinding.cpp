@@ -43,7 +43,8 @@ std::optional<MetricsRow> measure(const Session& s, const std::string& name, con
   std::string labels;
   const LabelLayer* truth = labelsOf(s, labels);
   if (!truth) return std::nullopt;
-  const FloorPlaneParams params;
+  FloorPlaneParams params;
+  params.up = s.up;
   if (!plane) plane = measureFloorPlane(s.cloud(), nullptr, truth, params);
   MetricsRow row{name, evaluateMask(s, name, keep, *truth, *plane, params)};
   row.eval.seconds = seconds;

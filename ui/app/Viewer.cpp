@@ -151,6 +151,27 @@ struct Viewer::Impl {
   std::vector<std::uint64_t> jobsOnCopies;  // filter runs on a copy of a streaming session
   std::size_t liveFramedAt = 0;  // points when the view last framed the streaming cloud
   std::uint64_t editorViewKey = 0;
+  std::string firstLookMode;  // the colour mode show() chose for the session (not the user)
+  std::string firstLookView;  // the view show() chose for it
+  UpConvention sourceUp = UpConvention::ZUp;  // the up the source gave the shown session
+  std::string appliedUp;  // the state's up as last applied to the session
+
+  /// Sets the session's up from the state's ("" = the source's): the floor is fitted
+  /// again and the colours (height) and context (markers) follow.
+  void applyUp() {
+    UpConvention u = sourceUp;
+    if (!state.up.empty() && !parseUpConvention(state.up, u)) {
+      log.error("up '" + state.up + "': expected " + upConventionNames());
+      state.up = appliedUp;
+      return;
+    }
+    appliedUp = state.up;
+    if (session->up == u) return;
+    session->up = u;
+    planeBefore.reset();
+    planeFitStarted = false;
+    colourDirty = contextDirty = true;
+  }
 
   // The job runner goes last: its destructor joins workers that may hold the session.
   JobRunner jobs;
@@ -253,6 +274,13 @@ void Viewer::show(std::shared_ptr<Session> s, std::string src) {
   m.scene->showLegend(false);
   m.source = src;
   m.hasSession = true;
+  m.sourceUp = m.session->up;
+  m.applyUp();  // --up / View > Up over what the source says
+  // The first look, until the user picks a mode: a mode the state names stays.
+  if (m.state.colourMode.empty() || m.state.colourMode == m.firstLookMode) {
+    m.firstLookMode = toString(firstLookColourMode(*m.session));
+    m.state.colourMode = m.firstLookMode;
+  }
   m.cut = TimelineCut(m.session->frames());
   m.player.setRange(m.cut.start(), m.cut.end());
   m.player.seek(std::min(m.state.time, m.cut.end()));
@@ -282,8 +310,16 @@ void Viewer::show(std::shared_ptr<Session> s, std::string src) {
   m.visibleDirty = m.colourDirty = m.contextDirty = true;
   m.bound = Impl::Bound::None;
   m.justShown = !m.options.synchronousJobs;
-  if (m.state.camera) m.scene->setCamera(*m.state.camera);
-  else applyView(m.state.view);
+  if (m.state.camera) {
+    m.scene->setCamera(*m.state.camera);
+  } else {
+    // The first look, unless the state names a view the user chose: a depth camera's cloud
+    // from its sensor, right way up (firstLookView), else iso.
+    const std::string firstView = toString(firstLookView(*m.session));
+    const bool chosen = !m.state.view.empty() && m.state.view != m.firstLookView;
+    m.firstLookView = firstView;
+    applyView(chosen ? m.state.view : firstView);
+  }
   if (!src.empty() && src.rfind("sim:", 0) != 0) {
     if (auto err = m.recent.add(src); !err.empty()) m.log.warning(err);
   } else if (!src.empty()) {
@@ -328,7 +364,8 @@ void Viewer::runFilter(const std::string& name) {
     std::optional<MetricsRow> row;
     std::optional<FloorPlaneStats> b = before;
     if (truth) {
-      const FloorPlaneParams params;
+      FloorPlaneParams params;
+      params.up = session->up;
       if (!b) b = measureFloorPlane(session->cloud(), nullptr, truth, params);
       row = MetricsRow{name, evaluateMask(*session, name, keep, *truth, *b, params)};
       row->eval.seconds = seconds;
@@ -366,7 +403,9 @@ void Viewer::fitFloorPlane() {
   const std::uint64_t id = m.jobs.start("fit the floor plane", [this, shown, session](Progress&) -> JobRunner::Apply {
     const LabelLayer* truth = session->hasTruth() ? &session->truth()
                               : session->hasHandLabels() ? &session->handLabels() : nullptr;
-    const FloorPlaneStats fit = measureFloorPlane(session->cloud(), nullptr, truth, FloorPlaneParams{});
+    FloorPlaneParams params;
+    params.up = session->up;
+    const FloorPlaneStats fit = measureFloorPlane(session->cloud(), nullptr, truth, params);
     return [this, shown, fit] {
       Impl& mm = *impl_;
       if (shown != mm.session) return;  // another session was opened meanwhile
@@ -392,7 +431,7 @@ void Viewer::applyView(const std::string& view) {
     m.ridingRobot = -1;
     if (view == "reset") {
       m.scene->resetCamera();
-      m.state.view = "iso";
+      m.state.view = toString(firstLookView(*m.session));
     } else if (view == "focus") {
       Eigen::AlignedBox3f box;
       if (m.state.selectedBox) box = *m.state.selectedBox;
@@ -492,6 +531,11 @@ void Viewer::afterEditorPanels(double dt) {
 void Viewer::stateChanged() {
   Impl& m = *impl_;
   m.colourDirty = m.visibleDirty = m.contextDirty = true;
+  if (m.hasSession && m.state.up != m.appliedUp) {  // View > Up: the presets turn with it
+    const UpConvention before = m.session->up;
+    m.applyUp();
+    if (m.session->up != before) applyView(m.state.view.empty() ? toString(firstLookView(*m.session)) : m.state.view);
+  }
 }
 
 void Viewer::setRobotBody(int robot, const RobotBody& body) {

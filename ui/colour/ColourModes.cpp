@@ -18,10 +18,11 @@ struct ModeName {
   ColourMode mode;
   const char* name;
 };
-constexpr std::array<ModeName, 7> kModeNames{{{ColourMode::Robot, "robot"},
+constexpr std::array<ModeName, 8> kModeNames{{{ColourMode::Robot, "robot"},
                                               {ColourMode::Sensor, "sensor"},
                                               {ColourMode::Height, "height"},
                                               {ColourMode::Rgb, "rgb"},
+                                              {ColourMode::Intensity, "intensity"},
                                               {ColourMode::TruthGhosts, "truth"},
                                               {ColourMode::HandLabels, "labels"},
                                               {ColourMode::FilterOutcome, "outcome"}}};
@@ -90,7 +91,8 @@ Rgb8 robotColour(const Session& s, int r) {
 std::vector<Rgb8> labelTable(const Session& s) {
   std::vector<Rgb8> t(256, palette::kUnknownMuted);
   t[label::kStatic] = palette::kStaticMuted;
-  for (int code = label::kGhostBase; code < 256; ++code) t[std::size_t(code)] = robotColour(s, label::ghostRobot(LabelCode(code)));
+  for (int code = label::kGhostBase; code < 256; ++code)
+    t[std::size_t(code)] = palette::vividRobotColour(s, label::ghostRobot(LabelCode(code)));
   return t;
 }
 
@@ -161,7 +163,26 @@ Rgb8 heightRamp(float t) {
   auto mix = [f](std::uint8_t a, std::uint8_t b) { return std::uint8_t(std::lround(a + (b - a) * f)); };
   return {mix(stops[k].r, stops[k + 1].r), mix(stops[k].g, stops[k + 1].g), mix(stops[k].b, stops[k + 1].b)};
 }
+
+Rgb8 vividRobotColour(const Session& s, int r) {
+  const Rgb8 c = robotColour(s, r);
+  const int hi = std::max({c.r, c.g, c.b}), lo = std::min({c.r, c.g, c.b});
+  // Chroma under 40 of 255 reads as grey beside the muted greys of static and unknown.
+  return hi - lo >= 40 ? c : teamColour(r);
+}
 }  // namespace palette
+
+ColourMode firstLookColourMode(const Session& s) {
+  if (s.hasTruth()) return ColourMode::TruthGhosts;
+  if (s.hasHandLabels()) {
+    const auto& codes = s.handLabels().codes;
+    if (std::any_of(codes.begin(), codes.end(), [](LabelCode c) { return c != label::kUnknown; }))
+      return ColourMode::HandLabels;
+  }
+  if (s.hasColour()) return ColourMode::Rgb;
+  if (s.intensityVaries()) return ColourMode::Intensity;
+  return ColourMode::Height;
+}
 
 static void paintByRobot(const Session& s, Colouring& c) {
   c.legend = {};
@@ -193,14 +214,18 @@ static void paintBySensor(const Session& s, Colouring& c) {
 }
 
 static void paintByHeight(const Session& s, float zMin, float zMax, Colouring& c) {
+  // Height is along the session's up (z for robot teams, -y in a camera's optical frame).
+  const UpFrame up = upFrame(s.up);
+  const std::size_t axis = std::size_t(up.upAxis());
+  const float sign = up.upSign();
   if (!(zMin < zMax)) {
-    if (s.room) {
+    if (s.room && s.up == UpConvention::ZUp) {
       zMin = 0;
       zMax = s.room->size.z();
     } else if (!s.cloud().empty()) {
       const auto b = s.cloud().bounds();
-      zMin = b.min().z();
-      zMax = b.max().z();
+      zMin = std::min(sign * b.min()[Eigen::Index(axis)], sign * b.max()[Eigen::Index(axis)]);
+      zMax = std::max(sign * b.min()[Eigen::Index(axis)], sign * b.max()[Eigen::Index(axis)]);
     }
     if (!(zMin < zMax)) zMax = zMin + 1;
   }
@@ -211,8 +236,8 @@ static void paintByHeight(const Session& s, float zMin, float zMax, Colouring& c
   for (int k = 0; k < kBins; ++k) table[std::size_t(k)] = palette::heightRamp(float(k) / (kBins - 1));
   const float* xyz = s.cloud().xyz.data();
   const float scale = float(kBins - 1) / (zMax - zMin);
-  auto bin = [xyz, zMin, scale](std::size_t i) {
-    const float b = (xyz[3 * i + 2] - zMin) * scale + 0.5f;
+  auto bin = [xyz, zMin, scale, axis, sign](std::size_t i) {
+    const float b = (sign * xyz[3 * i + axis] - zMin) * scale + 0.5f;
     return b > 0 ? (b < kBins - 1 ? std::size_t(b) : std::size_t(kBins - 1)) : std::size_t(0);  // NaN -> 0
   };
   const auto h = paintAndCount(s.pointCount(), table, bin, c.rgba);
@@ -245,6 +270,54 @@ static void paintByRgb(const Session& s, Colouring& c) {
     for (std::size_t i = 0; i < n; ++i) putColour(out + 4 * i, Rgb8{128, 128, 128});
   }
   addEntry(c.legend, Rgb8{128, 128, 128}, "as scanned", n);
+}
+
+static void paintByIntensity(const Session& s, Colouring& c) {
+  // The ramp spans the 1st to the 99th percentile (of at most ~100 K samples), so a few
+  // retro-reflector returns do not squash every other point into the ramp's dark end.
+  const auto& in = s.cloud().intensity;
+  const std::size_t n = s.pointCount();
+  std::vector<float> sample;
+  const std::size_t stride = std::max<std::size_t>(1, n / 100000);
+  for (std::size_t i = 0; i < in.size(); i += stride)
+    if (std::isfinite(in[i])) sample.push_back(in[i]);
+  float lo = 0, hi = 1;
+  if (!sample.empty()) {
+    auto at = [&](double q) {
+      auto k = sample.begin() + std::ptrdiff_t(q * double(sample.size() - 1));
+      std::nth_element(sample.begin(), k, sample.end());
+      return *k;
+    };
+    lo = at(0.01);
+    hi = at(0.99);
+    if (!(lo < hi)) {
+      const auto [mn, mx] = std::minmax_element(sample.begin(), sample.end());
+      lo = *mn;
+      hi = *mx;
+    }
+  }
+  if (!(lo < hi)) hi = lo + 1;
+  c.legend = {};
+  c.legend.title = "Intensity";
+  constexpr int kBins = 256;
+  std::vector<Rgb8> table(kBins);
+  for (int k = 0; k < kBins; ++k) table[std::size_t(k)] = palette::heightRamp(float(k) / (kBins - 1));
+  const float scale = float(kBins - 1) / (hi - lo);
+  auto bin = [&s, lo, scale](std::size_t i) {
+    const float b = (s.cloud().intensityAt(i) - lo) * scale + 0.5f;
+    return b > 0 ? (b < kBins - 1 ? std::size_t(b) : std::size_t(kBins - 1)) : std::size_t(0);  // NaN -> 0
+  };
+  const auto h = paintAndCount(n, table, bin, c.rgba);
+  constexpr int kBands = 5;
+  for (int band = 0; band < kBands; ++band) {
+    const int b0 = band * kBins / kBands, b1 = (band + 1) * kBins / kBands;
+    std::size_t count = 0;
+    for (int k = b0; k < b1; ++k) count += h[std::size_t(k)];
+    char label[64];
+    std::snprintf(label, sizeof label, "%.3g - %.3g", lo + (hi - lo) * float(band) / kBands,
+                  lo + (hi - lo) * float(band + 1) / kBands);
+    addEntry(c.legend, table[std::size_t((b0 + b1) / 2)], label, count);
+  }
 }
 
 static void paintByTruthGhosts(const Session& s, Colouring& c) {
@@ -295,6 +368,7 @@ void colourInto(const Session& s, ColourMode mode, const ColourOptions& o, Colou
     case ColourMode::Sensor: return paintBySensor(s, out);
     case ColourMode::Height: return paintByHeight(s, o.zMin, o.zMax, out);
     case ColourMode::Rgb: return paintByRgb(s, out);
+    case ColourMode::Intensity: return paintByIntensity(s, out);
     case ColourMode::TruthGhosts: return paintByTruthGhosts(s, out);
     case ColourMode::HandLabels: return paintByHandLabels(s, out);
     case ColourMode::FilterOutcome: {
@@ -323,6 +397,7 @@ Colouring colourByHeight(const Session& s, float zMin, float zMax) {
   return colourBy(s, ColourMode::Height, o);
 }
 Colouring colourByRgb(const Session& s) { return colourBy(s, ColourMode::Rgb); }
+Colouring colourByIntensity(const Session& s) { return colourBy(s, ColourMode::Intensity); }
 Colouring colourByTruthGhosts(const Session& s) { return colourBy(s, ColourMode::TruthGhosts); }
 Colouring colourByHandLabels(const Session& s) { return colourBy(s, ColourMode::HandLabels); }
 Colouring colourByFilterOutcome(const Session& s, const Mask& keep, const LabelLayer& truth) {

@@ -20,11 +20,18 @@ enum class ColourMode {
   Sensor,         // "sensor":  one colour per sensor kind
   Height,         // "height":  z from floor to ceiling through a perceptual ramp
   Rgb,            // "rgb":     the sensor's own colour (grey for lasers)
+  Intensity,      // "intensity": the return intensity, 1st to 99th percentile on the ramp
   TruthGhosts,    // "truth":   ground-truth ghosts vivid in the colour of the robot they
                   //            show, static points muted, unknown darker
   HandLabels,     // "labels":  hand labels, same scheme as truth (unknown = unlabelled)
   FilterOutcome,  // "outcome": a filter's mask against the truth: true/false pos./neg.
 };
+
+/// The mode a session opens in, the most telling one it can show: truth when it has
+/// ground truth, else its hand labels when some point is labelled, else its own colours
+/// when a frame brought rgb, else intensity when it varies, else height. The window, the
+/// headless demo and `ghostlab render` (without --color-by) all start from this.
+ColourMode firstLookColourMode(const Session& s);
 
 /// Every mode, in menu order.
 const std::vector<ColourMode>& allColourModes();
@@ -79,6 +86,10 @@ inline constexpr Rgb8 kNoTruth{90, 90, 96};          // truth unknown
 Rgb8 sensorColour(SensorKind kind);
 /// The height ramp at t in [0, 1] (clamped).
 Rgb8 heightRamp(float t);
+/// The colour that stands for robot r where it must stand out (its ghosts, its sensor
+/// marker): its display colour, or its team colour when the display colour is a grey
+/// (an imported robot nobody gave a colour) that the muted static points would swallow.
+Rgb8 vividRobotColour(const Session& s, int r);
 }  // namespace palette
 
 /// Inputs some modes need beyond the session.
@@ -96,6 +107,7 @@ Colouring colourByRobot(const Session& s);
 Colouring colourBySensor(const Session& s);
 Colouring colourByHeight(const Session& s, float zMin, float zMax);
 Colouring colourByRgb(const Session& s);
+Colouring colourByIntensity(const Session& s);
 /// Throws std::invalid_argument when the session has no truth layer.
 Colouring colourByTruthGhosts(const Session& s);
 /// All "unlabelled" when the session has no hand labels.

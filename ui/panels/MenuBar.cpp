@@ -87,6 +87,21 @@ void drawMenuBar(PanelContext& ctx) {
           ctx.commands.applyView("robot:" + std::to_string(r.id) + "@" + std::to_string(ctx.player.time()));
       ImGui::EndMenu();
     }
+    if (ImGui::BeginMenu("Up")) {
+      // "" = what the source says (a depth camera's cloud: optical; robot teams: z).
+      const std::string fromSource =
+          std::string("As the source says") + (ctx.session && s.up.empty() ? std::string(" (") + toString(ctx.session->up) + ")" : "");
+      const std::pair<std::string, const char*> ups[] = {{"", fromSource.c_str()},
+                                                         {"z", "z up (robot teams, ROS, lidar)"},
+                                                         {"y", "y up (graphics tools)"},
+                                                         {"optical", "optical: y down, z forward (depth cameras)"}};
+      for (const auto& [name, label] : ups)
+        if (ImGui::MenuItem(label, nullptr, s.up == name)) {
+          s.up = name;
+          ctx.commands.stateChanged();
+        }
+      ImGui::EndMenu();
+    }
     if (ImGui::MenuItem("Reset camera", "R")) ctx.commands.applyView("reset");
     if (ImGui::MenuItem("Focus", "F")) ctx.commands.applyView("focus");
     ImGui::Separator();

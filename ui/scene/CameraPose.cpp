@@ -93,15 +93,18 @@ Eigen::AlignedBox3d sceneBounds(const Session& s) {
   return Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones());
 }
 
-CameraPose framePreset(ViewPreset preset, const Eigen::AlignedBox3d& box, double aspect, double viewAngleDeg) {
+CameraPose framePreset(ViewPreset preset, const Eigen::AlignedBox3d& box, double aspect, double viewAngleDeg,
+                       UpConvention upConvention) {
+  const UpFrame f = upFrame(upConvention);
+  const Eigen::Vector3d up = f.up, forward = f.forward, right = f.right();
   switch (preset) {
-    case ViewPreset::Top: return fitBox({0, 0, 1}, {0, 1, 0}, box, aspect, viewAngleDeg);
-    case ViewPreset::Front: return fitBox({0, -1, 0}, {0, 0, 1}, box, aspect, viewAngleDeg);
-    case ViewPreset::Side: return fitBox({1, 0, 0}, {0, 0, 1}, box, aspect, viewAngleDeg);
+    case ViewPreset::Top: return fitBox(up, forward, box, aspect, viewAngleDeg);
+    case ViewPreset::Front: return fitBox(-forward, up, box, aspect, viewAngleDeg);
+    case ViewPreset::Side: return fitBox(right, up, box, aspect, viewAngleDeg);
     case ViewPreset::Iso:
     case ViewPreset::Robot: break;
   }
-  return fitBox({-1, -1, 1}, {0, 0, 1}, box, aspect, viewAngleDeg);
+  return fitBox(-right - forward + up, up, box, aspect, viewAngleDeg);
 }
 
 CameraPose robotSensorView(const Session& s, int robot, double time) {
@@ -109,21 +112,41 @@ CameraPose robotSensorView(const Session& s, int robot, double time) {
     throw std::invalid_argument("view robot:" + std::to_string(robot) + ": the session has " +
                                 std::to_string(s.robots.size()) + " robots (ids 0.." +
                                 std::to_string(int(s.robots.size()) - 1) + ")");
+  CameraPose cam;
+  cam.viewAngleDeg = 60;
+  if (!s.robots[std::size_t(robot)].hasBody) {
+    const Frame *before = nullptr, *first = nullptr;
+    for (const Frame& f : s.frames()) {
+      if (f.meta.robot != robot) continue;
+      if (f.meta.stamp <= time && (!before || f.meta.stamp >= before->meta.stamp)) before = &f;
+      if (!first || f.meta.stamp < first->meta.stamp) first = &f;
+    }
+    if (!first) throw std::invalid_argument("view robot:" + std::to_string(robot) + ": the sensor has no frames");
+    const Eigen::Isometry3d& sensor = (before ? before : first)->meta.sensorPose;
+    const UpFrame axes = upFrame(s.up);
+    cam.position = sensor.translation();
+    cam.focalPoint = cam.position + sensor.linear() * axes.sensorLook;
+    cam.viewUp = sensor.linear() * axes.sensorUp;
+    return cam;
+  }
   Pose2 pose;
   if (!s.estimatedPoseAt(robot, time, pose) && !s.truePoseAt(robot, time, pose))
     throw std::invalid_argument("view robot:" + std::to_string(robot) + ": the robot has no frames");
   const Eigen::Isometry3d sensor = pose.toIsometry() * s.robots[std::size_t(robot)].mount;
-  CameraPose cam;
   cam.position = sensor.translation();
   cam.focalPoint = cam.position + sensor.linear().col(0);
   cam.viewUp = sensor.linear().col(2);
-  cam.viewAngleDeg = 60;
   return cam;
+}
+
+ViewSpec firstLookView(const Session& s) {
+  const bool lone = !s.robots.empty() && std::none_of(s.robots.begin(), s.robots.end(), [](const Robot& r) { return r.hasBody; });
+  return {lone && s.up != UpConvention::ZUp ? ViewPreset::Front : ViewPreset::Iso};
 }
 
 CameraPose cameraFor(const Session& s, const ViewSpec& view, double aspect) {
   if (view.preset == ViewPreset::Robot) return robotSensorView(s, view.robot, view.time);
-  return framePreset(view.preset, sceneBounds(s), aspect);
+  return framePreset(view.preset, sceneBounds(s), aspect, 30, s.up);
 }
 
 CameraPose focusOn(const CameraPose& from, const Eigen::AlignedBox3d& box, double aspect) {

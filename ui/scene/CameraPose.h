@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "core/model/Session.h"
+#include "core/model/WorldUp.h"
 
 namespace ghostlab::ui {
 
@@ -34,15 +35,25 @@ std::string toString(const ViewSpec& v);
 /// (a unit box at the origin for an empty session).
 Eigen::AlignedBox3d sceneBounds(const Session& s);
 
-/// Camera that shows all of `box` from the preset's direction (Top looks down -z with +y
-/// up; Front looks along +y; Side looks along -x; Iso from the -x -y +z octant), with the
-/// box's bounding sphere filling the view angle at `aspect` = width / height.
+/// Camera that shows all of `box` from the preset's direction relative to the world's up
+/// (core/model/WorldUp: up, forward, right = forward x up). Top looks down -up with
+/// forward at the top of the image; Front looks along forward; Side looks along -right;
+/// Iso from the -right -forward +up octant. In a z-up world: Top looks down -z with +y up,
+/// Front along +y, Side along -x, Iso from the -x -y +z octant. The box's corners fill the
+/// view angle at `aspect` = width / height.
 CameraPose framePreset(ViewPreset preset, const Eigen::AlignedBox3d& box, double aspect,
-                       double viewAngleDeg = 30);
-/// Camera at robot `robot`'s sensor at time `time` (estimated pose; the true pose when the
-/// session has no estimate), looking along the sensor's +x axis with a 60 degree view.
-/// Throws std::invalid_argument for an unknown robot or a robot with no frames.
+                       double viewAngleDeg = 30, UpConvention up = UpConvention::ZUp);
+/// Camera at robot `robot`'s sensor at time `time` with a 60 degree view. A robot with a
+/// body: its estimated pose (the true pose when the session has no estimate) and mount,
+/// looking along the sensor's +x with +z up. A sensor no robot carries (Robot::hasBody
+/// false): the sensor pose of its frame at or before `time` (its first frame before it),
+/// looking along the session convention's sensor axis (+z for the optical frame) with
+/// its image's up. Throws std::invalid_argument for an unknown robot or one with no frames.
 CameraPose robotSensorView(const Session& s, int robot, double time);
+/// The view a session opens in: a cloud seen by a lone sensor in a camera's frame (up not
+/// z, no robot body) from its own sensor's side (Front: along the viewing axis, right way
+/// up, the cloud filling the view, as pcl_viewer and CloudCompare open it), else Iso.
+ViewSpec firstLookView(const Session& s);
 /// Resolves any ViewSpec against the session.
 CameraPose cameraFor(const Session& s, const ViewSpec& view, double aspect);
 /// Keeps the view direction and frames `box` (focus on a selection).

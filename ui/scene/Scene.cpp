@@ -126,6 +126,50 @@ vtkSmartPointer<vtkPolyData> frustumLines(SensorKind kind) {
   return pd;
 }
 
+/// A small camera sketch in the sensor frame for a sensor no robot carries: a pyramid of
+/// `size` along the convention's viewing axis, a tick on its image's up side.
+vtkSmartPointer<vtkPolyData> sensorMarkerLines(const UpFrame& frame, double size) {
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> lines;
+  auto line = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    const vtkIdType ids[2] = {pts->InsertNextPoint(a.data()), pts->InsertNextPoint(b.data())};
+    lines->InsertNextCell(2, ids);
+  };
+  const Eigen::Vector3d look = frame.sensorLook, up = frame.sensorUp, right = look.cross(up);
+  const Eigen::Vector3d o = Eigen::Vector3d::Zero(), c = size * look;
+  const Eigen::Vector3d corner[4] = {c + 0.6 * size * (right + 0.75 * up), c + 0.6 * size * (-right + 0.75 * up),
+                                     c + 0.6 * size * (-right - 0.75 * up), c + 0.6 * size * (right - 0.75 * up)};
+  for (int i = 0; i < 4; ++i) {
+    line(o, corner[i]);
+    line(corner[i], corner[(i + 1) % 4]);
+  }
+  line(c + 0.6 * size * 0.75 * up, c + 0.6 * size * 1.3 * up);
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->SetPoints(pts);
+  pd->SetLines(lines);
+  return pd;
+}
+
+/// The marker's size: a few percent of the scene, so it is seen and hides nothing.
+double sensorMarkerSize(const Session& s) {
+  return std::clamp(0.03 * sceneBounds(s).sizes().norm(), 0.05, 0.3);
+}
+
+/// The sensor pose of robot r's frame at time t: the last frame at or before t (the first
+/// frame before the session starts). False when r has no frame.
+bool sensorPoseAt(const Session& s, int r, double t, Eigen::Isometry3d& out) {
+  const Frame *before = nullptr, *first = nullptr;
+  for (const Frame& f : s.frames()) {
+    if (f.meta.robot != r) continue;
+    if (f.meta.stamp <= t && (!before || f.meta.stamp >= before->meta.stamp)) before = &f;
+    if (!first || f.meta.stamp < first->meta.stamp) first = &f;
+  }
+  const Frame* best = before ? before : first;
+  if (!best) return false;
+  out = best->meta.sensorPose;
+  return true;
+}
+
 /// The render window's errors, minus the one that is harmless on GhostLab's contexts:
 /// "GLEW could not be initialized" (VTK's GLX-only GLEW finds no GLX display under
 /// OSMesa/EGL, yet every GL entry point loads; DESIGN.md "Facts measured").
@@ -714,6 +758,15 @@ void Scene::showRobotsAt(std::optional<double> time) {
   m.clearActors(m.robotActors);
   if (!time) return;
   for (const Robot& r : m.session->robots) {
+    if (!r.hasBody) {  // a lone sensor: its marker where its frame was taken, no body
+      Eigen::Isometry3d at;
+      if (!sensorPoseAt(*m.session, r.id, *time, at)) continue;
+      auto marker = linesActor(sensorMarkerLines(upFrame(m.session->up), sensorMarkerSize(*m.session)),
+                               palette::vividRobotColour(*m.session, r.id));
+      marker->SetUserMatrix(toVtk(at));
+      m.robotActors.push_back(marker);
+      continue;
+    }
     Pose2 pose;
     if (!m.session->estimatedPoseAt(r.id, *time, pose) && !m.session->truePoseAt(r.id, *time, pose)) continue;
     const Eigen::Isometry3d body = pose.toIsometry();
@@ -738,8 +791,11 @@ void Scene::showTrajectories(bool show) {
   if (!show) return;
   for (const Robot& r : m.session->robots) {
     vtkNew<vtkPoints> pts;
-    for (const Frame& f : m.session->frames())
-      if (f.meta.robot == r.id) pts->InsertNextPoint(f.meta.estimate.x, f.meta.estimate.y, 0.01);
+    for (const Frame& f : m.session->frames()) {
+      if (f.meta.robot != r.id) continue;
+      if (r.hasBody) pts->InsertNextPoint(f.meta.estimate.x, f.meta.estimate.y, 0.01);
+      else pts->InsertNextPoint(f.meta.sensorPose.translation().data());  // the sensor's own path
+    }
     if (pts->GetNumberOfPoints() < 2) continue;
     vtkNew<vtkCellArray> line;
     line->InsertNextCell(pts->GetNumberOfPoints());
@@ -747,7 +803,7 @@ void Scene::showTrajectories(bool show) {
     vtkNew<vtkPolyData> pd;
     pd->SetPoints(pts);
     pd->SetLines(line);
-    auto actor = linesActor(pd, r.displayColour);
+    auto actor = linesActor(pd, r.hasBody ? r.displayColour : palette::vividRobotColour(*m.session, r.id));
     m.trajectoryActors.push_back(actor);
     m.renderer->AddActor(actor);
   }
@@ -759,12 +815,25 @@ void Scene::setFloorPlane(std::optional<Eigen::Vector4d> plane) {
   if (m.floorActor) m.renderer->RemoveActor(m.floorActor);
   m.floorActor = nullptr;
   if (!plane) return;
-  const double a = (*plane)[0], b = (*plane)[1], c = (*plane)[2], d = (*plane)[3];
-  if (std::abs(c) < 1e-6) throw std::invalid_argument("scene: the floor plane is vertical (c = 0)");
+  // The quad spans the scene's bounds across the session's up (right, forward) and sits on
+  // the plane along up: n . (t right + s forward + h up) = d.
+  const Eigen::Vector3d n = plane->head<3>();
+  const double d = (*plane)[3];
+  const UpFrame frame = upFrame(m.session->up);
+  const Eigen::Vector3d e1 = frame.right(), e2 = frame.forward, u = frame.up;
+  if (std::abs(n.dot(u)) < 1e-6) throw std::invalid_argument("scene: the floor plane is vertical (normal . up = 0)");
   const Eigen::AlignedBox3d box = sceneBounds(*m.session);
-  auto at = [&](double x, double y) { return Eigen::Vector3d(x, y, (d - a * x - b * y) / c); };
-  const Eigen::Vector3d o = at(box.min().x(), box.min().y()), p1 = at(box.max().x(), box.min().y()),
-                        p2 = at(box.min().x(), box.max().y());
+  auto span = [&](const Eigen::Vector3d& e) {
+    const double x = box.min().dot(e), y = box.max().dot(e);
+    return std::pair(std::min(x, y), std::max(x, y));
+  };
+  const auto [t0, t1] = span(e1);
+  const auto [s0, s1] = span(e2);
+  auto at = [&](double t, double s) {
+    const Eigen::Vector3d q = t * e1 + s * e2;
+    return Eigen::Vector3d(q + (d - n.dot(q)) / n.dot(u) * u);
+  };
+  const Eigen::Vector3d o = at(t0, s0), p1 = at(t1, s0), p2 = at(t0, s1);
   vtkNew<vtkPlaneSource> src;
   src->SetOrigin(o.x(), o.y(), o.z());
   src->SetPoint1(p1.x(), p1.y(), p1.z());
@@ -858,7 +927,7 @@ void Scene::setView(const ViewSpec& view) {
   impl_->pendingView = view;
 }
 
-void Scene::resetCamera() { impl_->pendingView = ViewSpec{ViewPreset::Iso}; }
+void Scene::resetCamera() { impl_->pendingView = firstLookView(*impl_->session); }
 
 void Scene::focusOn(const Eigen::AlignedBox3f& box) {
   impl_->pendingView.reset();

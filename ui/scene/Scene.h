@@ -106,7 +106,7 @@ class Scene {
   ViewRect viewportIn(int width, int height) const;
   /// Applies a preset (top/front/side/iso/robot) for the backend's aspect at next render.
   void setView(const ViewSpec& view);
-  void resetCamera();  // the iso preset
+  void resetCamera();  // the session's first look (firstLookView: iso, or front for a lone camera's cloud)
   void focusOn(const Eigen::AlignedBox3f& box);
   CameraPose camera() const;
   void setCamera(const CameraPose& pose);
