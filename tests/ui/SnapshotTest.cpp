@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "tests/ui/SnapshotCompare.h"
+#include "tests/ui/SnapshotFixtures.h"
 #include "ui/render/PngFile.h"
 
 namespace ghostlab::ui::snapshot {
@@ -90,12 +91,17 @@ TEST_P(SnapshotTest, MatchesBaseline) {
   ASSERT_FALSE(c.arguments.empty()) << casesFile() << ":" << c.line << ": malformed case (5 '|' columns expected)";
   ASSERT_FALSE(c.baseline.empty()) << casesFile() << ":" << c.line << ": expect must be 'same' or 'differs'";
   const fs::path dir = outputDir();
+  std::string arguments = c.arguments;
+  if (arguments.find("@FIXTURES@") != std::string::npos) {  // clouds PCL writes, made on first use
+    const std::string fixtures = snapshotFixtures(dir.parent_path()).string();
+    for (std::size_t at; (at = arguments.find("@FIXTURES@")) != std::string::npos;) arguments.replace(at, 10, fixtures);
+  }
   const fs::path out = dir / (c.name + "." + backend + ".png");
   const fs::path log = dir / (c.name + "." + backend + ".log");
   const fs::path diffFile = dir / (c.name + "." + backend + ".diff.png");
   fs::remove(out);
   fs::remove(diffFile);
-  const std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY " + quote(GHOSTLAB_BINARY) + " render " + c.arguments +
+  const std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY " + quote(GHOSTLAB_BINARY) + " render " + arguments +
                           " -o " + quote(out.string()) + " --size 320x240 --backend " + backend + " > " +
                           quote(log.string()) + " 2>&1";
   const int rc = std::system(cmd.c_str());
