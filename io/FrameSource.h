@@ -4,6 +4,7 @@
 // Session, frame by frame, so the view, the filters and the metrics never care where the
 // frames came from.
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,6 +39,14 @@ class FrameSource {
   /// True once next() will never yield a frame again (always true after next() returned
   /// false for a file source; a live source stays open until it is closed).
   virtual bool done() const { return true; }
+
+  /// Live sources: calls `wake` (from the source's own threads) whenever a message comes
+  /// in, so that a window at rest may sleep until then. Returns false when the source
+  /// cannot (a window then looks at it every intake interval). Set once, before streaming.
+  virtual bool wakeOnArrival(std::function<void()> /*wake*/) { return false; }
+  /// Live sources: something received waits inside the source to be released to next()
+  /// (a reorder window, a robot not joined yet): the window keeps taking frames until it is out.
+  virtual bool holdsFrames() const { return false; }
 
   /// Frames and points to expect in total (0 = unknown): for reserving and for progress.
   virtual std::size_t frameCountHint() const { return 0; }

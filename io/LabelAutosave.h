@@ -40,6 +40,12 @@ class LabelAutosave {
   /// start) and `revision` (EditHistory::revision()) differs from the one last written or
   /// saved. Returns true when it started one.
   bool tick(Clock::time_point now, std::uint64_t revision, const LabelLayer& labels);
+  /// When the next tick would write labels at `revision`: the interval's end, or none when
+  /// that revision is written already (a window at rest sleeps until then).
+  std::optional<Clock::time_point> dueFor(std::uint64_t revision) const {
+    if (written_ && *written_ == revision) return std::nullopt;
+    return last_ + interval_;
+  }
   /// Waits for a write in flight. Returns false, with lastError() set, when it failed.
   bool wait();
   /// The message of the last failed write ("" when none).

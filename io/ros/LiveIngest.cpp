@@ -83,23 +83,44 @@ void LiveIngest::onCloud(int slot, double stamp, const std::string& frameId, con
   } catch (const CloudError& e) {
     fault = e.fault;
   }
-  std::lock_guard lock(mutex_);
-  Slot& s = slots_.at(std::size_t(slot));
-  if (fault) {
-    seen(s, now);
-    s.arrivals.push_back(now);
-    ++faults_.malformed[*fault];
-    ++s.counts.malformed;
-    return;
+  std::function<void()> hook;
+  {
+    std::lock_guard lock(mutex_);
+    Slot& s = slots_.at(std::size_t(slot));
+    hook = arrivalHook_;
+    if (fault) {
+      seen(s, now);
+      s.arrivals.push_back(now);
+      ++faults_.malformed[*fault];
+      ++s.counts.malformed;
+      return;
+    }
+    enqueue(s, std::move(p), now, seq);
   }
-  enqueue(s, std::move(p), now, seq);
+  if (hook) hook();
 }
 
 void LiveIngest::onScan(int slot, double stamp, const std::string& frameId, LaserScanData scan, double now,
                         std::optional<std::uint32_t> seq) {
   Pending p{stamp, now, frameId, {}, std::move(scan), false};
+  std::function<void()> hook;
+  {
+    std::lock_guard lock(mutex_);
+    hook = arrivalHook_;
+    enqueue(slots_.at(std::size_t(slot)), std::move(p), now, seq);
+  }
+  if (hook) hook();
+}
+
+void LiveIngest::setArrivalHook(std::function<void()> hook) {
   std::lock_guard lock(mutex_);
-  enqueue(slots_.at(std::size_t(slot)), std::move(p), now, seq);
+  arrivalHook_ = std::move(hook);
+}
+
+bool LiveIngest::holdsFrames() const {
+  std::lock_guard lock(mutex_);
+  if (!ready_.empty()) return true;
+  return std::any_of(slots_.begin(), slots_.end(), [](const Slot& s) { return !s.pending.empty(); });
 }
 
 void LiveIngest::enqueue(Slot& s, Pending p, double now, std::optional<std::uint32_t> seq) {

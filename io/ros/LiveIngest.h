@@ -22,6 +22,7 @@
 //     robot described without its mount would stay so.
 #include <cstddef>
 #include <deque>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -113,6 +114,11 @@ class LiveIngest {
   void flush();
   /// The next released frame, if any.
   bool pop(FrameData& out, PoseSource& how);
+  /// Called (on the caller's thread, outside the lock) after every cloud or scan that
+  /// comes in: a window at rest wakes to take it. Set before messages flow.
+  void setArrivalHook(std::function<void()> hook);
+  /// A cloud or scan waits to be released or popped.
+  bool holdsFrames() const;
 
   /// Robots that have joined, in joining order (robots()[i].id == i): what a FrameSource
   /// hands the session.
@@ -178,6 +184,7 @@ class LiveIngest {
   std::vector<RobotLogInfo> robotInfo_;
   std::optional<double> origin_;
   std::deque<std::pair<FrameData, PoseSource>> ready_;
+  std::function<void()> arrivalHook_;
   LiveFaults faults_;
   std::size_t releasedFrames_ = 0, releasedPoints_ = 0;
 };

@@ -289,6 +289,13 @@ bool RosLiveSource::next(FrameData& out, PoseSource& how) {
   return impl_->ingest.pop(out, how);
 }
 
+bool RosLiveSource::wakeOnArrival(std::function<void()> wake) {
+  impl_->ingest.setArrivalHook(std::move(wake));
+  return true;
+}
+
+bool RosLiveSource::holdsFrames() const { return impl_->ingest.holdsFrames(); }
+
 bool RosLiveSource::done() const { return impl_->closed && impl_->ingest.readyCount() == 0; }
 
 std::vector<RobotLiveStatus> RosLiveSource::status() const { return impl_->ingest.status(now()); }

@@ -41,6 +41,8 @@ class RosLiveSource : public FrameSource {
   const std::vector<Robot>& robots() const override;
   /// Releases what the reorder window lets go and yields it; false when nothing is ready yet.
   bool next(FrameData& out, PoseSource& how) override;
+  bool wakeOnArrival(std::function<void()> wake) override;
+  bool holdsFrames() const override;
   /// True once close() was called and every frame was yielded.
   bool done() const override;
 

@@ -303,6 +303,13 @@ bool FoxgloveLiveSource::next(FrameData& out, PoseSource& how) {
   return impl_->ingest.pop(out, how);
 }
 
+bool FoxgloveLiveSource::wakeOnArrival(std::function<void()> wake) {
+  impl_->ingest.setArrivalHook(std::move(wake));
+  return true;
+}
+
+bool FoxgloveLiveSource::holdsFrames() const { return impl_->ingest.holdsFrames(); }
+
 bool FoxgloveLiveSource::done() const { return impl_->closed && impl_->ingest.readyCount() == 0; }
 
 void FoxgloveLiveSource::finish(Session& session) {

@@ -57,6 +57,8 @@ class FoxgloveLiveSource : public FrameSource {
   std::string name() const override { return "live"; }
   const std::vector<Robot>& robots() const override;
   bool next(FrameData& out, PoseSource& how) override;
+  bool wakeOnArrival(std::function<void()> wake) override;
+  bool holdsFrames() const override;
   bool done() const override;
   void finish(Session& session) override;
 

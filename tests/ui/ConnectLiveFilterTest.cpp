@@ -5,6 +5,8 @@
 // unchecking the box.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <chrono>
 #include <thread>
 
@@ -216,7 +218,7 @@ TEST(ConnectLiveFilter, AWindowAtRestWaitsNoLongerThanTheIntakeWhileFramesStream
   const Session full = guitest::teamSession();
   auto backend = makeBackend("osmesa", 640, 480);
   Viewer v(*backend, options());
-  EXPECT_DOUBLE_EQ(v.idleWaitSeconds(), 1.0);  // nothing streams, nothing pending: a second
+  EXPECT_TRUE(std::isinf(v.idleWaitSeconds()));  // nothing streams, nothing pending: asleep until an event
   v.live().intakeInterval = 0.1;
   v.live().attach(std::make_unique<FeedSource>(full), "live:test");
   v.frame({}, 1.0 / 30);

@@ -1,6 +1,9 @@
 // The window's logic offscreen (OSMesa): panels, scene, timeline, LOD, jobs, errors.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <cmath>
+
 #include <chrono>
 #include <future>
 #include <thread>
@@ -305,18 +308,33 @@ TEST(GuiViewer, TheFloorPlaneShownBeforeAnyFilterIsFittedInTheBackground) {
   EXPECT_EQ(v.log().entries().size(), logged);
 }
 
-TEST(GuiViewer, AtRestTheWindowWaitsLongerWhenNothingNeedsAFrameOnItsOwn) {
+TEST(GuiViewer, AtRestTheWindowSleepsUntilAnEventOrItsNextDeadline) {
   auto backend = makeBackend("osmesa", 640, 480);
-  Viewer v(*backend, testOptions());
+  ViewerOptions o = testOptions();
+  o.autosaveSeconds = 30;
+  Viewer v(*backend, std::move(o));
   v.open("team");
   frames(v, 2);
-  EXPECT_DOUBLE_EQ(v.idleWaitSeconds(), 1.0);
+  EXPECT_TRUE(std::isinf(v.idleWaitSeconds()));  // nothing due: only an event wakes it
   v.state().panels.fileBrowser = true;  // its listing is re-read now and then
   EXPECT_DOUBLE_EQ(v.idleWaitSeconds(), 0.25);
   v.state().panels.fileBrowser = false;
   ASSERT_NE(v.labeling(), nullptr);
   v.labeling()->selectInBox(Eigen::AlignedBox3f(Eigen::Vector3f(-10, -10, -10), Eigen::Vector3f(10, 10, 10)),
                             select::SelectMode::Replace, v.state());
-  ASSERT_TRUE(v.labeling()->assign(label::kStatic));  // unsaved labels: the autosave is due in time
-  EXPECT_DOUBLE_EQ(v.idleWaitSeconds(), 0.25);
+  ASSERT_TRUE(v.labeling()->assign(label::kStatic));  // unsaved labels: it wakes for the autosave
+  const double wait = v.idleWaitSeconds();
+  EXPECT_GT(wait, 0.0);
+  EXPECT_LE(wait, 30.0);
+}
+
+TEST(GuiViewer, AFinishedJobWakesTheWindow) {
+  auto backend = makeBackend("osmesa", 640, 480);
+  ViewerOptions o = testOptions();
+  std::atomic<int> wakes{0};
+  o.wake = [&wakes] { ++wakes; };
+  Viewer v(*backend, std::move(o));
+  v.open("team");  // the load is a job: its end wakes the window
+  v.waitForJobs();
+  EXPECT_GE(wakes.load(), 1);
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <mutex>
 #include <optional>
 #include <stdexcept>
@@ -67,8 +68,11 @@ struct LiveBinding::Impl {
   SteadyClock steady;
   const Clock* clock = &steady;  // tests set their own (LiveBinding::useClock)
   double lastIntake = -1e300;
+  std::function<void()> wake;
+  const io::FrameSource* hooked = nullptr;  // the source given `wake`, and whether it took it
+  bool hookedWakes = false;
 
-  io::FrameSource* source() {
+  io::FrameSource* source() const {
 #ifdef GHOSTLAB_WITH_ROS
     if (ros) return ros.get();
 #endif
@@ -202,6 +206,10 @@ void LiveBinding::afterPanels(LiveHost& host) {
     host.log.info("live: streaming " + m.attachedName);
   }
   src = m.source();
+  if (src != m.hooked) {  // a new source: it wakes the window when a message comes in
+    m.hooked = src;
+    m.hookedWakes = src && m.wake && src->wakeOnArrival(m.wake);
+  }
   const double now = m.clock->now();
   const bool intakeDue = host.deterministic || now - m.lastIntake >= intakeInterval;
   if (src && intakeDue && host.session && host.source == m.sessionName && !host.sessionInUse) {
@@ -345,6 +353,16 @@ void LiveBinding::keepFiltering(LiveHost& host) {
                 lf.incremental() ? "incremental" : "whole cloud every run", lf.runs(), lf.lastRunSeconds() * 1000.0,
                 lf.coveredFrames(), host.session->frames().size(), m.run ? " (running)" : "");
   tab.filterState = b;
+}
+
+void LiveBinding::setWake(std::function<void()> wake) { impl_->wake = std::move(wake); }
+
+double LiveBinding::idleWaitSeconds() const {
+  const Impl& m = *impl_;
+  const io::FrameSource* src = m.source();
+  if (!src) return std::numeric_limits<double>::infinity();
+  if (m.hooked == src && m.hookedWakes && !src->holdsFrames()) return std::numeric_limits<double>::infinity();
+  return intakeInterval;
 }
 
 bool LiveBinding::streaming(const std::string& source) const {

@@ -88,6 +88,13 @@ class LiveBinding {
   bool takeOutcome(std::uint64_t id);
   /// Frames stream into the viewer source named `source` now.
   bool streaming(const std::string& source) const;
+  /// What wakes a window asleep at rest when a message comes in (glfwPostEmptyEvent); the
+  /// sources connected from now on are given it (FrameSource::wakeOnArrival).
+  void setWake(std::function<void()> wake);
+  /// How long a window at rest may sleep for the stream: the intake interval while the
+  /// source holds frames not yet taken or cannot wake the window, else until it does
+  /// (infinity; also when nothing streams).
+  double idleWaitSeconds() const;
   /// Continuous filter runs so far (with the current filter), and the frames its mask covers.
   std::size_t filterRuns() const;
   std::size_t filteredFrames() const;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <utility>
@@ -48,7 +49,9 @@ constexpr double kIdleGapMs = 40;
 // The longest a window at rest waits for input: with nothing that needs a frame on its
 // own, and while something does (unsaved labels the autosave will write, the file
 // browser's listing).
-constexpr double kIdleWaitSeconds = 1.0, kIdleWaitPendingSeconds = 0.25;
+// A window at rest sleeps until an event or the next of these deadlines (idleWaitSeconds).
+constexpr double kConnectTableSeconds = 1.0, kFileBrowserSeconds = 0.25, kProgressSeconds = 0.1;
+constexpr double kMinWaitSeconds = 0.05;  // an overdue autosave: not a busy loop while it writes
 
 // Durations in messages; a deterministic (replayed) run leaves wall-clock times out so the
 // same events give the same pixels.
@@ -213,6 +216,8 @@ Viewer::Viewer(RenderBackend& backend, ViewerOptions options, AppState initial)
   if (auto panels = readPanelLayout(m.options.panelLayoutFile, layoutError)) m.state.panels = *panels;
   if (!layoutError.empty()) m.log.warning(layoutError);
   m.imgui = std::make_unique<ImGuiLayer>(backend);
+  m.jobs.setWake(m.options.wake);
+  m.live.setWake(m.options.wake);
   m.jobs.setListener([this](const JobOutcome& o) {
     Impl& mm = *impl_;
     const bool live = mm.live.takeOutcome(o.id);
@@ -911,9 +916,20 @@ bool Viewer::quitRequested() const { return impl_->quit; }
 bool Viewer::busy() const { return impl_->jobs.busy(); }
 double Viewer::idleWaitSeconds() const {
   const Impl& m = *impl_;
-  if (m.live.streaming(m.source)) return std::min(kIdleWaitPendingSeconds, m.live.intakeInterval);
-  if ((m.labeling && m.labeling->modified()) || m.state.panels.fileBrowser) return kIdleWaitPendingSeconds;
-  return kIdleWaitSeconds;
+  double wait = std::numeric_limits<double>::infinity();
+  if (m.live.streaming(m.source)) {
+    wait = std::min(wait, m.live.idleWaitSeconds());
+    if (m.tabOpen(RightTab::Connect)) wait = std::min(wait, kConnectTableSeconds);
+  }
+  if (m.labeling) {
+    if (const auto due = m.labeling->autosaveDue()) {
+      const double left = std::chrono::duration<double>(*due - io::LabelAutosave::Clock::now()).count();
+      wait = std::min(wait, std::max(kMinWaitSeconds, left));
+    }
+  }
+  if (m.state.panels.fileBrowser) wait = std::min(wait, kFileBrowserSeconds);
+  if (m.jobs.busy()) wait = std::min(wait, kProgressSeconds);
+  return wait;
 }
 std::uint64_t Viewer::frameNumber() const { return impl_->frameNo; }
 AppState& Viewer::state() { return impl_->state; }

@@ -63,6 +63,9 @@ struct ViewerOptions {
   /// Where the labels of simulated teams are kept ("" = nowhere: they can be exported
   /// only, and offscreen renders never pick up labels saved by someone's session).
   std::string labelsDir;
+  /// Wakes the window from its sleep at rest, from any thread (glfwPostEmptyEvent): called
+  /// as a job finishes and as a live source's message comes in. Empty offscreen.
+  std::function<void()> wake;
 };
 
 class Viewer : private ViewerCommands {
@@ -88,10 +91,12 @@ class Viewer : private ViewerCommands {
   /// Quits as Ctrl+Q does (the window's close button): asks first when labels are unsaved.
   void requestQuit() { quit(); }
   bool busy() const;
-  /// How long a window at rest may wait for input before the next frame: a live stream's
-  /// intake interval while frames stream in (else they would show up to the wait late),
-  /// a quarter second while unsaved labels wait for the autosave or the file browser is
-  /// open (its listing), else a second.
+  /// How long a window at rest may sleep before the next frame when no event wakes it
+  /// (input, a finished job and a live message do, through ViewerOptions::wake): until the
+  /// next deadline, infinity when there is none. Deadlines: the autosave of unsaved labels;
+  /// a live stream's intake interval while its source holds frames not yet taken (or
+  /// cannot wake the window); the Connect tab's robot table (a second, its ages); the file
+  /// browser's listing (a quarter second); a running job's progress bar (a tenth).
   double idleWaitSeconds() const;
   std::uint64_t frameNumber() const;
   AppState& state();

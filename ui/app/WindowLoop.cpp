@@ -1,6 +1,7 @@
 #include "ui/app/WindowLoop.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <stdexcept>
@@ -38,7 +39,10 @@ void printResident(const Viewer& v) {
   if (rss && n) std::printf("resident: %.1f MB for %zu points (%.1f bytes per point)\n", double(rss) / 1e6, n, double(rss) / double(n));
 }
 
-bool animating(const Viewer& v, Viewer& mv) { return v.busy() || mv.state().playing || v.coarse() || !v.converged(); }
+/// Frames needed one after the other: playing, the LOD subsample after motion, the
+/// progressive draw filling in. (A running job is not: the window sleeps, its progress
+/// bar redrawn a few times a second, and wakes when the job ends.)
+bool animating(Viewer& v) { return v.state().playing || v.coarse() || !v.converged(); }
 
 /// Frames with no input until the progressive draw (if any) has every point in.
 void drawUntilConverged(Viewer& v, RenderBackend& backend) {
@@ -60,6 +64,7 @@ void drawUntilConverged(Viewer& v, RenderBackend& backend) {
 
 int runWindow(ViewerOptions vo, const WindowRunOptions& run) {
   auto backend = makeBackend("glfw", run.width, run.height);
+  vo.wake = [] { glfwPostEmptyEvent(); };  // thread-safe; the viewer (and its threads) go before the window
   GLFWwindow* win = backend->glfwWindow();
   std::vector<InputEvent> queue;
   gQueue = &queue;
@@ -92,8 +97,15 @@ int runWindow(ViewerOptions vo, const WindowRunOptions& run) {
         viewer.requestQuit();
         if (viewer.quitRequested()) break;
       }
-      if (animating(viewer, viewer) || !queue.empty() || frame < 3 || run.frames > 0) glfwPollEvents();
-      else glfwWaitEventsTimeout(viewer.idleWaitSeconds());  // idle: no busy loop, wake on input
+      // At rest the window sleeps until an event (input; glfwPostEmptyEvent from a job that
+      // ended or a live message, ViewerOptions::wake) or the viewer's next deadline.
+      if (animating(viewer) || !queue.empty() || frame < 3 || run.frames > 0) {
+        glfwPollEvents();
+      } else if (const double wait = viewer.idleWaitSeconds(); std::isinf(wait)) {
+        glfwWaitEvents();
+      } else {
+        glfwWaitEventsTimeout(wait);
+      }
       const auto now = Clock::now();
       const double dt = std::chrono::duration<double>(now - last).count();
       last = now;

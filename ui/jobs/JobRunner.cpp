@@ -21,7 +21,7 @@ std::uint64_t JobRunner::start(std::string title, Work work) {
     j->title = std::move(title);
     jobs_.push_back(std::move(job));
   }
-  j->thread = std::thread([j, work = std::move(work)] {
+  j->thread = std::thread([j, work = std::move(work), wake = wake_] {
     const auto t0 = std::chrono::steady_clock::now();
     try {
       j->apply = work(j->progress);
@@ -37,6 +37,7 @@ std::uint64_t JobRunner::start(std::string title, Work work) {
     }
     j->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     j->finished.store(true, std::memory_order_release);
+    if (wake) wake();
   });
   return j->id;
 }

@@ -47,6 +47,9 @@ class JobRunner {
   JobRunner& operator=(const JobRunner&) = delete;
 
   void setListener(Listener l) { listener_ = std::move(l); }
+  /// Called on the worker thread as each job finishes (the window's glfwPostEmptyEvent, so
+  /// a window asleep at rest wakes to apply the result). Set it before starting jobs.
+  void setWake(std::function<void()> wake) { wake_ = std::move(wake); }
   std::uint64_t start(std::string title, Work work);
   void cancel(std::uint64_t id);
   void cancelAll();
@@ -74,6 +77,7 @@ class JobRunner {
   std::vector<std::unique_ptr<Job>> jobs_;
   std::uint64_t nextId_ = 1;
   Listener listener_;
+  std::function<void()> wake_;
 };
 
 }  // namespace ghostlab::ui

@@ -417,6 +417,11 @@ void LabelingTools::tick(io::LabelAutosave::Clock::time_point now) {
   autosave_->tick(now, labeling_->revision(), labeling_->labels());
 }
 
+std::optional<io::LabelAutosave::Clock::time_point> LabelingTools::autosaveDue() const {
+  if (!autosave_ || labeling_->labels().empty() || !labeling_->modified()) return std::nullopt;
+  return autosave_->dueFor(labeling_->revision());
+}
+
 void LabelingTools::waitForAutosave() {
   if (autosave_ && !autosave_->wait()) log_.error("labels: autosave failed: " + autosave_->lastError());
 }

@@ -130,6 +130,8 @@ class LabelingTools {
   bool exportLabels(const std::filesystem::path& file);
   /// Autosaves when due (from the UI loop; the write runs in the background).
   void tick(io::LabelAutosave::Clock::time_point now);
+  /// When the autosave is next due (unsaved labels not written yet), else none.
+  std::optional<io::LabelAutosave::Clock::time_point> autosaveDue() const;
   /// Waits for an autosave in flight.
   void waitForAutosave();
   /// Null when the source has no place for labels (a simulated team without a labels dir).
