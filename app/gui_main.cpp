@@ -15,7 +15,9 @@
 #include <string>
 #include <vector>
 
+#include "app/CommandHint.h"
 #include "app/CommandRegistry.h"
+#include "core/model/WorldUp.h"
 #include "io/SessionSource.h"
 
 #if GHOSTLAB_WITH_UI
@@ -109,22 +111,6 @@ int headlessDemo(const GuiOptions& o, int w, int h, const ui::AppState& state) {
 #endif
 }  // namespace
 
-namespace {
-/// For a PATH that is no file and reads like a mistyped command ("simulte", "evaluate"):
-/// what to say instead of "no such file or directory"; "" otherwise.
-std::string notACommandHint(const std::string& path) {
-  if (path.empty() || path.rfind("sim:", 0) == 0) return {};
-  std::error_code ec;
-  if (std::filesystem::exists(path, ec)) return {};
-  if (!std::all_of(path.begin(), path.end(), [](unsigned char c) { return std::islower(c) || c == '-'; })) return {};
-  std::vector<std::string> names;
-  for (const auto& e : commandRegistry()) names.push_back(e.name);
-  std::sort(names.begin(), names.end());
-  std::string list;
-  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-  return "'" + path + "' is neither a file nor a command (the commands: " + list + "; `ghostlab --help` says more)";
-}
-}  // namespace
 
 std::function<int()> setupDefault(CLI::App& cli) {
   auto o = std::make_shared<GuiOptions>();

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "app/CommandHint.h"
 #include "app/CommandRegistry.h"
 #include "app/HugePages.h"
 
@@ -36,6 +37,14 @@ int main(int argc, char** argv) {
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    // `ghostlab evaluate run1`: a mistyped command with its arguments reads as a path the
+    // GUI was given too many words for; say what it is, as for the word alone.
+    if (argc > 2 && argv[1][0] != '-' && e.get_exit_code() != 0) {
+      if (const std::string hint = notACommandHint(argv[1]); !hint.empty()) {
+        std::fprintf(stderr, "ghostlab: %s\n", hint.c_str());
+        return kBadInput;
+      }
+    }
     return cli.exit(e);
   }
   try {

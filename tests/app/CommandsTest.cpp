@@ -244,6 +244,16 @@ TEST(DefaultCommand, AMistypedCommandIsNamedAsSuchWithTheCommands) {
   EXPECT_NE(r.err.find("'simulte' is neither a file nor a command"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("simulate"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("no such file"), std::string::npos) << r.err;
+  // The same with arguments after it (CLI11 would say "arguments were not expected").
+  const testing::CommandRun a = runGhostlab("evaluate run1 --json", d.path);
+  EXPECT_EQ(a.code, 2);
+  EXPECT_NE(a.err.find("'evaluate' is neither a file nor a command"), std::string::npos) << a.err;
+  EXPECT_NE(a.err.find("eval"), std::string::npos) << a.err;
+  EXPECT_EQ(a.err.find("not expected"), std::string::npos) << a.err;
+  // A real command's own parse errors stay its own.
+  const testing::CommandRun c = runGhostlab("render a b c", d.path);
+  EXPECT_NE(c.code, 0);
+  EXPECT_EQ(c.err.find("neither a file nor a command"), std::string::npos) << c.err;
   // A path that is no file is still reported as one.
   const testing::CommandRun p = runGhostlab("'" + (d.path / "cloud.pcd").string() + "'", d.path);
   EXPECT_EQ(p.code, 2);
