@@ -22,7 +22,7 @@
 
 #if GHOSTLAB_WITH_UI
 #include "ui/app/PanelLayoutFile.h"
-#include "ui/app/VisiblePoints.h"
+#include "ui/state/VisiblePoints.h"
 #include "ui/app/WindowLoop.h"
 #include "ui/render/PngFile.h"
 #endif

@@ -1,6 +1,10 @@
 # ui: VTK scene, ImGui panels, tools, render backends (GLFW window, OSMesa, EGL).
 # Every ui/**/*.cpp is part of ghostlab_ui; adding a file needs no edit here.
 # VTK, GL, EGL, OSMesa and ImGui headers stay in .cpp files (pimpl): they are slow to compile.
+# Folders include one way, from the top down: app -> panels -> tools -> state -> scene ->
+# render, colour, timeline, jobs, lod (state: the plain data panels and tools share with the
+# window: AppState, LogBook, InputEvent, Shortcuts, VisiblePoints). tests/ui/IncludeLayersTest
+# checks it.
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonColor CommonTransforms
   FiltersCore FiltersSources FiltersGeneral

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "ui/app/AppState.h"
+#include "ui/state/AppState.h"
 
 using namespace ghostlab;
 using namespace ghostlab::ui;

@@ -8,7 +8,7 @@
 
 #include "LabelingTestSupport.h"
 #include "core/select/SelectionGrowth.h"
-#include "ui/app/Shortcuts.h"
+#include "ui/state/Shortcuts.h"
 #include "ui/render/RenderBackend.h"
 #include "ui/tools/LabelingShortcuts.h"
 #include "ui/tools/LabelingTools.h"

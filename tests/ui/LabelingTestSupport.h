@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "io/SessionSource.h"
-#include "ui/app/InputEvent.h"
+#include "ui/state/InputEvent.h"
 #include "ui/app/InputRecording.h"
 #include "ui/app/Viewer.h"
 #include "ui/panels/WindowLayout.h"

@@ -19,7 +19,7 @@
 #include "core/sim/TeamSimulator.h"
 #include "io/ScenarioReader.h"
 #include "tests/ui/SnapshotCompare.h"
-#include "ui/app/InputEvent.h"
+#include "ui/state/InputEvent.h"
 #include "ui/app/MapBinding.h"
 #include "ui/app/Viewer.h"
 #include "ui/render/RenderBackend.h"

@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "GuiTestSession.h"
-#include "ui/app/AppState.h"
+#include "ui/state/AppState.h"
 #include "ui/app/Viewer.h"
 #include "ui/panels/WindowLayout.h"
 #include "ui/render/RenderBackend.h"

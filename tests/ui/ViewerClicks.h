@@ -10,7 +10,7 @@
 #include <initializer_list>
 #include <vector>
 
-#include "ui/app/InputEvent.h"
+#include "ui/state/InputEvent.h"
 #include "ui/app/Viewer.h"
 
 namespace ghostlab::ui::clicks {

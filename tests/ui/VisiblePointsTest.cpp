@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/ui/GuiTestSession.h"
-#include "ui/app/VisiblePoints.h"
+#include "ui/state/VisiblePoints.h"
 
 namespace ghostlab::ui {
 namespace {

@@ -28,7 +28,7 @@
 #include "core/metrics/FloorPlane.h"
 #include "core/model/Session.h"
 #include "ui/app/ImGuiLayer.h"
-#include "ui/app/LogBook.h"
+#include "ui/state/LogBook.h"
 #include "ui/colour/ColourModes.h"
 #include "ui/jobs/JobRunner.h"
 #include "ui/panels/EditorTabs.h"

@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "ui/app/InputEvent.h"
+#include "ui/state/InputEvent.h"
 
 namespace ghostlab::ui {
 

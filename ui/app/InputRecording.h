@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "ui/app/InputEvent.h"
+#include "ui/state/InputEvent.h"
 
 namespace ghostlab::ui {
 

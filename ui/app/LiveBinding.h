@@ -20,7 +20,7 @@
 #include "core/model/Labels.h"
 #include "core/model/Session.h"
 #include "io/FrameSource.h"
-#include "ui/app/LogBook.h"
+#include "ui/state/LogBook.h"
 #include "ui/panels/ConnectPanel.h"
 
 namespace ghostlab {

@@ -9,7 +9,7 @@
 #include <optional>
 
 #include "core/model/Session.h"
-#include "ui/app/LogBook.h"
+#include "ui/state/LogBook.h"
 #include "ui/jobs/JobRunner.h"
 #include "ui/panels/MapPanel.h"
 

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "ui/app/AppState.h"
+#include "ui/state/AppState.h"
 
 namespace ghostlab::ui {
 

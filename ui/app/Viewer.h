@@ -14,9 +14,9 @@
 
 #include "core/Progress.h"
 #include "core/model/Session.h"
-#include "ui/app/AppState.h"
-#include "ui/app/InputEvent.h"
-#include "ui/app/LogBook.h"
+#include "ui/state/AppState.h"
+#include "ui/state/InputEvent.h"
+#include "ui/state/LogBook.h"
 #include "ui/panels/PanelContext.h"
 #include "ui/render/RgbaImage.h"
 

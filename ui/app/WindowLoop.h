@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "ui/app/AppState.h"
+#include "ui/state/AppState.h"
 #include "ui/app/InputRecording.h"
 #include "ui/app/Viewer.h"
 #include "ui/render/RgbaImage.h"

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "ui/app/Shortcuts.h"
+#include "ui/state/Shortcuts.h"
 #include "ui/tools/LabelingShortcuts.h"
 #include "ui/panels/Panels.h"
 

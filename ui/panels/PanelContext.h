@@ -8,9 +8,9 @@
 
 #include "core/metrics/FilterEvaluation.h"
 #include "core/model/Session.h"
-#include "ui/app/AppState.h"
-#include "ui/app/LogBook.h"
-#include "ui/app/VisiblePoints.h"
+#include "ui/state/AppState.h"
+#include "ui/state/LogBook.h"
+#include "ui/state/VisiblePoints.h"
 #include "ui/colour/ColourModes.h"
 #include "ui/jobs/JobRunner.h"
 #include "ui/timeline/TimelineCut.h"

@@ -7,7 +7,7 @@
 
 #include <algorithm>
 
-#include "ui/app/AppState.h"
+#include "ui/state/AppState.h"
 #include "ui/panels/Panels.h"
 
 namespace ghostlab::ui {

@@ -5,7 +5,7 @@
 // side panels are as wide as the state asks (the user drags their inner edges), within
 // kMinSidePanelWidth and kSideShare of the window each, and together they leave the view
 // at least 1 - kSidesShare of it.
-#include "ui/app/AppState.h"
+#include "ui/state/AppState.h"
 #include "ui/panels/PanelContext.h"
 
 namespace ghostlab::ui {

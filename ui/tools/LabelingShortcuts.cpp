@@ -1,6 +1,6 @@
 #include "ui/tools/LabelingShortcuts.h"
 
-#include "ui/app/InputEvent.h"
+#include "ui/state/InputEvent.h"
 #include "ui/tools/LabelingTools.h"
 
 namespace ghostlab::ui {

@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "ui/app/AppState.h"
+#include "ui/state/AppState.h"
 
 namespace ghostlab::ui {
 

@@ -1,4 +1,4 @@
-#include "ui/app/AppState.h"
+#include "ui/state/AppState.h"
 
 #include <fstream>
 #include <set>

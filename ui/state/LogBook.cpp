@@ -1,4 +1,4 @@
-#include "ui/app/LogBook.h"
+#include "ui/state/LogBook.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "ui/app/VisiblePoints.h"
+#include "ui/state/VisiblePoints.h"
 
 #include <numeric>
 

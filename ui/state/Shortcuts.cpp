@@ -1,6 +1,6 @@
-#include "ui/app/Shortcuts.h"
+#include "ui/state/Shortcuts.h"
 
-#include "ui/app/InputEvent.h"
+#include "ui/state/InputEvent.h"
 
 namespace ghostlab::ui {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/model/Session.h"
-#include "ui/app/AppState.h"
+#include "ui/state/AppState.h"
 #include "ui/timeline/TimelineCut.h"
 
 namespace ghostlab::ui {
