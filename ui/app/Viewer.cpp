@@ -518,6 +518,12 @@ void Viewer::afterEditorPanels(double dt) {
                 mm.state.time = mm.player.time();
                 if (mm.state.robotShown.size() < mm.session->robots.size()) mm.state.robotShown.resize(mm.session->robots.size(), 1);
                 if (mm.session->hasTruth()) mm.truthCounts = countLabels(mm.session->truth().codes, mm.session->robots.size());
+                // A stream shows what it has as it comes (truth, colours): the first look follows
+                // until the user picks a mode.
+                if (mm.state.colourMode == mm.firstLookMode) {
+                  mm.firstLookMode = toString(firstLookColourMode(*mm.session));
+                  mm.state.colourMode = mm.firstLookMode;
+                }
                 if (mm.lastMask) mm.lastMask->resize(mm.session->pointCount(), 1);  // new frames: not filtered yet
                 mm.visibleDirty = mm.colourDirty = mm.contextDirty = true;
                 mm.bound = Impl::Bound::None;
