@@ -328,6 +328,38 @@ TEST(GuiViewer, AtRestTheWindowSleepsUntilAnEventOrItsNextDeadline) {
   EXPECT_LE(wait, 30.0);
 }
 
+TEST(GuiViewer, ALoneCamerasCloudOpensInItsColoursFromItsSensorAndTheStatesUpOverridesItsOwn) {
+  auto cameraCloud = [](const std::string&, Progress&) -> Session {
+    Session s;
+    Robot r;
+    r.name = "sensor";
+    r.hasBody = false;
+    s.robots.push_back(r);
+    FrameData fd;
+    fd.points.xyz = {0, 0.5f, 2, 1, -0.5f, 3, -1, 0.2f, 2.5f};
+    fd.points.rgb = {200, 0, 0, 0, 200, 0, 0, 0, 200};
+    s.append(std::move(fd), PoseSource::AsGiven);
+    s.up = UpConvention::Optical;  // as io finds it for a depth camera's organized cloud
+    return s;
+  };
+  auto backend = makeBackend("osmesa", 640, 480);
+  ViewerOptions o = testOptions();
+  o.loader = cameraCloud;
+  Viewer v(*backend, o);
+  v.open("camera.pcd");
+  frames(v, 2);
+  EXPECT_EQ(v.state().colourMode, "rgb");
+  EXPECT_EQ(v.state().view, "front");
+  EXPECT_EQ(v.session()->up, UpConvention::Optical);
+  AppState zUp;
+  zUp.up = "z";  // --up z, or View > Up
+  Viewer w(*backend, o, zUp);
+  w.open("camera.pcd");
+  frames(w, 2);
+  EXPECT_EQ(w.session()->up, UpConvention::ZUp);
+  EXPECT_EQ(w.state().view, "iso");
+}
+
 TEST(GuiViewer, AFinishedJobWakesTheWindow) {
   auto backend = makeBackend("osmesa", 640, 480);
   ViewerOptions o = testOptions();
