@@ -15,12 +15,14 @@
 #include <string>
 #include <vector>
 
+#include "app/CommandHint.h"
 #include "app/CommandRegistry.h"
+#include "core/model/WorldUp.h"
 #include "io/SessionSource.h"
 
 #if GHOSTLAB_WITH_UI
 #include "ui/app/PanelLayoutFile.h"
-#include "ui/app/VisiblePoints.h"
+#include "ui/state/VisiblePoints.h"
 #include "ui/app/WindowLoop.h"
 #include "ui/render/PngFile.h"
 #endif
@@ -38,6 +40,7 @@ struct GuiOptions {
   std::string record;
   std::string play;
   std::string uiState;
+  std::string up;
   std::string size = "1280x800";
   std::string backend = "osmesa";
   bool headless = false;
@@ -108,22 +111,6 @@ int headlessDemo(const GuiOptions& o, int w, int h, const ui::AppState& state) {
 #endif
 }  // namespace
 
-namespace {
-/// For a PATH that is no file and reads like a mistyped command ("simulte", "evaluate"):
-/// what to say instead of "no such file or directory"; "" otherwise.
-std::string notACommandHint(const std::string& path) {
-  if (path.empty() || path.rfind("sim:", 0) == 0) return {};
-  std::error_code ec;
-  if (std::filesystem::exists(path, ec)) return {};
-  if (!std::all_of(path.begin(), path.end(), [](unsigned char c) { return std::islower(c) || c == '-'; })) return {};
-  std::vector<std::string> names;
-  for (const auto& e : commandRegistry()) names.push_back(e.name);
-  std::sort(names.begin(), names.end());
-  std::string list;
-  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-  return "'" + path + "' is neither a file nor a command (the commands: " + list + "; `ghostlab --help` says more)";
-}
-}  // namespace
 
 std::function<int()> setupDefault(CLI::App& cli) {
   auto o = std::make_shared<GuiOptions>();
@@ -135,6 +122,7 @@ std::function<int()> setupDefault(CLI::App& cli) {
   cli.add_option("--record", o->record, "Write the window's input events to this file (JSON Lines)");
   cli.add_option("--play", o->play, "Replay a recording offscreen and write --screenshot (default: FILE.png)");
   cli.add_option("--ui-state", o->uiState, "Start from this UI state (JSON: panels, colour mode, camera, selection)");
+  cli.add_option("--up", o->up, "The world's up: z, y or optical (y down, z forward); default: the source's");
   cli.add_option("--size", o->size, "Window size WIDTHxHEIGHT")->capture_default_str();
   cli.add_option("--backend", o->backend, "Offscreen backend for --play and the headless demo: osmesa or egl")
       ->capture_default_str();
@@ -155,6 +143,13 @@ std::function<int()> setupDefault(CLI::App& cli) {
     if (!o->uiState.empty()) {
       stateJson = readText(o->uiState);
       state = ui::appStateFromJson(stateJson, o->uiState);
+    }
+    if (!o->up.empty()) {
+      if (UpConvention u; !parseUpConvention(o->up, u)) {
+        std::fprintf(stderr, "ghostlab: --up %s: expected %s\n", o->up.c_str(), upConventionNames());
+        return kBadInput;
+      }
+      state.up = o->up;
     }
     if (!o->play.empty()) {
       const ui::InputRecording rec = ui::readRecording(o->play);

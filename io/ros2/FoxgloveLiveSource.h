@@ -68,6 +68,8 @@ class FoxgloveLiveSource : public FrameSource {
   const FoxgloveLiveOptions& options() const;
   const std::vector<Robot>& robots() const override;
   bool next(FrameData& out, PoseSource& how) override;
+  bool wakeOnArrival(std::function<void()> wake) override;
+  bool holdsFrames() const override;
   bool done() const override;
   void finish(Session& session) override;
 

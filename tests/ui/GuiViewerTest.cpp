@@ -1,6 +1,9 @@
 // The window's logic offscreen (OSMesa): panels, scene, timeline, LOD, jobs, errors.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <cmath>
+
 #include <chrono>
 #include <future>
 #include <thread>
@@ -305,18 +308,65 @@ TEST(GuiViewer, TheFloorPlaneShownBeforeAnyFilterIsFittedInTheBackground) {
   EXPECT_EQ(v.log().entries().size(), logged);
 }
 
-TEST(GuiViewer, AtRestTheWindowWaitsLongerWhenNothingNeedsAFrameOnItsOwn) {
+TEST(GuiViewer, AtRestTheWindowSleepsUntilAnEventOrItsNextDeadline) {
   auto backend = makeBackend("osmesa", 640, 480);
-  Viewer v(*backend, testOptions());
+  ViewerOptions o = testOptions();
+  o.autosaveSeconds = 30;
+  Viewer v(*backend, std::move(o));
   v.open("team");
   frames(v, 2);
-  EXPECT_DOUBLE_EQ(v.idleWaitSeconds(), 1.0);
+  EXPECT_TRUE(std::isinf(v.idleWaitSeconds()));  // nothing due: only an event wakes it
   v.state().panels.fileBrowser = true;  // its listing is re-read now and then
   EXPECT_DOUBLE_EQ(v.idleWaitSeconds(), 0.25);
   v.state().panels.fileBrowser = false;
   ASSERT_NE(v.labeling(), nullptr);
   v.labeling()->selectInBox(Eigen::AlignedBox3f(Eigen::Vector3f(-10, -10, -10), Eigen::Vector3f(10, 10, 10)),
                             select::SelectMode::Replace, v.state());
-  ASSERT_TRUE(v.labeling()->assign(label::kStatic));  // unsaved labels: the autosave is due in time
-  EXPECT_DOUBLE_EQ(v.idleWaitSeconds(), 0.25);
+  ASSERT_TRUE(v.labeling()->assign(label::kStatic));  // unsaved labels: it wakes for the autosave
+  const double wait = v.idleWaitSeconds();
+  EXPECT_GT(wait, 0.0);
+  EXPECT_LE(wait, 30.0);
+}
+
+TEST(GuiViewer, ALoneCamerasCloudOpensInItsColoursFromItsSensorAndTheStatesUpOverridesItsOwn) {
+  auto cameraCloud = [](const std::string&, Progress&) -> Session {
+    Session s;
+    Robot r;
+    r.name = "sensor";
+    r.hasBody = false;
+    s.robots.push_back(r);
+    FrameData fd;
+    fd.points.xyz = {0, 0.5f, 2, 1, -0.5f, 3, -1, 0.2f, 2.5f};
+    fd.points.rgb = {200, 0, 0, 0, 200, 0, 0, 0, 200};
+    s.append(std::move(fd), PoseSource::AsGiven);
+    s.up = UpConvention::Optical;  // as io finds it for a depth camera's organized cloud
+    return s;
+  };
+  auto backend = makeBackend("osmesa", 640, 480);
+  ViewerOptions o = testOptions();
+  o.loader = cameraCloud;
+  Viewer v(*backend, o);
+  v.open("camera.pcd");
+  frames(v, 2);
+  EXPECT_EQ(v.state().colourMode, "rgb");
+  EXPECT_EQ(v.state().view, "front");
+  EXPECT_EQ(v.session()->up, UpConvention::Optical);
+  AppState zUp;
+  zUp.up = "z";  // --up z, or View > Up
+  Viewer w(*backend, o, zUp);
+  w.open("camera.pcd");
+  frames(w, 2);
+  EXPECT_EQ(w.session()->up, UpConvention::ZUp);
+  EXPECT_EQ(w.state().view, "iso");
+}
+
+TEST(GuiViewer, AFinishedJobWakesTheWindow) {
+  auto backend = makeBackend("osmesa", 640, 480);
+  ViewerOptions o = testOptions();
+  std::atomic<int> wakes{0};
+  o.wake = [&wakes] { ++wakes; };
+  Viewer v(*backend, std::move(o));
+  v.open("team");  // the load is a job: its end wakes the window
+  v.waitForJobs();
+  EXPECT_GE(wakes.load(), 1);
 }

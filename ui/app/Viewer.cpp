@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <utility>
@@ -22,8 +23,8 @@
 #include "ui/app/MapBinding.h"
 #include "ui/app/PanelLayoutFile.h"
 #include "ui/app/RecentFiles.h"
-#include "ui/app/Shortcuts.h"
-#include "ui/app/VisiblePoints.h"
+#include "ui/state/Shortcuts.h"
+#include "ui/state/VisiblePoints.h"
 #include "ui/colour/ColourModes.h"
 #include "ui/jobs/JobRunner.h"
 #include "ui/lod/LodSampler.h"
@@ -48,7 +49,9 @@ constexpr double kIdleGapMs = 40;
 // The longest a window at rest waits for input: with nothing that needs a frame on its
 // own, and while something does (unsaved labels the autosave will write, the file
 // browser's listing).
-constexpr double kIdleWaitSeconds = 1.0, kIdleWaitPendingSeconds = 0.25;
+// A window at rest sleeps until an event or the next of these deadlines (idleWaitSeconds).
+constexpr double kConnectTableSeconds = 1.0, kFileBrowserSeconds = 0.25, kProgressSeconds = 0.1;
+constexpr double kMinWaitSeconds = 0.05;  // an overdue autosave: not a busy loop while it writes
 
 // Durations in messages; a deterministic (replayed) run leaves wall-clock times out so the
 // same events give the same pixels.
@@ -151,6 +154,27 @@ struct Viewer::Impl {
   std::vector<std::uint64_t> jobsOnCopies;  // filter runs on a copy of a streaming session
   std::size_t liveFramedAt = 0;  // points when the view last framed the streaming cloud
   std::uint64_t editorViewKey = 0;
+  std::string firstLookMode;  // the colour mode show() chose for the session (not the user)
+  std::string firstLookView;  // the view show() chose for it
+  UpConvention sourceUp = UpConvention::ZUp;  // the up the source gave the shown session
+  std::string appliedUp;  // the state's up as last applied to the session
+
+  /// Sets the session's up from the state's ("" = the source's): the floor is fitted
+  /// again and the colours (height) and context (markers) follow.
+  void applyUp() {
+    UpConvention u = sourceUp;
+    if (!state.up.empty() && !parseUpConvention(state.up, u)) {
+      log.error("up '" + state.up + "': expected " + upConventionNames());
+      state.up = appliedUp;
+      return;
+    }
+    appliedUp = state.up;
+    if (session->up == u) return;
+    session->up = u;
+    planeBefore.reset();
+    planeFitStarted = false;
+    colourDirty = contextDirty = true;
+  }
 
   // The job runner goes last: its destructor joins workers that may hold the session.
   JobRunner jobs;
@@ -192,6 +216,8 @@ Viewer::Viewer(RenderBackend& backend, ViewerOptions options, AppState initial)
   if (auto panels = readPanelLayout(m.options.panelLayoutFile, layoutError)) m.state.panels = *panels;
   if (!layoutError.empty()) m.log.warning(layoutError);
   m.imgui = std::make_unique<ImGuiLayer>(backend);
+  m.jobs.setWake(m.options.wake);
+  m.live.setWake(m.options.wake);
   m.jobs.setListener([this](const JobOutcome& o) {
     Impl& mm = *impl_;
     const bool live = mm.live.takeOutcome(o.id);
@@ -253,6 +279,13 @@ void Viewer::show(std::shared_ptr<Session> s, std::string src) {
   m.scene->showLegend(false);
   m.source = src;
   m.hasSession = true;
+  m.sourceUp = m.session->up;
+  m.applyUp();  // --up / View > Up over what the source says
+  // The first look, until the user picks a mode: a mode the state names stays.
+  if (m.state.colourMode.empty() || m.state.colourMode == m.firstLookMode) {
+    m.firstLookMode = toString(firstLookColourMode(*m.session));
+    m.state.colourMode = m.firstLookMode;
+  }
   m.cut = TimelineCut(m.session->frames());
   m.player.setRange(m.cut.start(), m.cut.end());
   m.player.seek(std::min(m.state.time, m.cut.end()));
@@ -282,8 +315,16 @@ void Viewer::show(std::shared_ptr<Session> s, std::string src) {
   m.visibleDirty = m.colourDirty = m.contextDirty = true;
   m.bound = Impl::Bound::None;
   m.justShown = !m.options.synchronousJobs;
-  if (m.state.camera) m.scene->setCamera(*m.state.camera);
-  else applyView(m.state.view);
+  if (m.state.camera) {
+    m.scene->setCamera(*m.state.camera);
+  } else {
+    // The first look, unless the state names a view the user chose: a depth camera's cloud
+    // from its sensor, right way up (firstLookView), else iso.
+    const std::string firstView = toString(firstLookView(*m.session));
+    const bool chosen = !m.state.view.empty() && m.state.view != m.firstLookView;
+    m.firstLookView = firstView;
+    applyView(chosen ? m.state.view : firstView);
+  }
   if (!src.empty() && src.rfind("sim:", 0) != 0) {
     if (auto err = m.recent.add(src); !err.empty()) m.log.warning(err);
   } else if (!src.empty()) {
@@ -328,7 +369,8 @@ void Viewer::runFilter(const std::string& name) {
     std::optional<MetricsRow> row;
     std::optional<FloorPlaneStats> b = before;
     if (truth) {
-      const FloorPlaneParams params;
+      FloorPlaneParams params;
+      params.up = session->up;
       if (!b) b = measureFloorPlane(session->cloud(), nullptr, truth, params);
       row = MetricsRow{name, evaluateMask(*session, name, keep, *truth, *b, params)};
       row->eval.seconds = seconds;
@@ -366,7 +408,9 @@ void Viewer::fitFloorPlane() {
   const std::uint64_t id = m.jobs.start("fit the floor plane", [this, shown, session](Progress&) -> JobRunner::Apply {
     const LabelLayer* truth = session->hasTruth() ? &session->truth()
                               : session->hasHandLabels() ? &session->handLabels() : nullptr;
-    const FloorPlaneStats fit = measureFloorPlane(session->cloud(), nullptr, truth, FloorPlaneParams{});
+    FloorPlaneParams params;
+    params.up = session->up;
+    const FloorPlaneStats fit = measureFloorPlane(session->cloud(), nullptr, truth, params);
     return [this, shown, fit] {
       Impl& mm = *impl_;
       if (shown != mm.session) return;  // another session was opened meanwhile
@@ -392,7 +436,7 @@ void Viewer::applyView(const std::string& view) {
     m.ridingRobot = -1;
     if (view == "reset") {
       m.scene->resetCamera();
-      m.state.view = "iso";
+      m.state.view = toString(firstLookView(*m.session));
     } else if (view == "focus") {
       Eigen::AlignedBox3f box;
       if (m.state.selectedBox) box = *m.state.selectedBox;
@@ -474,6 +518,12 @@ void Viewer::afterEditorPanels(double dt) {
                 mm.state.time = mm.player.time();
                 if (mm.state.robotShown.size() < mm.session->robots.size()) mm.state.robotShown.resize(mm.session->robots.size(), 1);
                 if (mm.session->hasTruth()) mm.truthCounts = countLabels(mm.session->truth().codes, mm.session->robots.size());
+                // A stream shows what it has as it comes (truth, colours): the first look follows
+                // until the user picks a mode.
+                if (mm.state.colourMode == mm.firstLookMode) {
+                  mm.firstLookMode = toString(firstLookColourMode(*mm.session));
+                  mm.state.colourMode = mm.firstLookMode;
+                }
                 if (mm.lastMask) mm.lastMask->resize(mm.session->pointCount(), 1);  // new frames: not filtered yet
                 mm.visibleDirty = mm.colourDirty = mm.contextDirty = true;
                 mm.bound = Impl::Bound::None;
@@ -492,6 +542,11 @@ void Viewer::afterEditorPanels(double dt) {
 void Viewer::stateChanged() {
   Impl& m = *impl_;
   m.colourDirty = m.visibleDirty = m.contextDirty = true;
+  if (m.hasSession && m.state.up != m.appliedUp) {  // View > Up: the presets turn with it
+    const UpConvention before = m.session->up;
+    m.applyUp();
+    if (m.session->up != before) applyView(m.state.view.empty() ? toString(firstLookView(*m.session)) : m.state.view);
+  }
 }
 
 void Viewer::setRobotBody(int robot, const RobotBody& body) {
@@ -867,9 +922,20 @@ bool Viewer::quitRequested() const { return impl_->quit; }
 bool Viewer::busy() const { return impl_->jobs.busy(); }
 double Viewer::idleWaitSeconds() const {
   const Impl& m = *impl_;
-  if (m.live.streaming(m.source)) return std::min(kIdleWaitPendingSeconds, m.live.intakeInterval);
-  if ((m.labeling && m.labeling->modified()) || m.state.panels.fileBrowser) return kIdleWaitPendingSeconds;
-  return kIdleWaitSeconds;
+  double wait = std::numeric_limits<double>::infinity();
+  if (m.live.streaming(m.source)) {
+    wait = std::min(wait, m.live.idleWaitSeconds());
+    if (m.tabOpen(RightTab::Connect)) wait = std::min(wait, kConnectTableSeconds);
+  }
+  if (m.labeling) {
+    if (const auto due = m.labeling->autosaveDue()) {
+      const double left = std::chrono::duration<double>(*due - io::LabelAutosave::Clock::now()).count();
+      wait = std::min(wait, std::max(kMinWaitSeconds, left));
+    }
+  }
+  if (m.state.panels.fileBrowser) wait = std::min(wait, kFileBrowserSeconds);
+  if (m.jobs.busy()) wait = std::min(wait, kProgressSeconds);
+  return wait;
 }
 std::uint64_t Viewer::frameNumber() const { return impl_->frameNo; }
 AppState& Viewer::state() { return impl_->state; }
