@@ -31,20 +31,8 @@ struct LocalizeOptions {
 /// A session directory, or `sim:NAME[:SEED]` for a simulated team.
 Session loadInput(const std::string& what, Progress* progress) {
   if (what.rfind("sim:", 0) == 0) {
-    std::string name = what.substr(4);
-    std::uint64_t seed = 1;
-    if (const auto colon = name.find(':'); colon != std::string::npos) {
-      const std::string s = name.substr(colon + 1);
-      try {
-        std::size_t used = 0;
-        seed = std::stoull(s, &used);
-        if (used != s.size()) throw std::invalid_argument(s);
-      } catch (const std::exception&) {
-        throw std::invalid_argument(what + ": the seed '" + s + "' is not a whole number");
-      }
-      name = name.substr(0, colon);
-    }
-    return sim::simulate(io::loadScenario(name), seed, progress);
+    const io::SimulationRequest req = io::parseSimPath(what);
+    return sim::simulate(req.spec, req.seed, progress);
   }
   if (!std::filesystem::is_directory(what))
     throw std::runtime_error(what + ": no such session directory (give a session folder or sim:NAME[:SEED])");

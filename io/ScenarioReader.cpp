@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/sim/ScenarioFamily.h"
 #include "io/AssetPaths.h"
 
 namespace ghostlab::io {
@@ -338,7 +339,57 @@ std::vector<std::string> scenarioNames() {
   return names;
 }
 
+namespace {
+bool wholeNumber(const std::string& s, std::uint64_t& out) {
+  if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos) return false;
+  try {
+    out = std::stoull(s);
+  } catch (const std::exception&) {
+    return false;
+  }
+  return true;
+}
+}  // namespace
+
+bool parseFamilyName(const std::string& name, std::uint64_t& seed) {
+  if (name.rfind("family:", 0) != 0) return false;
+  if (!wholeNumber(name.substr(7), seed))
+    throw std::runtime_error("'" + name + "': the family seed '" + name.substr(7) + "' is not a whole number");
+  return true;
+}
+
+SimulationRequest parseSimPath(const std::string& arg) {
+  std::string rest = arg.rfind("sim:", 0) == 0 ? arg.substr(4) : arg;
+  SimulationRequest req;
+  std::string seedText;
+  if (rest.rfind("family:", 0) == 0) {
+    const std::string tail = rest.substr(7);
+    const auto colon = tail.find(':');
+    const std::string familySeed = tail.substr(0, colon);
+    std::uint64_t fs = 0;
+    if (!wholeNumber(familySeed, fs))
+      throw std::runtime_error(arg + ": the family seed '" + familySeed + "' is not a whole number");
+    req.seed = fs;
+    rest = "family:" + familySeed;
+    if (colon != std::string::npos) seedText = tail.substr(colon + 1), seedText = seedText.empty() ? "?" : seedText;
+  } else if (const auto colon = rest.find(':'); colon != std::string::npos) {
+    seedText = rest.substr(colon + 1);
+    if (seedText.empty()) seedText = "?";
+    rest = rest.substr(0, colon);
+  }
+  if (!seedText.empty() && !wholeNumber(seedText, req.seed))
+    throw std::runtime_error(arg + ": seed '" + seedText + "' is not a whole number");
+  if (rest.empty()) throw std::runtime_error(arg + ": no scenario name after 'sim:'");
+  req.spec = loadScenario(rest);
+  return req;
+}
+
 sim::ScenarioSpec loadScenario(const std::string& nameOrPath) {
+  if (std::uint64_t seed = 0; parseFamilyName(nameOrPath, seed)) {
+    sim::FamilyDraw draw = sim::drawFamily(seed);
+    draw.spec.notes = draw.summary;
+    return draw.spec;
+  }
   fs::path file;
   if (looksLikeName(nameOrPath)) {
     file = scenarioDir() / (nameOrPath + ".json");

@@ -22,6 +22,7 @@
 //           scans, scan_seconds}
 //   odometry: {scale_sigma, drift_deg_per_m_sigma, trans_noise, rot_noise_deg}
 //   measurements: {rate_hz, sigma_xy, sigma_theta_deg}
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,7 @@
 
 namespace ghostlab::io {
 
+/// "family:SEED" draws the family member SEED (core/sim/ScenarioFamily.h).
 /// A name (no '/' and no ".json") resolves to assets/scenarios/NAME.json; anything else is
 /// read as a path. Throws std::runtime_error: for an unknown name, listing the known ones;
 /// for a malformed file, naming the file and the key.
@@ -36,6 +38,18 @@ sim::ScenarioSpec loadScenario(const std::string& nameOrPath);
 
 /// Reads a scenario from JSON text; `source` names it in error messages.
 sim::ScenarioSpec parseScenario(const std::string& json, const std::string& source);
+
+/// A simulated session named by a `sim:` path: "sim:NAME[:SEED]" (seed 1 when not given)
+/// or "sim:family:SEED[:NOISE_SEED]" (the family member SEED, its noise seed SEED unless
+/// given). Throws std::runtime_error naming the path for a bad seed or an unknown name.
+struct SimulationRequest {
+  sim::ScenarioSpec spec;
+  std::uint64_t seed = 1;
+};
+SimulationRequest parseSimPath(const std::string& arg);
+
+/// "family:SEED": true and the seed; false for any other name.
+bool parseFamilyName(const std::string& name, std::uint64_t& seed);
 
 /// Names of the scenarios in assets/scenarios/, sorted.
 std::vector<std::string> scenarioNames();

@@ -36,6 +36,40 @@ bool enterBox(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::A
   return true;
 }
 
+/// Entry of a ray into a vertical cylinder about the z axis (radius R, z0..z1) from outside:
+/// distance, and 0 for the side or 1 for the top cap or -1 for the bottom cap.
+bool enterCylinder(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double R, double z0, double z1,
+                   double& tEnter, int& part) {
+  const double hh = d.x() * d.x() + d.y() * d.y();
+  const double c = o.x() * o.x() + o.y() * o.y() - R * R;
+  if (hh > 1e-18) {
+    const double b = o.x() * d.x() + o.y() * d.y();
+    const double disc = b * b - hh * c;
+    if (disc >= 0 && c > 0) {
+      const double ts = (-b - std::sqrt(disc)) / hh;
+      const double z = o.z() + ts * d.z();
+      if (ts > kEps && z >= z0 && z <= z1) {
+        tEnter = ts;
+        part = 0;
+        return true;
+      }
+    }
+  }
+  if (std::abs(d.z()) > 1e-15) {
+    const bool fromAbove = d.z() < 0;
+    if (fromAbove ? o.z() <= z1 : o.z() >= z0) return false;
+    const double zc = fromAbove ? z1 : z0;
+    const double tz = (zc - o.z()) / d.z();
+    const double x = o.x() + tz * d.x(), y = o.y() + tz * d.y();
+    if (tz > kEps && x * x + y * y <= R * R) {
+      tEnter = tz;
+      part = fromAbove ? 1 : -1;
+      return true;
+    }
+  }
+  return false;
+}
+
 /// Texture coordinates on a face perpendicular to `axis`.
 void faceUv(const Eigen::Vector3d& p, int axis, float& u, float& v) {
   if (axis == 0) { u = float(p.y()); v = float(p.z()); }
@@ -90,6 +124,8 @@ RayScene::RayScene(const RoomSpec& room, const std::vector<RobotSpec>& robots)
       s.faceLooks[std::size_t(f)] = l;
     }
     s.mastLook = r.bodyLook;
+    s.cylinder = r.cylinderBody;
+    s.bodyRadius = 0.5 * std::min(double(b.size.x()), double(b.size.y()));
     robots_.push_back(s);
   }
 }
@@ -182,7 +218,23 @@ RayHit RayScene::cast(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double
     const std::uint32_t base = std::uint32_t(1000 + 16 * r);
     double t;
     int axis;
-    if (enterBox(lo, ld, s.body, t, axis) && t < bestT) {
+    int part;
+    if (s.cylinder) {
+      if (enterCylinder(lo, ld, s.bodyRadius, s.body.min().z(), s.body.max().z(), t, part) && t < bestT) {
+        const Eigen::Vector3d p = lo + t * ld;
+        Eigen::Vector3d n(0, 0, double(part));
+        int face = part > 0 ? 5 : 4;
+        float u = float(p.x()), v = float(p.y());
+        if (part == 0) {
+          n = Eigen::Vector3d(p.x(), p.y(), 0.0) / s.bodyRadius;
+          // The side's colour by the quadrant it faces: front, back, left, right.
+          face = std::abs(n.x()) >= std::abs(n.y()) ? (n.x() > 0 ? 1 : 0) : (n.y() > 0 ? 3 : 2);
+          u = float(s.bodyRadius * std::atan2(p.y(), p.x()));
+          v = float(p.z());
+        }
+        take(t, HitKind::Body, n, u, v, base + std::uint32_t(face), &s.faceLooks[std::size_t(face)]);
+      }
+    } else if (enterBox(lo, ld, s.body, t, axis) && t < bestT) {
       Eigen::Vector3d n = Eigen::Vector3d::Zero();
       const int side = ld[axis] > 0 ? 0 : 1;  // entering the min face (0) or the max face (1)
       n[axis] = side ? 1.0 : -1.0;
@@ -191,7 +243,7 @@ RayHit RayScene::cast(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double
       const int face = 2 * axis + side;
       take(t, HitKind::Body, n, u, v, base + std::uint32_t(face), &s.faceLooks[std::size_t(face)]);
     }
-    if (enterBox(lo, ld, s.mast, t, axis) && t < bestT) {
+    if (s.mast.volume() > 0 && enterBox(lo, ld, s.mast, t, axis) && t < bestT) {
       Eigen::Vector3d n = Eigen::Vector3d::Zero();
       n[axis] = ld[axis] > 0 ? -1.0 : 1.0;
       float u, v;
@@ -199,7 +251,7 @@ RayHit RayScene::cast(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double
       take(t, HitKind::Mast, n, u, v, base + 6 + std::uint32_t(axis), &s.mastLook);
     }
     // Beacon: vertical cylinder about the robot's z axis, with its two caps.
-    {
+    if (s.beaconRadius > 0 && s.beaconZ1 > s.beaconZ0) {
       const double R = s.beaconRadius;
       if (hh > 1e-18) {
         const double b = lo.x() * ld.x() + lo.y() * ld.y();

@@ -52,6 +52,8 @@ class RayScene {
  private:
   struct RobotShape {
     Eigen::AlignedBox3d body, mast;
+    bool cylinder = false;      // the body is the vertical cylinder inscribed in `body`
+    double bodyRadius = 0;      // cylinder radius
     double beaconRadius, beaconZ0, beaconZ1;
     double reach;  // horizontal radius containing every part
     std::array<SurfaceLook, 6> faceLooks;  // -x, +x, -y, +y, -z, +z of the body

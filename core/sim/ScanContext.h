@@ -15,6 +15,7 @@ struct ScanContext {
   const RobotPlacement* placements;  // one per robot
   int self;                          // the robot carrying the sensor
   Eigen::Isometry3d sensorPose;      // true sensor pose in the world
+  double stamp = 0;                  // time of the frame (s): moving sensor units follow it
 };
 
 /// Ground truth of a return: a ghost of the robot it struck, or static.

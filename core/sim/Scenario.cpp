@@ -116,6 +116,7 @@ void validate(const ScenarioSpec& s) {
   for (std::size_t i = 0; i < s.robots.size(); ++i) {
     const RobotSpec& r = s.robots[i];
     const std::string at = "robots[" + std::to_string(i) + "].";
+    require(r.speedScale > 0, at + "speed_scale must be positive");
     if (s.track.kind == TrackKind::Waypoints) {
       require(r.waypoints.size() >= 2, at + "waypoints: a waypoint track needs at least two");
       double len = 0;
@@ -127,6 +128,7 @@ void validate(const ScenarioSpec& s) {
     switch (ss.kind) {
       case SensorKind::DownLaser:
       case SensorKind::UpLaser:
+      case SensorKind::Laser2D:
         require(ss.laser.stepDeg > 0 && ss.laser.fovDeg > 0 && ss.laser.fovDeg <= 360,
                 at + "sensor: laser step and field must be positive (field at most 360)");
         require(ss.laser.maxRange > 0 && ss.laser.rangeNoise >= 0, at + "sensor: laser range and noise");
@@ -143,11 +145,16 @@ void validate(const ScenarioSpec& s) {
         require(ss.mirror.maxRange > 0 && ss.mirror.rangeNoise >= 0 && ss.mirror.mirrorOffset >= 0,
                 at + "sensor: mirror range, noise and offset");
         break;
-      case SensorKind::Unknown:
-      case SensorKind::Laser2D:
-      case SensorKind::Lidar3D:
       case SensorKind::DepthCamera:
-        require(false, at + "sensor.kind: a simulated robot needs a sensor the simulator has (down-laser, up-laser, stereo, mirror-laser)");
+        require(ss.depth.columns > 0 && ss.depth.rows > 0, at + "sensor: depth columns and rows must be positive");
+        require(ss.depth.hfovDeg > 0 && ss.depth.hfovDeg < 180, at + "sensor: depth field must be in (0, 180)");
+        require(ss.depth.maxRange > 0 && ss.depth.depthNoise >= 0 && ss.depth.depthNoise0 >= 0,
+                at + "sensor: depth range and noise");
+        require(ss.depth.periodSeconds > 0, at + "sensor: depth pan/nod period must be positive");
+        break;
+      case SensorKind::Unknown:
+      case SensorKind::Lidar3D:
+        require(false, at + "sensor.kind: a simulated robot needs a sensor the simulator has (down-laser, up-laser, laser-2d, stereo, mirror-laser, depth-camera)");
     }
   }
 }

@@ -85,6 +85,26 @@ struct MirrorSpec {
   double rangeNoise = 0.01;
 };
 
+/// Depth camera (time-of-flight / structured light): a pinhole grid of rays along the
+/// sensor's +x (y left, z up in the image, as StereoSpec) that returns a point on every
+/// surface, textured or not, with depth noise sigma = depthNoise0 + depthNoise * z^2. The
+/// camera may sit on a pan or tilt unit that swings it sinusoidally about the mount's z axis
+/// (pan) or y axis (nod); its points are reported in the unit's base frame (the mount), so
+/// the frame's sensor pose stays body pose * mount.
+struct DepthSpec {
+  enum class Motion : std::uint8_t { Fixed, Pan, Nod };
+  double hfovDeg = 70.0;
+  int columns = 64;
+  int rows = 48;
+  double maxRange = 5.0;
+  double depthNoise0 = 0.003;   // m
+  double depthNoise = 0.002;    // m per m^2
+  Motion motion = Motion::Fixed;
+  double amplitudeDeg = 0.0;    // swing either side of the mount's direction
+  double periodSeconds = 4.0;   // one full swing
+  double phase = 0.0;           // fraction of a period at t = 0
+};
+
 struct SensorSpec {
   SensorKind kind = SensorKind::DownLaser;
   Eigen::Vector3d position{0.2, 0.0, 0.4};  // sensor origin in the body frame (m)
@@ -93,6 +113,7 @@ struct SensorSpec {
   LaserSpec laser;
   StereoSpec stereo;
   MirrorSpec mirror;
+  DepthSpec depth;  // kind DepthCamera
 };
 
 struct RobotSpec {
@@ -100,6 +121,16 @@ struct RobotSpec {
   SensorSpec sensor;
   RobotBody body;             // size and side colours (front, back, left, right, top)
   SurfaceLook bodyLook;       // texture and reflectance of the body sides
+  /// The body's shape for the ray caster: the box of `body.size`, or the vertical cylinder
+  /// inscribed in it (diameter min(size.x, size.y)); the session's Robot keeps the box,
+  /// which contains the cylinder.
+  bool cylinderBody = false;
+  /// This robot drives at speedScale * track.speed.
+  double speedScale = 1.0;
+  /// Waypoint tracks driven while scanning: the arc length along the waypoints at each
+  /// frame instant, in place of constant speed (a robot that waits for a team-mate to
+  /// pass); the last value holds after its end. Empty: constant speed.
+  std::vector<double> schedule;
   Rgb8 displayColour{200, 200, 200};
   /// Start along the track as a fraction of its length; default spreads the team evenly
   /// (oval: i / n, so two robots are half an oval apart; figure-8: i / (2n)).
@@ -162,6 +193,9 @@ struct ScenarioSpec {
   /// Optional cap on the frames per robot (0 = no cap), to make cheap test runs of big
   /// scenarios.
   int maxFramesPerRobot = 0;
+  /// What the scenario is, for the user (a family member's draw); the session keeps them
+  /// as its notes.
+  std::vector<std::string> notes;
 };
 
 /// Throws std::invalid_argument naming the field when the spec cannot be simulated

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 
+#include "core/sim/DepthCamera.h"
 #include "core/sim/DriftingOdometry.h"
 #include "core/sim/LaserScanner.h"
 #include "core/sim/MirrorScanner.h"
@@ -47,13 +48,24 @@ Schedule makeSchedule(const ScenarioSpec& spec, const std::vector<TrackPath>& pa
   }
   const std::size_t cap = spec.maxFramesPerRobot > 0 ? std::size_t(spec.maxFramesPerRobot) : SIZE_MAX;
   if (!tr.stopAndScan) {
-    const double duration = *std::max_element(driven.begin(), driven.end()) / tr.speed;
-    const std::size_t k = std::min(cap, std::size_t(std::floor(duration * spec.frameRate + 1e-9)) + 1);
+    double duration = 0;
+    std::size_t scheduled = 0;  // instants an explicit schedule asks for
+    for (std::size_t r = 0; r < n; ++r) {
+      const std::vector<double>& sch = spec.robots[r].schedule;
+      if (!sch.empty() && !paths[r].closed()) scheduled = std::max(scheduled, sch.size());
+      else duration = std::max(duration, driven[r] / (tr.speed * spec.robots[r].speedScale));
+    }
+    const std::size_t k = std::min(cap, std::max(scheduled, std::size_t(std::floor(duration * spec.frameRate + 1e-9)) + 1));
     for (std::size_t i = 0; i < k; ++i) {
       const double t = double(i) / spec.frameRate;
       sc.stamps.push_back(t);
       std::vector<double> a(n);
-      for (std::size_t r = 0; r < n; ++r) a[r] = start[r] + std::min(tr.speed * t, driven[r]);
+      for (std::size_t r = 0; r < n; ++r) {
+        const std::vector<double>& sch = spec.robots[r].schedule;
+        a[r] = !sch.empty() && !paths[r].closed()
+                   ? std::clamp(sch[std::min(i, sch.size() - 1)], 0.0, driven[r])
+                   : start[r] + std::min(tr.speed * spec.robots[r].speedScale * t, driven[r]);
+      }
       sc.arc.push_back(std::move(a));
     }
     return sc;
@@ -119,6 +131,7 @@ Session simulate(const ScenarioSpec& spec, std::uint64_t seed, Progress* progres
   const std::size_t n = spec.robots.size();
   Session session;
   session.name = spec.name;
+  session.importNotes = spec.notes;
   for (std::size_t r = 0; r < n; ++r) session.robots.push_back(makeRobot(spec.robots[r], int(r)));
   session.room = toRoom(spec.room);
 
@@ -184,18 +197,18 @@ Session simulate(const ScenarioSpec& spec, std::uint64_t seed, Progress* progres
       fd.meta.truth = truth[k][r];
       fd.meta.measurement = fix[k][r];
       const ScanContext ctx{scene, placed.data(), int(r),
-                            truth[k][r].toIsometry() * session.robots[r].mount};
+                            truth[k][r].toIsometry() * session.robots[r].mount, sc.stamps[k]};
       std::mt19937_64 rng = makeRng(seed, Stream::Frame, f);
       const SensorSpec& ss = spec.robots[r].sensor;
       switch (ss.kind) {
         case SensorKind::DownLaser:
-        case SensorKind::UpLaser: scanLaser(ss.laser, ctx, rng, fd); break;
+        case SensorKind::UpLaser:
+        case SensorKind::Laser2D: scanLaser(ss.laser, ctx, rng, fd); break;
         case SensorKind::Stereo: scanStereo(ss.stereo, ctx, rng, fd); break;
         case SensorKind::MirrorLaser: scanMirror(ss.mirror, ctx, rng, fd); break;
+        case SensorKind::DepthCamera: scanDepth(ss.depth, ctx, rng, fd); break;
         case SensorKind::Unknown:
-        case SensorKind::Laser2D:
-        case SensorKind::Lidar3D:
-        case SensorKind::DepthCamera: break;
+        case SensorKind::Lidar3D: break;
       }
       const std::size_t d = done.fetch_add(1, std::memory_order_relaxed) + 1;
       if (progress) progress->step(0.9 * double(d) / double(frames));
