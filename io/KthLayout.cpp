@@ -4,7 +4,13 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include <fstream>
+#include <sstream>
+
+#include "core/analysis/BodyFromSightings.h"
+#include "core/fusion/ScanTracks.h"
 #include "io/AtomicFile.h"
+#include "io/PcdHeader.h"
 #include "io/PcdReader.h"
 #include "io/PcdWriter.h"
 #include "io/PointDecoding.h"
@@ -21,6 +27,8 @@ struct KthReader::State {
   std::size_t gtUsed = 0;
   std::size_t nextScan = 0;
   fs::path gtFile;
+  std::vector<int> robotOfScan;
+  std::string robotSource;
 };
 
 namespace {
@@ -30,6 +38,36 @@ bool numericStem(const fs::path& p, unsigned long long& out) {
   if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos) return false;
   out = std::stoull(s);
   return true;
+}
+
+/// robot_ids.txt: "# ..." comment lines, then one "<scan name stem> <robot id>" line per
+/// scan, in scan order.
+std::vector<int> readRobotIds(const fs::path& file, const std::vector<fs::path>& scans) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error(file.string() + ": cannot open");
+  std::vector<int> ids;
+  std::string line;
+  std::size_t lineNo = 0;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    std::string stem;
+    long long id = -1;
+    std::string extra;
+    if (!(ls >> stem >> id) || (ls >> extra) || id < 0 || id > 255)
+      throw std::runtime_error(file.string() + ": line " + std::to_string(lineNo) +
+                               ": expected '<scan name> <robot id 0-255>'");
+    if (ids.size() >= scans.size() || scans[ids.size()].stem().string() != stem)
+      throw std::runtime_error(file.string() + ": line " + std::to_string(lineNo) + ": scan '" + stem + "' where '" +
+                               (ids.size() < scans.size() ? scans[ids.size()].stem().string() : std::string("(none)")) +
+                               "' was expected (one line per scan of pcd/, in scan order)");
+    ids.push_back(int(id));
+  }
+  if (ids.size() != scans.size())
+    throw std::runtime_error(file.string() + ": names " + std::to_string(ids.size()) + " scans but pcd/ holds " +
+                             std::to_string(scans.size()));
+  return ids;
 }
 
 }  // namespace
@@ -51,11 +89,30 @@ KthReader::KthReader(fs::path dir) : s_(std::make_unique<State>()) {
     if (numericStem(a, x) && numericStem(b, y) && x != y) return x < y;
     return a.filename() < b.filename();
   });
-  Robot r;
-  r.id = 0;
-  r.name = "robot0";
-  r.sensor = SensorKind::Unknown;
-  s_->robots.push_back(r);
+  const fs::path idsFile = s_->dir / kKthRobotIdsFile;
+  std::error_code idEc;
+  int robots = 1;
+  if (fs::exists(idsFile, idEc)) {
+    s_->robotOfScan = readRobotIds(idsFile, s_->scans);
+    s_->robotSource = kKthRobotIdsFile;
+  } else {
+    std::vector<Eigen::Isometry3d> poses;
+    poses.reserve(s_->scans.size());
+    for (const fs::path& f : s_->scans) poses.push_back(readPcdHeader(f).viewpoint);
+    ScanTracks tracks = inferScanTracks(poses);
+    s_->robotOfScan = std::move(tracks.robotOfScan);
+    s_->robotSource = "inferred from pose continuity";
+  }
+  for (const int id : s_->robotOfScan) robots = std::max(robots, id + 1);
+  for (int i = 0; i < robots; ++i) {
+    Robot r;
+    r.id = i;
+    r.name = "robot" + std::to_string(i);
+    r.sensor = SensorKind::Unknown;
+    r.displayColour = teamColour(i);
+    r.bodySource = "default";
+    s_->robots.push_back(r);
+  }
 
   s_->gtFile = s_->dir / "gt_cloud.pcd";
   std::error_code ec;
@@ -79,6 +136,13 @@ std::string KthReader::name() const {
 }
 const std::vector<Robot>& KthReader::robots() const { return s_->robots; }
 std::size_t KthReader::frameCountHint() const { return s_->scans.size(); }
+const std::string& KthReader::robotSource() const { return s_->robotSource; }
+
+void KthReader::finish(Session& session) {
+  if (session.robots.size() < 2) return;
+  session.importNotes.push_back(std::to_string(session.robots.size()) + " robots, " + s_->robotSource);
+  estimateDefaultBodies(session);  // the layout says nothing of the bodies
+}
 
 bool KthReader::next(FrameData& out, PoseSource& how) {
   if (s_->nextScan >= s_->scans.size()) {
@@ -94,7 +158,7 @@ bool KthReader::next(FrameData& out, PoseSource& how) {
 
   out = FrameData{};
   FrameMeta& m = out.meta;
-  m.robot = 0;
+  m.robot = s_->robotOfScan[s_->nextScan];
   m.stamp = double(s_->nextScan);  // the layout has no stamps: one scan per second
   m.sensorPose = t.viewpoint;
   m.estimate = Pose2::fromIsometry(t.viewpoint);
@@ -126,7 +190,7 @@ bool KthReader::next(FrameData& out, PoseSource& how) {
   return true;
 }
 
-void writeKth(const Session& s, const fs::path& dir, Progress* progress) {
+void writeKth(const Session& s, const fs::path& dir, Progress* progress, bool robotIds) {
   AtomicDirectory out(dir);
   fs::create_directory(out.path() / "pcd");
   const FusedCloud& c = s.cloud();
@@ -150,6 +214,16 @@ void writeKth(const Session& s, const fs::path& dir, Progress* progress) {
     std::snprintf(name, sizeof name, "%06zu.pcd", i);
     writeBinaryPcd(out.path() / "pcd" / name, t);
     reportProgress(progress, 0.9 * double(i + 1) / double(frames));
+  }
+  if (robotIds) {
+    std::ostringstream ids;
+    ids << "# ghostlab robot ids: one line per scan of pcd/, in scan order: <scan name> <robot id>\n";
+    for (std::size_t i = 0; i < frames; ++i) {
+      char name[32];
+      std::snprintf(name, sizeof name, "%06zu", i);
+      ids << name << ' ' << s.frames()[i].meta.robot << '\n';
+    }
+    writeFileAtomically(out.path() / kKthRobotIdsFile, ids.str());
   }
   if (s.hasTruth()) {
     PointTable t;

@@ -3,10 +3,14 @@
 //   DIR/pcd/NNNNNN.pcd  one scan each: binary, fields x y z intensity, WORLD frame, the
 //                       sensor pose in the header's VIEWPOINT tx ty tz qw qx qy qz
 //   DIR/gt_cloud.pcd    all scans concatenated, intensity 0 static / 1 dynamic
-// Reading: each scan becomes a frame of robot 0 (the layout names no robots), its points
-// moved back to the sensor frame with the viewpoint; truth from gt_cloud.pcd when present
-// (dynamic -> ghost of robot 0, static -> static). Writing drops what the layout cannot
-// hold (robot identity, odometry, covariance): see FORMATS.md.
+//   DIR/robot_ids.txt   optional (GhostLab's): each scan's robot, one line per scan
+// Reading: each scan becomes a frame, its points moved back to the sensor frame with the
+// viewpoint; truth from gt_cloud.pcd when present (dynamic -> ghost of robot 0, static ->
+// static). The robot of each scan comes from robot_ids.txt when there is one; otherwise it
+// is inferred from pose continuity (core/fusion/ScanTracks.h), and the robots' bodies are
+// estimated from their sightings (core/analysis/BodyFromSightings.h). Writing drops what
+// the layout cannot hold (odometry, covariance, and robot identity unless asked for):
+// see FORMATS.md.
 #include <cstddef>
 #include <filesystem>
 #include <memory>
@@ -29,6 +33,10 @@ class KthReader final : public FrameSource {
   const std::vector<Robot>& robots() const override;
   bool next(FrameData& out, PoseSource& how) override;
   std::size_t frameCountHint() const override;
+  void finish(Session& session) override;
+
+  /// How the scans' robots were found: "robot_ids.txt" or "inferred from pose continuity".
+  const std::string& robotSource() const;
 
  private:
   struct State;
@@ -37,7 +45,11 @@ class KthReader final : public FrameSource {
 
 /// Writes the session's fused points in the KTH layout (atomically: the folder is built
 /// under a temporary name and swapped in). gt_cloud.pcd is written when the session has
-/// truth labels (ghost -> 1, anything else -> 0).
-void writeKth(const Session& session, const std::filesystem::path& dir, Progress* progress = nullptr);
+/// truth labels (ghost -> 1, anything else -> 0); robot_ids.txt when `robotIds`.
+void writeKth(const Session& session, const std::filesystem::path& dir, Progress* progress = nullptr,
+              bool robotIds = false);
+
+/// The name of the optional per-scan robot file beside pcd/.
+constexpr const char* kKthRobotIdsFile = "robot_ids.txt";
 
 }  // namespace ghostlab::io

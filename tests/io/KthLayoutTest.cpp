@@ -45,7 +45,9 @@ TEST(KthLayout, RoundTripKeepsPointsIntensityTruthAndPoses) {
   const Session back = openPath(d / "kth");
   ASSERT_EQ(back.frames().size(), s.frames().size());
   ASSERT_EQ(back.pointCount(), s.pointCount());
-  ASSERT_EQ(back.robots.size(), 1u);  // the layout names no robots
+  // The layout names no robots: they are inferred from pose continuity (the fixture's two
+  // robots are told apart; tests/io/KthRobotInferenceTest measures it on the family).
+  ASSERT_EQ(back.robots.size(), s.robots.size());
   test::expectSameBytes(back.cloud().intensity, s.cloud().intensity, "intensity");
   ASSERT_TRUE(back.hasTruth());
   for (std::size_t i = 0; i < s.pointCount(); ++i) {
