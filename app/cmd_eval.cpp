@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "app/CommandRegistry.h"
+#include "app/FamilyReport.h"
 #include "core/filters/FilterRegistry.h"
 #include "core/metrics/FilterEvaluation.h"
 #include "io/EvaluationJson.h"
@@ -24,6 +25,9 @@ struct EvalOptions {
   int iterations = 1000;
   double threshold = 0.01;
   std::uint64_t seed = 1;
+  std::string family;
+  bool noIds = false;
+  bool perSeed = false;
 };
 
 std::vector<std::string> splitList(const std::string& s) {
@@ -36,6 +40,19 @@ std::vector<std::string> splitList(const std::string& s) {
 }
 
 int run(const EvalOptions& o) {
+  if (!o.family.empty()) {
+    FamilyReportOptions f;
+    f.range = o.family;
+    if (o.filters != "all") f.filters = splitList(o.filters);
+    f.unnamed = o.noIds;
+    f.json = o.json;
+    f.perSeed = o.perSeed;
+    return runFamilyReport(f);
+  }
+  if (o.session.empty()) {
+    std::fprintf(stderr, "ghostlab eval: give a session or --family A-B\n");
+    return kBadInput;
+  }
   const Session session = io::loadSession(o.session);
   const LabelLayer* truth = nullptr;
   if (o.labels == "truth") {
@@ -81,6 +98,8 @@ int run(const EvalOptions& o) {
     for (const auto& e : evs) {
       nlohmann::json f = io::evaluationJson(e);
       f["name"] = e.name;
+      for (const auto& fl : filters)
+        if (fl->name() == e.name && !fl->choices(session).empty()) f["choices"] = fl->choices(session);
       j["filters"].push_back(std::move(f));
     }
     std::cout << j.dump(2) << "\n";
@@ -116,13 +135,21 @@ int run(const EvalOptions& o) {
   row("HA", [](const FilterEvaluation& e) { return e.counts.ha(); });
   row("Seconds", [](const FilterEvaluation& e) { return e.seconds; }, " %11.4f");
   row("M points/s", [](const FilterEvaluation& e) { return e.pointsPerSecond / 1e6; }, " %11.1f");
+  for (const auto& f : filters)
+    if (const std::string c = f->choices(session); !c.empty()) std::printf("%s chose: %s\n", f->name().c_str(), c.c_str());
   return kOk;
 }
 
 const RegisterCommand reg("eval", 40, [](CLI::App& parent) -> std::function<int()> {
   auto opts = std::make_shared<EvalOptions>();
   CLI::App* sub = parent.add_subcommand("eval", "Run ghost filters and measure them against the labels (paper Tables 2 and 4)");
-  sub->add_option("session", opts->session, "Session path (dir, KTH folder, PCD, PLY) or sim:NAME[:SEED]")->required();
+  sub->add_option("session", opts->session, "Session path (dir, KTH folder, PCD, PLY) or sim:NAME[:SEED]");
+  sub->add_option("--family", opts->family,
+                  "Score the scenario family's seeds A-B instead of one session: a table per team kind (mean and "
+                  "worst SA/DA/AA of each filter; default filters: all and 'recommended'). Tune on 1-99; "
+                  "1000-1099 are held out");
+  sub->add_flag("--no-ids", opts->noIds, "--family: score the logs as the benchmark layout gives them (no robot ids; robots inferred)");
+  sub->add_flag("--per-seed", opts->perSeed, "--family: one line per seed as well");
   sub->add_option("--filters", opts->filters, "Comma-separated filter names, presets or parameter files, or 'all'");
   sub->add_option("--labels", opts->labels, "Ground truth to score against")->check(CLI::IsMember({"truth", "hand"}));
   sub->add_flag("--json", opts->json, "Machine-readable output");

@@ -64,6 +64,10 @@ class Parser {
       integer(obj, path, "min_frames", p->params.minFrames, 1, 1000000, keys);
       num(obj, path, "pose_sigmas", p->params.poseSigmas, 0, Bound::Closed, 100, keys);
       num(obj, path, "max_stop", p->params.maxStop, 0, Bound::Closed, 100, keys);
+      integer(obj, path, "auto_calibrate", p->params.autoCalibrate, 0, 1, keys);
+      integer(obj, path, "hits_per_robot", p->params.hitsPerRobot, 0, 1, keys);
+      num(obj, path, "unknown_pose_xy", p->params.unknownPoseXY, 0, Bound::Closed, 10, keys);
+      num(obj, path, "unknown_pose_theta_deg", p->params.unknownPoseThetaDeg, 0, Bound::Closed, 90, keys);
     } else if (auto* p = dynamic_cast<VfaFilter*>(f.get())) {
       vfa(obj, path, p->params, keys);
     } else if (auto* p = dynamic_cast<FilterPipeline*>(f.get())) {

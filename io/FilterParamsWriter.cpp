@@ -57,6 +57,10 @@ json filterParamsToJson(const Filter& filter) {
     j["min_frames"] = f->params.minFrames;
     j["pose_sigmas"] = f->params.poseSigmas;
     j["max_stop"] = f->params.maxStop;
+    j["auto_calibrate"] = f->params.autoCalibrate;
+    j["hits_per_robot"] = f->params.hitsPerRobot;
+    j["unknown_pose_xy"] = f->params.unknownPoseXY;
+    j["unknown_pose_theta_deg"] = f->params.unknownPoseThetaDeg;
   } else if (auto* f = dynamic_cast<const VfaFilter*>(&filter)) {
     const VfaParams& p = f->params;
     if (p.autoSpotlights) {

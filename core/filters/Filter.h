@@ -21,6 +21,10 @@ class Filter {
   /// Returns one byte per fused point: 1 = keep, 0 = remove.
   virtual Mask runOn(const Session& session, const Mask* active, Progress* progress) const = 0;
 
+  /// What a self-calibrating filter would choose on this session, for the user (one line;
+  /// "" when it chooses nothing).
+  virtual std::string choices(const Session&) const { return ""; }
+
   Mask run(const Session& session, Progress* progress = nullptr) const {
     return runOn(session, nullptr, progress);
   }

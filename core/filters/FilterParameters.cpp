@@ -158,6 +158,14 @@ const std::vector<ParameterSpec>& occupancySpecs() {
                              closed(0, 100), GL_FIELD(OccupancyFilter, poseSigmas)),
       field<OccupancyFilter>("max_stop", {"max stop", "m", "Rays stop at most this far before their end.", 0.01, 2},
                              closed(0, 100), GL_FIELD(OccupancyFilter, maxStop)),
+      field<OccupancyFilter>("auto_calibrate", {"auto calibrate", "0/1", "1: voxel size, clearance and min frames from the data (point spacing, range noise, scan planes); the values above are then not used.", 1, 0},
+                             closed(0, 1), GL_FIELD(OccupancyFilter, autoCalibrate)),
+      field<OccupancyFilter>("hits_per_robot", {"hits per robot", "0/1", "1: a voxel's hits count the robots that hit it, not their frames.", 1, 0},
+                             closed(0, 1), GL_FIELD(OccupancyFilter, hitsPerRobot)),
+      field<OccupancyFilter>("unknown_pose_xy", {"unknown pose xy", "m", "Pose error assumed for frames with no covariance (benchmark layout).", 0.005, 3},
+                             closed(0, 10), GL_FIELD(OccupancyFilter, unknownPoseXY)),
+      field<OccupancyFilter>("unknown_pose_theta_deg", {"unknown pose heading", "deg", "Heading error assumed for frames with no covariance.", 0.1, 2},
+                             closed(0, 90), GL_FIELD(OccupancyFilter, unknownPoseThetaDeg)),
   };
   return v;
 }

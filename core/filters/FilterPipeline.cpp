@@ -57,4 +57,13 @@ Mask FilterPipeline::runOn(const Session& session, const Mask* active, Progress*
   return result;
 }
 
+std::string FilterPipeline::choices(const Session& session) const {
+  std::string out;
+  for (const auto& st : stages) {
+    const std::string c = st->choices(session);
+    if (!c.empty()) out += (out.empty() ? "" : "; ") + st->name() + ": " + c;
+  }
+  return out;
+}
+
 }  // namespace ghostlab

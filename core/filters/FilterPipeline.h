@@ -32,6 +32,7 @@ class FilterPipeline : public Filter {
   void setName(std::string n) { name_ = std::move(n); }
   std::unique_ptr<Filter> clone() const override { return std::make_unique<FilterPipeline>(*this); }
   Mask runOn(const Session& session, const Mask* active, Progress* progress) const override;
+  std::string choices(const Session& session) const override;
 
   FilterPipeline& add(std::unique_ptr<Filter> stage) {
     stages.push_back(std::move(stage));

@@ -14,6 +14,7 @@
 #include "core/filters/DenseGrid.h"
 #include "core/filters/EmptySpace.h"
 #include "core/filters/GridRay.h"
+#include "core/filters/OccupancyCalibration.h"
 #include "core/filters/OccupiedCells.h"
 
 namespace ghostlab {
@@ -53,9 +54,11 @@ Eigen::Vector3f cellNormal(const DenseGrid& g, const OccupiedCells& occ, std::ui
 
 // One thread's evidence, per occupied cell id.
 struct Evidence {
-  explicit Evidence(std::size_t cells) : stamp(cells, 0), hits(cells, 0), misses(cells, 0) {}
+  Evidence(std::size_t cells, bool perRobot)
+      : stamp(cells, 0), hits(cells, 0), misses(cells, 0), robotsHit(perRobot ? cells : 0, 0) {}
   std::vector<std::uint32_t> stamp;  // 1 + the last frame that hit or saw through the cell
   std::vector<std::uint32_t> hits, misses;
+  std::vector<std::uint64_t> robotsHit;  // hitsPerRobot: the robots (id % 64) that hit the cell
   std::vector<std::uint32_t> rays;   // scratch: the current frame's first point per end cell
 };
 
@@ -75,7 +78,15 @@ struct PoseSpread {
 
 }  // namespace
 
+std::string OccupancyFilter::choices(const Session& session) const {
+  return params.autoCalibrate ? calibrateOccupancy(session, params).describe() : "";
+}
+
 Mask OccupancyFilter::runOn(const Session& session, const Mask* active, Progress* progress) const {
+  if (params.autoCalibrate) {
+    OccupancyFilter calibrated(calibrateOccupancy(session, params).params);
+    return calibrated.runOn(session, active, progress);
+  }
   if (!(params.hit >= 0.0f)) throw std::invalid_argument("occupancy: hit must be >= 0");
   if (!(params.miss <= 0.0f)) throw std::invalid_argument("occupancy: miss must be <= 0");
   if (!(params.clearance >= 0.0f)) throw std::invalid_argument("occupancy: clearance must be >= 0");
@@ -134,7 +145,8 @@ Mask OccupancyFilter::runOn(const Session& session, const Mask* active, Progress
 
   // 3. Per frame: its distinct end cells (a hit each), then one ray per end cell, counting
   //    each occupied cell it passes through once per frame (and never one the frame hit).
-  tbb::enumerable_thread_specific<Evidence> local([&] { return Evidence(cells); });
+  const bool perRobot = params.hitsPerRobot != 0;
+  tbb::enumerable_thread_specific<Evidence> local([&] { return Evidence(cells, perRobot); });
   const float maxStop = params.maxStop;
   tbb::parallel_for(std::size_t(0), frames.size(), [&](std::size_t f) {
     Evidence& ev = local.local();
@@ -146,11 +158,16 @@ Mask OccupancyFilter::runOn(const Session& session, const Mask* active, Progress
       const std::uint32_t id = key[i];
       if (ev.stamp[id] == mark) continue;
       ev.stamp[id] = mark;
-      ++ev.hits[id];
+      if (perRobot) ev.robotsHit[id] |= std::uint64_t(1) << (unsigned(fr.meta.robot) % 64u);
+      else ++ev.hits[id];
       ev.rays.push_back(std::uint32_t(i));
     }
     const Eigen::Vector3f o = fr.meta.sensorPose.translation().cast<float>();
-    const PoseSpread spread(fr.meta.covariance);
+    PoseSpread spread(fr.meta.covariance);
+    if (spread.xy == 0.0f && spread.theta == 0.0f) {  // a log with no covariance (benchmark layout)
+      spread.xy = params.unknownPoseXY;
+      spread.theta = params.unknownPoseThetaDeg * float(M_PI / 180.0);
+    }
     std::uint32_t* stamp = ev.stamp.data();
     std::uint32_t* misses = ev.misses.data();
     for (const std::uint32_t i : ev.rays) {
@@ -183,10 +200,13 @@ Mask OccupancyFilter::runOn(const Session& session, const Mask* active, Progress
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells, 4096), [&](const tbb::blocked_range<std::size_t>& r) {
     for (std::size_t k = r.begin(); k < r.end(); ++k) {
       std::uint32_t h = 0, m = 0;
+      std::uint64_t robots = 0;
       for (const Evidence& ev : local) {
-        h += ev.hits[k];
+        if (perRobot) robots |= ev.robotsHit[k];
+        else h += ev.hits[k];
         m += ev.misses[k];
       }
+      if (perRobot) h = std::uint32_t(__builtin_popcountll(robots));
       const float l = float(h) * params.hit + float(m) * params.miss;
       removeCell[k] = m >= std::uint32_t(params.minFrames) && l < params.threshold;
     }

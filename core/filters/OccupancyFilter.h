@@ -37,6 +37,16 @@ struct OccupancyParams {
   float clearance = 0.1f;    // rays stop this far (m) from their end's surface ...
   float poseSigmas = 2.0f;   // ... plus this many SDs of the frame's pose error at the ray's range
   float maxStop = 1.0f;      // ... at most this far (m) before their end
+  /// 1: derive resolution, clearance and minFrames from the data (OccupancyCalibration.h)
+  /// in place of the values above; 0: use them as given.
+  int autoCalibrate = 0;
+  /// 1: a voxel's hits are the robots that hit it, not their frames (a team-mate parked in
+  /// front of a robot for many frames is one piece of evidence, as is a wall).
+  int hitsPerRobot = 0;
+  /// The pose error (m, deg) assumed for frames whose covariance is zero (a log that gives
+  /// none, as the benchmark layout); 0 = none.
+  float unknownPoseXY = 0.0f;
+  float unknownPoseThetaDeg = 0.0f;
 };
 
 class OccupancyFilter : public FilterWith<OccupancyParams> {
@@ -45,6 +55,7 @@ class OccupancyFilter : public FilterWith<OccupancyParams> {
   std::string name() const override { return "occupancy"; }
   std::unique_ptr<Filter> clone() const override { return std::make_unique<OccupancyFilter>(*this); }
   Mask runOn(const Session& session, const Mask* active, Progress* progress) const override;
+  std::string choices(const Session& session) const override;
 };
 
 }  // namespace ghostlab

@@ -30,7 +30,7 @@ TEST(FilterParamsForm, OffersEveryFilterButTheEmptyPipelineAtItsDefaults) {
   EXPECT_FLOAT_EQ(float(field(fs, "k").value), FrequencyParams{}.k);
   EXPECT_EQ(field(fs, "k").defaultValue, field(fs, "k").value);
   ASSERT_TRUE(form.select("occupancy"));
-  EXPECT_EQ(form.fields().size(), 8u);
+  EXPECT_EQ(form.fields().size(), 12u);  // with auto_calibrate, hits_per_robot, unknown_pose_*
   EXPECT_FALSE(form.select("pipeline"));
   EXPECT_EQ(form.selected(), "occupancy");
 }
