@@ -9,7 +9,8 @@ namespace ghostlab::app {
 struct FamilyReportOptions {
   std::string range;                  // "A-B" or "A"
   std::vector<std::string> filters;   // names, presets or files; empty = all + recommended
-  bool unnamed = false;               // score the benchmark-layout log (no robot ids)
+  bool named = true;                  // score the sessions as simulated (robot ids known)
+  bool unnamed = false;               // score the benchmark-layout logs (no robot ids)
   bool json = false;
   bool perSeed = false;               // text: one line per seed as well
 };

@@ -27,6 +27,7 @@ struct EvalOptions {
   std::uint64_t seed = 1;
   std::string family;
   bool noIds = false;
+  bool bothLayouts = false;
   bool perSeed = false;
 };
 
@@ -44,7 +45,8 @@ int run(const EvalOptions& o) {
     FamilyReportOptions f;
     f.range = o.family;
     if (o.filters != "all") f.filters = splitList(o.filters);
-    f.unnamed = o.noIds;
+    f.unnamed = o.noIds || o.bothLayouts;
+    f.named = !o.noIds;
     f.json = o.json;
     f.perSeed = o.perSeed;
     return runFamilyReport(f);
@@ -149,6 +151,7 @@ const RegisterCommand reg("eval", 40, [](CLI::App& parent) -> std::function<int(
                   "worst SA/DA/AA of each filter; default filters: all and 'recommended'). Tune on 1-99; "
                   "1000-1099 are held out");
   sub->add_flag("--no-ids", opts->noIds, "--family: score the logs as the benchmark layout gives them (no robot ids; robots inferred)");
+  sub->add_flag("--both-layouts", opts->bothLayouts, "--family: score each seed as simulated and as the benchmark layout, in one run");
   sub->add_flag("--per-seed", opts->perSeed, "--family: one line per seed as well");
   sub->add_option("--filters", opts->filters, "Comma-separated filter names, presets or parameter files, or 'all'");
   sub->add_option("--labels", opts->labels, "Ground truth to score against")->check(CLI::IsMember({"truth", "hand"}));

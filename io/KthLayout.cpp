@@ -141,7 +141,9 @@ const std::string& KthReader::robotSource() const { return s_->robotSource; }
 void KthReader::finish(Session& session) {
   if (session.robots.size() < 2) return;
   session.importNotes.push_back(std::to_string(session.robots.size()) + " robots, " + s_->robotSource);
-  estimateDefaultBodies(session);  // the layout says nothing of the bodies
+  BodyFromSightingsParams bp;
+  bp.nearestOnly = true;  // the layout says nothing of the bodies
+  estimateDefaultBodies(session, bp);
 }
 
 bool KthReader::next(FrameData& out, PoseSource& how) {

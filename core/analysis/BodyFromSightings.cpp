@@ -65,6 +65,15 @@ std::optional<BodySightings> bodyFromSightings(const Session& s, int robot, cons
       if (q[2] < p.floorGap || q[2] > p.maxHeight || !nearRobot(f, std::size_t(robot), q)) continue;
       if (still.count(voxelKey(q[0], q[1], q[2], p.voxel))) continue;
       const double dx = q[0] - rp.x, dy = q[1] - rp.y;
+      if (p.nearestOnly) {
+        bool nearer = false;
+        for (std::size_t k = 0; k < nr && !nearer; ++k) {
+          if (k == std::size_t(robot) || k == std::size_t(frames[f].meta.robot) || !at[f][k]) continue;
+          const double ex = q[0] - at[f][k]->x, ey = q[1] - at[f][k]->y;
+          nearer = ex * ex + ey * ey < dx * dx + dy * dy;
+        }
+        if (nearer) continue;
+      }
       bx.push_back(float(std::abs(c * dx + sn * dy)));
       by.push_back(float(std::abs(-sn * dx + c * dy)));
       bz.push_back(q[2]);

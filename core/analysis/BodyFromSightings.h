@@ -24,6 +24,9 @@ struct BodyFromSightingsParams {
   float trim = 0.02f;         // quantile trimmed off each side of the envelope
   std::size_t minSightings = 50;
   std::size_t minFrames = 5;  // frames of other robots with a sighting
+  /// A sighting must also lie nearer to the robot than to any other team-mate (a team
+  /// parked close together would otherwise lend each robot its neighbours' bodies).
+  bool nearestOnly = false;
 };
 
 struct BodySightings {

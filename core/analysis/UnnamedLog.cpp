@@ -48,7 +48,11 @@ Session asUnnamedLog(const Session& s, ScanTracks* tracksOut) {
     }
     out.append(std::move(d), PoseSource::AsGiven);
   }
-  if (out.robots.size() > 1) estimateDefaultBodies(out);
+  if (out.robots.size() > 1) {
+    BodyFromSightingsParams bp;
+    bp.nearestOnly = true;  // as KthReader: a team parked close must not lend bodies
+    estimateDefaultBodies(out, bp);
+  }
   if (tracksOut) *tracksOut = tracks;
   return out;
 }

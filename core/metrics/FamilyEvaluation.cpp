@@ -17,36 +17,49 @@ std::vector<FamilySeedResult> evaluateFamily(std::uint64_t first, std::uint64_t 
                                              const FamilyEvaluationOptions& options, Progress* progress) {
   if (last < first) return {};
   const std::size_t n = std::size_t(last - first + 1);
-  std::vector<FamilySeedResult> out(n);
+  const bool both = options.named && options.unnamed;
+  std::vector<FamilySeedResult> out(both ? 2 * n : n);
   std::atomic<std::size_t> done{0};
+  auto score = [&](FamilySeedResult& r, const Session& session) {
+    r.points = session.pointCount();
+    r.ghosts = session.truth().countGhosts();
+    for (const auto& f : filters) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const Mask keep = f->run(session);
+      r.seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      r.counts.push_back(countGhosts(session.truth(), keep));
+      const std::string c = f->choices(session);
+      if (!c.empty()) r.notes.push_back(f->name() + ": " + c);
+    }
+  };
   tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
     // Isolated: a thread waiting inside this seed's parallel loops must not pick up another
     // seed (that would hold two more sessions in memory).
     tbb::this_task_arena::isolate([&] {
-      FamilySeedResult& r = out[i];
-      r.seed = first + i;
-      const sim::FamilyDraw draw = sim::drawFamily(r.seed);
-      r.team = draw.team;
-      r.robots = int(draw.spec.robots.size());
-      Session session = sim::simulate(draw.spec, r.seed);
+      const std::uint64_t seed = first + i;
+      const sim::FamilyDraw draw = sim::drawFamily(seed);
+      Session session = sim::simulate(draw.spec, seed);
+      auto start = [&](FamilySeedResult& r, bool unnamed) {
+        r.seed = seed;
+        r.unnamed = unnamed;
+        r.team = draw.team;
+        r.robots = int(draw.spec.robots.size());
+        r.inferredRobots = r.robots;
+      };
+      if (options.named) {
+        FamilySeedResult& r = out[i];
+        start(r, false);
+        score(r, session);
+      }
       if (options.unnamed) {
+        FamilySeedResult& r = out[both ? n + i : i];
+        start(r, true);
         const std::vector<int> truth = robotOfFrames(session);
         ScanTracks tracks;
         session = asUnnamedLog(session, &tracks);
         r.inferredRobots = tracks.robots;
         r.trackAgreement = trackAgreement(tracks.robotOfScan, truth);
-      } else {
-        r.inferredRobots = r.robots;
-      }
-      r.points = session.pointCount();
-      r.ghosts = session.truth().countGhosts();
-      for (const auto& f : filters) {
-        const auto t0 = std::chrono::steady_clock::now();
-        const Mask keep = f->run(session);
-        r.seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-        r.counts.push_back(countGhosts(session.truth(), keep));
-        const std::string c = f->choices(session);
-        if (!c.empty()) r.notes.push_back(f->name() + ": " + c);
+        score(r, session);
       }
     });
     const std::size_t d = done.fetch_add(1) + 1;

@@ -18,6 +18,7 @@ namespace ghostlab {
 
 struct FamilySeedResult {
   std::uint64_t seed = 0;
+  bool unnamed = false;          // scored as the benchmark-layout log (no robot ids)
   sim::FamilyTeam team = sim::FamilyTeam::Mixed;
   int robots = 0;
   int inferredRobots = 0;        // unnamed logs: robots the pose tracks found
@@ -29,10 +30,12 @@ struct FamilySeedResult {
 };
 
 struct FamilyEvaluationOptions {
+  bool named = true;     // score the session as simulated (robot ids known)
   bool unnamed = false;  // score the log without robot ids (benchmark layout)
 };
 
-/// Filters in the given order; seeds from `first` to `last` inclusive.
+/// Filters in the given order; seeds from `first` to `last` inclusive: one result per seed
+/// and layout asked for (the named ones first, then the unnamed ones, each in seed order).
 std::vector<FamilySeedResult> evaluateFamily(std::uint64_t first, std::uint64_t last,
                                              const std::vector<std::unique_ptr<Filter>>& filters,
                                              const FamilyEvaluationOptions& options = {},
