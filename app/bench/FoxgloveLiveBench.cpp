@@ -33,7 +33,7 @@
 
 #include "app/bench/BenchData.h"
 #include "io/SessionWriter.h"
-#include "ui/app/AppState.h"
+#include "ui/state/AppState.h"
 #include "ui/app/LiveBinding.h"
 #include "ui/app/Viewer.h"
 #include "ui/render/RenderBackend.h"
