@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/analysis/BodyFromSightings.h"
+#include "core/analysis/UnnamedLog.h"
 #include "core/fusion/ScanTracks.h"
 #include "io/AtomicFile.h"
 #include "io/PcdHeader.h"
@@ -104,19 +105,7 @@ KthReader::KthReader(fs::path dir) : s_(std::make_unique<State>()) {
     s_->robotSource = "inferred from pose continuity";
   }
   for (const int id : s_->robotOfScan) robots = std::max(robots, id + 1);
-  for (int i = 0; i < robots; ++i) {
-    Robot r;
-    r.id = i;
-    r.name = "robot" + std::to_string(i);
-    r.sensor = SensorKind::Unknown;
-    r.displayColour = teamColour(i);
-    r.bodySource = "default";
-    // One sensor alone (a benchmark folder of one robot's scans): its marker and trajectory,
-    // no body. A team, told apart by ids or inferred: bodies (from sightings when nothing
-    // gives them), which the position, direction and body filters need.
-    r.hasBody = robots > 1;
-    s_->robots.push_back(r);
-  }
+  s_->robots = unnamedRobots(robots);
 
   s_->gtFile = s_->dir / "gt_cloud.pcd";
   std::error_code ec;

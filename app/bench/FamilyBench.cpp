@@ -4,9 +4,9 @@
 // lap-stereo-large beside the fixed one (FilterBench.cpp).
 #include <benchmark/benchmark.h>
 
-#include <octomap/octomap.h>
 
 #include "app/bench/BenchData.h"
+#include "app/bench/OctoMapPeer.h"
 #include "core/analysis/UnnamedLog.h"
 #include "core/filters/OccupancyCalibration.h"
 #include "core/filters/OccupancyFilter.h"
@@ -55,18 +55,9 @@ void BM_OctoMapFamily(State& st) {
   const double voxel = calibrateOccupancy(s, OccupancyParams{}).params.resolution;
   std::size_t points = 0;
   for (auto _ : st) {
-    octomap::OcTree tree(voxel);
-    points = 0;
-    for (const Frame& f : s.frames()) {
-      if (points >= 150000) break;
-      octomap::Pointcloud pc;
-      for (std::size_t i = f.offset; i < f.offset + f.count; ++i)
-        pc.push_back(s.cloud().xyz[3 * i], s.cloud().xyz[3 * i + 1], s.cloud().xyz[3 * i + 2]);
-      const Eigen::Vector3d o = f.meta.sensorPose.translation();
-      tree.insertPointCloud(pc, octomap::point3d(float(o.x()), float(o.y()), float(o.z())));
-      points += f.count;
-    }
-    benchmark::DoNotOptimize(tree.size());
+    std::size_t size = 0;
+    points = bench::insertIntoOctoMap(s, voxel, 150000, size);
+    benchmark::DoNotOptimize(size);
   }
   st.SetItemsProcessed(std::int64_t(st.iterations()) * std::int64_t(points));
 }

@@ -9,7 +9,6 @@
 #include <numeric>
 #include <vector>
 
-#include <octomap/octomap.h>
 #include <pcl/filters/crop_box.h>
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/point_cloud.h>
@@ -19,6 +18,7 @@
 #include <pcl/segmentation/sac_segmentation.h>
 
 #include "app/bench/BenchData.h"
+#include "app/bench/OctoMapPeer.h"
 #include "core/filters/BodyFilter.h"
 #include "core/filters/DirectionFilter.h"
 #include "core/filters/FrequencyFilter.h"
@@ -173,18 +173,9 @@ void BM_OccupancyOctoMap(State& st) {
   const Session& s = bench::stereoLarge();
   std::size_t points = 0;
   for (auto _ : st) {
-    octomap::OcTree tree(0.05);
-    points = 0;
-    for (const Frame& f : s.frames()) {
-      if (points >= 150000) break;
-      octomap::Pointcloud pc;
-      for (std::size_t i = f.offset; i < f.offset + f.count; ++i)
-        pc.push_back(s.cloud().xyz[3 * i], s.cloud().xyz[3 * i + 1], s.cloud().xyz[3 * i + 2]);
-      const Eigen::Vector3d o = f.meta.sensorPose.translation();
-      tree.insertPointCloud(pc, octomap::point3d(float(o.x()), float(o.y()), float(o.z())));
-      points += f.count;
-    }
-    benchmark::DoNotOptimize(tree.size());
+    std::size_t size = 0;
+    points = bench::insertIntoOctoMap(s, 0.05, 150000, size);
+    benchmark::DoNotOptimize(size);
   }
   setPoints(st, points);
 }

@@ -1,8 +1,26 @@
 #include "core/analysis/UnnamedLog.h"
 
+#include <algorithm>
+#include <string>
+
 #include "core/analysis/BodyFromSightings.h"
 
 namespace ghostlab {
+
+std::vector<Robot> unnamedRobots(int count) {
+  std::vector<Robot> out;
+  for (int i = 0; i < std::max(1, count); ++i) {
+    Robot r;
+    r.id = i;
+    r.name = "robot" + std::to_string(i);
+    r.sensor = SensorKind::Unknown;
+    r.displayColour = teamColour(i);
+    r.bodySource = "default";
+    r.hasBody = count > 1;
+    out.push_back(r);
+  }
+  return out;
+}
 
 std::vector<int> robotOfFrames(const Session& session) {
   std::vector<int> out;
@@ -18,15 +36,7 @@ Session asUnnamedLog(const Session& s, ScanTracks* tracksOut) {
   const ScanTracks tracks = inferScanTracks(poses);
   Session out;
   out.name = s.name;
-  for (int i = 0; i < std::max(1, tracks.robots); ++i) {
-    Robot r;
-    r.id = i;
-    r.name = "robot" + std::to_string(i);
-    r.sensor = SensorKind::Unknown;
-    r.displayColour = teamColour(i);
-    r.bodySource = "default";
-    out.robots.push_back(r);
-  }
+  out.robots = unnamedRobots(tracks.robots);
   out.reserve(s.frames().size(), s.pointCount());
   for (std::size_t i = 0; i < s.frames().size(); ++i) {
     const Frame& f = s.frames()[i];

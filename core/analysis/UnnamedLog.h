@@ -14,6 +14,12 @@ namespace ghostlab {
 /// `tracks`, when given, receives the inferred robot of every frame.
 Session asUnnamedLog(const Session& session, ScanTracks* tracks = nullptr);
 
+/// The robots of a log that names none, `count` of them (at least one): robot0, robot1, ...,
+/// sensor unknown, team colours, bodies to be estimated from sightings ("default"). One alone
+/// has no body (Robot::hasBody false: a lone sensor, drawn as its marker and trajectory); a
+/// team has bodies, which the position, direction and body filters need.
+std::vector<Robot> unnamedRobots(int count);
+
 /// Every frame's robot, in frame order.
 std::vector<int> robotOfFrames(const Session& session);
 
