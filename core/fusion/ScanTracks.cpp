@@ -12,9 +12,9 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 
 struct ScanFeature {
-  Eigen::Vector2d xy;
+  Eigen::Vector2d xy = Eigen::Vector2d::Zero();
   double z = 0;
-  Eigen::Vector3d down;  // gravity in the sensor frame
+  Eigen::Vector3d down = Eigen::Vector3d::Zero();  // gravity in the sensor frame
   double heading = 0;
 };
 
@@ -39,7 +39,7 @@ struct Track {
   double headingRate = 0;
   std::size_t lastIndex = 0;
   double z = 0;                 // running mean of the height
-  Eigen::Vector3d down;         // running mean of the tilt
+  Eigen::Vector3d down = Eigen::Vector3d::Zero();  // running mean of the tilt
   std::size_t scans = 0;
 };
 

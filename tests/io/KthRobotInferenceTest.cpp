@@ -50,7 +50,7 @@ TEST(KthRobotInference, RobotIdsFileRoundTripsAndWins) {
     std::ofstream out(d / "kth" / kKthRobotIdsFile);
     out << "# corrected\n";
     for (std::size_t i = 0; i < s.frames().size(); ++i) {
-      char name[16];
+      char name[32];
       std::snprintf(name, sizeof name, "%06zu", i);
       out << name << ' ' << (i + 1 == s.frames().size() ? 7 : 0) << '\n';
     }
