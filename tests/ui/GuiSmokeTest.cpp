@@ -2,6 +2,8 @@
 // own; with no DISPLAY the headless demo writes its snapshot; --play replays a recording.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -13,10 +15,19 @@ namespace fs = std::filesystem;
 using namespace ghostlab::ui;
 
 namespace {
+/// This process's own folder (ctest runs the cases in parallel processes, and other
+/// checkouts' runs may share the machine), removed when the process ends.
 fs::path outDir() {
-  const fs::path d = fs::temp_directory_path() / "ghostlab_gui_smoke";
-  fs::create_directories(d);
-  return d;
+  struct Folder {
+    fs::path path = fs::temp_directory_path() / ("ghostlab_gui_smoke-" + std::to_string(::getpid()));
+    Folder() { fs::create_directories(path); }
+    ~Folder() {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+    }
+  };
+  static const Folder d;
+  return d.path;
 }
 
 int run(const std::string& cmd) {
