@@ -81,6 +81,20 @@ struct LiveBinding::Impl {
   }
 };
 
+namespace {
+
+/// The status table and the master/bridge counts, from either source's status.
+void showStatus(ConnectTab& tab, const std::vector<io::RobotLiveStatus>& status, const io::LiveFaults& f) {
+  tab.robots.clear();
+  for (const io::RobotLiveStatus& r : status)
+    tab.robots.push_back({r.name, r.joined, r.stale, r.frames, r.points, r.rateHz, r.latency, r.lastSeenAgo,
+                          r.malformed, r.late, r.reordered, r.reconnects, r.stampJumps});
+  tab.masterLost = f.masterLost;
+  tab.masterReconnects = f.masterReconnects;
+}
+
+}  // namespace
+
 LiveBinding::LiveBinding() : impl_(std::make_unique<Impl>()) {
   // The master the shell points at, as roscpp itself would pick it.
   if (const char* env = std::getenv("ROS_MASTER_URI"); env && *env)
@@ -227,13 +241,7 @@ void LiveBinding::afterPanels(LiveHost& host) {
     const auto master = m.ros->master();
     tab.masterUp = master.up;
     tab.masterShown = master.uri;
-    tab.robots.clear();
-    for (const io::RobotLiveStatus& r : m.ros->status())
-      tab.robots.push_back({r.name, r.joined, r.stale, r.frames, r.points, r.rateHz, r.latency, r.lastSeenAgo,
-                            r.malformed, r.late, r.reordered, r.reconnects, r.stampJumps});
-    const auto f = m.ros->faults();
-    tab.masterLost = f.masterLost;
-    tab.masterReconnects = f.masterReconnects;
+    showStatus(tab, m.ros->status(), m.ros->faults());
   }
 #endif
   if (m.foxglove) {
@@ -241,13 +249,7 @@ void LiveBinding::afterPanels(LiveHost& host) {
     tab.masterUp = c.up;
     tab.masterShown = c.url;
     if (!c.error.empty()) tab.error = c.error;  // a bridge speaking neither subprotocol
-    tab.robots.clear();
-    for (const io::RobotLiveStatus& r : m.foxglove->status())
-      tab.robots.push_back({r.name, r.joined, r.stale, r.frames, r.points, r.rateHz, r.latency, r.lastSeenAgo,
-                            r.malformed, r.late, r.reordered, r.reconnects, r.stampJumps});
-    const auto f = m.foxglove->faults();
-    tab.masterLost = f.masterLost;
-    tab.masterReconnects = f.masterReconnects;
+    showStatus(tab, m.foxglove->status(), m.foxglove->faults());
     const auto t = m.foxglove->transportFaults();
     tab.received = t.received;
     tab.dropped = t.dropped;
