@@ -20,6 +20,30 @@ option(GHOSTLAB_WITH_UI "Build the VTK/ImGui viewer and offscreen renderer" ON)
 option(GHOSTLAB_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GHOSTLAB_BUILD_BENCH "Build the Google Benchmark suite behind `ghostlab bench`" ON)
 
+# Sanitizer builds (CMakePresets.json: asan, tsan, fuzz). "address" is ASan + UBSan, any
+# undefined behaviour fatal; "thread" is TSan. tests/sanitizers/ holds their options files.
+set(GHOSTLAB_SANITIZE "" CACHE STRING "Sanitizers to build with: empty, address (ASan + UBSan) or thread (TSan)")
+set_property(CACHE GHOSTLAB_SANITIZE PROPERTY STRINGS "" address thread)
+# Coverage-guided fuzz targets (tests/fuzz/): libFuzzer, so clang only.
+option(GHOSTLAB_BUILD_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+if(GHOSTLAB_SANITIZE STREQUAL "address")
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+elseif(GHOSTLAB_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+elseif(NOT GHOSTLAB_SANITIZE STREQUAL "")
+  message(FATAL_ERROR "GHOSTLAB_SANITIZE is '${GHOSTLAB_SANITIZE}': use address, thread or nothing")
+endif()
+if(GHOSTLAB_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GHOSTLAB_BUILD_FUZZ needs clang (libFuzzer): configure with "
+      "-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang, or use `cmake --preset fuzz`")
+  endif()
+  # Every library is instrumented for coverage; only the fuzz targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 add_compile_options(-Wall -Wextra)
 # GCC 12 reports a false -Wrestrict inside libstdc++'s char_traits for string concatenation
 # at -O3 (GCC bug 105329); it names no line of ours.

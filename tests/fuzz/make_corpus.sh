@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# make_corpus.sh CORPUS_WRITER OUT: the fuzz targets' seed corpora, OUT/<target>/.
+# 1. ghostlab-fuzz-corpus (CORPUS_WRITER) writes a small simulated team in every format
+#    the targets read (GhostLab's writers; PCL's for PCD and PLY).
+# 2. Where the README's test command installed them (tests/node: `npm ci`), the formats'
+#    reference writers add the same team as MCAP in the encodings GhostLab's writer does
+#    not use (lz4, none, unchunked, no summary), and tests/ros/write_team_bag.py (ROS's
+#    rosbag) adds a ROS 1 bag of the team as robots record it.
+set -euo pipefail
+writer=$1 out=$2
+here=$(cd "$(dirname "$0")" && pwd)
+rm -rf "$out"
+"$writer" "$out"
+session="$out/.work/session"
+node_dir="$here/../node"
+if command -v node > /dev/null && [ -d "$node_dir/node_modules" ]; then
+  for variant in "lz4:--compression lz4" "none:--compression none" "unchunked:--unchunked" \
+                 "no-summary:--summary none" "robots:--as-robots --laserscan all --urdf"; do
+    name=${variant%%:*} flags=${variant#*:}
+    # shellcheck disable=SC2086
+    (cd "$node_dir" && node write_team_mcap.mjs "$session" "$out/mcap/ref-$name.mcap" $flags > /dev/null)
+  done
+else
+  echo "make_corpus.sh: tests/node has no node_modules (npm ci): the reference MCAP seeds are left out" >&2
+fi
+py=python3
+[ -x /usr/bin/python3 ] && py=/usr/bin/python3  # Debian's, with python3-rosbag (not a pyenv's)
+if [ -d "$out/ros_bag" ] && "$py" -c "import rosbag" 2> /dev/null; then
+  "$py" "$here/../ros/write_team_bag.py" "$session" "$out/ros_bag/ref-robots.bag" --laserscan all --urdf > /dev/null
+fi
+echo "seed corpora: $(find "$out" -path "$out/.work" -prune -o -type f -print | wc -l) files under $out"
