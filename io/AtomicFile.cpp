@@ -138,4 +138,11 @@ void AtomicDirectory::commit() {
   syncPath(parentOf(target_), true);
 }
 
+std::string AtomicDirectory::named(std::string message) const {
+  const std::string temp = temp_.string(), target = target_.string();
+  for (std::size_t at = message.find(temp); at != std::string::npos; at = message.find(temp, at + target.size()))
+    message.replace(at, temp.size(), target);
+  return message;
+}
+
 }  // namespace ghostlab::io

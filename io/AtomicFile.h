@@ -5,6 +5,7 @@
 // previous file or directory is left exactly as it was (a stray temporary at worst).
 #include <cstddef>
 #include <filesystem>
+#include <string>
 #include <string_view>
 
 namespace ghostlab::io {
@@ -51,6 +52,9 @@ class AtomicDirectory {
   /// atomic exchange when the target exists (the old one is then removed), with a rename
   /// when it does not. Throws std::runtime_error naming the target on failure.
   void commit();
+  /// `message` with the temporary folder's name replaced by the target's: an error met
+  /// while writing inside names the file where the user will look for it, never DIR.tmp-XXXXXX.
+  std::string named(std::string message) const;
 
  private:
   std::filesystem::path target_, temp_;

@@ -187,55 +187,59 @@ bool KthReader::next(FrameData& out, PoseSource& how) {
 
 void writeKth(const Session& s, const fs::path& dir, Progress* progress, bool robotIds) {
   AtomicDirectory out(dir);
-  fs::create_directory(out.path() / "pcd");
-  const FusedCloud& c = s.cloud();
-  const std::size_t frames = s.frames().size();
-  for (std::size_t i = 0; i < frames; ++i) {
-    const Frame& f = s.frames()[i];
-    PointTable t;
-    t.addField("x", FieldType::Float32);
-    t.addField("y", FieldType::Float32);
-    t.addField("z", FieldType::Float32);
-    t.addField("intensity", FieldType::Float32);
-    t.resize(f.count);
-    t.viewpoint = f.meta.sensorPose;
-    for (std::size_t k = 0; k < f.count; ++k) {
-      std::uint8_t* rec = t.data.data() + k * t.pointStep;
-      std::memcpy(rec, c.xyz.data() + 3 * (f.offset + k), 12);
-      const float intensity = c.intensityAt(f.offset + k);
-      std::memcpy(rec + 12, &intensity, 4);
-    }
-    char name[32];
-    std::snprintf(name, sizeof name, "%06zu.pcd", i);
-    writeBinaryPcd(out.path() / "pcd" / name, t);
-    reportProgress(progress, 0.9 * double(i + 1) / double(frames));
-  }
-  if (robotIds) {
-    std::ostringstream ids;
-    ids << "# ghostlab robot ids: one line per scan of pcd/, in scan order: <scan name> <robot id>\n";
+  try {
+    fs::create_directory(out.path() / "pcd");
+    const FusedCloud& c = s.cloud();
+    const std::size_t frames = s.frames().size();
     for (std::size_t i = 0; i < frames; ++i) {
+      const Frame& f = s.frames()[i];
+      PointTable t;
+      t.addField("x", FieldType::Float32);
+      t.addField("y", FieldType::Float32);
+      t.addField("z", FieldType::Float32);
+      t.addField("intensity", FieldType::Float32);
+      t.resize(f.count);
+      t.viewpoint = f.meta.sensorPose;
+      for (std::size_t k = 0; k < f.count; ++k) {
+        std::uint8_t* rec = t.data.data() + k * t.pointStep;
+        std::memcpy(rec, c.xyz.data() + 3 * (f.offset + k), 12);
+        const float intensity = c.intensityAt(f.offset + k);
+        std::memcpy(rec + 12, &intensity, 4);
+      }
       char name[32];
-      std::snprintf(name, sizeof name, "%06zu", i);
-      ids << name << ' ' << s.frames()[i].meta.robot << '\n';
+      std::snprintf(name, sizeof name, "%06zu.pcd", i);
+      writeBinaryPcd(out.path() / "pcd" / name, t);
+      reportProgress(progress, 0.9 * double(i + 1) / double(frames));
     }
-    writeFileAtomically(out.path() / kKthRobotIdsFile, ids.str());
-  }
-  if (s.hasTruth()) {
-    PointTable t;
-    t.addField("x", FieldType::Float32);
-    t.addField("y", FieldType::Float32);
-    t.addField("z", FieldType::Float32);
-    t.addField("intensity", FieldType::Float32);
-    t.resize(s.pointCount());
-    for (std::size_t k = 0; k < s.pointCount(); ++k) {
-      std::uint8_t* rec = t.data.data() + k * t.pointStep;
-      std::memcpy(rec, c.xyz.data() + 3 * k, 12);
-      const float dyn = label::isGhost(s.truth().codes[k]) ? 1.0f : 0.0f;
-      std::memcpy(rec + 12, &dyn, 4);
+    if (robotIds) {
+      std::ostringstream ids;
+      ids << "# ghostlab robot ids: one line per scan of pcd/, in scan order: <scan name> <robot id>\n";
+      for (std::size_t i = 0; i < frames; ++i) {
+        char name[32];
+        std::snprintf(name, sizeof name, "%06zu", i);
+        ids << name << ' ' << s.frames()[i].meta.robot << '\n';
+      }
+      writeFileAtomically(out.path() / kKthRobotIdsFile, ids.str());
     }
-    writeBinaryPcd(out.path() / "gt_cloud.pcd", t);
+    if (s.hasTruth()) {
+      PointTable t;
+      t.addField("x", FieldType::Float32);
+      t.addField("y", FieldType::Float32);
+      t.addField("z", FieldType::Float32);
+      t.addField("intensity", FieldType::Float32);
+      t.resize(s.pointCount());
+      for (std::size_t k = 0; k < s.pointCount(); ++k) {
+        std::uint8_t* rec = t.data.data() + k * t.pointStep;
+        std::memcpy(rec, c.xyz.data() + 3 * k, 12);
+        const float dyn = label::isGhost(s.truth().codes[k]) ? 1.0f : 0.0f;
+        std::memcpy(rec + 12, &dyn, 4);
+      }
+      writeBinaryPcd(out.path() / "gt_cloud.pcd", t);
+    }
+    out.commit();
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(out.named(e.what()));
   }
-  out.commit();
   reportProgress(progress, 1.0);
 }
 

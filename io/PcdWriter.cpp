@@ -1,5 +1,7 @@
 #include "io/PcdWriter.h"
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 
@@ -24,7 +26,7 @@ void writeBinaryPcd(const std::filesystem::path& file, const PointTable& t) {
   out.write(header.data(), std::streamsize(header.size()));
   out.write(reinterpret_cast<const char*>(t.data.data()), std::streamsize(t.data.size()));
   out.close();
-  if (!out) throw std::runtime_error(file.string() + ": write failed");
+  if (!out) throw std::runtime_error(file.string() + ": write failed: " + std::strerror(errno));
 }
 
 void writeBinaryPcdAtomically(const std::filesystem::path& file, const PointTable& t) {

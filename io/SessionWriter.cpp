@@ -61,17 +61,21 @@ void writeSession(const Session& s, const fs::path& dir, Progress* progress) {
   const std::string manifest = formatManifest(m);  // throws before anything is written
 
   AtomicDirectory out(dir);
-  fs::create_directory(out.path() / "frames");
-  const std::size_t n = s.frames().size();
-  for (std::size_t i = 0; i < n; ++i) {
-    writeBinaryPcd(out.path() / m.frames[i].file, frameTable(s, i));
-    reportProgress(progress, 0.95 * double(i + 1) / double(n));
+  try {
+    fs::create_directory(out.path() / "frames");
+    const std::size_t n = s.frames().size();
+    for (std::size_t i = 0; i < n; ++i) {
+      writeBinaryPcd(out.path() / m.frames[i].file, frameTable(s, i));
+      reportProgress(progress, 0.95 * double(i + 1) / double(n));
+    }
+    if (s.hasTruth() || s.hasHandLabels()) fs::create_directory(out.path() / "labels");
+    if (s.hasTruth()) writeLabelFile(out.path() / m.truthLabels, s.truth());
+    if (s.hasHandLabels()) writeLabelFile(out.path() / m.handLabels, s.handLabels());
+    writeFileAtomically(out.path() / "manifest.json", manifest);
+    out.commit();
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(out.named(e.what()));
   }
-  if (s.hasTruth() || s.hasHandLabels()) fs::create_directory(out.path() / "labels");
-  if (s.hasTruth()) writeLabelFile(out.path() / m.truthLabels, s.truth());
-  if (s.hasHandLabels()) writeLabelFile(out.path() / m.handLabels, s.handLabels());
-  writeFileAtomically(out.path() / "manifest.json", manifest);
-  out.commit();
   reportProgress(progress, 1.0);
 }
 

@@ -2,11 +2,19 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cstring>
+#include <filesystem>
+#include <memory>
 #include <set>
+#include <vector>
 #include <stdexcept>
 
+#include <sys/statvfs.h>
+
 #include <rosbag/bag.h>
+
+#include "io/AtomicFile.h"
 
 #include "io/ros/FrameCloudLayout.h"
 #include "io/ros/RobotNamespaces.h"
@@ -28,9 +36,31 @@ ros1::PointField field(const char* name, std::uint32_t offset, std::uint8_t type
 
 void writeRosBag(const Session& s, const std::string& path, Progress* progress, double origin) {
   const std::vector<std::string> ns = robotNamespaces(s);
-  rosbag::Bag bag;
+  // rosbag writes to a path of its choosing: it gets the atomic temporary's, and the bag
+  // replaces `path` only once it is whole (a kill or a full disk leaves the old file).
+  AtomicFile out{std::filesystem::path(path)};
+  const std::string temp = out.temporaryPath().string();
+  // On a failed write rosbag's destructor would close the bag again, and a second failure
+  // (a full disk) would throw out of it and end the process: a bag that failed is kept
+  // open for the process's life instead (one small object and one file handle).
+  auto owned = std::make_unique<rosbag::Bag>();
+  rosbag::Bag& bag = *owned;
+  struct Abandon {
+    std::unique_ptr<rosbag::Bag>& bag;
+    bool done = false;
+    ~Abandon() {
+      if (done || !bag) return;
+      try {
+        bag->close();
+      } catch (const rosbag::BagException&) {
+        // Never destroyed (a destructor at exit would throw again), yet reachable.
+        static auto* failed = new std::vector<std::unique_ptr<rosbag::Bag>>;
+        failed->push_back(std::move(bag));
+      }
+    }
+  } abandon{owned};
   try {
-    bag.open(path, rosbag::bagmode::Write);
+    bag.open(temp, rosbag::bagmode::Write);
   } catch (const rosbag::BagException& e) {
     throw std::runtime_error(path + ": cannot write the bag (" + e.what() + ")");
   }
@@ -123,10 +153,26 @@ void writeRosBag(const Session& s, const std::string& path, Progress* progress, 
       bag.write("/" + n + "/points", stamp, pc);
       if (progress && !frames.empty()) progress->step(double(fi + 1) / double(frames.size()));
     }
+    const std::uint64_t written = bag.getSize();
     bag.close();
+    // rosbag does not report a failed write of its buffered data (it ignores what fclose
+    // says), so the file is checked here: as long as written, and it reads back.
+    std::error_code ec;
+    const std::uintmax_t onDisk = std::filesystem::file_size(temp, ec);
+    if (ec || onDisk < written)
+      throw rosbag::BagIOException("the file is shorter than what was written (" + std::to_string(ec ? 0 : onDisk) +
+                                   " of " + std::to_string(written) + " bytes)");
+    abandon.done = true;
+    rosbag::Bag check;
+    check.open(temp, rosbag::bagmode::Read);
   } catch (const rosbag::BagException& e) {
-    throw std::runtime_error(path + ": writing the bag failed (" + e.what() + ")");
+    // rosbag's errors do not say why a write failed; a disk with no room left is the usual.
+    struct statvfs disk {};
+    const bool full = ::statvfs(temp.c_str(), &disk) == 0 && std::uint64_t(disk.f_bavail) * disk.f_bsize < (64u << 10);
+    throw std::runtime_error(path + ": writing the bag failed" + (full ? std::string(": ") + std::strerror(ENOSPC) : "") + " (" +
+                             e.what() + ")");
   }
+  out.commit();
 }
 
 }  // namespace ghostlab::io

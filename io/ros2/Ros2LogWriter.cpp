@@ -220,44 +220,48 @@ void writeMcapLog(const Session& s, const std::filesystem::path& file, Progress*
 
 void writeRosbag2Log(const Session& s, const std::filesystem::path& folder, Progress* progress, double origin) {
   AtomicDirectory dir(folder);
-  const std::string name = folder.filename().empty() ? folder.parent_path().filename().string() : folder.filename().string();
-  const std::string storage = name + "_0.mcap";
-  Ros2Export exporter(s, origin);
-  std::map<std::string, std::pair<std::string, std::size_t>> counts;
-  {
-    AtomicFile out(dir.path() / storage);
-    counts = exporter.write([&](const std::uint8_t* p, std::size_t n) { out.write(p, n); }, progress);
-    out.commit();
+  try {
+    const std::string name = folder.filename().empty() ? folder.parent_path().filename().string() : folder.filename().string();
+    const std::string storage = name + "_0.mcap";
+    Ros2Export exporter(s, origin);
+    std::map<std::string, std::pair<std::string, std::size_t>> counts;
+    {
+      AtomicFile out(dir.path() / storage);
+      counts = exporter.write([&](const std::uint8_t* p, std::size_t n) { out.write(p, n); }, progress);
+      out.commit();
+    }
+    std::size_t total = 0;
+    for (const auto& [topic, c] : counts) total += c.second;
+    std::ostringstream y;
+    y << "rosbag2_bagfile_information:\n"
+      << "  version: 8\n"
+      << "  storage_identifier: mcap\n"
+      << "  duration:\n    nanoseconds: " << (exporter.last_ - exporter.first_) << "\n"
+      << "  starting_time:\n    nanoseconds_since_epoch: " << exporter.first_ << "\n"
+      << "  message_count: " << total << "\n"
+      << "  topics_with_message_count:\n";
+    for (const auto& [topic, c] : counts)
+      y << "    - topic_metadata:\n"
+        << "        name: " << topic << "\n"
+        << "        type: " << c.first << "\n"
+        << "        serialization_format: cdr\n"
+        << "        offered_qos_profiles: \"\"\n"
+        << "        type_description_hash: \"\"\n"
+        << "      message_count: " << c.second << "\n";
+    y << "  compression_format: \"\"\n"
+      << "  compression_mode: \"\"\n"
+      << "  relative_file_paths:\n    - " << storage << "\n"
+      << "  files:\n    - path: " << storage << "\n"
+      << "      starting_time:\n        nanoseconds_since_epoch: " << exporter.first_ << "\n"
+      << "      duration:\n        nanoseconds: " << (exporter.last_ - exporter.first_) << "\n"
+      << "      message_count: " << total << "\n"
+      << "  custom_data: ~\n"
+      << "  ros_distro: \"\"\n";
+    writeFileAtomically(dir.path() / "metadata.yaml", y.str());
+    dir.commit();
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(dir.named(e.what()));
   }
-  std::size_t total = 0;
-  for (const auto& [topic, c] : counts) total += c.second;
-  std::ostringstream y;
-  y << "rosbag2_bagfile_information:\n"
-    << "  version: 8\n"
-    << "  storage_identifier: mcap\n"
-    << "  duration:\n    nanoseconds: " << (exporter.last_ - exporter.first_) << "\n"
-    << "  starting_time:\n    nanoseconds_since_epoch: " << exporter.first_ << "\n"
-    << "  message_count: " << total << "\n"
-    << "  topics_with_message_count:\n";
-  for (const auto& [topic, c] : counts)
-    y << "    - topic_metadata:\n"
-      << "        name: " << topic << "\n"
-      << "        type: " << c.first << "\n"
-      << "        serialization_format: cdr\n"
-      << "        offered_qos_profiles: \"\"\n"
-      << "        type_description_hash: \"\"\n"
-      << "      message_count: " << c.second << "\n";
-  y << "  compression_format: \"\"\n"
-    << "  compression_mode: \"\"\n"
-    << "  relative_file_paths:\n    - " << storage << "\n"
-    << "  files:\n    - path: " << storage << "\n"
-    << "      starting_time:\n        nanoseconds_since_epoch: " << exporter.first_ << "\n"
-    << "      duration:\n        nanoseconds: " << (exporter.last_ - exporter.first_) << "\n"
-    << "      message_count: " << total << "\n"
-    << "  custom_data: ~\n"
-    << "  ros_distro: \"\"\n";
-  writeFileAtomically(dir.path() / "metadata.yaml", y.str());
-  dir.commit();
 }
 
 }  // namespace ghostlab::io
