@@ -104,6 +104,7 @@ DecodedCloud decodePointCloud(const CloudView& c) {
 
   DecodedCloud out;
   const std::size_t n = std::size_t(c.width) * c.height;
+  if (n == 0) return out;  // (a width of 0 and a height of 4 billion would loop over empty rows)
   out.points.xyz.resize(3 * n);
   float* xyz = out.points.xyz.data();
   if (colour) out.points.rgb.resize(3 * n);
