@@ -16,6 +16,8 @@ const Session& stereoLarge();
 /// points: 2 -> about 9.2 M, 4 -> about 36.7 M), simulated on first use and kept. Factor 1
 /// is stereoLarge().
 const Session& stereoLargeScaled(int factor);
+/// The same session, shared (for a Viewer to show; factor 1 is a copy of stereoLarge()).
+std::shared_ptr<Session> stereoLargeScaledShared(int factor);
 
 /// Caps TBB at n threads for the lifetime of the object.
 inline std::unique_ptr<tbb::global_control> threads(int n) {

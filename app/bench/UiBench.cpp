@@ -1,4 +1,4 @@
-// The whole window (panels + scene) on lap-stereo-large (about 2.3 M points) at 1280x800,
+// The whole window (panels + scene) on lap-stereo-large (about 2.3 M points; some rows also on the same team with more stereo rays: -x4 about 9.2 M, -x16 about 36.7 M) at 1280x800,
 // offscreen: frames while the camera moves (the LOD subsample) against frames at rest (every
 // point in one pass), the progressive draw at rest (the subsample, then budget-sized steps:
 // its worst frame is what blocks the UI thread), recolouring through the window's own path
@@ -26,23 +26,18 @@
 namespace {
 using namespace ghostlab;
 
-std::shared_ptr<Session> sharedLarge() {
-  static auto s = std::make_shared<Session>(bench::stereoLarge());
-  return s;
-}
-
 ui::ViewerOptions benchOptions() {
   ui::ViewerOptions o;
   o.recentFile = "-";
   return o;
 }
 
-void BM_WindowFrame(benchmark::State& st, const char* backendName, bool moving) {
+void BM_WindowFrame(benchmark::State& st, const char* backendName, bool moving, int factor) {
   auto backend = ui::makeBackend(backendName, 1280, 800);
   ui::ViewerOptions o = benchOptions();
   o.progressive = false;  // at rest: the whole cloud in one frame (what the progressive draw avoids)
   ui::Viewer v(*backend, std::move(o));
-  v.show(sharedLarge(), "sim:lap-stereo-large");
+  v.show(bench::stereoLargeScaledShared(factor), "sim:lap-stereo-large");
   v.simulateMotion(moving);
   for (int i = 0; i < 3; ++i) {  // first frames: shaders, buffers, the LOD model settles
     v.frame({}, 1.0 / 30);
@@ -58,23 +53,28 @@ void BM_WindowFrame(benchmark::State& st, const char* backendName, bool moving) 
   st.SetItemsProcessed(std::int64_t(st.iterations()) * std::int64_t(v.stats().drawnPoints));
 }
 
-BENCHMARK_CAPTURE(BM_WindowFrame, osmesa_motion, "osmesa", true)
+BENCHMARK_CAPTURE(BM_WindowFrame, osmesa_motion, "osmesa", true, 1)
     ->Name("ui/window/motion-lod/osmesa/lap-stereo-large")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(20);
-BENCHMARK_CAPTURE(BM_WindowFrame, osmesa_rest, "osmesa", false)
+BENCHMARK_CAPTURE(BM_WindowFrame, osmesa_rest, "osmesa", false, 1)
     ->Name("ui/window/rest-full/osmesa/lap-stereo-large")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
-BENCHMARK_CAPTURE(BM_WindowFrame, egl_motion, "egl", true)
+BENCHMARK_CAPTURE(BM_WindowFrame, egl_motion, "egl", true, 1)
     ->Name("ui/window/motion-lod/egl/lap-stereo-large")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(20);
-BENCHMARK_CAPTURE(BM_WindowFrame, egl_rest, "egl", false)
+BENCHMARK_CAPTURE(BM_WindowFrame, egl_rest, "egl", false, 1)
     ->Name("ui/window/rest-full/egl/lap-stereo-large")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+// The same team with 4x the stereo rays across and down: about 36.7 M points.
+BENCHMARK_CAPTURE(BM_WindowFrame, osmesa_motion_x16, "osmesa", true, 4)
+    ->Name("ui/window/motion-lod/osmesa/lap-stereo-large-x16")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(20);
+BENCHMARK_CAPTURE(BM_WindowFrame, egl_motion_x16, "egl", true, 4)
+    ->Name("ui/window/motion-lod/egl/lap-stereo-large-x16")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(20);
 
 // The progressive draw at rest: each iteration moves the camera for a frame (the LOD
 // subsample), then draws frames with no input until every point is in. The worst of those
 // frames is the longest the UI thread is blocked; converge_ms is the time to full detail.
-void BM_WindowConverge(benchmark::State& st, const char* backendName) {
+void BM_WindowConverge(benchmark::State& st, const char* backendName, int factor) {
   using Clock = std::chrono::steady_clock;
   auto backend = ui::makeBackend(backendName, 1280, 800);
   ui::Viewer v(*backend, benchOptions());
-  v.show(sharedLarge(), "sim:lap-stereo-large");
+  v.show(bench::stereoLargeScaledShared(factor), "sim:lap-stereo-large");
   auto timed = [&](bool moving) {
     v.simulateMotion(moving);
     const auto t0 = Clock::now();
@@ -92,7 +92,7 @@ void BM_WindowConverge(benchmark::State& st, const char* backendName) {
     std::size_t n = 0;
     // The LOD switch keeps the subsample for a couple of still frames, then the
     // progression runs until every point is in.
-    for (int guard = 0; guard < 1000 && (n == 0 || v.coarse() || !v.converged()); ++guard) {
+    for (int guard = 0; guard < 5000 && (n == 0 || v.coarse() || !v.converged()); ++guard) {
       const double ms = timed(false);
       if (n == 0) first += ms;
       total += ms;
@@ -114,10 +114,14 @@ void BM_WindowConverge(benchmark::State& st, const char* backendName) {
   st.counters["moving_ms"] = moving / r;
   st.counters["lod_points"] = double(v.lodBudget());
 }
-BENCHMARK_CAPTURE(BM_WindowConverge, osmesa, "osmesa")
+BENCHMARK_CAPTURE(BM_WindowConverge, osmesa, "osmesa", 1)
     ->Name("ui/window/rest-progressive/osmesa/lap-stereo-large")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
-BENCHMARK_CAPTURE(BM_WindowConverge, egl, "egl")
+BENCHMARK_CAPTURE(BM_WindowConverge, egl, "egl", 1)
     ->Name("ui/window/rest-progressive/egl/lap-stereo-large")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK_CAPTURE(BM_WindowConverge, osmesa_x16, "osmesa", 4)
+    ->Name("ui/window/rest-progressive/osmesa/lap-stereo-large-x16")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK_CAPTURE(BM_WindowConverge, egl_x16, "egl", 4)
+    ->Name("ui/window/rest-progressive/egl/lap-stereo-large-x16")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 // Showing a session that has just loaded, as a finished load job does on the UI thread:
 // the window has drawn a few frames already (its shaders compiled and buffers made, as
@@ -125,11 +129,11 @@ BENCHMARK_CAPTURE(BM_WindowConverge, egl, "egl")
 // and frames with no input follow until full detail (worst_after_ms, converge_ms, frames_to_full); the first
 // of them draws its first image. show_ms and worst_after_ms are the longest the UI thread
 // blocks on opening a session.
-void BM_WindowShow(benchmark::State& st, const char* backendName) {
+void BM_WindowShow(benchmark::State& st, const char* backendName, int factor) {
   using Clock = std::chrono::steady_clock;
   auto ms = [](Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); };
   double show = 0, showWorst = 0, worst = 0, converge = 0, frames = 0;
-  sharedLarge();  // simulated once, before the clock
+  bench::stereoLargeScaledShared(factor);  // simulated once, before the clock
   for (auto _ : st) {
     auto backend = ui::makeBackend(backendName, 1280, 800);
     ui::Viewer v(*backend, benchOptions());
@@ -141,7 +145,7 @@ void BM_WindowShow(benchmark::State& st, const char* backendName) {
       backend->present();
     }
     const auto t0 = Clock::now();
-    v.show(sharedLarge(), "sim:lap-stereo-large");
+    v.show(bench::stereoLargeScaledShared(factor), "sim:lap-stereo-large");
     v.frame({}, 1.0 / 30);
     backend->present();
     show += ms(t0);
@@ -149,7 +153,7 @@ void BM_WindowShow(benchmark::State& st, const char* backendName) {
     double w = 0;
     int n = 0;
     const auto t1 = Clock::now();
-    for (; n < 1000 && (n == 0 || v.coarse() || !v.converged()); ++n) {  // (the first draws the first image)
+    for (; n < 5000 && (n == 0 || v.coarse() || !v.converged()); ++n) {  // (the first draws the first image)
       const auto f0 = Clock::now();
       v.frame({}, 1.0 / 30);
       backend->present();
@@ -166,10 +170,12 @@ void BM_WindowShow(benchmark::State& st, const char* backendName) {
   st.counters["converge_ms"] = converge / r;
   st.counters["frames_to_full"] = frames / r;
 }
-BENCHMARK_CAPTURE(BM_WindowShow, osmesa, "osmesa")
+BENCHMARK_CAPTURE(BM_WindowShow, osmesa, "osmesa", 1)
     ->Name("ui/window/show/osmesa/lap-stereo-large")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
-BENCHMARK_CAPTURE(BM_WindowShow, egl, "egl")
+BENCHMARK_CAPTURE(BM_WindowShow, egl, "egl", 1)
     ->Name("ui/window/show/egl/lap-stereo-large")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK_CAPTURE(BM_WindowShow, osmesa_x16, "osmesa", 4)
+    ->Name("ui/window/show/osmesa/lap-stereo-large-x16")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 // Resident memory with lap-stereo-large shown, loaded as the window loads it (simulated on
 // a job thread), measured at each stage. The bytes-per-point figures are the whole
@@ -320,10 +326,10 @@ BENCHMARK(BM_WindowMemoryPerPoint)->Name("ui/memory/window/osmesa/per-point")->U
 
 // Recolouring as the window does it (colour mode cycled with the C key), during motion so
 // the frame itself stays cheap; the counter is the recolour alone.
-void BM_WindowRecolour(benchmark::State& st) {
+void BM_WindowRecolour(benchmark::State& st, int factor) {
   auto backend = ui::makeBackend("osmesa", 1280, 800);
   ui::Viewer v(*backend, benchOptions());
-  v.show(sharedLarge(), "sim:lap-stereo-large");
+  v.show(bench::stereoLargeScaledShared(factor), "sim:lap-stereo-large");
   v.simulateMotion(true);
   v.frame({}, 1.0 / 30);
   double sum = 0, worst = 0;
@@ -338,7 +344,11 @@ void BM_WindowRecolour(benchmark::State& st) {
   st.counters["recolour_ms"] = n ? sum / double(n) : 0;
   st.counters["recolour_worst_ms"] = worst;
 }
-BENCHMARK(BM_WindowRecolour)->Name("ui/window/recolour-key/osmesa/lap-stereo-large")->Unit(benchmark::kMillisecond)
+BENCHMARK_CAPTURE(BM_WindowRecolour, large, 1)->Name("ui/window/recolour-key/osmesa/lap-stereo-large")->Unit(benchmark::kMillisecond)
+    ->UseRealTime()->Iterations(14);
+// At 4x the points (the same team, 2x the stereo rays across and down: about 9.2 M points):
+// issue 19's target is <= 50 ms.
+BENCHMARK_CAPTURE(BM_WindowRecolour, x4, 2)->Name("ui/window/recolour-key/osmesa/lap-stereo-large-x4")->Unit(benchmark::kMillisecond)
     ->UseRealTime()->Iterations(14);
 
 }  // namespace
