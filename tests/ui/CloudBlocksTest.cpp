@@ -1,7 +1,8 @@
 // The cloud drawn in blocks (ui/scene/CloudBlocks): on a cloud of several blocks, every way
 // of drawing it gives the image a fresh one-pass render gives - a progression whose steps
 // cross block boundaries, a small drawn set from the subset copy, a session that grew
-// across a block boundary, another session shown in the same scene, points moved in place;
+// across a block boundary, another session shown in the same scene, points moved in place,
+// colours changed in place;
 // and an empty scene stays background while it compiles the cloud's shader.
 #include <gtest/gtest.h>
 
@@ -99,6 +100,31 @@ TEST_P(CloudBlocksTest, ASmallDrawnSetLooksTheSameFromItsCopyAsFromTheBlocks) {
   ASSERT_TRUE(scene.converged());
   EXPECT_EQ(differingPixels(backend->readPixels(), fromCopy), 0u);
   EXPECT_GT(differingPixels(fromCopy, freshImage(s, *backend)), 100u);  // two thirds are missing
+}
+
+// A recolour rewrites the blocks' colour buffers in place (same memory, new colours): every
+// block shows the new colours, as a fresh scene in that mode does.
+TEST_P(CloudBlocksTest, ARecolourInPlaceReachesEveryBlock) {
+  const Session s = testdata::placedSession(spreadPoints(3 * kBlock + 20000, 17));
+  auto backend = makeBackend(GetParam(), 320, 240);
+  Scene scene(s);
+  scene.recolour(ColourMode::TruthGhosts);
+  scene.setView(parseViewSpec("iso"));
+  scene.setProgressive(60000, {});
+  converge(scene, *backend);
+  ASSERT_TRUE(scene.converged());
+  const RgbaImage truth = backend->readPixels();
+  scene.recolour(ColourMode::Robot);
+  converge(scene, *backend);
+  ASSERT_TRUE(scene.converged());
+  const RgbaImage byRobot = backend->readPixels();
+
+  Scene fresh(s);
+  fresh.recolour(ColourMode::Robot);
+  fresh.setView(parseViewSpec("iso"));
+  fresh.render(*backend);
+  EXPECT_GT(differingPixels(byRobot, truth), 100u);
+  EXPECT_EQ(differingPixels(byRobot, backend->readPixels()), 0u);
 }
 
 TEST_P(CloudBlocksTest, ASessionThatGrewAcrossABlockEndIsDrawnWhole) {

@@ -1,21 +1,29 @@
 #pragma once
 // The fused cloud as VTK draws it: one actor per block of kBlockPoints consecutive fused
-// points, so that what VTK uploads at a time is bounded by a block, plus one small actor
+// points, so that what is uploaded at a time is bounded by a block, plus one small actor
 // that holds its own copy of a scattered subset (the LOD subsample, the progressive
 // preview).
 //
-// Why blocks: VTK's polydata mapper uploads a whole points or colours array whenever it
-// changed, and a 2.3 M-point cloud's 37 MB took 230-380 ms in one frame (the first frame
-// of a newly shown session, and every live intake, which grows the arrays). With blocks a
-// block is uploaded when it is next drawn and only if its memory, its count or its
-// colours changed: a live intake touches the last block or two; a newly shown session is
-// uploaded block by block as the progressive draw reaches it. The copy actor draws the
-// subsample without any block being uploaded (motion, the preview).
+// Why blocks: a 2.3 M-point cloud's 37 MB uploaded in one frame took 230-380 ms (the first
+// frame of a newly shown session, and every live intake, which grows the arrays). With
+// blocks a block is uploaded when it is next drawn and only if its memory, its count or
+// its colours changed: a live intake touches the last block or two (and uploads only its
+// new points); a newly shown session is uploaded block by block as the progressive draw
+// reaches it. The copy actor draws the subsample without any block being uploaded
+// (motion, the preview).
+//
+// The blocks draw through LeanPointMapper (an xyz and an RGBA vertex buffer, drawn inside
+// VTK's render pass; a contiguous run is one glDrawArrays, a recolour rewrites the colour
+// buffer in place): no poly data, no scalar mapping, no index buffer per step; about 7 B a
+// point less resident than vtkOpenGLPolyDataMapper's blocks (ui/memory per-point row,
+// 54.4 -> 47.1 B measured on lap-stereo vs lap-stereo-large). The copy actor is a vtkOpenGLPolyDataMapper; both
+// compute a point's clip position the same way (the camera's world-to-clip matrix times
+// the point), so a point has the same depth whichever actor draws it.
 //
 // Memory is borrowed: xyz (3 floats a point, the session's) and rgba (4 bytes a point, the
-// scene's) are shared with VTK, not copied; only the subset actor copies its points.
+// scene's) are shared, not copied; only the subset actor copies its points.
 // Coordinates are uploaded as they are (VTK's shift-and-scale is off: room-sized clouds
-// need none), so a point has the same depth whichever actor draws it.
+// need none).
 // VTK stays behind the pimpl: only ui/scene/Scene.cpp includes this.
 #include <Eigen/Geometry>
 #include <cstddef>
