@@ -78,7 +78,7 @@ struct CloudActor {
 /// A slice of the fused cloud drawn through the lean mapper: no poly data, no copies; a
 /// contiguous run is one glDrawArrays.
 struct Block {
-  vtkNew<LeanPointMapper> mapper;
+  LeanPointMapper mapper;
   vtkNew<vtkActor> actor;
   const float* boundXyz = nullptr;
   const std::uint8_t* boundRgba = nullptr;
@@ -86,7 +86,7 @@ struct Block {
   std::optional<Eigen::AlignedBox3f> bounds;  // of all its points, kept until they change
 
   Block(vtkRenderer* renderer, float pointSize) {
-    actor->SetMapper(mapper);
+    actor->SetMapper(mapper.vtk());
     actor->UseBoundsOff();  // the scene sets the clipping range from the drawn points
     actor->GetProperty()->LightingOff();
     actor->GetProperty()->SetPointSize(pointSize);
@@ -98,7 +98,7 @@ struct Block {
     if (!bounds) {  // the mapper's (VTK's culler asks it for them too)
       Eigen::AlignedBox3f box;
       if (count) {
-        const double* b = mapper->GetBounds();
+        const double* b = mapper.bounds();
         box.extend(Eigen::Vector3f(float(b[0]), float(b[2]), float(b[4])));
         box.extend(Eigen::Vector3f(float(b[1]), float(b[3]), float(b[5])));
       }
@@ -225,10 +225,10 @@ void CloudBlocks::bind(const float* xyz, const std::uint8_t* rgba, std::size_t n
     const std::uint8_t* pc = rgba + 4 * first;
     const bool grew = count != k.count;
     if (px != k.boundXyz || grew) {
-      k.mapper->setXyz(px, count);  // (the same memory, more points: only those upload)
+      k.mapper.setXyz(px, count);  // (the same memory, more points: only those upload)
       k.bounds.reset();
     }
-    if (pc != k.boundRgba || grew) k.mapper->setRgba(pc, count);
+    if (pc != k.boundRgba || grew) k.mapper.setRgba(pc, count);
     k.boundXyz = px;
     k.boundRgba = pc;
     k.count = count;
@@ -245,7 +245,7 @@ void CloudBlocks::bind(const float* xyz, const std::uint8_t* rgba, std::size_t n
 
 void CloudBlocks::coloursChanged() {
   Impl& m = *impl_;
-  for (auto& b : m.blocks) b->mapper->rgbaChanged();
+  for (auto& b : m.blocks) b->mapper.rgbaChanged();
   m.copyStale = true;
 }
 
@@ -253,14 +253,14 @@ void CloudBlocks::coloursChanged(std::size_t first, std::size_t last) {
   Impl& m = *impl_;
   if (first >= last) return;
   const std::size_t b0 = first / kBlockPoints, b1 = std::min(m.blocks.size(), (last - 1) / kBlockPoints + 1);
-  for (std::size_t b = b0; b < b1; ++b) m.blocks[b]->mapper->rgbaChanged();
+  for (std::size_t b = b0; b < b1; ++b) m.blocks[b]->mapper.rgbaChanged();
   m.copyStale = true;
 }
 
 void CloudBlocks::pointsChanged() {
   Impl& m = *impl_;
   for (auto& b : m.blocks) {
-    b->mapper->xyzChanged();
+    b->mapper.xyzChanged();
     b->bounds.reset();
   }
   m.copyStale = true;
@@ -271,7 +271,7 @@ void CloudBlocks::drawAll() {
   m.all = true;
   std::vector<std::int32_t>().swap(m.local);  // (9 MB on a 2.3 M-point cloud)
   m.start.clear();
-  for (auto& b : m.blocks) b->mapper->forgetIds();
+  for (auto& b : m.blocks) b->mapper.forgetIds();
   ++m.drawnVersion;
 }
 
@@ -285,7 +285,7 @@ void CloudBlocks::setDrawn(const std::vector<std::uint32_t>& ids) {
   m.local.resize(ids.size());
   for (std::uint32_t id : ids) m.local[fill[id / kBlockPoints]++] = std::int32_t(id % kBlockPoints);
   m.all = false;
-  for (auto& b : m.blocks) b->mapper->forgetIds();  // same memory, new contents
+  for (auto& b : m.blocks) b->mapper.forgetIds();  // same memory, new contents
   ++m.drawnVersion;
 }
 
@@ -319,8 +319,8 @@ void CloudBlocks::showDrawn(std::size_t begin, std::size_t end) {
       k.actor->VisibilityOff();
       continue;
     }
-    if (m.all) k.mapper->drawRange(p - s, q - p);
-    else k.mapper->drawIds(m.runIds(b) + (p - s), q - p);
+    if (m.all) k.mapper.drawRange(p - s, q - p);
+    else k.mapper.drawIds(m.runIds(b) + (p - s), q - p);
     k.actor->VisibilityOn();
     m.shown += q - p;
   }

@@ -3,9 +3,11 @@
 #include <vtk_glew.h>
 
 #include <vtkActor.h>
+#include <vtkMapper.h>
 #include <vtkMath.h>
 #include <vtkMatrix3x3.h>
 #include <vtkMatrix4x4.h>
+#include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLCamera.h>
 #include <vtkOpenGLRenderWindow.h>
@@ -38,9 +40,7 @@ in vec4 colourVS;
 void main() { gl_FragData[0] = colourVS; }
 )";
 
-}  // namespace
-
-struct LeanPointMapper::Impl {
+struct PointsState {
   // The bound memory.
   const float* xyz = nullptr;
   const std::uint8_t* rgba = nullptr;
@@ -144,65 +144,37 @@ struct LeanPointMapper::Impl {
   }
 };
 
-vtkStandardNewMacro(LeanPointMapper);
+/// The vtkMapper VTK's actor calls in its render pass.
+class PointsMapper : public vtkMapper {
+ public:
+  static PointsMapper* New();
+  vtkTypeMacro(PointsMapper, vtkMapper);
+  PointsState state;
 
-LeanPointMapper::LeanPointMapper() : impl_(std::make_unique<Impl>()) { ScalarVisibilityOff(); }
+  void Render(vtkRenderer* renderer, vtkActor* actor) override;
+  using vtkMapper::GetBounds;
+  double* GetBounds() override;
+  void ReleaseGraphicsResources(vtkWindow*) override {
+    if (state.window) state.release();
+  }
 
-// Like VTK's own buffer objects, the GL objects are deleted on whatever context is current
-// (the scene keeps its backend's current while it changes the cloud).
-LeanPointMapper::~LeanPointMapper() {
-  if (impl_->window) impl_->release();
-}
+ protected:
+  PointsMapper() { ScalarVisibilityOff(); }
+  // Like VTK's own buffer objects, the GL objects are deleted on whatever context is
+  // current (the scene keeps its backend's current while it changes the cloud).
+  ~PointsMapper() override {
+    if (state.window) state.release();
+  }
 
-void LeanPointMapper::setXyz(const float* xyz, std::size_t n) {
-  Impl& m = *impl_;
-  if (xyz != m.xyz || n < m.xyzUploaded) m.xyzStale = true;
-  m.boundsStale = m.boundsStale || xyz != m.xyz || n != m.xyzCount;
-  m.xyz = xyz;
-  m.xyzCount = n;
-  Modified();
-}
+ private:
+  PointsMapper(const PointsMapper&) = delete;
+  void operator=(const PointsMapper&) = delete;
+};
 
-void LeanPointMapper::setRgba(const std::uint8_t* rgba, std::size_t n) {
-  Impl& m = *impl_;
-  if (rgba != m.rgba || n < m.rgbaUploaded) m.rgbaStale = true;
-  m.rgba = rgba;
-  m.rgbaCount = n;
-  Modified();
-}
+vtkStandardNewMacro(PointsMapper);
 
-void LeanPointMapper::xyzChanged() {
-  impl_->xyzStale = true;
-  impl_->boundsStale = true;
-  Modified();
-}
-
-void LeanPointMapper::rgbaChanged() {
-  impl_->rgbaStale = true;
-  Modified();
-}
-
-void LeanPointMapper::drawRange(std::size_t first, std::size_t count) {
-  Impl& m = *impl_;
-  m.ranged = true;
-  m.first = first;
-  m.count = count;
-  m.ids = nullptr;
-}
-
-void LeanPointMapper::drawIds(const std::int32_t* ids, std::size_t count) {
-  Impl& m = *impl_;
-  m.ranged = false;
-  m.first = 0;
-  m.count = count;
-  m.ids = ids;
-}
-
-void LeanPointMapper::forgetIds() { impl_->idsStale = true; }
-std::size_t LeanPointMapper::drawCount() const { return impl_->count; }
-
-void LeanPointMapper::Render(vtkRenderer* renderer, vtkActor* actor) {
-  Impl& m = *impl_;
+void PointsMapper::Render(vtkRenderer* renderer, vtkActor* actor) {
+  PointsState& m = state;
   const std::size_t n = std::min(m.xyzCount, m.rgbaCount);
   if (m.count == 0 || n == 0 || (m.ranged && m.first >= n)) return;
   auto* window = static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow());
@@ -229,8 +201,8 @@ void LeanPointMapper::Render(vtkRenderer* renderer, vtkActor* actor) {
   glBindVertexArray(0);
 }
 
-double* LeanPointMapper::GetBounds() {
-  Impl& m = *impl_;
+double* PointsMapper::GetBounds() {
+  PointsState& m = state;
   if (!m.boundsStale) return Bounds;
   m.boundsStale = false;
   if (!m.xyz || m.xyzCount == 0) {
@@ -250,8 +222,64 @@ double* LeanPointMapper::GetBounds() {
   return Bounds;
 }
 
-void LeanPointMapper::ReleaseGraphicsResources(vtkWindow*) {
-  if (impl_->window) impl_->release();
+}  // namespace
+
+struct LeanPointMapper::Impl {
+  vtkNew<PointsMapper> mapper;
+};
+
+LeanPointMapper::LeanPointMapper() : impl_(std::make_unique<Impl>()) {}
+LeanPointMapper::~LeanPointMapper() = default;
+
+vtkMapper* LeanPointMapper::vtk() const { return impl_->mapper.Get(); }
+
+void LeanPointMapper::setXyz(const float* xyz, std::size_t n) {
+  PointsState& m = impl_->mapper->state;
+  if (xyz != m.xyz || n < m.xyzUploaded) m.xyzStale = true;
+  m.boundsStale = m.boundsStale || xyz != m.xyz || n != m.xyzCount;
+  m.xyz = xyz;
+  m.xyzCount = n;
+  impl_->mapper->Modified();
 }
+
+void LeanPointMapper::setRgba(const std::uint8_t* rgba, std::size_t n) {
+  PointsState& m = impl_->mapper->state;
+  if (rgba != m.rgba || n < m.rgbaUploaded) m.rgbaStale = true;
+  m.rgba = rgba;
+  m.rgbaCount = n;
+  impl_->mapper->Modified();
+}
+
+void LeanPointMapper::xyzChanged() {
+  PointsState& m = impl_->mapper->state;
+  m.xyzStale = true;
+  m.boundsStale = true;
+  impl_->mapper->Modified();
+}
+
+void LeanPointMapper::rgbaChanged() {
+  impl_->mapper->state.rgbaStale = true;
+  impl_->mapper->Modified();
+}
+
+void LeanPointMapper::drawRange(std::size_t first, std::size_t count) {
+  PointsState& m = impl_->mapper->state;
+  m.ranged = true;
+  m.first = first;
+  m.count = count;
+  m.ids = nullptr;
+}
+
+void LeanPointMapper::drawIds(const std::int32_t* ids, std::size_t count) {
+  PointsState& m = impl_->mapper->state;
+  m.ranged = false;
+  m.first = 0;
+  m.count = count;
+  m.ids = ids;
+}
+
+void LeanPointMapper::forgetIds() { impl_->mapper->state.idsStale = true; }
+std::size_t LeanPointMapper::drawCount() const { return impl_->mapper->state.count; }
+const double* LeanPointMapper::bounds() const { return impl_->mapper->GetBounds(); }
 
 }  // namespace ghostlab::ui

@@ -11,19 +11,24 @@
 //     (glBufferSubData), never reallocate it.
 //   - An explicit list of point ids (a drawn subset) goes to an index buffer of its own.
 // The actor's matrix is taken to be the identity (the cloud is in world coordinates).
-// VTK headers here: include it from .cpp files of ui/scene only (CloudBlocks.cpp).
-#include <vtkMapper.h>
-
+// VTK stays behind the pimpl: vtk() is the vtkMapper to give the actor.
 #include <cstddef>
 #include <cstdint>
 #include <memory>
 
+class vtkMapper;
+
 namespace ghostlab::ui {
 
-class LeanPointMapper : public vtkMapper {
+class LeanPointMapper {
  public:
-  static LeanPointMapper* New();
-  vtkTypeMacro(LeanPointMapper, vtkMapper);
+  LeanPointMapper();
+  ~LeanPointMapper();
+  LeanPointMapper(const LeanPointMapper&) = delete;
+  LeanPointMapper& operator=(const LeanPointMapper&) = delete;
+
+  /// The VTK mapper (owned here) for vtkActor::SetMapper.
+  vtkMapper* vtk() const;
 
   /// Points [0, n) at xyz (3 floats each) and rgba (4 bytes each), kept by the caller.
   /// Another pointer, or fewer points, uploads again in full at the next draw; the same
@@ -42,20 +47,12 @@ class LeanPointMapper : public vtkMapper {
   void forgetIds();
   std::size_t drawCount() const;
 
-  void Render(vtkRenderer* renderer, vtkActor* actor) override;
-  using vtkMapper::GetBounds;
-  /// The bounds of every bound point (computed when they changed): VTK's culler reads them
-  /// (a prop with uninitialised bounds is culled).
-  double* GetBounds() override;
-  void ReleaseGraphicsResources(vtkWindow* window) override;
-
- protected:
-  LeanPointMapper();
-  ~LeanPointMapper() override;
+  /// The bounds of every bound point (xmin, xmax, ymin, ymax, zmin, zmax; computed when
+  /// they changed, uninitialised with no point): VTK's culler reads them too (a prop with
+  /// uninitialised bounds is culled).
+  const double* bounds() const;
 
  private:
-  LeanPointMapper(const LeanPointMapper&) = delete;
-  void operator=(const LeanPointMapper&) = delete;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
