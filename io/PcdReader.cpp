@@ -1,5 +1,7 @@
 #include "io/PcdReader.h"
 
+#include <fstream>
+
 #include <pcl/console/print.h>
 #include <pcl/io/pcd_io.h>
 
@@ -10,6 +12,25 @@ namespace ghostlab::io {
 
 PointTable readPcd(const std::filesystem::path& file) {
   const PcdHeader header = readPcdHeader(file);  // throws for what PCL would crash or lie on
+  if (header.encoding == PcdEncoding::Binary) {
+    // A binary body is the records as they are: read here, not by PCL, which goes on reading
+    // header lines after DATA, so a body whose first bytes spell a keyword ("COLUMNS ...")
+    // redefined the fields from binary garbage (found by fuzzing: tests/fuzz/regressions/pcd).
+    // readPcdHeader has checked that the file holds every record.
+    PointTable t;
+    t.width = header.width;
+    t.height = header.height;
+    t.pointStep = header.pointStep;
+    t.fields = header.fields;
+    t.data.resize(header.points * header.pointStep);
+    std::ifstream in(file, std::ios::binary);
+    in.seekg(std::streamoff(header.dataOffset));
+    if (!in.read(reinterpret_cast<char*>(t.data.data()), std::streamsize(t.data.size())))
+      throw std::runtime_error(file.string() + ": truncated: the points end before the header's " +
+                               std::to_string(header.points) + " records");
+    t.viewpoint = header.viewpoint;
+    return t;
+  }
   pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
   pcl::PCLPointCloud2 cloud;
   Eigen::Vector4f origin;

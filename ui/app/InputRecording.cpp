@@ -73,12 +73,26 @@ InputRecording parseRecording(const std::string& text, const std::string& source
       fail(std::string("not JSON: ") + e.what());
     }
     if (!j.is_object()) fail("expected a JSON object");
+    // A whole number in [lo, hi] (nlohmann's get<int> of 1e121 or of 2^40 is undefined
+    // behaviour, found by fuzzing: tests/fuzz/regressions/input_recording).
+    auto whole = [&](const char* key, long long lo, long long hi) -> long long {
+      const json& v = j.at(key);
+      if (!v.is_number_integer()) fail(std::string("\"") + key + "\" must be a whole number");
+      const bool inRange = v.is_number_unsigned() ? v.get<unsigned long long>() <= static_cast<unsigned long long>(hi)
+                                                  : v.get<long long>() >= lo && v.get<long long>() <= hi;
+      if (!inRange) fail(std::string("\"") + key + "\" out of range " + std::to_string(lo) + ".." + std::to_string(hi));
+      return v.get<long long>();
+    };
+    auto wholeOr = [&](const char* key, long long fallback, long long lo, long long hi) {
+      return j.contains(key) ? whole(key, lo, hi) : fallback;
+    };
+    constexpr long long kIntMax = 2147483647;
     try {
       if (!header) {
         if (!j.contains("ghostlab_recording")) fail("first line must be the header with \"ghostlab_recording\"");
-        if (j["ghostlab_recording"].get<int>() != 1) fail("unsupported recording version");
-        r.width = j.value("width", 1280);
-        r.height = j.value("height", 800);
+        if (whole("ghostlab_recording", 0, kIntMax) != 1) fail("unsupported recording version");
+        r.width = int(wholeOr("width", 1280, 0, 1 << 16));
+        r.height = int(wholeOr("height", 800, 0, 1 << 16));
         if (r.width < 64 || r.height < 64) fail("window size below 64x64");
         r.source = j.value("source", std::string());
         if (j.contains("state")) r.stateJson = j["state"].dump();
@@ -86,7 +100,7 @@ InputRecording parseRecording(const std::string& text, const std::string& source
         continue;
       }
       if (!j.contains("f")) fail("missing key \"f\" (frame number)");
-      const auto f = j["f"].get<std::uint64_t>();
+      const auto f = std::uint64_t(whole("f", 0, 1LL << 53));
       if (f < lastFrame) fail("frame numbers go backwards");
       lastFrame = f;
       const bool isEnd = j.contains("e") && j["e"] == "end";
@@ -104,17 +118,17 @@ InputRecording parseRecording(const std::string& text, const std::string& source
       if (e == "move") {
         ev = InputEvent::move(j.at("x").get<double>(), j.at("y").get<double>());
       } else if (e == "button") {
-        ev = InputEvent::button(j.at("b").get<int>(), j.at("a").get<int>(), j.value("m", 0));
+        ev = InputEvent::button(int(whole("b", 0, 4)), int(whole("a", 0, 2)), int(wholeOr("m", 0, 0, 255)));
         if (ev.code < 0 || ev.code > 4) fail("mouse button out of range 0..4");
       } else if (e == "scroll") {
         ev = InputEvent::scroll(j.value("dx", 0.0), j.at("dy").get<double>());
       } else if (e == "key") {
-        ev = InputEvent::key(j.at("k").get<int>(), j.at("a").get<int>(), j.value("m", 0));
+        ev = InputEvent::key(int(whole("k", 0, input::kKeyCount - 1)), int(whole("a", 0, 2)), int(wholeOr("m", 0, 0, 255)));
         if (ev.code < 0 || ev.code >= input::kKeyCount) fail("key code out of range 0..511");
       } else if (e == "char") {
-        ev = InputEvent::character(j.at("c").get<unsigned>());
+        ev = InputEvent::character(unsigned(whole("c", 0, 0x10FFFF)));
       } else if (e == "resize") {
-        ev = InputEvent::resize(j.at("w").get<int>(), j.at("h").get<int>());
+        ev = InputEvent::resize(int(whole("w", 0, 1 << 16)), int(whole("h", 0, 1 << 16)));
         if (ev.x < 64 || ev.y < 64) fail("resize below 64x64");
       } else if (e == "drop") {
         ev = InputEvent::drop(j.at("paths").get<std::vector<std::string>>());
