@@ -9,39 +9,59 @@ namespace ghostlab {
 
 namespace {
 
-// One axis of the transform over every line of cells along it: line l starts at
-// start(l) and steps by `stride` for `len` cells.
-template <class Start>
-void transformLines(std::vector<std::uint8_t>& d, std::size_t lines, int len, std::size_t stride, Start start) {
-  constexpr int K = EmptySpace::kCap;
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, lines, 256), [&](const tbb::blocked_range<std::size_t>& r) {
-    std::vector<std::uint8_t> in(static_cast<std::size_t>(len));
-    for (std::size_t l = r.begin(); l < r.end(); ++l) {
-      std::uint8_t* p = d.data() + start(l);
-      for (int t = 0; t < len; ++t) in[std::size_t(t)] = p[std::size_t(t) * stride];
-      for (int y = 0; y < len; ++y) {
-        int best = in[std::size_t(y)];
-        for (int k = 1; k < best; ++k) {  // max(k, in) < best needs k < best
-          const int a = y - k >= 0 ? in[std::size_t(y - k)] : K;
-          const int b = y + k < len ? in[std::size_t(y + k)] : K;
-          const int m = std::max(k, std::min(a, b));
-          if (m < best) best = m;
-        }
-        p[std::size_t(y) * stride] = std::uint8_t(best);
+constexpr int K = EmptySpace::kCap;
+
+// out[y] = min over |k| < K of max(|k|, in[y + k]) for `rows` rows of `width` bytes, `stride`
+// bytes apart (rows outside count as K); out and in do not overlap.
+void minOverRows(const std::uint8_t* in, std::uint8_t* out, int rows, std::size_t width, std::size_t stride) {
+  for (int y = 0; y < rows; ++y) {
+    std::uint8_t* o = out + std::size_t(y) * stride;
+    std::copy(in + std::size_t(y) * stride, in + std::size_t(y) * stride + width, o);
+    for (int k = 1; k < K; ++k) {
+      const std::uint8_t kk = std::uint8_t(k);
+      const std::uint8_t* a = y - k >= 0 ? in + std::size_t(y - k) * stride : nullptr;
+      const std::uint8_t* b = y + k < rows ? in + std::size_t(y + k) * stride : nullptr;
+      if (a && b)
+        for (std::size_t x = 0; x < width; ++x) o[x] = std::min(o[x], std::max(kk, std::min(a[x], b[x])));
+      else if (a || b) {
+        const std::uint8_t* c = a ? a : b;
+        for (std::size_t x = 0; x < width; ++x) o[x] = std::min(o[x], std::max(kk, c[x]));
       }
     }
-  });
+  }
 }
 
 }  // namespace
 
 EmptySpace::EmptySpace(const DenseGrid& g, const OccupiedCells& occ) : distance(g.cells(), kCap) {
   if (g.cells() == 0) return;
-  for (const std::uint32_t c : occ.list()) distance[c] = 0;
   const std::size_t nx = std::size_t(g.nx), ny = std::size_t(g.ny), nz = std::size_t(g.nz);
-  transformLines(distance, ny * nz, g.nx, 1, [&](std::size_t l) { return l * nx; });
-  transformLines(distance, nx * nz, g.ny, nx, [&](std::size_t l) { return (l % nx) + (l / nx) * nx * ny; });
-  transformLines(distance, nx * ny, g.nz, nx * ny, [&](std::size_t l) { return l; });
+  const std::size_t slab = nx * ny;
+  std::uint8_t* a = distance.data();
+  std::vector<std::uint8_t> b(g.cells());
+  // Along x: the distance to the nearest occupied cell of the row, capped.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, ny * nz, 64), [&](const tbb::blocked_range<std::size_t>& r) {
+    for (std::size_t l = r.begin(); l < r.end(); ++l) {
+      std::uint8_t* row = a + l * nx;
+      int d = K;
+      for (std::size_t x = 0; x < nx; ++x) {
+        d = occ.test(l * nx + x) ? 0 : std::min(d + 1, K);
+        row[x] = std::uint8_t(d);
+      }
+      d = K;
+      for (std::size_t x = nx; x-- > 0;) {
+        d = row[x] == 0 ? 0 : std::min(d + 1, K);
+        row[x] = std::uint8_t(std::min<int>(row[x], d));
+      }
+    }
+  });
+  // Along y (distance -> b), slab by slab; along z (b -> distance), one x-z plane per y.
+  tbb::parallel_for(std::size_t(0), nz, [&](std::size_t z) {
+    minOverRows(a + z * slab, b.data() + z * slab, int(ny), nx, nx);
+  });
+  tbb::parallel_for(std::size_t(0), ny, [&](std::size_t y) {
+    minOverRows(b.data() + y * nx, a + y * nx, int(nz), nx, slab);
+  });
 }
 
 }  // namespace ghostlab

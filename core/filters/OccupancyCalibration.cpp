@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <map>
 
+#include <tbb/parallel_for.h>
+
 namespace ghostlab {
 
 namespace {
@@ -20,14 +22,28 @@ double median(std::vector<double>& v) {
 bool isSinglePlane(const std::vector<float>& xyz) {
   const std::size_t n = xyz.size() / 3;
   if (n < 10) return false;
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (std::size_t i = 0; i < n; ++i) mean += Eigen::Vector3d(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
-  mean /= double(n);
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  // Scalar sums, the six distinct entries only (the same additions, in the same order, as
+  // sums of Eigen vectors and outer products: the same bits, at a fraction of the time).
+  double sx = 0, sy = 0, sz = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3d d = Eigen::Vector3d(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]) - mean;
-    cov += d * d.transpose();
+    sx += double(xyz[3 * i]);
+    sy += double(xyz[3 * i + 1]);
+    sz += double(xyz[3 * i + 2]);
   }
+  const Eigen::Vector3d mean = Eigen::Vector3d(sx, sy, sz) / double(n);
+  const double mx = mean.x(), my = mean.y(), mz = mean.z();
+  double cxx = 0, cxy = 0, cxz = 0, cyy = 0, cyz = 0, czz = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dx = double(xyz[3 * i]) - mx, dy = double(xyz[3 * i + 1]) - my, dz = double(xyz[3 * i + 2]) - mz;
+    cxx += dx * dx;
+    cxy += dx * dy;
+    cxz += dx * dz;
+    cyy += dy * dy;
+    cyz += dy * dz;
+    czz += dz * dz;
+  }
+  Eigen::Matrix3d cov;
+  cov << cxx, cxy, cxz, cxy, cyy, cyz, cxz, cyz, czz;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov / double(n));
   const Eigen::Vector3d ev = es.eigenvalues();
   // Flat, and the plane passes through the sensor (a camera looking at one wall is flat too).
@@ -55,13 +71,23 @@ OccupancyCalibration calibrateOccupancy(const Session& session, const OccupancyP
   const std::size_t step = std::max<std::size_t>(1, frames.size() / std::max<std::size_t>(1, sampleFrames));
   std::vector<double> along, noise, moves;
   std::size_t planar = 0, measured = 0;
-  for (std::size_t f = 0; f < frames.size(); f += step) {
-    const Frame& fr = frames[f];
+  // Frames are measured in parallel, each into its own slot, then gathered in frame order
+  // (the same samples as one loop).
+  struct FrameSamples {
+    bool measured = false, planar = false;
+    std::vector<double> along, noise;
+  };
+  std::vector<std::size_t> sampled;
+  for (std::size_t f = 0; f < frames.size(); f += step) sampled.push_back(f);
+  std::vector<FrameSamples> samples(sampled.size());
+  tbb::parallel_for(std::size_t(0), sampled.size(), [&](std::size_t k) {
+    const Frame& fr = frames[sampled[k]];
+    FrameSamples& out = samples[k];
     const std::vector<float>& p = fr.localXyz;
     const std::size_t n = p.size() / 3;
-    if (n < 10) continue;
-    ++measured;
-    planar += isSinglePlane(p);
+    if (n < 10) return;
+    out.measured = true;
+    out.planar = isSinglePlane(p);
     auto at = [&](std::size_t i) { return Eigen::Vector3d(p[3 * i], p[3 * i + 1], p[3 * i + 2]); };
     // Thin the per-frame samples so big frames do not dominate.
     const std::size_t stride = std::max<std::size_t>(1, n / 400);
@@ -71,14 +97,20 @@ OccupancyCalibration calibrateOccupancy(const Session& session, const OccupancyP
       if (!(rb > 0.05)) continue;
       if (std::abs(ra - rb) > 0.1 * rb || std::abs(rq - rb) > 0.1 * rb) continue;  // not one surface
       const double s1 = (b - a).norm(), s2 = (q - b).norm();
-      along.push_back(s1);
+      out.along.push_back(s1);
       // Nearly straight triple: a planar patch's cross-section.
       const Eigen::Vector3d u = (q - a);
       if (u.norm() < 1e-6 || std::abs(s1 - s2) > 0.5 * std::max(s1, s2)) continue;
       const Eigen::Vector3d mid = 0.5 * (a + q);
       const Eigen::Vector3d ray = b / rb;
-      noise.push_back(std::abs((b - mid).dot(ray)));
+      out.noise.push_back(std::abs((b - mid).dot(ray)));
     }
+  });
+  for (const FrameSamples& fs : samples) {
+    measured += fs.measured;
+    planar += fs.planar;
+    along.insert(along.end(), fs.along.begin(), fs.along.end());
+    noise.insert(noise.end(), fs.noise.begin(), fs.noise.end());
   }
   // Sensor moves between a robot's consecutive frames.
   std::map<int, const Frame*> last;

@@ -6,6 +6,7 @@
 #include <limits>
 #include <memory>
 #include <stdexcept>
+#include <unordered_map>
 
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -23,20 +24,39 @@ namespace {
 
 constexpr std::uint32_t kNoCell = std::numeric_limits<std::uint32_t>::max();
 
-// Surface normal of an occupied cell from the occupied cells of its 3x3x3 neighbourhood
-// (smallest principal axis); zero when fewer than 4 are occupied or the spread is not flat.
-Eigen::Vector3f cellNormal(const DenseGrid& g, const OccupiedCells& occ, std::uint32_t cell) {
+// The occupied cells of an occupied cell's 3x3x3 neighbourhood as 27 bits, bit
+// (dx + 1) + 3 (dy + 1) + 9 (dz + 1); cells outside the grid are empty. `offsets` are the 27
+// neighbours' flat-index offsets, for cells off the grid's faces (no bounds tests).
+std::uint32_t neighbourhood(const DenseGrid& g, const OccupiedCells& occ, const std::int64_t (&offsets)[27],
+                            std::uint32_t cell) {
   const int x = int(cell % std::uint32_t(g.nx));
   const int y = int((cell / std::uint32_t(g.nx)) % std::uint32_t(g.ny));
   const int z = int(cell / (std::uint32_t(g.nx) * std::uint32_t(g.ny)));
+  std::uint32_t bits = 0;
+  if (x > 0 && y > 0 && z > 0 && x + 1 < g.nx && y + 1 < g.ny && z + 1 < g.nz) {
+    for (int b = 0; b < 27; ++b) bits |= std::uint32_t(occ.test(std::size_t(std::int64_t(cell) + offsets[b]))) << b;
+    return bits;
+  }
+  for (int dz = -1, b = 0; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx, ++b) {
+        const int X = x + dx, Y = y + dy, Z = z + dz;
+        if (g.contains(X, Y, Z) && occ.test(g.index(X, Y, Z))) bits |= std::uint32_t(1) << b;
+      }
+  return bits;
+}
+
+// Surface normal of an occupied cell from the occupied cells of its 3x3x3 neighbourhood
+// (smallest principal axis); zero when fewer than 4 are occupied or the spread is not flat.
+// A function of the 27 bits alone, so cells of one pattern (a flat wall's) share it.
+Eigen::Vector3f normalOf(std::uint32_t bits) {
   Eigen::Vector3f sum = Eigen::Vector3f::Zero();
   Eigen::Matrix3f sq = Eigen::Matrix3f::Zero();
   int n = 0;
-  for (int dz = -1; dz <= 1; ++dz)
+  for (int dz = -1, b = 0; dz <= 1; ++dz)
     for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        const int X = x + dx, Y = y + dy, Z = z + dz;
-        if (!g.contains(X, Y, Z) || !occ.test(g.index(X, Y, Z))) continue;
+      for (int dx = -1; dx <= 1; ++dx, ++b) {
+        if (!((bits >> b) & 1u)) continue;
         const Eigen::Vector3f v{float(dx), float(dy), float(dz)};
         sum += v;
         sq += v * v.transpose();
@@ -52,14 +72,19 @@ Eigen::Vector3f cellNormal(const DenseGrid& g, const OccupiedCells& occ, std::ui
   return es.eigenvectors().col(0).normalized();
 }
 
+// One thread's evidence about one occupied cell, in 16 bytes: a ray's look at a cell is one
+// cache line, not one per array.
+struct CellEvidence {
+  std::uint32_t stamp = 0;   // 1 + the last frame that hit or saw through the cell
+  std::uint32_t misses = 0;  // frames that saw through it
+  std::uint64_t hits = 0;    // frames that hit it; hitsPerRobot: the robots (id % 64) that did, as bits
+};
+
 // One thread's evidence, per occupied cell id.
 struct Evidence {
-  Evidence(std::size_t cells, bool perRobot)
-      : stamp(cells, 0), hits(cells, 0), misses(cells, 0), robotsHit(perRobot ? cells : 0, 0) {}
-  std::vector<std::uint32_t> stamp;  // 1 + the last frame that hit or saw through the cell
-  std::vector<std::uint32_t> hits, misses;
-  std::vector<std::uint64_t> robotsHit;  // hitsPerRobot: the robots (id % 64) that hit the cell
-  std::vector<std::uint32_t> rays;   // scratch: the current frame's first point per end cell
+  explicit Evidence(std::size_t cells) : cell(cells) {}
+  std::vector<CellEvidence> cell;
+  std::vector<std::uint32_t> rays;  // scratch: the current frame's first point per end cell
 };
 
 // Pose error (m) of a frame's points at range r: sigma_xy + r * sigma_theta.
@@ -135,31 +160,45 @@ Mask OccupancyFilter::runOn(const Session& session, const Mask* active, Progress
   });
   reportProgress(progress, 0.15);
 
-  // 2. Surface normals of the occupied cells.
+  // 2. Surface normals of the occupied cells (one eigen solve per distinct neighbourhood).
   std::vector<Eigen::Vector3f> normal(cells);
+  std::int64_t offsets[27];
+  for (int dz = -1, b = 0; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx, ++b) offsets[b] = dx + std::int64_t(grid.nx) * (dy + std::int64_t(grid.ny) * dz);
+  tbb::enumerable_thread_specific<std::unordered_map<std::uint32_t, Eigen::Vector3f>> normalOfPattern;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells, 2048), [&](const tbb::blocked_range<std::size_t>& r) {
-    for (std::size_t k = r.begin(); k < r.end(); ++k) normal[k] = cellNormal(grid, occ, cellList[k]);
+    auto& known = normalOfPattern.local();
+    for (std::size_t k = r.begin(); k < r.end(); ++k) {
+      const std::uint32_t bits = neighbourhood(grid, occ, offsets, cellList[k]);
+      auto it = known.find(bits);
+      if (it == known.end()) it = known.emplace(bits, normalOf(bits)).first;
+      normal[k] = it->second;
+    }
   });
   const EmptySpace empty(grid, occ);
+  const std::uint32_t* ids = idOf.get();
   reportProgress(progress, 0.25);
 
   // 3. Per frame: its distinct end cells (a hit each), then one ray per end cell, counting
   //    each occupied cell it passes through once per frame (and never one the frame hit).
   const bool perRobot = params.hitsPerRobot != 0;
-  tbb::enumerable_thread_specific<Evidence> local([&] { return Evidence(cells, perRobot); });
+  tbb::enumerable_thread_specific<Evidence> local([&] { return Evidence(cells); });
   const float maxStop = params.maxStop;
   tbb::parallel_for(std::size_t(0), frames.size(), [&](std::size_t f) {
     Evidence& ev = local.local();
     const Frame& fr = frames[f];
     const std::uint32_t mark = std::uint32_t(f + 1);
+    CellEvidence* cell = ev.cell.data();
+    const std::uint64_t hit = perRobot ? std::uint64_t(1) << (unsigned(fr.meta.robot) % 64u) : 1;
     ev.rays.clear();
     for (std::size_t i = fr.offset; i < fr.offset + fr.count; ++i) {
       if (key[i] == kNoCell) continue;
-      const std::uint32_t id = key[i];
-      if (ev.stamp[id] == mark) continue;
-      ev.stamp[id] = mark;
-      if (perRobot) ev.robotsHit[id] |= std::uint64_t(1) << (unsigned(fr.meta.robot) % 64u);
-      else ++ev.hits[id];
+      CellEvidence& c = cell[key[i]];
+      if (c.stamp == mark) continue;
+      c.stamp = mark;
+      if (perRobot) c.hits |= hit;
+      else c.hits += hit;
       ev.rays.push_back(std::uint32_t(i));
     }
     const Eigen::Vector3f o = fr.meta.sensorPose.translation().cast<float>();
@@ -168,8 +207,6 @@ Mask OccupancyFilter::runOn(const Session& session, const Mask* active, Progress
       spread.xy = params.unknownPoseXY;
       spread.theta = params.unknownPoseThetaDeg * float(M_PI / 180.0);
     }
-    std::uint32_t* stamp = ev.stamp.data();
-    std::uint32_t* misses = ev.misses.data();
     for (const std::uint32_t i : ev.rays) {
       const Eigen::Vector3f e = Eigen::Map<const Eigen::Vector3f>(xyz + 3 * std::size_t(i));
       const Eigen::Vector3f d = e - o;
@@ -185,11 +222,11 @@ Mask OccupancyFilter::runOn(const Session& session, const Mask* active, Progress
         const float c = std::abs(nrm.dot(d)) / len;
         stop = c * maxStop > base ? base / c : maxStop;
       }
-      walkOccupiedOnRay(grid, empty, o, e, stop, [&](std::size_t c) {
-        const std::uint32_t id = idOf[c];
-        if (stamp[id] == mark) return;
-        stamp[id] = mark;
-        ++misses[id];
+      walkOccupiedOnRay(grid, empty, o, e, stop, [cell, ids, mark](std::size_t c) {
+        CellEvidence& ce = cell[ids[c]];
+        if (ce.stamp == mark) return;
+        ce.stamp = mark;
+        ++ce.misses;
       });
     }
   });
@@ -202,9 +239,9 @@ Mask OccupancyFilter::runOn(const Session& session, const Mask* active, Progress
       std::uint32_t h = 0, m = 0;
       std::uint64_t robots = 0;
       for (const Evidence& ev : local) {
-        if (perRobot) robots |= ev.robotsHit[k];
-        else h += ev.hits[k];
-        m += ev.misses[k];
+        if (perRobot) robots |= ev.cell[k].hits;
+        else h += std::uint32_t(ev.cell[k].hits);
+        m += ev.cell[k].misses;
       }
       if (perRobot) h = std::uint32_t(__builtin_popcountll(robots));
       const float l = float(h) * params.hit + float(m) * params.miss;
