@@ -187,7 +187,7 @@ TEST(FiltersForm, TheViewerReRunsAFormEditAndItsRunButtonUsesTheFormsParameters)
   EXPECT_EQ(v.metrics()[0].eval.counts.removed, removed(want));
   // Run (on demand) runs the form's parameters too, and lands in the run history.
   // The Run button (where the README's metrics-panel recording clicks it).
-  v.frame({InputEvent::move(1113, 324)}, 0.1);
+  v.frame({InputEvent::move(1113, 347)}, 0.1);
   v.frame({}, 0.1);
   v.frame({InputEvent::button(input::kLeft, input::kPress)}, 0.1);
   v.frame({InputEvent::button(input::kLeft, input::kRelease)}, 0.1);
@@ -197,6 +197,41 @@ TEST(FiltersForm, TheViewerReRunsAFormEditAndItsRunButtonUsesTheFormsParameters)
   ASSERT_EQ(v.editors().history.size(), 2u);
   EXPECT_FLOAT_EQ(dynamic_cast<const PositionFilter&>(*v.editors().history.runs()[1].params).params.k, 2.5f);
   EXPECT_EQ(v.editors().scheduler().started(), 1u);
+}
+
+TEST(FiltersForm, TheWindowPicksTheRecommendedPipelineFirstAndItsRunButtonRunsIt) {
+  auto backend = makeBackend("osmesa", 1280, 800);
+  ViewerOptions o = guitest::teamViewerOptions();
+  AppState st;
+  st.rightTab = RightTab::Filters;
+  Viewer v(*backend, o, st);
+  v.open("team");
+  v.frame({}, 0.1);
+  ASSERT_NE(v.session(), nullptr);
+  const Session& s = *v.session();
+  // Offered after the registry's filters (their radio buttons keep their places), and picked.
+  const auto& names = v.editors().form.names();
+  ASSERT_FALSE(names.empty());
+  EXPECT_EQ(names.back(), "recommended");
+  EXPECT_EQ(names.front(), "frequency");
+  EXPECT_EQ(v.editors().form.selected(), "recommended");
+  EXPECT_EQ(v.state().filterName, "recommended");
+  for (int i = 0; i < 6; ++i) v.frame({}, 0.1);
+  EXPECT_EQ(v.editors().scheduler().started(), 0u);  // picked, not run
+  EXPECT_TRUE(v.metrics().empty());
+  // The Run button (under the recommended pipeline's three-line description).
+  v.frame({InputEvent::move(1113, 360)}, 0.1);
+  v.frame({}, 0.1);
+  v.frame({InputEvent::button(input::kLeft, input::kPress)}, 0.1);
+  v.frame({InputEvent::button(input::kLeft, input::kRelease)}, 0.1);
+  for (int i = 0; i < 3; ++i) v.frame({}, 0.1);
+  ASSERT_EQ(v.metrics().size(), 1u);
+  EXPECT_EQ(v.metrics()[0].filter, "recommended");
+  const Mask want = io::filterFromSpec("recommended")->run(s);
+  EXPECT_GT(removed(want), 0u);
+  EXPECT_EQ(v.metrics()[0].eval.counts.removed, removed(want));
+  ASSERT_EQ(v.editors().history.size(), 1u);
+  EXPECT_EQ(v.editors().history.runs()[0].filter, "recommended");
 }
 
 TEST(FiltersForm, ParametersFromAUiStateAreTakenWithoutAReRun) {

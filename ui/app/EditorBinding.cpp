@@ -67,7 +67,16 @@ void paint(Colouring& c, std::size_t i, Rgb8 rgb) {
 EditorBinding::EditorBinding(bool deterministic, double pauseSeconds)
     : deterministic_(deterministic),
       rerun_(deterministic ? static_cast<const Clock&>(frameClock_) : static_cast<const Clock&>(steadyClock_),
-             pauseSeconds) {}
+             pauseSeconds) {
+  // The recommended pipeline (assets/presets/recommended.json, what `ghostlab filter` runs with
+  // no --filter) is offered after the registry's filters and picked first. Without the preset
+  // (an install missing its assets) the form keeps its first filter.
+  try {
+    form.adopt(io::filterFromSpec("recommended"));
+  } catch (const std::exception&) {
+  }
+  formRevision_ = form.revision();  // the form's starting point, not an edit: no run
+}
 
 EditorTabs* EditorBinding::tabs() {
   tabs_.emplace(EditorTabs{editor, spotlights, colourBlocks, runs, history, inUse_, {}, {}, {}, form, filters, {}});

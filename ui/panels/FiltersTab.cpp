@@ -27,6 +27,8 @@ const char* describe(const std::string& name) {
   if (name == "occupancy") return "Free-space carving with the occupancy list (seed 2).";
   if (name == "body") return "Remove points inside the robots' body boxes at their scan time.";
   if (name == "ghostlab") return "GhostLab's best pipeline.";
+  if (name == "recommended")
+    return "The recommended default: robot bodies, and calibrated carving near team-mates (what ghostlab filter runs).";
   return "A pipeline loaded from a parameter file.";
 }
 
