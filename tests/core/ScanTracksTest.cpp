@@ -34,6 +34,67 @@ TEST(ScanTracks, InterleavedRobotsOnCrossingLinesAreKeptApart) {
   EXPECT_DOUBLE_EQ(trackAgreement(t.robotOfScan, truth), 1.0);
 }
 
+// Hand-built teams: sensor poses of robots of one mount (same height, no tilt), their scans
+// interleaved in the log as `order` gives them, with a small deterministic pose jitter.
+struct HandTeam {
+  std::vector<Eigen::Isometry3d> poses;
+  std::vector<int> truth;
+  std::uint32_t noise = 12345;
+  double jitter() {  // uniform in [-1, 1]
+    noise = noise * 1664525u + 1013904223u;
+    return double(noise >> 8) / double(1u << 23) - 1.0;
+  }
+  void add(int robot, double x, double y, double headingRad, double sigma = 0.01) {
+    Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+    p.translation() = Eigen::Vector3d(x + sigma * jitter(), y + sigma * jitter(), 0.4);
+    p.linear() = Eigen::AngleAxisd(headingRad + 0.01 * jitter(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    poses.push_back(p);
+    truth.push_back(robot);
+  }
+  double agreement(int* robots = nullptr) const {
+    const ScanTracks t = inferScanTracks(poses);
+    if (robots) *robots = t.robots;
+    return trackAgreement(t.robotOfScan, truth);
+  }
+};
+
+TEST(ScanTracks, RobotsCrossingCloseAtRightAnglesKeepTheirTracks) {
+  // Robot 0 drives along x, robot 1 along y; both pass (2, 2), one scan apart.
+  HandTeam h;
+  for (int k = 0; k < 60; ++k) {
+    h.add(0, 0.5 + 0.05 * k, 2.0, 0.0);
+    h.add(1, 2.0, 0.5 + 0.05 * k, M_PI / 2);
+  }
+  int robots = 0;
+  EXPECT_DOUBLE_EQ(h.agreement(&robots), 1.0);
+  EXPECT_EQ(robots, 2);
+}
+
+TEST(ScanTracks, ARobotStandingStillBesideAPassingOneKeepsItsScans) {
+  // Robot 0 waits at (2, 2); robot 1 drives by 0.25 m from it, at 0.06 m per scan.
+  HandTeam h;
+  for (int k = 0; k < 60; ++k) {
+    h.add(0, 2.0, 2.0, 0.3);
+    h.add(1, 0.3 + 0.06 * k, 2.25, 0.0);
+  }
+  int robots = 0;
+  EXPECT_DOUBLE_EQ(h.agreement(&robots), 1.0);
+  EXPECT_EQ(robots, 2);
+}
+
+TEST(ScanTracks, RobotsScanningAtDifferentRatesAreToldApart) {
+  // Robot 0 scans three times while robot 1 scans twice; they meet head on, 0.3 m apart.
+  HandTeam h;
+  int k0 = 0, k1 = 0;
+  for (int step = 0; step < 60; ++step) {
+    for (int i = 0; i < 3; ++i, ++k0) h.add(0, 0.5 + 0.03 * k0, 2.0, 0.0);
+    for (int i = 0; i < 2; ++i, ++k1) h.add(1, 5.5 - 0.045 * k1, 2.3, M_PI);
+  }
+  int robots = 0;
+  EXPECT_DOUBLE_EQ(h.agreement(&robots), 1.0);
+  EXPECT_EQ(robots, 2);
+}
+
 // The target: >= 99 % of scans get their true robot on family members.
 TEST(ScanTracks, FamilyMembersWithoutIdsGetTheirRobotsBack) {
   std::size_t scans = 0;
