@@ -73,6 +73,44 @@ std::vector<int> readRobotIds(const fs::path& file, const std::vector<fs::path>&
 
 }  // namespace
 
+namespace {
+// The scans of DIR/pcd/, numeric names in numeric order (000010 after 000009, and 10 after 9 too).
+std::vector<fs::path> listScans(const fs::path& dir) {
+  std::vector<fs::path> scans;
+  for (const auto& e : fs::directory_iterator(dir / "pcd"))
+    if (e.is_regular_file() && e.path().extension() == ".pcd") scans.push_back(e.path());
+  if (scans.empty()) throw std::runtime_error((dir / "pcd").string() + ": holds no .pcd scans");
+  std::sort(scans.begin(), scans.end(), [](const fs::path& a, const fs::path& b) {
+    unsigned long long x, y;
+    if (numericStem(a, x) && numericStem(b, y) && x != y) return x < y;
+    return a.filename() < b.filename();
+  });
+  return scans;
+}
+
+std::string robotIdsText(const std::vector<std::string>& stems, const std::vector<int>& robotOfScan) {
+  std::ostringstream ids;
+  ids << "# ghostlab robot ids: one line per scan of pcd/, in scan order: <scan name> <robot id>\n";
+  for (std::size_t i = 0; i < stems.size(); ++i) ids << stems[i] << ' ' << robotOfScan[i] << '\n';
+  return ids.str();
+}
+}  // namespace
+
+void writeKthRobotIds(const fs::path& dir, const std::vector<int>& robotOfScan) {
+  const fs::path file = dir / kKthRobotIdsFile;
+  if (!KthReader::isKthDir(dir)) throw std::runtime_error(dir.string() + ": not a KTH DynamicMap folder (no pcd/ folder)");
+  const std::vector<fs::path> scans = listScans(dir);
+  if (scans.size() != robotOfScan.size())
+    throw std::runtime_error(file.string() + ": " + std::to_string(robotOfScan.size()) + " robot ids for the " +
+                             std::to_string(scans.size()) + " scans of pcd/");
+  for (const int id : robotOfScan)
+    if (id < 0 || id > 255) throw std::runtime_error(file.string() + ": robot id " + std::to_string(id) + " is outside 0-255");
+  std::vector<std::string> stems;
+  stems.reserve(scans.size());
+  for (const fs::path& f : scans) stems.push_back(f.stem().string());
+  writeFileAtomically(file, robotIdsText(stems, robotOfScan));
+}
+
 bool KthReader::isKthDir(const fs::path& dir) {
   std::error_code ec;
   return fs::is_directory(dir / "pcd", ec);
@@ -81,15 +119,7 @@ bool KthReader::isKthDir(const fs::path& dir) {
 KthReader::KthReader(fs::path dir) : s_(std::make_unique<State>()) {
   s_->dir = std::move(dir);
   if (!isKthDir(s_->dir)) throw std::runtime_error(s_->dir.string() + ": not a KTH DynamicMap folder (no pcd/ folder)");
-  for (const auto& e : fs::directory_iterator(s_->dir / "pcd"))
-    if (e.is_regular_file() && e.path().extension() == ".pcd") s_->scans.push_back(e.path());
-  if (s_->scans.empty()) throw std::runtime_error((s_->dir / "pcd").string() + ": holds no .pcd scans");
-  // Numeric names in numeric order (000010 after 000009, and 10 after 9 too).
-  std::sort(s_->scans.begin(), s_->scans.end(), [](const fs::path& a, const fs::path& b) {
-    unsigned long long x, y;
-    if (numericStem(a, x) && numericStem(b, y) && x != y) return x < y;
-    return a.filename() < b.filename();
-  });
+  s_->scans = listScans(s_->dir);
   const fs::path idsFile = s_->dir / kKthRobotIdsFile;
   std::error_code idEc;
   int robots = 1;
@@ -211,14 +241,15 @@ void writeKth(const Session& s, const fs::path& dir, Progress* progress, bool ro
     reportProgress(progress, 0.9 * double(i + 1) / double(frames));
   }
   if (robotIds) {
-    std::ostringstream ids;
-    ids << "# ghostlab robot ids: one line per scan of pcd/, in scan order: <scan name> <robot id>\n";
+    std::vector<std::string> stems(frames);
+    std::vector<int> robots(frames);
     for (std::size_t i = 0; i < frames; ++i) {
       char name[32];
       std::snprintf(name, sizeof name, "%06zu", i);
-      ids << name << ' ' << s.frames()[i].meta.robot << '\n';
+      stems[i] = name;
+      robots[i] = s.frames()[i].meta.robot;
     }
-    writeFileAtomically(out.path() / kKthRobotIdsFile, ids.str());
+    writeFileAtomically(out.path() / kKthRobotIdsFile, robotIdsText(stems, robots));
   }
   if (s.hasTruth()) {
     PointTable t;

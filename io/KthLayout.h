@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <memory>
+#include <vector>
 
 #include "io/FrameSource.h"
 
@@ -48,6 +49,11 @@ class KthReader final : public FrameSource {
 /// truth labels (ghost -> 1, anything else -> 0); robot_ids.txt when `robotIds`.
 void writeKth(const Session& session, const std::filesystem::path& dir, Progress* progress = nullptr,
               bool robotIds = false);
+
+/// Writes DIR/robot_ids.txt (atomically) for the scans of DIR/pcd/ in the reader's order:
+/// scan i taken by robot robotOfScan[i]. Throws std::runtime_error naming the file when the
+/// count is not the scans' or an id is outside 0-255.
+void writeKthRobotIds(const std::filesystem::path& dir, const std::vector<int>& robotOfScan);
 
 /// The name of the optional per-scan robot file beside pcd/.
 constexpr const char* kKthRobotIdsFile = "robot_ids.txt";

@@ -136,6 +136,18 @@ ScanTracks inferScanTracks(const std::vector<Eigen::Isometry3d>& poses, const Sc
   return out;
 }
 
+std::vector<int> reassignScans(std::vector<int> robots, int from, std::size_t first, std::size_t last, int to) {
+  for (std::size_t i = first; i <= last && i < robots.size(); ++i)
+    if (robots[i] == from) robots[i] = to;
+  std::map<int, int> number;
+  for (int& r : robots) {
+    auto it = number.find(r);
+    if (it == number.end()) it = number.emplace(r, int(number.size())).first;
+    r = it->second;
+  }
+  return robots;
+}
+
 double trackAgreement(const std::vector<int>& inferred, const std::vector<int>& truth) {
   if (inferred.empty()) return 1.0;
   // One to one: the largest overlaps first, each inferred and each true robot used once

@@ -33,6 +33,12 @@ struct ScanTracks {
 
 ScanTracks inferScanTracks(const std::vector<Eigen::Isometry3d>& sensorPoses, const ScanTrackParams& params = {});
 
+/// A user's correction of an assignment: the scans first..last (inclusive, clamped to the
+/// log) that robot `from` took are given to robot `to` (an existing robot, or one past the
+/// last for a new one); then the robots are renumbered 0.. in order of their first scan, so
+/// a robot left with no scans goes and the ids stay dense (as inferScanTracks numbers them).
+std::vector<int> reassignScans(std::vector<int> robotOfScan, int from, std::size_t first, std::size_t last, int to);
+
 /// Share of scans whose inferred robot is the true robot, after matching inferred to true
 /// robots one to one, largest overlaps first (1 for an empty log).
 double trackAgreement(const std::vector<int>& inferred, const std::vector<int>& truth);

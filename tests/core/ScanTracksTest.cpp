@@ -34,6 +34,16 @@ TEST(ScanTracks, InterleavedRobotsOnCrossingLinesAreKeptApart) {
   EXPECT_DOUBLE_EQ(trackAgreement(t.robotOfScan, truth), 1.0);
 }
 
+TEST(ScanTracks, AReassignmentMovesOneRobotsScansInTheRangeAndKeepsIdsDense) {
+  const std::vector<int> robots{0, 1, 0, 1, 0, 1, 2, 2};
+  // Robot 1's scans 2-5 to robot 0: only scans 3 and 5 move.
+  EXPECT_EQ(reassignScans(robots, 1, 2, 5, 0), (std::vector<int>{0, 1, 0, 0, 0, 0, 2, 2}));
+  // All of robot 1 to robot 2: robot 2 becomes robot 1 (numbered by first scan).
+  EXPECT_EQ(reassignScans(robots, 1, 0, 100, 2), (std::vector<int>{0, 1, 0, 1, 0, 1, 1, 1}));
+  // Part of robot 0 to a new robot (3), which is numbered where its first scan is.
+  EXPECT_EQ(reassignScans(robots, 0, 0, 0, 3), (std::vector<int>{0, 1, 2, 1, 2, 1, 3, 3}));
+}
+
 // Hand-built teams: sensor poses of robots of one mount (same height, no tilt), their scans
 // interleaved in the log as `order` gives them, with a small deterministic pose jitter.
 struct HandTeam {

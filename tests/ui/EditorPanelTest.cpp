@@ -33,6 +33,7 @@ class NoCommands : public ViewerCommands {
   void quit() override {}
   void stateChanged() override {}
   void setRobotBody(int, const RobotBody&) override {}
+  void reassignScans(int, std::size_t, std::size_t, int) override {}
 };
 
 // A headless ImGui context with one window the tab draws into.

@@ -14,7 +14,10 @@
 #include <imgui.h>
 #include <malloc.h>
 
+#include "core/analysis/UnnamedLog.h"
 #include "core/filters/FilterRegistry.h"
+#include "core/fusion/ScanTracks.h"
+#include "io/KthLayout.h"
 #include "core/metrics/FilterEvaluation.h"
 #include "core/metrics/FloorPlane.h"
 #include "ui/app/EditorBinding.h"
@@ -562,6 +565,36 @@ void Viewer::setRobotBody(int robot, const RobotBody& body) {
   m.contextDirty = true;  // the body boxes; the Data panel shows it "(edited)"
 }
 
+void Viewer::reassignScans(int from, std::size_t first, std::size_t last, int to) {
+  Impl& m = *impl_;
+  if (!m.hasSession) return;
+  const std::string src = m.source;
+  if (!io::KthReader::isKthDir(src)) {
+    m.log.error("robot ids: " + src + " is not a benchmark-layout folder (robot_ids.txt goes beside its pcd/)");
+    return;
+  }
+  const int robots = int(m.session->robots.size());
+  if (from < 0 || from >= robots || to < 0 || to > robots || from == to) {
+    m.log.error("robot ids: robot " + std::to_string(from) + " -> " + std::to_string(to) + ": no such change (robots 0-" +
+                std::to_string(robots - 1) + ", or " + std::to_string(robots) + " for a new one)");
+    return;
+  }
+  const std::vector<int> before = robotOfFrames(*m.session);
+  const std::vector<int> after = ghostlab::reassignScans(before, from, first, last, to);
+  std::size_t moved = 0;
+  for (std::size_t i = first; i <= last && i < before.size(); ++i) moved += before[i] == from;
+  try {
+    io::writeKthRobotIds(src, after);
+  } catch (const std::exception& e) {
+    m.log.error(std::string("robot ids: ") + e.what());
+    return;
+  }
+  m.log.info("robot ids: " + std::to_string(moved) + " scans of robot" + std::to_string(from) + " (scans " +
+             std::to_string(first) + "-" + std::to_string(std::min(last, before.size() - 1)) + ") to robot" +
+             std::to_string(to) + "; saved " + (std::filesystem::path(src) / io::kKthRobotIdsFile).string());
+  open(src);
+}
+
 namespace {
 void runAction(Action a, Viewer& v, AppState& s, TimelinePlayer& player, const Session& session, int& robotView,
                std::function<void(const std::string&)> view, std::function<void()> changed,
@@ -658,6 +691,7 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
   m.selectTab = false;
   ctx.openJob = m.openJob;
   ctx.opening = m.opening;
+  ctx.robotIdsEditable = m.hasSession && io::KthReader::isKthDir(m.source);
   ctx.labeling = m.labeling.get();
   ctx.lastFilterMask = m.lastMask ? &*m.lastMask : nullptr;
   if (m.labeling) ctx.selected = m.labeling->selection().count();

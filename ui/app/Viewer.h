@@ -136,6 +136,14 @@ class Viewer : private ViewerCommands {
   void quit() override;
   void stateChanged() override;
   void setRobotBody(int robot, const RobotBody& body) override;
+
+ public:
+  /// The Data panel's correction of a benchmark-layout folder's robots (ViewerCommands):
+  /// robot `from`'s scans first..last go to robot `to`, robot_ids.txt is written beside pcd/
+  /// and the folder reopened. An error in the log (and nothing written) for another source.
+  void reassignScans(int from, std::size_t first, std::size_t last, int to) override;
+
+ private:
   /// Acts on the editor and map tabs' events (re-runs, sweeps, map jobs).
   void afterEditorPanels(double dt);
   /// Fits the floor plane for the view in the background (shown when the fit comes back).

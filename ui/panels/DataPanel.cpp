@@ -1,5 +1,6 @@
 // Left panel: the source, the robots (colour swatch, sensor, frames, points, pose error,
-// visibility), sensors, and label classes with counts.
+// visibility), sensors, and label classes with counts; for a benchmark-layout folder, the
+// correction of which robot took which scans.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -30,6 +31,43 @@ void labelRow(const char* name, bool* shown, std::size_t count, std::size_t tota
   ImGui::Text("%zu", count);
   ImGui::SameLine(200);
   ImGui::Text("%.2f %%", total ? 100.0 * double(count) / double(total) : 0.0);
+}
+// A benchmark-layout folder names no robots: its scans were given to robots by pose
+// continuity (or robot_ids.txt). The user corrects that here: robot A's scans in a range go
+// to robot B (or a new robot), saved as robot_ids.txt beside pcd/ and the folder reopened.
+void robotCorrection(PanelContext& ctx, const Session& ses) {
+  if (!ImGui::CollapsingHeader("Robots of the scans")) return;
+  AppState::RobotFix& fix = ctx.state.robotFix;
+  const int robots = int(ses.robots.size());
+  const int scans = int(ses.frames().size());
+  fix.from = std::clamp(fix.from, 0, robots - 1);
+  fix.to = std::clamp(fix.to, 0, robots);
+  if (fix.last < 0 || fix.last >= scans) fix.last = scans - 1;
+  fix.first = std::clamp(fix.first, 0, std::max(0, scans - 1));
+  auto robotName = [&](int r) { return r < robots ? ses.robots[std::size_t(r)].name : std::string("a new robot"); };
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("Give some scans of one robot to another; saved as robot_ids.txt beside pcd/, then reopened.");
+  ImGui::PopStyleColor();
+  ImGui::SetNextItemWidth(120);
+  if (ImGui::BeginCombo("scans of", robotName(fix.from).c_str())) {
+    for (int r = 0; r < robots; ++r)
+      if (ImGui::Selectable(robotName(r).c_str(), r == fix.from)) fix.from = r;
+    ImGui::EndCombo();
+  }
+  ImGui::SetNextItemWidth(120);
+  ImGui::InputInt("from scan", &fix.first);
+  ImGui::SetNextItemWidth(120);
+  ImGui::InputInt("to scan", &fix.last);
+  ImGui::SetNextItemWidth(120);
+  if (ImGui::BeginCombo("go to", robotName(fix.to).c_str())) {
+    for (int r = 0; r <= robots; ++r)
+      if (ImGui::Selectable(robotName(r).c_str(), r == fix.to)) fix.to = r;
+    ImGui::EndCombo();
+  }
+  ImGui::BeginDisabled(fix.from == fix.to);
+  if (ImGui::Button("Reassign and save robot_ids.txt"))
+    ctx.commands.reassignScans(fix.from, std::size_t(std::max(0, fix.first)), std::size_t(std::max(0, fix.last)), fix.to);
+  ImGui::EndDisabled();
 }
 }  // namespace
 
@@ -100,6 +138,7 @@ void drawDataPanel(PanelContext& ctx, const PanelRect& r) {
       ImGui::PopID();
     }
   }
+  if (ctx.robotIdsEditable && !ses->robots.empty()) robotCorrection(ctx, *ses);
   if (ImGui::CollapsingHeader("Sensors", ImGuiTreeNodeFlags_DefaultOpen)) {
     for (int k = 0; k < kSensorKindCount; ++k) {
       const auto kind = SensorKind(k);

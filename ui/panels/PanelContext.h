@@ -60,6 +60,10 @@ class ViewerCommands {
   /// The user edited an imported robot's body (the Data panel): the filters use it from their
   /// next run.
   virtual void setRobotBody(int robot, const RobotBody& body) = 0;
+  /// The user corrects which robot took which scans of a benchmark-layout folder (the Data
+  /// panel): robot `from`'s scans first..last go to robot `to` (one past the last: a new
+  /// robot); the viewer writes robot_ids.txt beside pcd/ and reopens the folder.
+  virtual void reassignScans(int from, std::size_t first, std::size_t last, int to) = 0;
 };
 
 /// A panel's rectangle in window pixels.
@@ -94,6 +98,7 @@ struct PanelContext {
   // The last open: its job (0: none started; shown while it is among `jobs`) and source.
   std::uint64_t openJob = 0;
   std::string opening{};
+  bool robotIdsEditable = false;  // a benchmark-layout folder: its scans' robots can be corrected
 };
 
 }  // namespace ghostlab::ui

@@ -83,6 +83,11 @@ struct AppState {
   ToolState tools;
   std::string filterName;       // the filter picked in the Filters panel
   std::string filterParamsJson;  // its parameters as JSON text ("" = defaults)
+  /// The Data panel's correction of a benchmark-layout folder's robots (not saved in UI
+  /// states): robot `from`'s scans first..last (last < 0: to the end) go to robot `to`.
+  struct RobotFix {
+    int from = 0, to = 1, first = 0, last = -1;
+  } robotFix;
 
   bool robotVisible(int r) const {
     return robotShown.empty() || (r >= 0 && std::size_t(r) < robotShown.size() && robotShown[std::size_t(r)]);
