@@ -124,10 +124,45 @@ ScanTracks inferScanTracks(const std::vector<Eigen::Isometry3d>& poses, const Sc
     }
     if (best >= 0) target[t] = best;
   }
+  // Robots of one mount driving abreast, their scans interleaved, can be read as one track
+  // that steps sideways between them: its scans are then far apart at lag 1 and close at lag
+  // P (every P-th scan is one robot's). Such a track is split by its scans' position mod P.
+  std::vector<int> finalOf(n);
+  for (std::size_t i = 0; i < n; ++i) finalOf[i] = target[std::size_t(trackOf[i])];
+  {
+    std::map<int, std::vector<std::size_t>> scansOf;
+    for (std::size_t i = 0; i < n; ++i) scansOf[finalOf[i]].push_back(i);
+    int next = int(tracks.size());
+    for (auto& [t, idx] : scansOf) {
+      auto medianStep = [&](std::size_t lag) {
+        std::vector<double> d;
+        for (std::size_t k = 0; k + lag < idx.size(); ++k) d.push_back((feat[idx[k + lag]].xy - feat[idx[k]].xy).norm());
+        if (d.empty()) return std::numeric_limits<double>::infinity();
+        std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(d.size() / 2), d.end());
+        return d[d.size() / 2];
+      };
+      const double m1 = medianStep(1);
+      if (!(m1 > p.splitMinStep)) continue;
+      std::size_t bestLag = 0;
+      double best = m1;
+      for (std::size_t lag = 2; lag <= std::size_t(p.splitMaxLag); ++lag) {
+        if (idx.size() < 4 * lag) break;
+        const double m = medianStep(lag);
+        if (m < best) {
+          best = m;
+          bestLag = lag;
+        }
+      }
+      if (bestLag == 0 || !(best < p.splitRatio * m1)) continue;
+      for (std::size_t k = 0; k < idx.size(); ++k)
+        if (k % bestLag) finalOf[idx[k]] = next + int(k % bestLag) - 1;
+      next += int(bestLag) - 1;
+    }
+  }
   // Number the robots in order of their first scan.
   std::map<int, int> number;
   for (std::size_t i = 0; i < n; ++i) {
-    const int t = target[std::size_t(trackOf[i])];
+    const int t = finalOf[i];
     auto it = number.find(t);
     if (it == number.end()) it = number.emplace(t, int(number.size())).first;
     out.robotOfScan[i] = it->second;

@@ -11,6 +11,10 @@
 // with d_xy against the track's constant-velocity prediction at that scan's index; a scan
 // that fits no track within `gate` starts a new track. Tracks of fewer than `minScans` scans
 // are then merged into the track that fits their first scan best (or kept, when none does).
+// Robots of one mount driving abreast at one speed can fit one track that steps sideways from
+// one to the next at every scan; such a track's scans are far apart at lag 1 and close at some
+// lag P <= splitMaxLag (every P-th scan is one robot's), and it is split by scan position mod P
+// (which assumes the P robots keep their turn in the log while abreast).
 // The result is deterministic (scan order only).
 #include <Eigen/Geometry>
 #include <vector>
@@ -24,6 +28,11 @@ struct ScanTrackParams {
   double headingScaleDeg = 180.0;  // weak: a robot may turn on the spot between scans
   double gate = 9.0;           // cost above which a scan starts a new track
   int minScans = 3;
+  // A track whose scans step more than splitMinStep (m, median) from one to the next but
+  // less than splitRatio of that at some lag 2..splitMaxLag is that many robots abreast.
+  double splitMinStep = 0.15;
+  double splitRatio = 0.3;
+  int splitMaxLag = 6;
 };
 
 struct ScanTracks {

@@ -92,6 +92,31 @@ TEST(ScanTracks, ARobotStandingStillBesideAPassingOneKeepsItsScans) {
   EXPECT_EQ(robots, 2);
 }
 
+TEST(ScanTracks, RobotsAbreastAtOneSpeedStayApart) {
+  // Three robots in a row abreast, 0.35 m apart, same speed and heading, then turning together:
+  // one track stepping sideways would fit them all.
+  HandTeam h;
+  for (int k = 0; k < 80; ++k) {
+    const double a = k < 40 ? 0.0 : 0.02 * (k - 40);
+    for (int r = 0; r < 3; ++r) {
+      const double along = 0.04 * k, across = 0.35 * r;
+      h.add(r, 1.0 + along * std::cos(a) - across * std::sin(a), 1.0 + along * std::sin(a) + across * std::cos(a), a);
+    }
+  }
+  int robots = 0;
+  EXPECT_DOUBLE_EQ(h.agreement(&robots), 1.0);
+  EXPECT_EQ(robots, 3);
+}
+
+TEST(ScanTracks, OneFastRobotIsNotSplit) {
+  // 0.2 m between scans, 5 cm of pose noise: far apart at every lag, so no lag is "closer".
+  HandTeam h;
+  for (int k = 0; k < 200; ++k) h.add(0, 1.0 + 0.2 * k, 1.0, 0.0, 0.05);
+  int robots = 0;
+  EXPECT_DOUBLE_EQ(h.agreement(&robots), 1.0);
+  EXPECT_EQ(robots, 1);
+}
+
 TEST(ScanTracks, RobotsScanningAtDifferentRatesAreToldApart) {
   // Robot 0 scans three times while robot 1 scans twice; they meet head on, 0.3 m apart.
   HandTeam h;
