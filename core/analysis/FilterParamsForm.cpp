@@ -69,12 +69,14 @@ FilterParamsForm::FilterParamsForm() {
 FilterParamsForm::FilterParamsForm(const FilterParamsForm& o)
     : names_(o.names_), selected_(o.selected_), revision_(o.revision_) {
   for (const auto& [n, f] : o.filters_) filters_[n] = f->clone();
+  for (const auto& [n, f] : o.presets_) presets_[n] = f->clone();
 }
 
 FilterParamsForm& FilterParamsForm::operator=(const FilterParamsForm& o) {
   if (this != &o) {
     FilterParamsForm copy(o);
     filters_ = std::move(copy.filters_);
+    presets_ = std::move(copy.presets_);
     names_ = std::move(copy.names_);
     selected_ = std::move(copy.selected_);
     revision_ = copy.revision_;
@@ -96,7 +98,8 @@ Filter* FilterParamsForm::filterNamed(const std::string& name) {
 std::vector<FormField> FilterParamsForm::fields() const {
   std::vector<FormField> out;
   const Filter& f = filter();
-  collect(f, *defaultsFor(f), "", "", out);
+  const auto preset = presets_.find(selected_);
+  collect(f, preset != presets_.end() ? *preset->second : *defaultsFor(f), "", "", out);
   return out;
 }
 
@@ -116,6 +119,14 @@ bool FilterParamsForm::resetToDefaults() {
   for (const auto& field : fields()) changed |= set(field.key, field.defaultValue);
   if (changed) revision_ = r + 1;  // one change
   return changed;
+}
+
+void FilterParamsForm::offerPreset(std::unique_ptr<Filter> filter) {
+  if (!filter) throw std::invalid_argument("filter form: no preset to offer");
+  const std::string name = filter->name();
+  if (!filters_.count(name)) names_.push_back(name);
+  presets_[name] = filter->clone();
+  filters_[name] = std::move(filter);
 }
 
 void FilterParamsForm::adopt(std::unique_ptr<Filter> filter) {

@@ -53,11 +53,16 @@ class FilterParamsForm {
   /// A loaded parameter set becomes the filter of its name (a new entry for a pipeline
   /// with a name not offered yet) and is picked.
   void adopt(std::unique_ptr<Filter> filter);
+  /// A preset (the recommended pipeline) offered under its name, its values also its
+  /// defaults: "Reset to defaults" gives them back, and they do not show as changed. Not
+  /// picked; revision() does not move.
+  void offerPreset(std::unique_ptr<Filter> filter);
 
   std::uint64_t revision() const { return revision_; }
 
  private:
   std::map<std::string, std::unique_ptr<Filter>> filters_;
+  std::map<std::string, std::unique_ptr<Filter>> presets_;  // offered presets' own values
   std::vector<std::string> names_;
   std::string selected_;
   std::uint64_t revision_ = 0;

@@ -116,3 +116,28 @@ TEST(FilterParamsForm, AdoptingALoadedPipelineOffersItUnderItsName) {
   copy.set("stages[0].k", 4);
   EXPECT_FLOAT_EQ(float(field(form.fields(), "stages[0].k").value), 2.0f);
 }
+
+TEST(FilterParamsForm, AnOfferedPresetIsItsOwnDefaultsAndResetGivesItBack) {
+  FilterParamsForm form;
+  auto p = std::make_unique<FilterPipeline>("recommended", PipelineMode::Union);
+  auto inner = std::make_unique<FilterPipeline>("near", PipelineMode::Intersection);
+  inner->add(std::make_unique<BodyFilter>(BodyParams{3.0f, 0.15f, 0.03f}));
+  p->add(std::make_unique<BodyFilter>()).add(std::move(inner));
+  const auto r = form.revision();
+  form.offerPreset(std::move(p));
+  EXPECT_EQ(form.revision(), r);  // offered, not an edit
+  EXPECT_EQ(form.selected(), "frequency");  // not picked
+  EXPECT_EQ(form.names().back(), "recommended");
+  ASSERT_TRUE(form.select("recommended"));
+  for (const auto& f : form.fields()) EXPECT_EQ(f.value, f.defaultValue) << f.key;  // nothing shows as changed
+  EXPECT_EQ(field(form.fields(), "stages[1].mode").value, 1.0);  // intersection, the preset's
+  form.set("stages[1].mode", 0);
+  form.set("stages[1].stages[0].margin", 0.5);
+  EXPECT_TRUE(form.resetToDefaults());
+  EXPECT_EQ(field(form.fields(), "stages[1].mode").value, 1.0);
+  EXPECT_FLOAT_EQ(float(field(form.fields(), "stages[1].stages[0].margin").value), 0.15f);
+  // Copies keep the preset's defaults.
+  FilterParamsForm copy = form;
+  copy.set("stages[1].mode", 0);
+  EXPECT_EQ(field(copy.fields(), "stages[1].mode").defaultValue, 1.0);
+}

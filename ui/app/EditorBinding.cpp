@@ -72,7 +72,8 @@ EditorBinding::EditorBinding(bool deterministic, double pauseSeconds)
   // no --filter) is offered after the registry's filters and picked first. Without the preset
   // (an install missing its assets) the form keeps its first filter.
   try {
-    form.adopt(io::filterFromSpec("recommended"));
+    form.offerPreset(io::filterFromSpec("recommended"));  // its values are its defaults
+    form.select("recommended");
   } catch (const std::exception&) {
   }
   formRevision_ = form.revision();  // the form's starting point, not an edit: no run
