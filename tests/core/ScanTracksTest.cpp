@@ -34,6 +34,102 @@ TEST(ScanTracks, InterleavedRobotsOnCrossingLinesAreKeptApart) {
   EXPECT_DOUBLE_EQ(trackAgreement(t.robotOfScan, truth), 1.0);
 }
 
+TEST(ScanTracks, AReassignmentMovesOneRobotsScansInTheRangeAndKeepsIdsDense) {
+  const std::vector<int> robots{0, 1, 0, 1, 0, 1, 2, 2};
+  // Robot 1's scans 2-5 to robot 0: only scans 3 and 5 move.
+  EXPECT_EQ(reassignScans(robots, 1, 2, 5, 0), (std::vector<int>{0, 1, 0, 0, 0, 0, 2, 2}));
+  // All of robot 1 to robot 2: robot 2 becomes robot 1 (numbered by first scan).
+  EXPECT_EQ(reassignScans(robots, 1, 0, 100, 2), (std::vector<int>{0, 1, 0, 1, 0, 1, 1, 1}));
+  // Part of robot 0 to a new robot (3), which is numbered where its first scan is.
+  EXPECT_EQ(reassignScans(robots, 0, 0, 0, 3), (std::vector<int>{0, 1, 2, 1, 2, 1, 3, 3}));
+}
+
+// Hand-built teams: sensor poses of robots of one mount (same height, no tilt), their scans
+// interleaved in the log as `order` gives them, with a small deterministic pose jitter.
+struct HandTeam {
+  std::vector<Eigen::Isometry3d> poses;
+  std::vector<int> truth;
+  std::uint32_t noise = 12345;
+  double jitter() {  // uniform in [-1, 1]
+    noise = noise * 1664525u + 1013904223u;
+    return double(noise >> 8) / double(1u << 23) - 1.0;
+  }
+  void add(int robot, double x, double y, double headingRad, double sigma = 0.01) {
+    Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+    p.translation() = Eigen::Vector3d(x + sigma * jitter(), y + sigma * jitter(), 0.4);
+    p.linear() = Eigen::AngleAxisd(headingRad + 0.01 * jitter(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    poses.push_back(p);
+    truth.push_back(robot);
+  }
+  double agreement(int* robots = nullptr) const {
+    const ScanTracks t = inferScanTracks(poses);
+    if (robots) *robots = t.robots;
+    return trackAgreement(t.robotOfScan, truth);
+  }
+};
+
+TEST(ScanTracks, RobotsCrossingCloseAtRightAnglesKeepTheirTracks) {
+  // Robot 0 drives along x, robot 1 along y; both pass (2, 2), one scan apart.
+  HandTeam h;
+  for (int k = 0; k < 60; ++k) {
+    h.add(0, 0.5 + 0.05 * k, 2.0, 0.0);
+    h.add(1, 2.0, 0.5 + 0.05 * k, M_PI / 2);
+  }
+  int robots = 0;
+  EXPECT_DOUBLE_EQ(h.agreement(&robots), 1.0);
+  EXPECT_EQ(robots, 2);
+}
+
+TEST(ScanTracks, ARobotStandingStillBesideAPassingOneKeepsItsScans) {
+  // Robot 0 waits at (2, 2); robot 1 drives by 0.25 m from it, at 0.06 m per scan.
+  HandTeam h;
+  for (int k = 0; k < 60; ++k) {
+    h.add(0, 2.0, 2.0, 0.3);
+    h.add(1, 0.3 + 0.06 * k, 2.25, 0.0);
+  }
+  int robots = 0;
+  EXPECT_DOUBLE_EQ(h.agreement(&robots), 1.0);
+  EXPECT_EQ(robots, 2);
+}
+
+TEST(ScanTracks, RobotsAbreastAtOneSpeedStayApart) {
+  // Three robots in a row abreast, 0.35 m apart, same speed and heading, then turning together:
+  // one track stepping sideways would fit them all.
+  HandTeam h;
+  for (int k = 0; k < 80; ++k) {
+    const double a = k < 40 ? 0.0 : 0.02 * (k - 40);
+    for (int r = 0; r < 3; ++r) {
+      const double along = 0.04 * k, across = 0.35 * r;
+      h.add(r, 1.0 + along * std::cos(a) - across * std::sin(a), 1.0 + along * std::sin(a) + across * std::cos(a), a);
+    }
+  }
+  int robots = 0;
+  EXPECT_DOUBLE_EQ(h.agreement(&robots), 1.0);
+  EXPECT_EQ(robots, 3);
+}
+
+TEST(ScanTracks, OneFastRobotIsNotSplit) {
+  // 0.2 m between scans, 5 cm of pose noise: far apart at every lag, so no lag is "closer".
+  HandTeam h;
+  for (int k = 0; k < 200; ++k) h.add(0, 1.0 + 0.2 * k, 1.0, 0.0, 0.05);
+  int robots = 0;
+  EXPECT_DOUBLE_EQ(h.agreement(&robots), 1.0);
+  EXPECT_EQ(robots, 1);
+}
+
+TEST(ScanTracks, RobotsScanningAtDifferentRatesAreToldApart) {
+  // Robot 0 scans three times while robot 1 scans twice; they meet head on, 0.3 m apart.
+  HandTeam h;
+  int k0 = 0, k1 = 0;
+  for (int step = 0; step < 60; ++step) {
+    for (int i = 0; i < 3; ++i, ++k0) h.add(0, 0.5 + 0.03 * k0, 2.0, 0.0);
+    for (int i = 0; i < 2; ++i, ++k1) h.add(1, 5.5 - 0.045 * k1, 2.3, M_PI);
+  }
+  int robots = 0;
+  EXPECT_DOUBLE_EQ(h.agreement(&robots), 1.0);
+  EXPECT_EQ(robots, 2);
+}
+
 // The target: >= 99 % of scans get their true robot on family members.
 TEST(ScanTracks, FamilyMembersWithoutIdsGetTheirRobotsBack) {
   std::size_t scans = 0;
