@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -269,24 +270,32 @@ PcdHeader readPcdHeader(const fs::path& file) {
     throw fail("header says WIDTH " + std::to_string(h.width) + " x HEIGHT " + std::to_string(h.height) +
                " but POINTS " + std::to_string(h.points));
 
-  std::uint32_t step = 0;
+  // A record of more than 16 MB (a COUNT of 10^17 from a damaged header) is refused here:
+  // it would overflow the record's offsets and make the ascii check count words for minutes
+  // (found by fuzzing: tests/fuzz/regressions/pcd).
+  constexpr std::uint64_t kMaxRecordBytes = 1u << 24;
+  std::uint64_t step = 0;
   for (std::size_t i = 0; i < names.size(); ++i) {
     std::size_t size = 0, count = 1;
     if (!parseUnsigned(sizes[i], size)) throw fail("SIZE of field '" + names[i] + "' is '" + sizes[i] + "', not a number");
     if (!counts.empty() && (!parseUnsigned(counts[i], count) || count == 0))
       throw fail("COUNT of field '" + names[i] + "' is '" + counts[i] + "', not a positive number");
+    if (count > kMaxRecordBytes || step + std::uint64_t(size) * count > kMaxRecordBytes)
+      throw fail("COUNT of field '" + names[i] + "' is " + counts[i] + ": a point of more than 16 MB");
     if (types[i].size() != 1) throw fail("TYPE of field '" + names[i] + "' is '" + types[i] + "' (expected F, I or U)");
     bool ok = false;
     const FieldType t = fieldType(types[i][0], size, ok);
     if (!ok) throw fail("field '" + names[i] + "' has unsupported TYPE " + types[i] + " SIZE " + sizes[i]);
-    h.fields.push_back({names[i], step, t, std::uint32_t(count)});
-    step += std::uint32_t(size * count);
+    h.fields.push_back({names[i], std::uint32_t(step), t, std::uint32_t(count)});
+    step += std::uint64_t(size) * count;
   }
-  h.pointStep = step;
+  h.pointStep = std::uint32_t(step);
   h.dataOffset = offset;
 
   const std::size_t body = fileSize >= offset ? fileSize - offset : 0;
-  const std::size_t need = h.points * h.pointStep;
+  // points * step, where it does not overflow (WIDTH and HEIGHT of 4 billion each).
+  const bool overflows = h.pointStep != 0 && h.points > SIZE_MAX / h.pointStep;
+  const std::size_t need = overflows ? SIZE_MAX : h.points * h.pointStep;
   if (h.encoding == PcdEncoding::Binary) {
     if (body < need)
       throw fail("truncated: the header promises " + std::to_string(h.points) + " points (" + std::to_string(need) +

@@ -10,7 +10,14 @@ namespace ghostlab {
 namespace {
 
 std::int64_t voxelKey(float x, float y, float z, float r) {
-  const auto c = [r](float v) { return std::int64_t(std::floor(v / r)) & 0x1FFFFF; };
+  // (Clamped first: a coordinate of 1e30 from a damaged log would not fit an int64, which
+  // is undefined behaviour; found by fuzzing, tests/fuzz/regressions/mcap.)
+  const auto c = [r](float v) {
+    float q = std::floor(v / r);
+    if (!(q > -1e15f)) q = -1e15f;  // (NaN too)
+    if (!(q < 1e15f)) q = 1e15f;
+    return std::int64_t(q) & 0x1FFFFF;
+  };
   return (c(x) << 42) | (c(y) << 21) | c(z);
 }
 

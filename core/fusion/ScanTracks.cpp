@@ -133,7 +133,8 @@ ScanTracks inferScanTracks(const std::vector<Eigen::Isometry3d>& poses, const Sc
     std::map<int, std::vector<std::size_t>> scansOf;
     for (std::size_t i = 0; i < n; ++i) scansOf[finalOf[i]].push_back(i);
     int next = int(tracks.size());
-    for (auto& [t, idx] : scansOf) {
+    for (auto& tracked : scansOf) {
+      const std::vector<std::size_t>& idx = tracked.second;  // (clang 14 lets no lambda capture a structured binding)
       auto medianStep = [&](std::size_t lag) {
         std::vector<double> d;
         for (std::size_t k = 0; k + lag < idx.size(); ++k) d.push_back((feat[idx[k + lag]].xy - feat[idx[k]].xy).norm());

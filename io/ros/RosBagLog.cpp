@@ -1,7 +1,10 @@
 #include "io/ros/RosBagLog.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstdio>
 #include <map>
+#include <memory>
 #include <stdexcept>
 
 #include <rosbag/bag.h>
@@ -130,8 +133,40 @@ struct RosBagLog::Impl {
   std::vector<TopicInfo> topics;
 };
 
+namespace {
+
+/// Walks a bag's records (u32 header length, header, u32 data length, data) from the
+/// version line to the end and refuses one whose lengths claim more than the file holds:
+/// rosbag allocates what a record claims before reading it (a connection record claiming
+/// 2.3 GB was found by fuzzing: tests/fuzz/regressions/ros_bag). Reads 8 bytes a record.
+void checkBagRecords(const std::string& path) {
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!f) return;  // rosbag's open says why
+  char magic[13];
+  if (std::fread(magic, 1, 13, f.get()) != 13 || std::string(magic, 13) != "#ROSBAG V2.0\n") return;  // (rosbag says)
+  std::fseek(f.get(), 0, SEEK_END);
+  const std::uint64_t size = std::uint64_t(std::ftell(f.get()));
+  std::uint64_t at = 13;
+  while (at < size) {
+    for (const char* part : {"header", "data"}) {
+      std::uint32_t len = 0;
+      if (std::fseek(f.get(), long(at), SEEK_SET) != 0 || std::fread(&len, 4, 1, f.get()) != 1)
+        throw std::runtime_error(path + ": not a readable ROS bag (the file ends inside the record at byte " +
+                                 std::to_string(at) + ")");
+      if (len > size - at - 4)
+        throw std::runtime_error(path + ": not a readable ROS bag (the record at byte " + std::to_string(at) + " claims a " +
+                                 part + " of " + std::to_string(len) + " bytes; the file has " +
+                                 std::to_string(size - at - 4) + " left)");
+      at += 4 + std::uint64_t(len);
+    }
+  }
+}
+
+}  // namespace
+
 RosBagLog::RosBagLog(const std::string& path) : impl_(std::make_unique<Impl>()) {
   impl_->path = path;
+  checkBagRecords(path);
   try {
     impl_->bag.open(path, rosbag::bagmode::Read);
   } catch (const rosbag::BagException& e) {

@@ -118,12 +118,12 @@ InputRecording parseRecording(const std::string& text, const std::string& source
       if (e == "move") {
         ev = InputEvent::move(j.at("x").get<double>(), j.at("y").get<double>());
       } else if (e == "button") {
-        ev = InputEvent::button(int(whole("b", 0, 4)), int(whole("a", 0, 2)), int(wholeOr("m", 0, 0, 255)));
+        ev = InputEvent::button(int(whole("b", -kIntMax, kIntMax)), int(whole("a", 0, 2)), int(wholeOr("m", 0, 0, 255)));
         if (ev.code < 0 || ev.code > 4) fail("mouse button out of range 0..4");
       } else if (e == "scroll") {
         ev = InputEvent::scroll(j.value("dx", 0.0), j.at("dy").get<double>());
       } else if (e == "key") {
-        ev = InputEvent::key(int(whole("k", 0, input::kKeyCount - 1)), int(whole("a", 0, 2)), int(wholeOr("m", 0, 0, 255)));
+        ev = InputEvent::key(int(whole("k", -kIntMax, kIntMax)), int(whole("a", 0, 2)), int(wholeOr("m", 0, 0, 255)));
         if (ev.code < 0 || ev.code >= input::kKeyCount) fail("key code out of range 0..511");
       } else if (e == "char") {
         ev = InputEvent::character(unsigned(whole("c", 0, 0x10FFFF)));
