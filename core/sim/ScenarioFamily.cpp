@@ -74,7 +74,13 @@ struct FreeFloor {
   Eigen::Vector2d randomPoint(Draw& d, double margin) const {
     for (int tries = 0; tries < 400; ++tries) {
       const Rect& r = rooms[std::size_t(d.integer(0, int(rooms.size()) - 1))];
-      const Eigen::Vector2d p(d.uniform(r.min().x(), r.max().x()), d.uniform(r.min().y(), r.max().y()));
+      // Drawn in sequence, y first: two draws as one call's arguments were evaluated in an
+      // order the compiler chose (GCC: y first, clang: x first), so a family seed drew a
+      // different team per compiler (found by the clang build's suite). y first keeps every
+      // seed's team as tuned and reported.
+      const double py = d.uniform(r.min().y(), r.max().y());
+      const double px = d.uniform(r.min().x(), r.max().x());
+      const Eigen::Vector2d p(px, py);
       if (freeAt(p, margin)) return p;
     }
     return rooms[0].center();
