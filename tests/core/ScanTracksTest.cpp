@@ -56,7 +56,8 @@ struct HandTeam {
   }
   void add(int robot, double x, double y, double headingRad, double sigma = 0.01) {
     Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
-    p.translation() = Eigen::Vector3d(x + sigma * jitter(), y + sigma * jitter(), 0.4);
+    const double jy = jitter(), jx = jitter();  // in sequence (as arguments, their order was the compiler's)
+    p.translation() = Eigen::Vector3d(x + sigma * jx, y + sigma * jy, 0.4);
     p.linear() = Eigen::AngleAxisd(headingRad + 0.01 * jitter(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
     poses.push_back(p);
     truth.push_back(robot);
