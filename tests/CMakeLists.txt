@@ -11,7 +11,8 @@ function(ghostlab_test_suite name)
   target_compile_definitions(${name} PRIVATE
     GHOSTLAB_TEST_DATA="${GHOSTLAB_TEST_DATA}"
     GHOSTLAB_BINARY="$<TARGET_FILE:ghostlab>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+  # Each case is labelled with its suite's name (ctest -L io_tests; the fuzz preset runs core and io).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600 LABELS ${name})
 endfunction()
 
 file(GLOB CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
@@ -29,7 +30,8 @@ if(IO_TEST_SOURCES)
 endif()
 
 file(GLOB APP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
-if(APP_TEST_SOURCES)
+# (The fuzz preset runs the core and io suites under the sanitizers: it builds no app suite.)
+if(APP_TEST_SOURCES AND NOT GHOSTLAB_BUILD_FUZZ)
   ghostlab_test_suite(app_tests SOURCES ${APP_TEST_SOURCES} LIBS ghostlab_io)
   add_dependencies(app_tests ghostlab)  # (and through it ghostlab-main and ghostlab-bench)
 endif()

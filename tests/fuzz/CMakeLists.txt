@@ -84,8 +84,8 @@ target_link_libraries(fuzz_regressions PRIVATE ghostlab_fuzz_ui GTest::gtest GTe
 target_compile_definitions(fuzz_regressions PRIVATE
   GHOSTLAB_FUZZ_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/regressions"
   GHOSTLAB_FUZZ_CORPUS="${GHOSTLAB_FUZZ_CORPUS}")
-gtest_discover_tests(fuzz_regressions DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED fuzz-corpus)
+gtest_discover_tests(fuzz_regressions DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED fuzz-corpus LABELS fuzz)
 
 # The seed corpus, written once per test run from the simulator.
 add_test(NAME fuzz-corpus COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/make_corpus.sh $<TARGET_FILE:ghostlab_fuzz_corpus> ${GHOSTLAB_FUZZ_CORPUS})
-set_tests_properties(fuzz-corpus PROPERTIES FIXTURES_SETUP fuzz-corpus TIMEOUT 300)
+set_tests_properties(fuzz-corpus PROPERTIES FIXTURES_SETUP fuzz-corpus TIMEOUT 300 LABELS fuzz)
