@@ -1,4 +1,5 @@
 #include "core/filters/BodyFilter.h"
+#include "core/SimdClones.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -20,7 +21,7 @@ struct Mate {
 
 // keep[j] = 0 for the points of one block inside any mate's body or mast box: the block is
 // de-interleaved so the per-mate loop vectorises; built for AVX2 as well as the baseline.
-__attribute__((target_clones("avx2", "default")))
+GHOSTLAB_AVX2_CLONES
 void keepOutsideBodies(const float* xyz, std::size_t n, const Mate* mates, std::size_t nm, std::uint8_t* keep) {
   alignas(64) float px[kFrameBlock], py[kFrameBlock], pz[kFrameBlock];
   alignas(64) std::uint8_t out[kFrameBlock];

@@ -1,4 +1,5 @@
 #include "core/filters/DirectionFilter.h"
+#include "core/SimdClones.h"
 
 #include <cmath>
 #include <limits>
@@ -19,7 +20,7 @@ struct Cone {
 
 // keep[j] = 0 for the points of one block inside any cone: de-interleaved so the per-cone
 // loop vectorises; built for AVX2 as well as the baseline.
-__attribute__((target_clones("avx2", "default")))
+GHOSTLAB_AVX2_CLONES
 void keepOutsideCones(const float* xyz, std::size_t n, const Cone* cones, std::size_t nc, std::uint8_t* keep) {
   alignas(64) float px[kFrameBlock], py[kFrameBlock], pz[kFrameBlock];
   alignas(64) std::uint8_t out[kFrameBlock];

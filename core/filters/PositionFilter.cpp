@@ -1,4 +1,5 @@
 #include "core/filters/PositionFilter.h"
+#include "core/SimdClones.h"
 
 #include <stdexcept>
 
@@ -14,7 +15,7 @@ struct Sphere {
 
 // keep[j] = 0 for the points of one block inside any sphere: de-interleaved so the
 // per-sphere loop vectorises; built for AVX2 as well as the baseline.
-__attribute__((target_clones("avx2", "default")))
+GHOSTLAB_AVX2_CLONES
 void keepOutsideSpheres(const float* xyz, std::size_t n, const Sphere* spheres, std::size_t ns, std::uint8_t* keep) {
   alignas(64) float px[kFrameBlock], py[kFrameBlock], pz[kFrameBlock];
   alignas(64) std::uint8_t out[kFrameBlock];

@@ -1,4 +1,5 @@
 #include "core/filters/VfaFilter.h"
+#include "core/SimdClones.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -14,7 +15,7 @@ constexpr std::size_t kBlock = 256;
 
 // One block of points, de-interleaved so the per-box loops vectorise; built for AVX2 as
 // well as the baseline (the loader picks the clone the CPU runs).
-__attribute__((target_clones("avx2", "default")))
+GHOSTLAB_AVX2_CLONES
 void applyBlock(const float* xyz, const std::uint8_t* rgb, std::size_t n, const float* boxes,
                 std::size_t nb, const std::uint8_t* blocks, std::size_t nc, std::uint8_t* keep) {
   alignas(64) float x[kBlock], y[kBlock], z[kBlock];

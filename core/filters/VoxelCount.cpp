@@ -1,4 +1,5 @@
 #include "core/filters/VoxelCount.h"
+#include "core/SimdClones.h"
 
 #include <algorithm>
 #include <atomic>
@@ -19,7 +20,7 @@ constexpr std::size_t kChunk = std::size_t(1) << 15;  // points per task
 
 // Built for AVX2 as well as the baseline (the loader picks the clone the CPU runs): the
 // float-to-int conversions and integer clamps vectorise 8 wide.
-__attribute__((target_clones("avx2", "default")))
+GHOSTLAB_AVX2_CLONES
 void voxelKeys(const DenseGrid& g, const float* xyz, std::size_t n, std::uint32_t* out) {
   const float ox = g.origin.x(), oy = g.origin.y(), oz = g.origin.z(), inv = g.inv;
   const int mx = g.nx - 1, my = g.ny - 1, mz = g.nz - 1;
