@@ -311,6 +311,12 @@ PcdHeader readPcdHeader(const fs::path& file) {
       if (uncompressed != need)
         throw fail("binary_compressed data unpacks to " + std::to_string(uncompressed) + " bytes but the header needs " +
                    std::to_string(need));
+      // LZF turns at most 3 bytes into 264: a block that claims more than 100x its size is
+      // damaged, and PCL would allocate the claim first (found by fuzzing: 805 MB from a
+      // 300-byte file, tests/fuzz/regressions/label_pcd).
+      if (uncompressed > 100 * std::size_t(compressed) + 1024)
+        throw fail("binary_compressed block of " + std::to_string(compressed) + " bytes cannot unpack to the " +
+                   std::to_string(uncompressed) + " bytes the header needs");
       if (body - 8 < compressed)
         throw fail("truncated: binary_compressed block of " + std::to_string(compressed) + " bytes but the file holds " +
                    std::to_string(body - 8));

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
+#include <functional>
 #include <map>
 #include <memory>
 #include <stdexcept>
+#include <string>
 
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
@@ -136,9 +139,11 @@ struct RosBagLog::Impl {
 namespace {
 
 /// Walks a bag's records (u32 header length, header, u32 data length, data) from the
-/// version line to the end and refuses one whose lengths claim more than the file holds:
-/// rosbag allocates what a record claims before reading it (a connection record claiming
-/// 2.3 GB was found by fuzzing: tests/fuzz/regressions/ros_bag). Reads 8 bytes a record.
+/// version line to the end, and each header's fields (u32 length, name=value), and the
+/// records inside an uncompressed chunk; refuses any length that claims more than holds it.
+/// rosbag allocates and copies what a record or field claims before checking (found by
+/// fuzzing: a connection header claiming 2.3 GB, a field running past its header;
+/// tests/fuzz/regressions/ros_bag). Reads the headers only, and uncompressed chunks.
 void checkBagRecords(const std::string& path) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!f) return;  // rosbag's open says why
@@ -146,20 +151,59 @@ void checkBagRecords(const std::string& path) {
   if (std::fread(magic, 1, 13, f.get()) != 13 || std::string(magic, 13) != "#ROSBAG V2.0\n") return;  // (rosbag says)
   std::fseek(f.get(), 0, SEEK_END);
   const std::uint64_t size = std::uint64_t(std::ftell(f.get()));
-  std::uint64_t at = 13;
-  while (at < size) {
-    for (const char* part : {"header", "data"}) {
-      std::uint32_t len = 0;
-      if (std::fseek(f.get(), long(at), SEEK_SET) != 0 || std::fread(&len, 4, 1, f.get()) != 1)
-        throw std::runtime_error(path + ": not a readable ROS bag (the file ends inside the record at byte " +
-                                 std::to_string(at) + ")");
-      if (len > size - at - 4)
-        throw std::runtime_error(path + ": not a readable ROS bag (the record at byte " + std::to_string(at) + " claims a " +
-                                 part + " of " + std::to_string(len) + " bytes; the file has " +
-                                 std::to_string(size - at - 4) + " left)");
-      at += 4 + std::uint64_t(len);
-    }
-  }
+  auto refuse = [&](std::uint64_t at, const std::string& what) {
+    throw std::runtime_error(path + ": not a readable ROS bag (" + what + ", at byte " + std::to_string(at) + ")");
+  };
+  // Records in bytes [begin, end) of `bytes` (a chunk's data) or, with bytes empty, of the file.
+  std::function<void(const std::string&, std::uint64_t, std::uint64_t, std::uint64_t)> walk =
+      [&](const std::string& bytes, std::uint64_t begin, std::uint64_t end, std::uint64_t base) {
+        auto read = [&](std::uint64_t at, std::uint64_t n, std::string& out) {
+          if (!bytes.empty() || base) {
+            out = bytes.substr(std::size_t(at), std::size_t(n));
+            return;
+          }
+          out.resize(std::size_t(n));
+          if (std::fseek(f.get(), long(at), SEEK_SET) != 0 || std::fread(out.data(), 1, std::size_t(n), f.get()) != n)
+            refuse(at, "the file ends inside a record");
+        };
+        std::uint64_t at = begin;
+        std::string buf;
+        while (at < end) {
+          if (end - at < 4) refuse(base + at, "a record cut short");
+          read(at, 4, buf);
+          std::uint32_t hlen;
+          std::memcpy(&hlen, buf.data(), 4);
+          if (hlen > end - at - 4) refuse(base + at, "a record header of " + std::to_string(hlen) + " bytes, more than is left");
+          std::string header;
+          read(at + 4, hlen, header);
+          std::string op, compression;
+          for (std::size_t p = 0; p < header.size();) {
+            if (header.size() - p < 4) refuse(base + at, "a header field cut short");
+            std::uint32_t flen;
+            std::memcpy(&flen, header.data() + p, 4);
+            if (flen > header.size() - p - 4) refuse(base + at, "a header field of " + std::to_string(flen) + " bytes, longer than its header");
+            const std::string field = header.substr(p + 4, flen);
+            const std::size_t eq = field.find('=');
+            if (eq == std::string::npos) refuse(base + at, "a header field without '='");
+            if (field.compare(0, eq, "op") == 0) op = field.substr(eq + 1);
+            if (field.compare(0, eq, "compression") == 0) compression = field.substr(eq + 1);
+            p += 4 + std::size_t(flen);
+          }
+          at += 4 + std::uint64_t(hlen);
+          if (end - at < 4) refuse(base + at, "a record without its data length");
+          read(at, 4, buf);
+          std::uint32_t dlen;
+          std::memcpy(&dlen, buf.data(), 4);
+          if (dlen > end - at - 4) refuse(base + at, "record data of " + std::to_string(dlen) + " bytes, more than is left");
+          if (op == std::string(1, '\x05') && compression == "none" && bytes.empty() && !base) {
+            std::string chunk;
+            read(at + 4, dlen, chunk);
+            walk(chunk, 0, chunk.size(), at + 4);
+          }
+          at += 4 + std::uint64_t(dlen);
+        }
+      };
+  walk({}, 13, size, 0);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # run_fuzz.sh FUZZER SEEDS REGRESSIONS SECONDS [-dict=FILE] [more libFuzzer flags]
-# Fuzzes for SECONDS from the seed corpus and the kept regressions, into a scratch corpus
+# Fuzzes for SECONDS from the seed corpus and the kept regressions (libFuzzer seed 1, or
+# FUZZ_SEED: a slower machine runs a prefix of the same inputs), into a scratch corpus
 # (the seeds stay as written), with the limits every GhostLab target runs under:
 # 2 s an input (a hang), 2 GB of memory and 512 MB a single allocation (an input that makes
 # a reader allocate what it claims rather than what it holds). Any finding fails.
@@ -13,7 +14,7 @@ mkdir -p "$work/corpus" "$work/findings"
 dirs=("$work/corpus" "$seeds")
 [ -d "$regressions" ] && dirs+=("$regressions")
 if ! "$fuzzer" -max_total_time="$seconds" -timeout=2 -rss_limit_mb=2048 -malloc_limit_mb=512 \
-     -max_len=131072 -print_final_stats=1 -artifact_prefix="$work/findings/" "$@" "${dirs[@]}" 2> "$work/log"; then
+     -max_len=131072 -seed="${FUZZ_SEED:-1}" -print_final_stats=1 -artifact_prefix="$work/findings/" "$@" "${dirs[@]}" 2> "$work/log"; then
   tail -n 60 "$work/log" >&2
   for f in "$work"/findings/*; do
     [ -e "$f" ] || continue
