@@ -14,6 +14,22 @@
 
 namespace ghostlab::io {
 
+namespace {
+
+/// The empty table the header describes (its records zeroed), for a body read here.
+PointTable tableOf(const PcdHeader& header) {
+  PointTable t;
+  t.width = header.width;
+  t.height = header.height;
+  t.pointStep = header.pointStep;
+  t.fields = header.fields;
+  t.viewpoint = header.viewpoint;
+  t.data.resize(header.points * header.pointStep);
+  return t;
+}
+
+}  // namespace
+
 PointTable readPcd(const std::filesystem::path& file) {
   const PcdHeader header = readPcdHeader(file);  // throws for what PCL would crash or lie on
   if (header.encoding == PcdEncoding::Binary) {
@@ -21,18 +37,12 @@ PointTable readPcd(const std::filesystem::path& file) {
     // header lines after DATA, so a body whose first bytes spell a keyword ("COLUMNS ...")
     // redefined the fields from binary garbage (found by fuzzing: tests/fuzz/regressions/pcd).
     // readPcdHeader has checked that the file holds every record.
-    PointTable t;
-    t.width = header.width;
-    t.height = header.height;
-    t.pointStep = header.pointStep;
-    t.fields = header.fields;
-    t.data.resize(header.points * header.pointStep);
+    PointTable t = tableOf(header);
     std::ifstream in(file, std::ios::binary);
     in.seekg(std::streamoff(header.dataOffset));
     if (!in.read(reinterpret_cast<char*>(t.data.data()), std::streamsize(t.data.size())))
       throw std::runtime_error(file.string() + ": truncated: the points end before the header's " +
                                std::to_string(header.points) + " records");
-    t.viewpoint = header.viewpoint;
     return t;
   }
   if (header.encoding == PcdEncoding::BinaryCompressed) {
@@ -40,13 +50,7 @@ PointTable readPcd(const std::filesystem::path& file) {
     // allocate 805 MB: tests/fuzz/regressions/label_pcd). The block is PCL's: two u32 sizes,
     // then LZF of the fields one after another (all x, then all y, ...), each field's values
     // for every point. readPcdHeader has checked both sizes against the file and the header.
-    PointTable t;
-    t.width = header.width;
-    t.height = header.height;
-    t.pointStep = header.pointStep;
-    t.fields = header.fields;
-    t.viewpoint = header.viewpoint;
-    t.data.resize(header.points * header.pointStep);
+    PointTable t = tableOf(header);
     if (header.points == 0) return t;
     std::ifstream in(file, std::ios::binary);
     in.seekg(std::streamoff(header.dataOffset));

@@ -12,7 +12,14 @@ function(ghostlab_test_suite name)
     GHOSTLAB_TEST_DATA="${GHOSTLAB_TEST_DATA}"
     GHOSTLAB_BINARY="$<TARGET_FILE:ghostlab>")
   # Each case is labelled with its suite's name (ctest -L io_tests; the fuzz preset runs core and io).
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600 LABELS ${name})
+  # Under TSan the cases are listed when ctest runs, with the preset's TSAN_OPTIONS (the
+  # suppressions for libraries we do not build), not by the build without them.
+  if(GHOSTLAB_SANITIZE STREQUAL "thread")
+    set(_discovery DISCOVERY_MODE PRE_TEST)
+  else()
+    set(_discovery "")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 ${_discovery} PROPERTIES TIMEOUT 600 LABELS ${name})
 endfunction()
 
 file(GLOB CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
