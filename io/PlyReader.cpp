@@ -3,9 +3,11 @@
 #include <pcl/console/print.h>
 #include <pcl/io/ply_io.h>
 
+#include <cstdint>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "io/PclTable.h"
 
@@ -25,8 +27,17 @@ void checkPlyHeader(const fs::path& file) {
   std::getline(in, line);
   if (!line.empty() && line.back() == '\r') line.pop_back();
   if (line != "ply") throw std::runtime_error(name + ": is not a PLY file (no 'ply' magic line)");
-  std::string element;
+  std::string element, format;
   std::set<std::string> vertexProperties;
+  // Each element's count and the fewest bytes one item takes (PCL allocates count x size
+  // before reading: a 100 GB claim was found by fuzzing, tests/fuzz/regressions/ply).
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> elements;
+  auto typeSize = [](const std::string& t) -> std::uint64_t {
+    if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+    if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+    if (t == "double" || t == "float64") return 8;
+    return 4;
+  };
   int lineNo = 1;
   while (std::getline(in, line)) {
     ++lineNo;
@@ -35,18 +46,36 @@ void checkPlyHeader(const fs::path& file) {
     std::string key;
     words >> key;
     if (key == "end_header") break;
-    if (key == "element") {
-      words >> element;
-    } else if (key == "property" && element == "vertex") {
+    if (key == "format") {
+      words >> format;
+    } else if (key == "element") {
+      std::string count;
+      words >> element >> count;
+      if (count.empty() || count.find_first_not_of("0123456789") != std::string::npos || count.size() > 18)
+        throw std::runtime_error(name + ": line " + std::to_string(lineNo) + ": element '" + element + "' has count '" +
+                                 count + "', not a whole number");
+      elements.push_back({std::stoull(count), 0});
+    } else if (key == "property" && !elements.empty()) {
       std::string type, prop;
       words >> type;
-      if (type == "list") words >> type >> type;
+      const bool list = type == "list";
+      if (list) words >> type;  // the count's type: a list takes at least its count
+      elements.back().second += format == "ascii" ? 2 : typeSize(type);
+      if (list) words >> type;
       words >> prop;
-      if (!vertexProperties.insert(prop).second)
+      if (element == "vertex" && !vertexProperties.insert(prop).second)
         throw std::runtime_error(name + ": line " + std::to_string(lineNo) + ": vertex property '" + prop + "' is listed twice");
     }
     if (lineNo > 100000) throw std::runtime_error(name + ": no end_header in the first 100000 lines");
   }
+  const std::streamoff headerEnd = in.tellg();
+  std::error_code ec;
+  const std::uint64_t size = fs::file_size(file, ec);
+  const std::uint64_t body = !ec && headerEnd > 0 && std::uint64_t(headerEnd) <= size ? size - std::uint64_t(headerEnd) : 0;
+  for (const auto& [count, bytes] : elements)
+    if (bytes > 0 && count > body / bytes)
+      throw std::runtime_error(name + ": an element claims " + std::to_string(count) + " items, more than the " +
+                               std::to_string(body) + " bytes after the header can hold");
   for (const char* prefix : {"", "diffuse_"}) {
     const std::string r = std::string(prefix) + "red", g = std::string(prefix) + "green", b = std::string(prefix) + "blue";
     const int present = int(vertexProperties.count(r) + vertexProperties.count(g) + vertexProperties.count(b));

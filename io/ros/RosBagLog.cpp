@@ -63,22 +63,33 @@ class BagCursor : public LogCursor {
   }
 
  private:
+  /// The message as M; rosbag gives none when the record's type or md5sum is not M's (a
+  /// damaged connection record: found by fuzzing, tests/fuzz/regressions/ros_bag).
+  template <class M>
+  static boost::shared_ptr<M> as(const rosbag::MessageInstance& m) {
+    boost::shared_ptr<M> p = m.instantiate<M>();
+    if (!p)
+      throw std::runtime_error(m.getTopic() + ": a message that is not the " + m.getDataType() +
+                               " its connection names (the md5sum or the type does not match)");
+    return p;
+  }
+
   void decode(const rosbag::MessageInstance& m, LogMessage& out) {
     const std::string& type = out.datatype;
     if (type == "sensor_msgs/PointCloud2") {
-      cloud_ = m.instantiate<ros1::PointCloud2>();
+      cloud_ = as<ros1::PointCloud2>(m);
       out.kind = LogMessageKind::PointCloud2;
       out.header = headerOf(cloud_->header);
       out.cloud = ros1::viewOf(*cloud_);
     } else if (type == "sensor_msgs/LaserScan") {
-      auto s = m.instantiate<ros1::LaserScan>();
+      auto s = as<ros1::LaserScan>(m);
       out.kind = LogMessageKind::LaserScan;
       out.header = headerOf(s->header);
       copyScanLimits(*s, out.scan);
       out.scan.ranges.assign(s->ranges.begin(), s->ranges.end());
       out.scan.intensities.assign(s->intensities.begin(), s->intensities.end());
     } else if (type == "sensor_msgs/MultiEchoLaserScan") {
-      auto s = m.instantiate<ros1::MultiEchoLaserScan>();
+      auto s = as<ros1::MultiEchoLaserScan>(m);
       out.kind = LogMessageKind::LaserScan;
       out.header = headerOf(s->header);
       copyScanLimits(*s, out.scan);
@@ -92,30 +103,30 @@ class BagCursor : public LogCursor {
         }
       }
     } else if (type == "nav_msgs/Odometry") {
-      auto o = m.instantiate<ros1::Odometry>();
+      auto o = as<ros1::Odometry>(m);
       out.kind = LogMessageKind::Odometry;
       out.header = headerOf(o->header);
       out.pose = ros1::stampedPoseOf(out.header.stamp, o->pose.pose, o->pose.covariance);
       out.childFrame = ros1::str(o->child_frame_id);
     } else if (type == "geometry_msgs/PoseWithCovarianceStamped") {
-      auto p = m.instantiate<ros1::PoseWithCovarianceStamped>();
+      auto p = as<ros1::PoseWithCovarianceStamped>(m);
       out.kind = LogMessageKind::PoseWithCovarianceStamped;
       out.header = headerOf(p->header);
       out.pose = ros1::stampedPoseOf(out.header.stamp, p->pose.pose, p->pose.covariance);
     } else if (type == "geometry_msgs/PoseStamped") {
-      auto p = m.instantiate<ros1::PoseStamped>();
+      auto p = as<ros1::PoseStamped>(m);
       out.kind = LogMessageKind::PoseStamped;
       out.header = headerOf(p->header);
       const std::array<double, 36> zero{};
       out.pose = ros1::stampedPoseOf(out.header.stamp, p->pose, zero);
     } else if (type == "tf2_msgs/TFMessage" || type == "tf/tfMessage") {
-      auto t = m.instantiate<ros1::TFMessage>();
+      auto t = as<ros1::TFMessage>(m);
       out.kind = LogMessageKind::Transforms;
       for (const auto& ts : t->transforms)
         out.transforms.push_back({ros1::str(ts.header.frame_id), ros1::str(ts.child_frame_id),
                                   ros1::isometryOf(ts.transform), ts.header.stamp.toSec()});
     } else if (type == "std_msgs/String") {
-      auto s = m.instantiate<ros1::String>();
+      auto s = as<ros1::String>(m);
       out.kind = LogMessageKind::String;
       out.text = ros1::str(s->data);
     }
