@@ -58,14 +58,6 @@ Session team(int frames, int tag, bool jumps) {
   return s;
 }
 
-bool waitFor(const std::function<bool()>& cond, double seconds) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (std::chrono::steady_clock::now() < end) {
-    if (cond()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  return cond();
-}
 
 }  // namespace
 
@@ -80,7 +72,7 @@ TEST(RosLiveUnderAbuse, TwentyMasterRestartsStampJumpsAndAFloodKeepExactlyTheAcc
     return ChildProcess({"rosmaster", "--core", "-p", std::to_string(port)}, env, (dir / "master.log").string());
   };
   ChildProcess master = startMaster();
-  ASSERT_TRUE(waitFor([&] { return test::loopbackPortOpen(port); }, 20)) << test::readText((dir / "master.log").string());
+  ASSERT_TRUE(test::waitFor([&] { return test::loopbackPortOpen(port); }, 20)) << test::readText((dir / "master.log").string());
   ::setenv("ROS_HOME", (dir / "roshome").c_str(), 1);
   RosLiveOptions opt;
   opt.masterUri = uri;
@@ -97,10 +89,10 @@ TEST(RosLiveUnderAbuse, TwentyMasterRestartsStampJumpsAndAFloodKeepExactlyTheAcc
   for (int cycle = 0; cycle <= kRestarts; ++cycle) {
     if (cycle > 0) {
       master.stop();
-      ASSERT_TRUE(waitFor([&] { return !live.master().up; }, 20)) << "cycle " << cycle;
+      ASSERT_TRUE(test::waitFor([&] { return !live.master().up; }, 20)) << "cycle " << cycle;
       master = startMaster();
-      ASSERT_TRUE(waitFor([&] { return test::loopbackPortOpen(port); }, 20)) << "cycle " << cycle;
-      ASSERT_TRUE(waitFor([&] { return live.faults().masterReconnects == std::size_t(cycle); }, 20)) << "cycle " << cycle;
+      ASSERT_TRUE(test::waitFor([&] { return test::loopbackPortOpen(port); }, 20)) << "cycle " << cycle;
+      ASSERT_TRUE(test::waitFor([&] { return live.faults().masterReconnects == std::size_t(cycle); }, 20)) << "cycle " << cycle;
     }
     const bool jump = cycle == 6 || cycle == 13, flood = cycle == 9;
     const Session t = team(flood ? 40 : 6, cycle, jump);
@@ -117,7 +109,7 @@ TEST(RosLiveUnderAbuse, TwentyMasterRestartsStampJumpsAndAFloodKeepExactlyTheAcc
     ChildProcess play({"rosbag", "play", "-q", "-d", "1.5", "--skip-empty=1", "-r", flood ? "20" : "1", bag}, env,
                       (dir / "play.log").string());
     EXPECT_EQ(play.wait(std::chrono::seconds(60)), 0) << test::readText((dir / "play.log").string());
-    ASSERT_TRUE(waitFor([&] {
+    ASSERT_TRUE(test::waitFor([&] {
       appendAll(live, fused);
       return fused.frames().size() >= played - jumped;
     }, 20)) << "cycle " << cycle << ": " << fused.frames().size() << " fused of " << played - jumped;

@@ -50,14 +50,6 @@ Session streamSession(int framesPerRobot) {
 }
 
 
-bool waitFor(const std::function<bool()>& cond, double seconds) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (std::chrono::steady_clock::now() < end) {
-    if (cond()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  return cond();
-}
 
 }  // namespace
 
@@ -78,7 +70,7 @@ TEST(RosLiveMaster, EveryPlayedFrameIsFusedAndAMasterRestartIsSurvived) {
     return ChildProcess({"rosmaster", "--core", "-p", std::to_string(port)}, env, (dir / "master.log").string());
   };
   ChildProcess master = startMaster();
-  ASSERT_TRUE(waitFor([&] { return test::loopbackPortOpen(port); }, 20)) << test::readText((dir / "master.log").string());
+  ASSERT_TRUE(test::waitFor([&] { return test::loopbackPortOpen(port); }, 20)) << test::readText((dir / "master.log").string());
 
   // roscpp writes its logs under $ROS_HOME (default ~/.ros): keep them in the temp dir.
   ::setenv("ROS_HOME", (dir / "roshome").c_str(), 1);
@@ -88,7 +80,7 @@ TEST(RosLiveMaster, EveryPlayedFrameIsFusedAndAMasterRestartIsSurvived) {
   RosLiveSource live(opt);
   Session fused;
   auto drainUntil = [&](std::size_t frames, double seconds) {
-    return waitFor([&] {
+    return test::waitFor([&] {
       appendAll(live, fused);
       return fused.frames().size() >= frames;
     }, seconds);
@@ -117,10 +109,10 @@ TEST(RosLiveMaster, EveryPlayedFrameIsFusedAndAMasterRestartIsSurvived) {
 
   // The master goes away and comes back on the same port.
   master.stop();
-  ASSERT_TRUE(waitFor([&] { return !live.master().up; }, 10));
+  ASSERT_TRUE(test::waitFor([&] { return !live.master().up; }, 10));
   master = startMaster();
-  ASSERT_TRUE(waitFor([&] { return test::loopbackPortOpen(port); }, 20));
-  ASSERT_TRUE(waitFor([&] { return live.faults().masterReconnects == 1; }, 10));
+  ASSERT_TRUE(test::waitFor([&] { return test::loopbackPortOpen(port); }, 20));
+  ASSERT_TRUE(test::waitFor([&] { return live.faults().masterReconnects == 1; }, 10));
   EXPECT_EQ(live.faults().masterLost, 1u);
   {
     ChildProcess play({"rosbag", "play", "-q", "-d", "1.5", bag2}, env, (dir / "play2.log").string());

@@ -1,4 +1,5 @@
 #pragma once
+#include <functional>
 // Test helpers for the ROS tests: the Debian interpreter and tools, child processes that are
 // always cleaned up, and a free loopback port.
 #include <gtest/gtest.h>
@@ -144,6 +145,16 @@ inline std::string readText(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+/// Polls `cond` every 50 ms for up to `seconds`; its last answer.
+inline bool waitFor(const std::function<bool()>& cond, double seconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end) {
+    if (cond()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return cond();
 }
 
 }  // namespace ghostlab::test
