@@ -1,6 +1,8 @@
 #include "io/FrameSource.h"
 
 #include <algorithm>
+#include <new>
+#include <stdexcept>
 
 namespace ghostlab::io {
 
@@ -16,9 +18,14 @@ std::size_t appendAll(FrameSource& source, Session& session, Progress* progress,
   if (!session.room) session.room = source.room();
   adoptNewRobots(source, session);
   const std::size_t frameHint = source.frameCountHint();
-  if (frameHint > 0 || source.pointCountHint() > 0)
-    session.reserve(session.frames().size() + frameHint,
-                    session.pointCount() + source.pointCountHint());
+  if ((frameHint > 0 || source.pointCountHint() > 0)) {
+    try {
+      session.reserve(session.frames().size() + frameHint, session.pointCount() + source.pointCountHint());
+    } catch (const std::bad_alloc&) {
+      // A hint larger than this machine can reserve: the arrays grow as the points come.
+    } catch (const std::length_error&) {
+    }
+  }
   std::size_t appended = 0;
   const std::size_t pointsBefore = session.pointCount();
   while (maxPoints == 0 || session.pointCount() - pointsBefore < maxPoints) {

@@ -35,6 +35,11 @@ const std::filesystem::path& largeMcap() {
 
 template <class Open>
 void importBench(benchmark::State& state, Open open) {
+  // One import first, untimed, for each row alike: the first import of a process pays for
+  // its heap's first pages (zeroed by the kernel as they are touched), and after the team's
+  // simulation that cost fell on whichever row ran first, 50-150 ms of it (measured: our
+  // first import 133-221 ms, the next two 43-62 ms; the bag import's all 55-60 ms).
+  io::readAll(*open());
   std::size_t points = 0;
   for (auto _ : state) {
     auto src = open();

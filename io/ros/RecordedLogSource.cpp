@@ -21,6 +21,18 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+/// The points a sensor message holds, as far as its own sizes agree (0 when they do not:
+/// the decoder says what is wrong when it comes to it).
+std::size_t pointsOf(const LogMessage& m) {
+  if (m.kind == LogMessageKind::LaserScan) return m.scan.ranges.size();
+  if (m.kind != LogMessageKind::PointCloud2) return 0;
+  const CloudView& c = m.cloud;
+  if (c.pointStep == 0 || std::uint64_t(c.height) * c.rowStep != c.dataSize ||
+      std::uint64_t(c.width) * c.pointStep > c.rowStep)
+    return 0;
+  return std::size_t(c.width) * c.height;
+}
+
 /// A 2-D laser published as a PointCloud2 (liesInSensorPlane).
 bool isPlanarCloud(const CloudView& view) {
   try {
@@ -47,6 +59,7 @@ struct RecordedLogSource::Impl {
   double origin = 0, logStart = kInf;
   std::unique_ptr<LogCursor> sensors;
   std::size_t sensorCount = 0;
+  std::size_t pointHint = 0;  // each robot's first scan's points times its scans
   LogImportStats stats;
   std::vector<std::string> notes;
 
@@ -64,6 +77,16 @@ struct RecordedLogSource::Impl {
   Decoded decode(const LogMessage& m);
   void readPosesAndTf(std::optional<TeamInfo>& team);
   void setUpRobots(const std::optional<TeamInfo>& team);
+  /// The points of the first message on `topic` (0 when it has none or it cannot be decoded:
+  /// the import says why when it comes to it).
+  std::size_t firstPointsOn(const std::string& topic) const {
+    try {
+      LogMessage m;
+      return log->read({topic}, ReadPattern::Head)->next(m) ? pointsOf(m) : 0;
+    } catch (const std::runtime_error&) {
+      return 0;
+    }
+  }
   /// The robot's body pose track: its estimate, else odometry, else /tf to its body frame.
   const PoseTrack* motionTrack(std::size_t r) const;
   std::string bodyFrameOf(std::size_t r) const {
@@ -224,8 +247,11 @@ void RecordedLogSource::Impl::setUpRobots(const std::optional<TeamInfo>& team) {
         e.organized = m.kind == LogMessageKind::PointCloud2 && m.cloud.height > 1;
         if (m.kind == LogMessageKind::PointCloud2 && !e.organized) e.planar = isPlanarCloud(m.cloud);
         if (m.header.hasSeq) e.firstSeq = m.header.seq;
+        pointHint += pointsOf(m) * log->messageCount(m.topic);
       }
     }
+    for (const std::string& t : rt.clouds)
+      if (t != e.sensorTopic) pointHint += firstPointsOn(t) * log->messageCount(t);
     Robot r = describeRobot(e, tf, info[i], notes);
     r.id = int(i);
     if (info[i].mountSource == "none") ++stats.missingMounts;
@@ -255,6 +281,7 @@ std::string RecordedLogSource::name() const { return impl_->sessionName; }
 const std::vector<Robot>& RecordedLogSource::robots() const { return impl_->robots; }
 std::optional<Room> RecordedLogSource::room() const { return impl_->room; }
 std::size_t RecordedLogSource::frameCountHint() const { return impl_->sensorCount; }
+std::size_t RecordedLogSource::pointCountHint() const { return std::min(impl_->pointHint, kMaxPointHint); }
 const RecordedLog& RecordedLogSource::log() const { return *impl_->log; }
 const RosTopicMap& RecordedLogSource::topics() const { return impl_->map; }
 const LogImportStats& RecordedLogSource::stats() const { return impl_->stats; }

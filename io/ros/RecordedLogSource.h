@@ -61,6 +61,11 @@ class RecordedLogSource : public FrameSource {
   /// (big-endian data, a missing field, a wrong point_step or data size) or scan.
   bool next(FrameData& out, PoseSource& how) override;
   std::size_t frameCountHint() const override;
+  /// Each robot's first scan's points times its scans (at most kMaxPointHint): the session's
+  /// arrays are sized once instead of doubling through the import, which on a fresh heap
+  /// spent most of a cold MCAP import zeroing new pages for the copies.
+  std::size_t pointCountHint() const override;
+  static constexpr std::size_t kMaxPointHint = std::size_t(1) << 28;
   /// Hands warnings() to the session (Session::importNotes).
   void finish(Session& session) override;
 

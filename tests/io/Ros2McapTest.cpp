@@ -9,6 +9,7 @@
 #include <cstring>
 #include <iostream>
 
+#include "io/ros/RecordedLogSource.h"
 #include "io/ros2/McapLog.h"
 #include "io/ros2/McapReader.h"
 #include "io/ros2/Ros2Log.h"
@@ -61,6 +62,17 @@ TEST_P(McapInterop, ReadsWhatTheReferenceWriterWrote) {
         << warnings[0];
   } else {
     EXPECT_TRUE(warnings.empty()) << warnings.front();
+  }
+  if (!cut) {
+    // The import sizes the session once: on each sensor topic, its first message's points
+    // times its messages. Each robot has its clouds and one 5-beam LaserScan at t0
+    // (team_messages.mjs).
+    std::map<std::string, std::size_t> first;
+    for (const Frame& fr : test::team().team.frames())
+      first.emplace(test::team().team.robots[std::size_t(fr.meta.robot)].name, fr.count);
+    std::size_t hint = 0;
+    for (const auto& [name, frames] : test::team().framesPerRobot) hint += first.at(name) * frames + 5;
+    EXPECT_EQ(io::RecordedLogSource(io::openRos2Log(file)).pointCountHint(), hint);
   }
   std::size_t points = 0;
   for (const auto& [robot, n] : test::pointsByRobot(ex)) points += n;
