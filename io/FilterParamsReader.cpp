@@ -55,6 +55,7 @@ class Parser {
       num(obj, path, "k", p->params.k, 0, Bound::Closed, 1e3, keys);
       num(obj, path, "margin", p->params.margin, 0, Bound::Closed, 10, keys);
       num(obj, path, "floor_gap", p->params.floorGap, 0, Bound::Closed, 10, keys);
+      integer(obj, path, "beacons", p->params.beacons, 0, 1, keys);
     } else if (auto* p = dynamic_cast<OccupancyFilter*>(f.get())) {
       num(obj, path, "resolution", p->params.resolution, 0, Bound::Open, 100, keys);
       num(obj, path, "hit", p->params.hit, 0, Bound::Closed, 1e3, keys);

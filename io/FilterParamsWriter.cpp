@@ -48,6 +48,7 @@ json filterParamsToJson(const Filter& filter) {
     j["k"] = f->params.k;
     j["margin"] = f->params.margin;
     j["floor_gap"] = f->params.floorGap;
+    j["beacons"] = f->params.beacons;
   } else if (auto* f = dynamic_cast<const OccupancyFilter*>(&filter)) {
     j["resolution"] = f->params.resolution;
     j["hit"] = f->params.hit;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/filters/RobotFrameLoop.h"
+#include "core/mapping/BeaconDetector.h"
 
 namespace ghostlab {
 
@@ -41,14 +42,39 @@ void keepOutsideBodies(const float* xyz, std::size_t n, const Mate* mates, std::
   for (std::size_t j = 0; j < n; ++j) keep[j] = out[j];
 }
 
+constexpr float kSightingNoise = 0.02f;  // m: a sighted beacon's axis against the body's points
+
+/// The frame's beacon sightings, each named for the mate nearest the sighted beacon within
+/// that mate's inflated reach (k standard deviations of its position, at least 0.3 m).
+std::vector<Sighting> sightingsOfMates(const Session& session, std::size_t f, const FrameTeam& team, float k) {
+  std::vector<Sighting> found = detectBeacons(session, f);
+  if (found.empty()) return found;
+  const Pose2& observer = session.frames()[f].meta.estimate;
+  std::vector<Pose2> positions(session.robots.size(), Pose2{1e9, 1e9, 0});  // robots not in `team` match nothing
+  double reach = 0.3;
+  for (const TeamMatePose& m : team.mates) {
+    positions[std::size_t(m.robot)] = m.pose;
+    const Eigen::Matrix2d cxy = m.covariance.topLeftCorner<2, 2>();
+    const double lmax =
+        std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cxy, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff());
+    reach = std::max(reach, k * std::sqrt(lmax));
+  }
+  associateTargets(found, observer, positions, reach);
+  return found;
+}
+
 }  // namespace
 
 Mask BodyFilter::runOn(const Session& session, const Mask* active, Progress* progress) const {
   if (!(params.k >= 0.0f)) throw std::invalid_argument("body: k must be >= 0");
   if (!(params.margin >= 0.0f)) throw std::invalid_argument("body: margin must be >= 0");
   if (!(params.floorGap >= 0.0f)) throw std::invalid_argument("body: floor_gap must be >= 0");
-  Mask keep = runPerFrameBlocks(session, active, [&](std::size_t, const FrameTeam& team) {
+  const bool beacons = params.beacons != 0;
+  Mask keep = runPerFrameBlocks(session, active, [&](std::size_t f, const FrameTeam& team) {
     std::vector<Mate> mates;
+    std::vector<Sighting> sightings;
+    const Pose2& observer = session.frames()[f].meta.estimate;
+    if (beacons && !team.mates.empty()) sightings = sightingsOfMates(session, f, team, params.k);
     for (const TeamMatePose& m : team.mates) {
       const RobotBody& b = session.robots[std::size_t(m.robot)].body;
       const Eigen::Matrix2d cxy = m.covariance.topLeftCorner<2, 2>();
@@ -70,6 +96,17 @@ Mask BodyFilter::runOn(const Session& session, const Mask* active, Progress* pro
       mt.mhx = mastHalf + e;
       mt.mhy = mastHalfY + e;
       mt.mz1 = b.topOfMast() + b.beaconHeight + params.margin;
+      for (const Sighting& x : sightings) {
+        if (x.target != m.robot) continue;
+        // The beacon's axis is the body centre; only the heading is still the estimate's.
+        const float tight = float(params.k * sth * b.footprintRadius()) + params.margin + kSightingNoise;
+        mt.x = float(observer.x + x.range * std::cos(observer.theta + x.bearing));
+        mt.y = float(observer.y + x.range * std::sin(observer.theta + x.bearing));
+        mt.hx = 0.5f * b.size.x() + tight;
+        mt.hy = 0.5f * b.size.y() + tight;
+        mt.mhx = mastHalf + tight;
+        mt.mhy = mastHalfY + tight;
+      }
       mates.push_back(mt);
     }
     return mates;

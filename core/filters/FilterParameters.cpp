@@ -136,6 +136,9 @@ const std::vector<ParameterSpec>& bodySpecs() {
                         closed(0, 10), GL_FIELD(BodyFilter, margin)),
       field<BodyFilter>("floor_gap", {"floor gap", "m", "The boxes start this high, so floor points at the robot's feet stay.", 0.005, 3},
                         closed(0, 10), GL_FIELD(BodyFilter, floorGap)),
+      field<BodyFilter>("beacons", {"place at beacons", "0/1", "1: a team-mate whose beacon the frame sees gets its box at the sighted "
+                                    "beacon, grown by the heading's uncertainty only.", 1, 0},
+                        closed(0, 1), GL_FIELD(BodyFilter, beacons)),
   };
   return v;
 }

@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fstream>
+
 #include "core/sim/ScenarioFamily.h"
 #include "core/sim/TeamSimulator.h"
 #include "tests/app/CommandRun.h"
@@ -45,6 +47,28 @@ TEST(FamilyCommands, EvalFamilyGivesTheTablePerKind) {
   ASSERT_EQ(noIds.code, 0) << noIds.err;
   EXPECT_GE(nlohmann::json::parse(noIds.out)["all"]["track_agreement"]["worst"].get<double>(), 0.99);
   EXPECT_EQ(runGhostlab("eval --family 9-3", dir.path).code, 2);
+}
+
+TEST(FamilyCommands, RecommendedPipelineReaches99OnMirrorTeamHallByItsBeacons) {
+  // The named scenario furthest from 99: four mirror scanners whose estimates are 0.2-0.5 m
+  // off, so the body boxes grown by 3 sigma took the walls of the doorways they pass. Placed
+  // at the beacons each frame sights, AA 98.15 -> 99.05 (SA 97.56 -> 99.17).
+  ScratchDir dir("mirror-hall");
+  {
+    std::ofstream f(dir / "no-beacons.json");
+    f << R"({"filter": "pipeline", "name": "no beacons", "mode": "union", "stages": [
+      {"filter": "body", "beacons": 0},
+      {"filter": "pipeline", "name": "carving near", "mode": "intersection", "stages": [
+        {"filter": "occupancy", "auto_calibrate": 1}, {"filter": "body", "margin": 0.15, "beacons": 0}]}]})";
+  }
+  const auto r = runGhostlab("eval sim:mirror-team-hall --filters recommended," + (dir / "no-beacons.json") + " --json",
+                             dir.path);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const double withBeacons = j["filters"][0]["aa"].get<double>(), without = j["filters"][1]["aa"].get<double>();
+  EXPECT_GE(withBeacons, 99.0);
+  EXPECT_GT(j["filters"][0]["sa"].get<double>(), j["filters"][1]["sa"].get<double>() + 1.0);
+  EXPECT_GT(withBeacons, without + 0.5);
 }
 
 TEST(FamilyCommands, FilterWithNoFilterRunsTheRecommendedPipeline) {

@@ -1,6 +1,8 @@
 // Robot-based filters (position, direction, body) on hand-built two-robot sessions.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/filters/BodyFilter.h"
 #include "core/filters/DirectionFilter.h"
 #include "core/filters/PositionFilter.h"
@@ -82,6 +84,38 @@ TEST(BodyFilter, UsesTheEstimatedPoseNotTheTruth) {
   s.append(std::move(a), PoseSource::AsGiven);
   test::addFrame(s, 0, 0.0, Pose2{}, Eigen::Vector3d(0, 0, 0.4), {{2.0f, 0.0f, 0.2f}, {0.0f, 2.0f, 0.2f}});
   EXPECT_EQ(BodyFilter().run(s), (Mask{0, 1}));
+}
+
+TEST(BodyFilter, PlacesASightedMateAtItsBeacon) {
+  // Robot 1 is estimated at (2, 0) with sigma 0.15 m, so its box grows by 0.45 m on every
+  // side; it really stands at (2.3, 0), and robot 0's frame sees its body's near side and its
+  // beacon (bright returns at 0.67-0.72 m around the mast's axis). Sighted, the box sits at the
+  // beacon and grows by the margin and the sighting's 2 cm only (heading known): |x - 2.3|,
+  // |y| <= 0.32.
+  std::vector<Vector3f> pts = {
+      {2.06f, -0.2f, 0.2f}, {2.06f, 0.0f, 0.2f}, {2.06f, 0.2f, 0.2f},  // the body's near side
+      {2.0f, 0.6f, 0.2f},   // a wall beside it: inside the inflated box, outside the sighted one
+      {1.6f, 0.0f, 0.2f}};  // a chair in front of it: likewise
+  std::vector<float> intensity(pts.size(), 0.2f);
+  for (double z : {0.67, 0.72})
+    for (int k = -3; k <= 3; ++k) {
+      const double a = M_PI + k * 0.35;  // the beacon's near half, facing the observer
+      pts.emplace_back(float(2.3 + 0.05 * std::cos(a)), float(0.05 * std::sin(a)), float(z));
+      intensity.push_back(1.0f);
+    }
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  cov(0, 0) = cov(1, 1) = 0.15 * 0.15;
+  Session s = test::teamOf(2);
+  s.robots[0].mount.translation() = Eigen::Vector3d(0, 0, 0.4);  // the sensor on robot 0's body
+  test::addFrame(s, 1, 0.0, {2, 0, 0}, Eigen::Vector3d(2, 0, 0.4), {}, {}, cov);
+  test::addFrame(s, 0, 1.0, Pose2{}, Eigen::Vector3d(0, 0, 0.4), pts, {}, Eigen::Matrix3d::Zero(), intensity);
+  test::addFrame(s, 1, 2.0, {2, 0, 0}, Eigen::Vector3d(2, 0, 0.4), {}, {}, cov);
+  BodyFilter f;
+  Mask expected(pts.size(), 0);
+  expected[3] = expected[4] = 1;
+  EXPECT_EQ(f.run(s), expected);
+  f.params.beacons = 0;  // the estimate's inflated box takes the wall and the chair too
+  EXPECT_EQ(f.run(s), Mask(pts.size(), 0));
 }
 
 TEST(RobotFilters, IgnoreTheScanningRobotItself) {

@@ -19,10 +19,12 @@ inline Session teamOf(int robots) {
 }
 
 /// Appends a frame of robot r at time t, robot body at `pose`, sensor at `sensor` (world),
-/// with world-frame points (stored with an identity-rotation sensor pose so local = world - sensor).
+/// with world-frame points (stored with an identity-rotation sensor pose so local = world - sensor)
+/// and, optionally, one intensity each.
 inline std::size_t addFrame(Session& s, int r, double t, const Pose2& pose, const Eigen::Vector3d& sensor,
                             const std::vector<Eigen::Vector3f>& pts, const std::vector<Rgb8>& colours = {},
-                            const Eigen::Matrix3d& cov = Eigen::Matrix3d::Zero()) {
+                            const Eigen::Matrix3d& cov = Eigen::Matrix3d::Zero(),
+                            const std::vector<float>& intensity = {}) {
   FrameData fd;
   fd.meta.robot = r;
   fd.meta.stamp = t;
@@ -36,6 +38,7 @@ inline std::size_t addFrame(Session& s, int r, double t, const Pose2& pose, cons
     fd.points.xyz.insert(fd.points.xyz.end(), {l.x(), l.y(), l.z()});
     if (!colours.empty()) fd.points.rgb.insert(fd.points.rgb.end(), {colours[i].r, colours[i].g, colours[i].b});
   }
+  fd.points.intensity = intensity;
   return s.append(std::move(fd), PoseSource::AsGiven);
 }
 
