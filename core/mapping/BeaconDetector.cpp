@@ -18,8 +18,11 @@ std::vector<Sighting> detectBeacons(const float* xyz, const float* intensity, st
     if (std::abs(q.z() - p.beaconHeight) > p.heightTolerance) continue;
     if (std::hypot(q.x(), q.y()) < p.minRange) continue;
     cand.push_back(q);
+    // So many bright returns at beacon height are no beacons: intensities on another
+    // scale (0-255, say) or a bright wall. Nothing is sighted rather than everything.
+    if (cand.size() > p.maxReturns) return {};
   }
-  // Single-linkage clusters in x-y (a few dozen returns: quadratic is fine).
+  // Single-linkage clusters in x-y (at most maxReturns returns: quadratic is fine).
   std::vector<int> cluster(cand.size(), -1);
   int clusters = 0;
   const double gap2 = p.clusterGap * p.clusterGap;
@@ -68,6 +71,8 @@ std::vector<Sighting> detectBeacons(const float* xyz, const float* intensity, st
 
 std::vector<Sighting> detectBeacons(const Session& session, std::size_t frame, const BeaconDetectionParams& p) {
   const Frame& f = session.frames().at(frame);
+  const auto& stored = session.cloud().intensity;
+  if (stored.empty()) return {};  // no intensity: no return is bright
   const Robot& robot = session.robotOfFrame(frame);
   const Eigen::Matrix3f R = robot.mount.linear().cast<float>();
   const Eigen::Vector3f t = robot.mount.translation().cast<float>();
@@ -78,10 +83,7 @@ std::vector<Sighting> detectBeacons(const Session& session, std::size_t frame, c
     body[3 * i + 1] = q.y();
     body[3 * i + 2] = q.z();
   }
-  const auto& stored = session.cloud().intensity;
-  const std::vector<float> none(stored.empty() ? f.count : 0, 0.0f);  // no intensity stored: all 0
-  auto out = detectBeacons(body.data(), stored.empty() ? none.data() : stored.data() + f.offset, f.count,
-                           f.meta.robot, f.meta.stamp, p);
+  auto out = detectBeacons(body.data(), stored.data() + f.offset, f.count, f.meta.robot, f.meta.stamp, p);
   for (Sighting& s : out) s.frame = frame;
   return out;
 }

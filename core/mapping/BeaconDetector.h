@@ -23,6 +23,7 @@ struct BeaconDetectionParams {
   double minRange = 0.4;         // m; nearer, diffuse surfaces are as bright (seed 2)
   double clusterGap = 0.15;      // m; returns closer than this in x-y join one beacon
   std::size_t minReturns = 2;    // fewer returns are not trusted as a beacon
+  std::size_t maxReturns = 2048; // more bright returns at beacon height in one frame: no beacons (another intensity scale)
 };
 
 /// Sightings in one set of returns, given in the observer's body frame (3 floats a point)

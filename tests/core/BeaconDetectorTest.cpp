@@ -68,3 +68,18 @@ TEST(BeaconDetector, AssociationNamesTheNearestTeamMateWithinTheGate) {
   EXPECT_EQ(s[0].target, -1);
   EXPECT_EQ(s[1].target, -1);
 }
+
+TEST(BeaconDetector, SightsNothingWhenEveryReturnIsBright) {
+  // Intensities on a 0-255 scale pass the brightness test everywhere: a wall of 3000 returns
+  // at beacon height is no beacon (and is not clustered point by point).
+  std::vector<float> xyz, in;
+  addBeacon(xyz, in, 2.0, 1.0);
+  for (int i = 0; i < 3000; ++i) {
+    xyz.insert(xyz.end(), {4.0f, -3.0f + 0.002f * float(i), 0.70f});
+    in.push_back(180.0f);
+  }
+  EXPECT_TRUE(detectBeacons(xyz.data(), in.data(), in.size(), 0, 0).empty());
+  BeaconDetectionParams wide;
+  wide.maxReturns = 10000;  // allowed: one long bright cluster and the beacon
+  EXPECT_EQ(detectBeacons(xyz.data(), in.data(), in.size(), 0, 0, wide).size(), 2u);
+}
