@@ -110,14 +110,14 @@ void produce(io::LiveIngest& in, double rate, Clock::time_point t0, std::atomic<
   done = true;
 }
 
-void BM_LiveIntoWindow(benchmark::State& st, double rate, bool moving, const char* filter) {
+void BM_LiveIntoWindow(benchmark::State& st, double rate, bool moving, const char* filter, const char* backendName = "osmesa") {
   const auto& msgs = messages();
   std::size_t total = 0;
   for (const Message& m : msgs) total += m.points;
   const Session& team = bench::stereoLarge();
   double ingest = 0, fps = 0, span = 0, runs = 0, worst = 0, rss = 0;
   for (auto _ : st) {
-    auto backend = ui::makeBackend("osmesa", 1280, 800);
+    auto backend = ui::makeBackend(backendName, 1280, 800);
     ui::ViewerOptions o;
     o.recentFile = "-";
     ui::Viewer v(*backend, o);
@@ -130,6 +130,13 @@ void BM_LiveIntoWindow(benchmark::State& st, double rate, bool moving, const cha
     }
     v.frame({}, 1.0 / 30);  // VTK is set up in the context (an interactive viewer's first frame)
     v.frame({}, 1.0 / 30);  // the live session is shown
+    // Four more, as an idle window draws before its stream starts: the window's first
+    // renders (its framebuffers, the cloud's and the context's shaders: 110 ms measured
+    // in one of them) are the start-up's, not the intake's.
+    for (int i = 0; i < 4; ++i) {
+      v.frame({}, 1.0 / 30);
+      backend->present();
+    }
     v.simulateMotion(moving);
     backend->present();
     std::atomic<bool> sent{false};
@@ -166,6 +173,9 @@ BENCHMARK_CAPTURE(BM_LiveIntoWindow, paced_motion, 1.5e6, true, nullptr)
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK_CAPTURE(BM_LiveIntoWindow, paced_rest, 1.5e6, false, nullptr)
     ->Name("ui/live/fed-LiveIngest-1.5M-pts-s/rest-full/osmesa/lap-stereo-large")
+    ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK_CAPTURE(BM_LiveIntoWindow, paced_rest_egl, 1.5e6, false, nullptr, "egl")
+    ->Name("ui/live/fed-LiveIngest-1.5M-pts-s/rest-full/egl/lap-stereo-large")
     ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK_CAPTURE(BM_LiveIntoWindow, unpaced_motion, 0.0, true, nullptr)
     ->Name("ui/live/fed-LiveIngest-max-rate/motion-lod/osmesa/lap-stereo-large")

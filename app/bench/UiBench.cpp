@@ -123,16 +123,19 @@ BENCHMARK_CAPTURE(BM_WindowConverge, osmesa_x16, "osmesa", 4)
 BENCHMARK_CAPTURE(BM_WindowConverge, egl_x16, "egl", 4)
     ->Name("ui/window/rest-progressive/egl/lap-stereo-large-x16")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
-// Showing a session that has just loaded, as a finished load job does on the UI thread:
-// the window has drawn a few frames already (its shaders compiled and buffers made, as
-// after start-up or an earlier session), then one frame shows lap-stereo-large (show_ms),
-// and frames with no input follow until full detail (worst_after_ms, converge_ms, frames_to_full); the first
-// of them draws its first image. show_ms and worst_after_ms are the longest the UI thread
-// blocks on opening a session.
+// Showing a session that has just loaded, as the window's open job does: the window has
+// drawn a few frames already (its shaders compiled and buffers made, as after start-up or
+// an earlier session), then showLoaded() hands it the session: a job thread makes what
+// showing it costs a point (colours, bounds, an empty selection), the frames go on, and
+// the frame that polls the finished job shows it (show_ms); frames with no input follow
+// until full detail (worst_after_ms, converge_ms, frames_to_full), the first of them drawing the
+// first image. worst_frame_ms is the longest frame from showLoaded() to full detail:
+// the longest the UI thread blocks on opening a session (issue 19: under 100 ms).
+// prepare_ms is the job's time (the UI thread is free meanwhile).
 void BM_WindowShow(benchmark::State& st, const char* backendName, int factor) {
   using Clock = std::chrono::steady_clock;
   auto ms = [](Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); };
-  double show = 0, showWorst = 0, worst = 0, converge = 0, frames = 0;
+  double show = 0, showWorst = 0, worst = 0, worstAll = 0, converge = 0, frames = 0, prepare = 0;
   bench::stereoLargeScaledShared(factor);  // simulated once, before the clock
   for (auto _ : st) {
     auto backend = ui::makeBackend(backendName, 1280, 800);
@@ -145,11 +148,18 @@ void BM_WindowShow(benchmark::State& st, const char* backendName, int factor) {
       backend->present();
     }
     const auto t0 = Clock::now();
-    v.show(bench::stereoLargeScaledShared(factor), "sim:lap-stereo-large");
-    v.frame({}, 1.0 / 30);
-    backend->present();
-    show += ms(t0);
-    showWorst = std::max(showWorst, ms(t0));
+    v.showLoaded(bench::stereoLargeScaledShared(factor), "sim:lap-stereo-large");
+    double shownMs = 0;
+    for (int guard = 0; guard < 100000 && !v.session(); ++guard) {  // until the job's result is shown
+      const auto f0 = Clock::now();
+      v.frame({}, 1.0 / 30);
+      backend->present();
+      shownMs = ms(f0);
+      worstAll = std::max(worstAll, shownMs);
+    }
+    prepare += ms(t0) - shownMs;
+    show += shownMs;
+    showWorst = std::max(showWorst, shownMs);
     double w = 0;
     int n = 0;
     const auto t1 = Clock::now();
@@ -161,12 +171,15 @@ void BM_WindowShow(benchmark::State& st, const char* backendName, int factor) {
     }
     converge += ms(t1);
     worst = std::max(worst, w);
+    worstAll = std::max(worstAll, w);
     frames += n;
   }
   const double r = double(std::max<benchmark::IterationCount>(st.iterations(), 1));
+  st.counters["prepare_ms"] = prepare / r;
   st.counters["show_ms"] = show / r;
   st.counters["show_worst_ms"] = showWorst;  // the first iteration: on memory never touched before
   st.counters["worst_after_ms"] = worst;
+  st.counters["worst_frame_ms"] = worstAll;
   st.counters["converge_ms"] = converge / r;
   st.counters["frames_to_full"] = frames / r;
 }
@@ -176,6 +189,8 @@ BENCHMARK_CAPTURE(BM_WindowShow, egl, "egl", 1)
     ->Name("ui/window/show/egl/lap-stereo-large")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK_CAPTURE(BM_WindowShow, osmesa_x16, "osmesa", 4)
     ->Name("ui/window/show/osmesa/lap-stereo-large-x16")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK_CAPTURE(BM_WindowShow, egl_x16, "egl", 4)
+    ->Name("ui/window/show/egl/lap-stereo-large-x16")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 // Resident memory with lap-stereo-large shown, loaded as the window loads it (simulated on
 // a job thread), measured at each stage. The bytes-per-point figures are the whole
@@ -344,6 +359,48 @@ void BM_WindowRecolour(benchmark::State& st, int factor) {
   st.counters["recolour_ms"] = n ? sum / double(n) : 0;
   st.counters["recolour_worst_ms"] = worst;
 }
+// Recolouring at rest (the C key with every point drawn): the key's frame recolours and
+// restarts the progressive draw, whose steps upload the blocks' new colours as they draw
+// them. worst_frame_ms is the longest frame from the key to full detail again, over the
+// iterations (each a key press); recolour_worst_ms the dearest recolour alone. Issue 19:
+// no frame over 100 ms, recolour <= 50 ms at 9.2 M points.
+void BM_WindowRecolourAtRest(benchmark::State& st, const char* backendName, int factor) {
+  using Clock = std::chrono::steady_clock;
+  auto backend = ui::makeBackend(backendName, 1280, 800);
+  ui::Viewer v(*backend, benchOptions());
+  v.show(bench::stereoLargeScaledShared(factor), "sim:lap-stereo-large");
+  auto timed = [&](std::vector<ui::InputEvent> events) {
+    const auto t0 = Clock::now();
+    v.frame(events, 1.0 / 30);
+    backend->present();
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  };
+  for (int guard = 0; guard < 5000 && (guard < 3 || v.coarse() || !v.converged()); ++guard) timed({});
+  double worst = 0, keyFrames = 0, recolourWorst = 0, recolour = 0, frames = 0;
+  std::size_t n = 0;
+  for (auto _ : st) {
+    const double key = timed({ui::InputEvent::key('C', ui::input::kPress), ui::InputEvent::key('C', ui::input::kRelease)});
+    keyFrames += key;
+    recolour += v.lastRecolourMs();
+    recolourWorst = std::max(recolourWorst, v.lastRecolourMs());
+    worst = std::max(worst, key);
+    int k = 0;
+    for (; k < 5000 && (v.coarse() || !v.converged()); ++k) worst = std::max(worst, timed({}));
+    frames += k;
+    ++n;
+  }
+  const double r = double(std::max<std::size_t>(n, 1));
+  st.counters["worst_frame_ms"] = worst;
+  st.counters["key_frame_ms"] = keyFrames / r;
+  st.counters["recolour_ms"] = recolour / r;
+  st.counters["recolour_worst_ms"] = recolourWorst;
+  st.counters["frames_to_full"] = frames / r;
+}
+BENCHMARK_CAPTURE(BM_WindowRecolourAtRest, osmesa_x4, "osmesa", 2)
+    ->Name("ui/window/recolour-key-at-rest/osmesa/lap-stereo-large-x4")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(8);
+BENCHMARK_CAPTURE(BM_WindowRecolourAtRest, egl_x4, "egl", 2)
+    ->Name("ui/window/recolour-key-at-rest/egl/lap-stereo-large-x4")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(8);
+
 BENCHMARK_CAPTURE(BM_WindowRecolour, large, 1)->Name("ui/window/recolour-key/osmesa/lap-stereo-large")->Unit(benchmark::kMillisecond)
     ->UseRealTime()->Iterations(14);
 // At 4x the points (the same team, 2x the stereo rays across and down: about 9.2 M points):

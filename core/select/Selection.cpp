@@ -1,5 +1,7 @@
 #include "core/select/Selection.h"
 
+#include "core/model/HugePages.h"
+
 #include <stdexcept>
 #include <string>
 
@@ -13,8 +15,14 @@ namespace {
 constexpr std::size_t kGrain = 1 << 16;
 }
 
+Selection::Selection(std::size_t points) {
+  reserveInHugePages(bits_, points);
+  bits_.resize(points, 0);
+}
+
 Selection Selection::fromIndices(std::size_t points, const std::vector<std::uint32_t>& indices) {
   Selection s(points);
+  if (indices.empty()) return s;  // (no need to count: 36.8 M bytes read for a 0)
   for (std::uint32_t i : indices) {
     if (i >= points)
       throw std::out_of_range("selection index " + std::to_string(i) + " out of range for " +

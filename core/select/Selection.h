@@ -16,8 +16,9 @@ enum class SelectMode : std::uint8_t {
 class Selection {
  public:
   Selection() = default;
-  /// An empty selection over a cloud of `points` points.
-  explicit Selection(std::size_t points) : bits_(points, 0) {}
+  /// An empty selection over a cloud of `points` points (its bytes in huge pages where the
+  /// kernel has them: a window makes one for each session it shows).
+  explicit Selection(std::size_t points);
   /// Throws std::out_of_range for an index >= points.
   static Selection fromIndices(std::size_t points, const std::vector<std::uint32_t>& indices);
   /// Takes a byte per point (non-zero = selected).

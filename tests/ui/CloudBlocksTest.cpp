@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 #include "tests/ui/SnapshotCompare.h"
@@ -215,6 +216,68 @@ TEST_P(CloudBlocksTest, AnEmptySceneIsOnlyBackgroundWhileItWarmsUp) {
       if (img.pixels[i] != 40 || img.pixels[i + 1] != 50 || img.pixels[i + 2] != 60) ++other;
     EXPECT_EQ(other, 0u) << "render " << k + 2;
   }
+}
+
+// A session shown with what prepareScene made for it (on a job thread, in the window)
+// draws the image a scene colouring it itself draws, pixel for pixel, with the same
+// legend; made for another point count it is left and the session coloured by robot.
+TEST_P(CloudBlocksTest, APreparedSceneDrawsWhatTheSceneColouringItselfDraws) {
+  const Session s = testdata::placedSession(spreadPoints(2 * kBlock + 777, 5));
+  auto backend = makeBackend(GetParam(), 320, 240);
+  const RgbaImage coloured = freshImage(s, *backend);
+  Legend legend;
+  {
+    Scene scene(s);
+    scene.recolour(ColourMode::TruthGhosts);
+    legend = scene.legend();
+  }
+  PreparedScene prepared = prepareScene(s, ColourMode::TruthGhosts);
+  EXPECT_EQ(prepared.points, s.pointCount());
+  EXPECT_EQ(prepared.colouring.rgba.size(), 4 * s.pointCount());
+  EXPECT_EQ(prepared.bounds.cast<double>().min(), s.cloud().bounds().cast<double>().min());
+  EXPECT_EQ(prepared.bounds.cast<double>().max(), s.cloud().bounds().cast<double>().max());
+
+  const Session other = testdata::placedSession(spreadPoints(1000, 3));
+  Scene scene(other);
+  scene.setSession(s, std::move(prepared));  // (into a scene that showed another)
+  scene.setView(parseViewSpec("iso"));
+  scene.render(*backend);
+  EXPECT_EQ(differingPixels(backend->readPixels(), coloured), 0u);
+  EXPECT_EQ(scene.legend().title, legend.title);
+  EXPECT_EQ(scene.legend().entries, legend.entries);
+  // Recoloured and the points grown afterwards, it is an ordinary scene.
+  scene.recolour(ColourMode::Robot);
+  scene.render(*backend);
+  const RgbaImage byRobot = backend->readPixels();
+  Scene plain(s);
+  plain.setView(parseViewSpec("iso"));
+  plain.render(*backend);
+  EXPECT_EQ(differingPixels(backend->readPixels(), byRobot), 0u);
+
+  PreparedScene stale = prepareScene(other, ColourMode::TruthGhosts);  // 1000 points, not s's
+  Scene given(other);
+  given.setSession(s, std::move(stale));
+  given.setView(parseViewSpec("iso"));
+  given.render(*backend);
+  EXPECT_EQ(differingPixels(backend->readPixels(), byRobot), 0u);
+  EXPECT_EQ(given.legend().title, plain.legend().title);
+}
+
+// setSession's first mode colours the session as setSession then recolour do.
+TEST_P(CloudBlocksTest, ASessionShownInAModeIsColouredAsARecolourColoursIt) {
+  const Session s = testdata::placedSession(spreadPoints(kBlock + 300, 9));
+  auto backend = makeBackend(GetParam(), 320, 240);
+  const RgbaImage coloured = freshImage(s, *backend);
+  const Session other = testdata::placedSession(spreadPoints(500, 1));
+  Scene scene(other);
+  scene.setSession(s, ColourMode::TruthGhosts);
+  scene.setView(parseViewSpec("iso"));
+  scene.render(*backend);
+  EXPECT_EQ(differingPixels(backend->readPixels(), coloured), 0u);
+  // A mode the session cannot be shown in (an outcome, with no filter result): coloured by
+  // robot, and the error says why.
+  EXPECT_THROW(scene.setSession(s, ColourMode::FilterOutcome), std::invalid_argument);
+  EXPECT_EQ(scene.legend().title, "Robot");
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, CloudBlocksTest, ::testing::Values("osmesa", "egl"));

@@ -1,6 +1,7 @@
 // The window's logic offscreen (OSMesa): panels, scene, timeline, LOD, jobs, errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 
@@ -95,6 +96,68 @@ TEST(GuiViewer, AnInteractiveViewerDrawsANewSessionFromTheFrameAfterTheOneShowin
   v.frame({}, 1.0 / 30);
   EXPECT_GT(staticPixels(), 0u);
   EXPECT_EQ(v.stats().drawnPoints, team->pointCount());
+}
+
+// showLoaded() makes the session's colours, bounds and blank selection on a job thread,
+// then shows it as show() does: the same image (pixel for pixel: colours, clipping range,
+// panels; all but the log line, which says the job is done), nothing selected. The interactive viewer keeps drawing
+// while the job runs and shows the session from a later frame.
+TEST(GuiViewer, ASessionShownFromAJobsPartsLooksAsOneShownAtOnce) {
+  auto team = std::make_shared<Session>(guitest::teamSession());
+  struct Seen {
+    RgbaImage shown, recoloured;
+    std::string mode, modeAfter;
+    std::size_t drawn = 0, selected = 0;
+  };
+  auto look = [&](bool loaded) {
+    auto backend = makeBackend("osmesa", 800, 600);
+    Viewer v(*backend, testOptions());
+    if (loaded) v.showLoaded(team, "team");  // (deterministic: the job runs at once)
+    else v.show(team, "team");
+    Seen seen;
+    if (!v.session()) return seen;
+    frames(v, 3);
+    seen.shown = v.capture();
+    seen.mode = v.state().colourMode;
+    seen.drawn = v.stats().drawnPoints;
+    seen.selected = v.state().selectedPoints.size();
+    frames(v, 2, {InputEvent::key('C', input::kPress), InputEvent::key('C', input::kRelease)});
+    seen.recoloured = v.capture();
+    seen.modeAfter = v.state().colourMode;
+    return seen;
+  };
+  const Seen a = look(false), b = look(true);
+  ASSERT_FALSE(b.shown.empty());
+  ASSERT_EQ(b.shown.pixels.size(), a.shown.pixels.size());
+  auto samePixelsAboveTheLog = [](const RgbaImage& x, const RgbaImage& y) {
+    const std::size_t bytes = std::size_t(x.width) * 4 * 550;  // the log line is at y 560-575 of 600
+    return std::equal(x.pixels.begin(), x.pixels.begin() + std::ptrdiff_t(bytes), y.pixels.begin());
+  };
+  EXPECT_TRUE(samePixelsAboveTheLog(b.shown, a.shown));
+  EXPECT_EQ(b.mode, a.mode);
+  EXPECT_EQ(b.drawn, team->pointCount());
+  EXPECT_EQ(b.selected, 0u);
+  // Pressing C recolours as in the viewer that coloured the session itself.
+  EXPECT_EQ(b.modeAfter, a.modeAfter);
+  EXPECT_NE(b.modeAfter, b.mode);
+  EXPECT_TRUE(samePixelsAboveTheLog(b.recoloured, a.recoloured));
+
+  auto backend = makeBackend("osmesa", 800, 600);
+  ViewerOptions o = testOptions();
+  o.synchronousJobs = false;
+  Viewer c(*backend, o);
+  c.frame({}, 1.0 / 30);
+  c.showLoaded(team, "team");
+  int waited = 0;
+  for (; waited < 2000 && !c.session(); ++waited) {
+    c.frame({}, 1.0 / 30);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ASSERT_NE(c.session(), nullptr);
+  EXPECT_EQ(c.session()->pointCount(), team->pointCount());
+  frames(c, 3);
+  EXPECT_EQ(c.stats().drawnPoints, team->pointCount());
+  EXPECT_EQ(c.log().errorCount(), 0u);
 }
 
 // An interactive viewer's first frame only sets VTK up and clears the surface: the view,

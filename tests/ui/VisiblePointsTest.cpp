@@ -38,5 +38,29 @@ TEST(VisiblePoints, EveryPointIsSaidExactlyWhenAllAreListed) {
   }
 }
 
+// countLabels counts by a histogram of the codes (in parallel): every class, and the
+// ghosts of each robot, over a layer longer than one of its parallel ranges (65 536).
+TEST(VisiblePoints, LabelCountsCountEveryClassAndEachRobotsGhosts) {
+  std::vector<LabelCode> codes(200003, label::kUnknown);
+  std::size_t statics = 0, ghosts0 = 0, ghosts2 = 0, ghostsFar = 0;
+  for (std::size_t i = 0; i < codes.size(); ++i) {
+    if (i % 3 == 0) codes[i] = label::kStatic, ++statics;
+    else if (i % 7 == 1) codes[i] = label::ghostOf(0), ++ghosts0;
+    else if (i % 11 == 2) codes[i] = label::ghostOf(2), ++ghosts2;
+    else if (i % 13 == 5) codes[i] = label::ghostOf(9), ++ghostsFar;  // a robot the session does not list
+  }
+  const LabelCounts c = countLabels(codes, 3);
+  EXPECT_EQ(c.staticPts, statics);
+  EXPECT_EQ(c.ghosts, ghosts0 + ghosts2 + ghostsFar);
+  EXPECT_EQ(c.unknown, codes.size() - statics - ghosts0 - ghosts2 - ghostsFar);
+  ASSERT_EQ(c.ghostsOfRobot.size(), 3u);
+  EXPECT_EQ(c.ghostsOfRobot[0], ghosts0);
+  EXPECT_EQ(c.ghostsOfRobot[1], 0u);
+  EXPECT_EQ(c.ghostsOfRobot[2], ghosts2);
+  const LabelCounts none = countLabels({}, 2);
+  EXPECT_EQ(none.unknown + none.staticPts + none.ghosts, 0u);
+  EXPECT_EQ(none.ghostsOfRobot, (std::vector<std::size_t>{0, 0}));
+}
+
 }  // namespace
 }  // namespace ghostlab::ui

@@ -9,6 +9,7 @@
 #include <limits>
 #include <optional>
 #include <stdexcept>
+#include <thread>
 #include <utility>
 
 #include <imgui.h>
@@ -20,6 +21,7 @@
 #include "io/KthLayout.h"
 #include "core/metrics/FilterEvaluation.h"
 #include "core/metrics/FloorPlane.h"
+#include "core/model/HugePages.h"
 #include "ui/app/EditorBinding.h"
 #include "ui/app/ImGuiLayer.h"
 #include "ui/app/LiveBinding.h"
@@ -81,6 +83,29 @@ ViewRect viewRectOf(const PanelRect& r) {
 }
 }  // namespace
 
+// What showLoaded() and open() make on the job thread for show().
+struct Viewer::LoadedParts {
+  PreparedScene scene;
+  UpConvention up = UpConvention::ZUp;  // the session's when the colours were made
+  std::vector<std::uint8_t> blankSelection;  // a zero byte a point, touched
+
+  /// On the job thread: the parts for `mode` (Impl::openingMode()'s). A mode the session
+  /// cannot be coloured in (an outcome, a mistyped name) gives no colours: show() colours it.
+  static LoadedParts of(const Session& s, const std::string& mode) {
+    LoadedParts p;
+    p.up = s.up;
+    try {
+      const ColourMode m = mode.empty() ? firstLookColourMode(s) : parseColourMode(mode);
+      if (m != ColourMode::FilterOutcome) p.scene = prepareScene(s, m);
+    } catch (const std::exception&) {
+      p.scene = {};
+    }
+    reserveInHugePages(p.blankSelection, s.pointCount());
+    p.blankSelection.resize(s.pointCount(), 0);
+    return p;
+  }
+};
+
 struct Viewer::Impl {
   RenderBackend& backend;
   ViewerOptions options;
@@ -133,6 +158,19 @@ struct Viewer::Impl {
   bool forceMotion = false, wasCoarse = false;
   // A session was shown this frame: its points are bound from the next frame on (see frame()).
   bool justShown = false;
+  /// The colour mode show() will pick, as a job started now can know it: "" for the
+  /// session's first look, else the mode the state names.
+  std::string openingMode() const {
+    return state.colourMode.empty() || state.colourMode == firstLookMode ? std::string() : state.colourMode;
+  }
+
+  // The colours show() gave the scene (its mode, for the session's up then), until the
+  // next recolour: that frame keeps them instead of colouring every point again.
+  struct ShownColours {
+    ColourMode mode;
+    UpConvention up;
+  };
+  std::optional<ShownColours> colouredAtShow;
   // Inside frame(): a synchronous run applies the jobs a panel starts (open, run a filter)
   // when the frame ends, not at once: a session shown in the middle of the panels would
   // free the session and labeling tools the rest of the frame's panels still point to.
@@ -178,6 +216,21 @@ struct Viewer::Impl {
     planeFitStarted = false;
     colourDirty = contextDirty = true;
   }
+
+  // malloc_trim(0) on a thread of its own (see show()); joined before the next and at the end.
+  struct BackgroundTrim {
+    std::thread thread;
+    void start() {
+      if (thread.joinable()) thread.join();
+      thread = std::thread([] { malloc_trim(0); });
+    }
+    BackgroundTrim() = default;
+    BackgroundTrim(const BackgroundTrim&) = delete;
+    BackgroundTrim& operator=(const BackgroundTrim&) = delete;
+    ~BackgroundTrim() {
+      if (thread.joinable()) thread.join();
+    }
+  } trim;
 
   // The job runner goes last: its destructor joins workers that may hold the session.
   JobRunner jobs;
@@ -259,14 +312,28 @@ void Viewer::open(const std::string& requested) {
   m.log.info("opening " + src);
   auto loader = m.options.loader;
   m.opening = src;
-  m.openJob = m.jobs.start("open " + src, [this, loader, src](Progress& p) -> JobRunner::Apply {
+  const std::string mode = m.openingMode();
+  m.openJob = m.jobs.start("open " + src, [this, loader, src, mode](Progress& p) -> JobRunner::Apply {
     auto s = std::make_shared<Session>(loader(src, p));
-    return [this, s, src] { show(s, src); };
+    auto prepared = std::make_shared<LoadedParts>(LoadedParts::of(*s, mode));
+    return [this, s, src, prepared] { showSession(s, src, prepared.get()); };
   });
   if (m.options.synchronousJobs && !m.inFrame) m.jobs.waitAll();
 }
 
-void Viewer::show(std::shared_ptr<Session> s, std::string src) {
+void Viewer::showLoaded(std::shared_ptr<Session> s, std::string src) {
+  Impl& m = *impl_;
+  const std::string mode = m.openingMode();
+  m.openJob = m.jobs.start("show " + src, [this, s, src, mode](Progress&) -> JobRunner::Apply {
+    auto prepared = std::make_shared<LoadedParts>(LoadedParts::of(*s, mode));
+    return [this, s, src, prepared] { showSession(s, src, prepared.get()); };
+  });
+  if (m.options.synchronousJobs && !m.inFrame) m.jobs.waitAll();
+}
+
+void Viewer::show(std::shared_ptr<Session> s, std::string src) { showSession(std::move(s), std::move(src), nullptr); }
+
+void Viewer::showSession(std::shared_ptr<Session> s, std::string src, LoadedParts* prepared) {
   Impl& m = *impl_;
   if (m.labeling) {  // another session replaces the shown one: its selection goes with it
     m.labeling->waitForAutosave();
@@ -277,9 +344,6 @@ void Viewer::show(std::shared_ptr<Session> s, std::string src) {
   // The scene (and its VTK window with the shaders it compiled) stays; the old session
   // lives until the scene no longer points into it.
   std::shared_ptr<Session> old = std::exchange(m.session, std::move(s));
-  m.scene->setSession(*m.session);
-  old.reset();
-  m.scene->showLegend(false);
   m.source = src;
   m.hasSession = true;
   m.sourceUp = m.session->up;
@@ -289,6 +353,28 @@ void Viewer::show(std::shared_ptr<Session> s, std::string src) {
     m.firstLookMode = toString(firstLookColourMode(*m.session));
     m.state.colourMode = m.firstLookMode;
   }
+  // The scene colours the points in the state's mode at once, so that the next frame's
+  // recolour (a second pass over every point: 50-80 ms at 36.8 M) can be left out. A mode
+  // that needs what the session lacks (an outcome: no filter has run on it) is coloured
+  // by the next frame, which says why.
+  m.colouredAtShow.reset();
+  ColourMode firstMode = ColourMode::Robot;
+  try {
+    firstMode = parseColourMode(m.state.colourMode);
+    if (prepared && prepared->scene.mode == firstMode && prepared->up == m.session->up &&
+        prepared->scene.points == m.session->pointCount() && firstMode != ColourMode::FilterOutcome) {
+      m.scene->setSession(*m.session, std::move(prepared->scene));  // colours and bounds made on the job thread
+      m.colouredAtShow = Impl::ShownColours{firstMode, m.session->up};
+    } else if (firstMode != ColourMode::FilterOutcome) {
+      m.scene->setSession(*m.session, firstMode);
+      m.colouredAtShow = Impl::ShownColours{firstMode, m.session->up};
+    }
+  } catch (const std::exception&) {
+    m.colouredAtShow.reset();
+  }
+  if (!m.colouredAtShow) m.scene->setSession(*m.session);
+  old.reset();
+  m.scene->showLegend(false);
   m.cut = TimelineCut(m.session->frames());
   m.player.setRange(m.cut.start(), m.cut.end());
   m.player.seek(std::min(m.state.time, m.cut.end()));
@@ -299,7 +385,8 @@ void Viewer::show(std::shared_ptr<Session> s, std::string src) {
   LabelingTools::Options lo;
   lo.scratchDir = m.options.labelsDir;
   lo.autosaveInterval = std::chrono::milliseconds(std::int64_t(m.options.autosaveSeconds * 1000));
-  m.labeling = std::make_unique<LabelingTools>(*m.session, src, lo, m.state, m.log);
+  if (prepared) lo.blankSelection = std::move(prepared->blankSelection);
+  m.labeling = std::make_unique<LabelingTools>(*m.session, src, std::move(lo), m.state, m.log);
   m.selectTab = true;  // tabs that need a session (Labels, Map) exist now: open the state's
   m.state.selectedPoints = m.labeling->selection().indices();
   m.state.selectedBox.reset();
@@ -339,8 +426,11 @@ void Viewer::show(std::shared_ptr<Session> s, std::string src) {
   if (m.session->pointCount() == 0) m.log.warning(src + ": the session has no points");
   for (const std::string& note : m.session->importNotes) m.log.warning(src + ": " + note);
   // The loader's temporaries (a simulation, a file's parse) were freed on a job thread:
-  // glibc keeps that arena's free pages resident until asked to give them back.
-  malloc_trim(0);
+  // glibc keeps that arena's free pages resident until asked to give them back. Asked on
+  // a thread of its own (40-60 ms after a 36.8 M-point load, not the UI thread's to spend;
+  // glibc locks each arena as it trims it), except in deterministic runs.
+  if (m.options.synchronousJobs) malloc_trim(0);
+  else m.trim.start();
 }
 
 void Viewer::runFilter(const std::string& name) {
@@ -497,6 +587,7 @@ void Viewer::afterEditorPanels(double dt) {
   MapHost mh{m.jobs, session, m.log, [this] {
                Impl& mm = *impl_;
                mm.scene->pointsMoved();  // the frames moved: same memory, new xyz
+               mm.colouredAtShow.reset();
                mm.planeBefore.reset();
                mm.planeFitStarted = false;
                mm.visibleDirty = mm.colourDirty = mm.contextDirty = true;
@@ -510,6 +601,7 @@ void Viewer::afterEditorPanels(double dt) {
                 Impl& mm = *impl_;
                 const bool atEnd = mm.player.time() >= mm.cut.end() - 1e-9;
                 mm.scene->refreshPoints();
+                mm.colouredAtShow.reset();  // (the new points are grey until recoloured)
                 // The view follows the growing cloud: re-framed each time it doubled (a few times in all).
                 if (!mm.state.camera && !mm.dragging && mm.session->pointCount() > 2 * mm.liveFramedAt) {
                   applyView(mm.state.view);
@@ -823,7 +915,12 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
       if (m.lastMask) opts.keep = &*m.lastMask;
       const ColourMode mode = parseColourMode(m.state.colourMode);
       if (mode == ColourMode::FilterOutcome && !m.lastMask) throw std::invalid_argument("outcome: run a filter first");
-      m.scene->recolour(mode, opts);  // in place: no allocation, VTK keeps sharing the buffer
+      const bool colouredAlready = m.colouredAtShow && m.colouredAtShow->mode == mode &&
+                                   m.colouredAtShow->up == m.session->up && !m.lastMask;
+      m.colouredAtShow.reset();
+      // In place: no allocation, VTK keeps sharing the buffer. (Not again for the colours
+      // show() gave the scene: the same mode on the same points.)
+      if (!colouredAlready) m.scene->recolour(mode, opts);
       if ((spotTab || blockTab) && m.hasSession) {  // the editors' highlights over the colours
         Colouring c = colourBy(*m.session, mode, opts);
         m.editors.overlay(c, spotTab, blockTab);

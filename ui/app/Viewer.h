@@ -79,6 +79,11 @@ class Viewer : private ViewerCommands {
   void open(const std::string& source) override;
   /// Shows a session loaded elsewhere (benchmarks, tests).
   void show(std::shared_ptr<Session> session, std::string source);
+  /// Shows a session that has just loaded as open() does: what showing it costs a point
+  /// (its colours in the mode it opens in, its bounds, an empty selection's bytes: at
+  /// 36.8 M points 0.5 s of page faults and passes on the UI thread) is made on a job
+  /// thread first, and a later frame shows it. Nothing may change the session meanwhile.
+  void showLoaded(std::shared_ptr<Session> session, std::string source);
   /// Draws one frame with the events that arrived since the last one; dt in seconds.
   /// Does not present (read the frame with capture() first when you need it).
   void frame(const std::vector<InputEvent>& events, double dt);
@@ -148,6 +153,10 @@ class Viewer : private ViewerCommands {
   void afterEditorPanels(double dt);
   /// Fits the floor plane for the view in the background (shown when the fit comes back).
   void fitFloorPlane();
+  /// What showLoaded() makes on a job thread (Viewer.cpp).
+  struct LoadedParts;
+  /// show(), with those parts when there are.
+  void showSession(std::shared_ptr<Session> session, std::string source, LoadedParts* prepared);
 
   struct Impl;
   std::unique_ptr<Impl> impl_;

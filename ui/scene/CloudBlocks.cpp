@@ -16,6 +16,8 @@
 #include <vtkTypeInt32Array.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cstring>
 #include <numeric>
@@ -296,6 +298,11 @@ Eigen::AlignedBox3d CloudBlocks::drawnBounds() const {
   const Impl& m = *impl_;
   Eigen::AlignedBox3f box;
   if (m.all) {  // every point: the blocks' own bounds (only a changed block is scanned again)
+    // Those to scan again, on every core (a newly shown 36.8 M-point session: 68 ms on one).
+    std::vector<Block*> stale;
+    for (const auto& b : m.blocks)
+      if (b->count && !b->bounds) stale.push_back(b.get());
+    tbb::parallel_for(std::size_t(0), stale.size(), [&](std::size_t k) { stale[k]->allBounds(); });
     for (const auto& b : m.blocks)
       if (b->count) box.extend(b->allBounds());
   } else {

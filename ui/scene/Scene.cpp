@@ -1,5 +1,7 @@
 #include "ui/scene/Scene.h"
 
+#include "core/model/HugePages.h"
+
 #include <vtk_glew.h>  // GL enums for the framebuffer copies (VTK's own GL loader)
 
 #include <vtkActor.h>
@@ -32,6 +34,7 @@
 #include <vtkTransform.h>
 
 #include <algorithm>
+#include <exception>
 #include <cstdio>
 #include <cstring>
 #include <cmath>
@@ -209,6 +212,9 @@ struct Scene::Impl {
   // LOD subsample in motion, without keeping every block uploaded.
   static constexpr std::size_t kCopyLimit = std::size_t(1) << 19;
   std::optional<Eigen::AlignedBox3d> drawnBox;  // bounds of the drawn set (the clipping range's), cached
+  // The bounds of every point as prepareScene found them, for that many points (until
+  // the points move or grow): the drawn set's when it is every point.
+  std::optional<std::pair<Eigen::AlignedBox3f, std::size_t>> knownBounds;
 
   // Progressive drawing (setProgressive): `accum` keeps the cloud drawn so far (colour and
   // depth of VTK's render framebuffer, whole surface).
@@ -313,11 +319,12 @@ struct Scene::Impl {
     // The colours grow as the session's arrays do: a session reserved ahead (a live one)
     // makes them reserve ahead too, so that growing never copies them.
     const std::size_t capacity = session->cloud().xyz.capacity() / 3;
-    if (rgba.capacity() < 4 * capacity) rgba.reserve(4 * capacity);
+    reserveInHugePages(rgba, 4 * capacity);
     const std::size_t coloured = std::min(n, rgba.size() / 4);
     rgba.resize(4 * n);
     for (std::uint8_t* p = rgba.data() + 4 * coloured; p != rgba.data() + 4 * n; p += 4)
       putColour(p, Rgb8{128, 128, 128});  // grey until the next recolour
+    if (knownBounds && knownBounds->second != n) knownBounds.reset();
     blocks->bind(session->cloud().xyz.data(), rgba.data(), n);
     boundPoints = n;
     boundRgba = rgba.data();
@@ -349,6 +356,8 @@ struct Scene::Impl {
   /// a progressive step holds a part) and of the other visible props, so that the depth
   /// mapping stays the same through a progression and equals the one-pass render's.
   void resetClipping() {
+    if (!drawnBox && knownBounds && knownBounds->second == boundPoints && blocks->drawingAll())
+      drawnBox = knownBounds->first.isEmpty() ? Eigen::AlignedBox3d() : knownBounds->first.cast<double>();
     if (!drawnBox) drawnBox = blocks->drawnBounds();
     double b[6];
     renderer->ComputeVisiblePropBounds(b);  // the cloud's UseBounds is off: the context's only
@@ -434,6 +443,9 @@ struct Scene::Impl {
   /// Binds the scene to `to` (the first backend it is given; throws for another), makes
   /// its context current, binds new points and sizes (and first sets up) VTK's window.
   void attach(RenderBackend& to);
+
+  /// setSession's start: the old session's blocks, context and progression gone.
+  void clearSession(const Session& session);
 
   /// Renders the context over the cloud already in the render framebuffer (its depth
   /// tested against the cloud's) and presents the result to the current framebuffer.
@@ -649,9 +661,64 @@ Scene::~Scene() = default;
 
 const Session& Scene::session() const { return *impl_->session; }
 
-void Scene::setSession(const Session& session) {
+void Scene::setSession(const Session& session, ColourMode firstMode, const ColourOptions& options) {
   Impl& m = *impl_;
+  m.clearSession(session);
+  // Coloured first, straight into the buffer VTK will share (fresh memory is dear: its
+  // room is advised for huge pages before the colours touch it).
+  Colouring c;
+  c.rgba.swap(m.rgba);
+  reserveInHugePages(c.rgba, 4 * session.pointCount());
+  std::exception_ptr failed;
+  try {
+    colourInto(session, firstMode, options, c);
+  } catch (...) {
+    failed = std::current_exception();
+    colourInto(session, ColourMode::Robot, {}, c);
+  }
+  m.rgba.swap(c.rgba);
+  m.bindPoints();
+  m.legendData = std::move(c.legend);
+  m.applyLegend();
+  if (failed) std::rethrow_exception(failed);
+}
+
+void Scene::setSession(const Session& session, PreparedScene prepared) {
+  Impl& m = *impl_;
+  if (prepared.points != session.pointCount() || prepared.colouring.rgba.size() != 4 * session.pointCount())
+    return setSession(session);
+  m.clearSession(session);
+  m.rgba.swap(prepared.colouring.rgba);  // (the old colours go with `prepared`)
+  m.bindPoints();
+  m.knownBounds.emplace(prepared.bounds, prepared.points);
+  m.legendData = std::move(prepared.colouring.legend);
+  m.applyLegend();
+}
+
+PreparedScene prepareScene(const Session& session, ColourMode mode, const ColourOptions& options) {
+  PreparedScene p;
+  p.mode = mode;
+  p.points = session.pointCount();
+  reserveInHugePages(p.colouring.rgba, 4 * p.points);
+  colourInto(session, mode, options, p.colouring);
+  // Float minima and maxima, as the blocks' own bounds (LeanPointMapper): the same box.
+  const float* xyz = session.cloud().xyz.data();
+  if (p.points) {
+    float lo[3] = {xyz[0], xyz[1], xyz[2]}, hi[3] = {lo[0], lo[1], lo[2]};
+    for (std::size_t k = 1; k < p.points; ++k)
+      for (int d = 0; d < 3; ++d) {
+        lo[d] = std::min(lo[d], xyz[3 * k + d]);
+        hi[d] = std::max(hi[d], xyz[3 * k + d]);
+      }
+    p.bounds = Eigen::AlignedBox3f(Eigen::Vector3f(lo[0], lo[1], lo[2]), Eigen::Vector3f(hi[0], hi[1], hi[2]));
+  }
+  return p;
+}
+
+void Scene::Impl::clearSession(const Session& session) {
+  Impl& m = *this;
   m.session = &session;
+  m.knownBounds.reset();
   m.blocks = std::make_unique<CloudBlocks>(m.renderer);  // the old blocks' GL buffers go with theirs
   m.blocks->setPointSize(m.pointSize);
   m.boundPoints = 0;
@@ -666,20 +733,13 @@ void Scene::setSession(const Session& session) {
   if (m.floorActor) m.renderer->RemoveActor(m.floorActor);
   m.floorActor = nullptr;
   m.pendingView = ViewSpec{ViewPreset::Iso};
-  // Coloured first, straight into the buffer VTK will share (fresh memory is dear).
-  Colouring c;
-  c.rgba.swap(m.rgba);
-  colourInto(session, ColourMode::Robot, {}, c);
-  m.rgba.swap(c.rgba);
-  m.bindPoints();
-  m.legendData = std::move(c.legend);
-  m.applyLegend();
 }
 
 void Scene::refreshPoints() { impl_->bindPoints(); }
 
 void Scene::pointsMoved() {
   Impl& m = *impl_;
+  m.knownBounds.reset();
   if (m.boundPoints != m.session->pointCount()) m.bindPoints();
   m.blocks->pointsChanged();
   m.drawnChanged();

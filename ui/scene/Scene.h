@@ -37,6 +37,19 @@ struct SceneBox {
   float opacity = 0.2f;  // of the faces; edges are drawn opaque
 };
 
+/// The parts of a newly shown session's scene that cost a point, made on a job thread
+/// before the UI thread shows it (prepareScene): on this VM a first touch of fresh memory
+/// costs about 4.5 ms a MB, and 36.8 M points' colours are 147 MB. No VTK in it.
+struct PreparedScene {
+  ColourMode mode = ColourMode::Robot;
+  Colouring colouring;  // every point in `mode`
+  std::size_t points = 0;  // the session's point count when it was made
+  Eigen::AlignedBox3f bounds;  // of every point (as the scene's blocks compute theirs)
+};
+/// Colours `session` by `mode` (throws like Scene::recolour) and bounds its points. Safe
+/// on any thread while nothing changes the session.
+PreparedScene prepareScene(const Session& session, ColourMode mode, const ColourOptions& options = {});
+
 class Scene {
  public:
   /// `session` must outlive the Scene. Draws every point, coloured by robot, from the iso
@@ -52,7 +65,14 @@ class Scene {
   /// floor and boxes cleared; the viewport, point size, legend and background kept. The
   /// VTK window stays, and with it the shaders it compiled: a new Scene compiles them
   /// again on its first render (about 100 ms on llvmpipe).
-  void setSession(const Session& session);
+  /// The points are coloured by `firstMode` at once (so that a window showing a session
+  /// in another mode than Robot colours it once, not twice: 36.8 M points cost 50-80 ms a
+  /// pass); throws like recolour, the scene then coloured by robot.
+  void setSession(const Session& session, ColourMode firstMode = ColourMode::Robot, const ColourOptions& options = {});
+  /// The same with what prepareScene made for it: its colours are taken as they are (no
+  /// pass over the points) and its bounds stand for every point's until the points change.
+  /// Made for another point count, it is ignored (coloured by robot).
+  void setSession(const Session& session, PreparedScene prepared);
 
   // --- points -------------------------------------------------------------------------
   /// Call after the session gained points (live source, background load): re-binds the

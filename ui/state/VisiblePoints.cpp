@@ -1,5 +1,9 @@
 #include "ui/state/VisiblePoints.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
+#include <array>
 #include <numeric>
 
 namespace ghostlab::ui {
@@ -65,17 +69,31 @@ bool everyPointVisible(const Session& session, const AppState& state, const Time
 }
 
 LabelCounts countLabels(const std::vector<LabelCode>& codes, std::size_t robots) {
+  // A histogram of the codes first (on every core: a newly shown 36.8 M-point session's
+  // truth took 37 ms counted class by class on one), then the classes from its 256 bins.
+  using Histogram = std::array<std::size_t, 256>;
+  const Histogram h = tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, codes.size(), std::size_t(1) << 16), Histogram{},
+      [&](const tbb::blocked_range<std::size_t>& r, Histogram acc) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i) ++acc[codes[i]];
+        return acc;
+      },
+      [](Histogram a, const Histogram& b) {
+        for (std::size_t k = 0; k < a.size(); ++k) a[k] += b[k];
+        return a;
+      });
   LabelCounts c;
   c.ghostsOfRobot.assign(robots, 0);
-  for (LabelCode l : codes) {
+  for (std::size_t k = 0; k < h.size(); ++k) {
+    const LabelCode l = LabelCode(k);
     if (label::isGhost(l)) {
-      ++c.ghosts;
+      c.ghosts += h[k];
       const int r = label::ghostRobot(l);
-      if (std::size_t(r) < robots) ++c.ghostsOfRobot[std::size_t(r)];
+      if (std::size_t(r) < robots) c.ghostsOfRobot[std::size_t(r)] += h[k];
     } else if (label::isStatic(l)) {
-      ++c.staticPts;
+      c.staticPts += h[k];
     } else {
-      ++c.unknown;
+      c.unknown += h[k];
     }
   }
   return c;

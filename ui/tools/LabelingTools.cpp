@@ -44,7 +44,11 @@ LabelingTools::LabelingTools(Session& session, std::string source, Options optio
   std::vector<std::uint32_t> picked;
   for (auto i : state.selectedPoints)
     if (i < n) picked.push_back(i);
-  selection_ = select::Selection::fromIndices(n, picked);
+  if (picked.empty() && options_.blankSelection.size() == n)
+    selection_ = select::Selection::fromCountedBits(std::move(options_.blankSelection), 0);
+  else
+    selection_ = select::Selection::fromIndices(n, picked);
+  std::vector<std::uint8_t>().swap(options_.blankSelection);
   if (state.selectedBox) selection_.combine(select::selectInBox(select::PointSet::of(session_.cloud()),
                                                                 select::SelectionBox::fromAligned(*state.selectedBox)),
                                             select::SelectMode::Add);

@@ -56,6 +56,10 @@ class LabelingTools {
   struct Options {
     std::filesystem::path scratchDir = ".";      // labels of simulated teams
     std::chrono::milliseconds autosaveInterval{60000};
+    /// A zero byte a point, made (and touched) on a job thread: the empty selection's
+    /// memory (36.8 MB of page faults cost the UI thread 95-120 ms). Used when it has one
+    /// byte a point and the state selects no point; else the selection makes its own.
+    std::vector<std::uint8_t> blankSelection;
   };
   /// `session` outlives this. Reads saved labels beside a non-directory source, takes the
   /// selection from `state` (points and box) and looks for a recovery file to offer.
