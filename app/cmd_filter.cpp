@@ -80,9 +80,9 @@ const RegisterCommand reg("filter", 30, [](CLI::App& parent) -> std::function<in
   CLI::App* sub = parent.add_subcommand("filter", "Run one ghost filter or pipeline; write the kept cloud and the keep/remove mask");
   sub->footer(
       "With neither --filter nor --params the recommended pipeline runs (preset 'recommended'): the body filter\n"
-      "(team-mates' bodies at their estimated poses; on logs with no robot ids the robots are inferred from pose\n"
-      "continuity and their bodies estimated from sightings), united with self-calibrating occupancy carving\n"
-      "restricted to 0.15 m around the team-mates' bodies.\n\n"
+      "(team-mates' bodies at their estimated poses, or at their beacons where the frame sights one; on logs with\n"
+      "no robot ids the robots are inferred from pose continuity and their bodies estimated from sightings),\n"
+      "united with self-calibrating occupancy carving restricted to 0.15 m around the team-mates' bodies.\n\n"
       "Occupancy carving with auto_calibrate = 1 (preset 'occupancy-auto') derives from the data:\n"
       "  single plane or image: a frame whose sensor-frame points have a smallest principal spread below 1e-3\n"
       "    of the largest is a scan plane (2-D laser, tilted or not); the log is planar when half its frames are;\n"
