@@ -25,7 +25,8 @@ LabelAutosave::~LabelAutosave() {
   if (pending_.valid()) pending_.wait();
 }
 
-bool LabelAutosave::tick(Clock::time_point now, std::uint64_t revision, const LabelLayer& labels) {
+bool LabelAutosave::tick(Clock::time_point now, std::uint64_t revision, const LabelLayer& labels,
+                         const LabelClasses& classes) {
   if (now - last_ < interval_) return false;
   if (written_ && *written_ == revision) return false;
   if (pending_.valid()) {
@@ -36,7 +37,7 @@ bool LabelAutosave::tick(Clock::time_point now, std::uint64_t revision, const La
   written_ = revision;
   ++writes_;
   // The copy is the only work on the caller's thread (a byte a point).
-  pending_ = std::async(std::launch::async, [path = path_, copy = labels]() { writeLabelFile(path, copy); });
+  pending_ = std::async(std::launch::async, [path = path_, copy = labels, ids = classes]() { writeLabelFile(path, copy, ids); });
   return true;
 }
 
@@ -74,8 +75,8 @@ std::optional<RecoveryOffer> findRecovery(const fs::path& session, const fs::pat
   return RecoveryOffer{rec, written};
 }
 
-LabelLayer recoverLabels(const RecoveryOffer& offer, std::size_t expectedPoints) {
-  return readLabelFile(offer.file, expectedPoints);
+LabelLayer recoverLabels(const RecoveryOffer& offer, std::size_t expectedPoints, const LabelClasses& classes) {
+  return readLabelFile(offer.file, expectedPoints, classes);
 }
 
 void discardRecovery(const fs::path& session) {

@@ -14,6 +14,7 @@
 #include <optional>
 #include <string>
 
+#include "core/model/LabelClasses.h"
 #include "core/model/Labels.h"
 
 namespace ghostlab::io {
@@ -38,8 +39,9 @@ class LabelAutosave {
 
   /// Starts a background write when the interval has passed since the last write (or the
   /// start) and `revision` (EditHistory::revision()) differs from the one last written or
-  /// saved. Returns true when it started one.
-  bool tick(Clock::time_point now, std::uint64_t revision, const LabelLayer& labels);
+  /// saved. Returns true when it started one. The file holds the ids of `classes`.
+  bool tick(Clock::time_point now, std::uint64_t revision, const LabelLayer& labels,
+            const LabelClasses& classes = LabelClasses::builtIn());
   /// When the next tick would write labels at `revision`: the interval's end, or none when
   /// that revision is written already (a window at rest sleeps until then).
   std::optional<Clock::time_point> dueFor(std::uint64_t revision) const {
@@ -80,7 +82,8 @@ std::optional<RecoveryOffer> findRecovery(const std::filesystem::path& session,
 
 /// Reads the offered labels; refuses (std::runtime_error naming the file) another point
 /// count than the session's.
-LabelLayer recoverLabels(const RecoveryOffer& offer, std::size_t expectedPoints);
+LabelLayer recoverLabels(const RecoveryOffer& offer, std::size_t expectedPoints,
+                         const LabelClasses& classes = LabelClasses::builtIn());
 
 /// Removes the recovery file (declined offer, or after a proper save).
 void discardRecovery(const std::filesystem::path& session);

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "io/LabelFile.h"
+#include "io/PcdHeader.h"
 #include "io/PcdReader.h"
 #include "io/PcdWriter.h"
 #include "io/PointTable.h"
@@ -62,10 +63,12 @@ LabelFileFormat labelFormatOf(const fs::path& file) {
                            "\" (use .pcd for a PCD with a label field or .label for SemanticKITTI)");
 }
 
-void exportLabelsPcd(const fs::path& file, const FusedCloud& cloud, const LabelLayer& labels) {
+void exportLabelsPcd(const fs::path& file, const FusedCloud& cloud, const LabelLayer& labels,
+                     const LabelClasses& classes) {
   if (labels.size() != cloud.size())
     throw std::invalid_argument(file.string() + ": " + std::to_string(labels.size()) + " labels for a cloud of " +
                                 std::to_string(cloud.size()) + " points");
+  const std::vector<std::uint32_t> values = labelValuesOf(labels, classes);
   PointTable t;
   t.addField("x", FieldType::Float32);
   t.addField("y", FieldType::Float32);
@@ -75,44 +78,52 @@ void exportLabelsPcd(const fs::path& file, const FusedCloud& cloud, const LabelL
   const PointField& lab = t.fields[3];
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     std::memcpy(t.data.data() + i * t.pointStep, cloud.xyz.data() + 3 * i, 3 * sizeof(float));
-    t.set(i, lab, std::uint32_t(labels.codes[i]));
+    t.set(i, lab, values[i]);
   }
   writeBinaryPcdAtomically(file, t);
 }
 
-LabelLayer importLabelsPcd(const fs::path& file, std::size_t expectedPoints) {
+LabelLayer importLabelsPcd(const fs::path& file, std::size_t expectedPoints, const LabelClasses& classes) {
   const PointTable t = readPcd(file);
   const PointField* f = t.field("label");
   if (!f) throw std::runtime_error(file.string() + ": has no \"label\" field");
   if (t.size() != expectedPoints)
     throw std::runtime_error(file.string() + ": " + std::to_string(t.size()) + " labels for a session of " +
                              std::to_string(expectedPoints) + " points");
-  LabelLayer out;
-  out.codes.resize(t.size());
+  std::vector<std::uint32_t> values(t.size());
   for (std::size_t i = 0; i < t.size(); ++i) {
     std::int64_t v = 0;
     const bool whole = labelValue(t.data.data() + i * t.pointStep + f->offset, f->type, v);
-    // SemanticKITTI packs an instance id above the low 16 bits; an unsigned value keeps them.
-    if (whole && v >= 0) v &= 0xFFFF;
-    if (!whole || v < 0 || v > 255)
+    // SemanticKITTI packs an instance id above the low 16 bits; the class is the low 16.
+    if (!whole || v < 0 || v > std::int64_t(0xFFFFFFFFu))
       throw std::runtime_error(file.string() + ": label of point " + std::to_string(i) +
-                               " is no GhostLab label code (0..255)");
-    out.codes[i] = LabelCode(v);
+                               " is no label (a whole number 0..2^32-1)");
+    values[i] = std::uint32_t(v);
   }
-  return out;
+  return labelLayerOf(values, classes);
 }
 
-void exportLabels(const fs::path& file, const FusedCloud& cloud, const LabelLayer& labels) {
-  if (labelFormatOf(file) == LabelFileFormat::Pcd) return exportLabelsPcd(file, cloud, labels);
+void exportLabels(const fs::path& file, const FusedCloud& cloud, const LabelLayer& labels,
+                  const LabelClasses& classes) {
+  if (labelFormatOf(file) == LabelFileFormat::Pcd) return exportLabelsPcd(file, cloud, labels, classes);
   if (labels.size() != cloud.size())
     throw std::invalid_argument(file.string() + ": " + std::to_string(labels.size()) + " labels for a cloud of " +
                                 std::to_string(cloud.size()) + " points");
-  writeLabelFile(file, labels);
+  writeLabelFile(file, labels, classes);
 }
 
-LabelLayer importLabels(const fs::path& file, std::size_t expectedPoints) {
-  if (labelFormatOf(file) == LabelFileFormat::Pcd) return importLabelsPcd(file, expectedPoints);
-  return readLabelFile(file, expectedPoints);
+std::size_t labelCountOf(const fs::path& file) {
+  if (labelFormatOf(file) == LabelFileFormat::Pcd) return readPcdHeader(file).points;
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) throw std::runtime_error(file.string() + ": no such label file");
+  const auto bytes = fs::file_size(file, ec);
+  if (ec) throw std::runtime_error(file.string() + ": cannot read its size: " + ec.message());
+  return std::size_t(bytes / 4);
+}
+
+LabelLayer importLabels(const fs::path& file, std::size_t expectedPoints, const LabelClasses& classes) {
+  if (labelFormatOf(file) == LabelFileFormat::Pcd) return importLabelsPcd(file, expectedPoints, classes);
+  return readLabelFile(file, expectedPoints, classes);
 }
 
 }  // namespace ghostlab::io

@@ -15,7 +15,12 @@ bool HandLabeling::assign(const select::Selection& selection, LabelCode code) {
 
 bool HandLabeling::replace(const LabelLayer& labels, const std::string& description) {
   LabelLayer& layer = session_.editHandLabels();
-  return history_.apply(layer, changeTo(layer, labels, description));
+  const bool changed = history_.apply(layer, changeTo(layer, labels, description));
+  // The values of no class come along (written back while their points stay unknown); an
+  // undo keeps them, harmless where the points are labeled again.
+  const bool foreignChanged = layer.foreign != labels.foreign;
+  layer.foreign = labels.foreign;
+  return changed || foreignChanged;
 }
 
 bool HandLabeling::undo() { return history_.undo(session_.editHandLabels()); }

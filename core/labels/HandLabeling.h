@@ -21,7 +21,8 @@ class HandLabeling {
   /// Gives every selected point `code`. False when nothing changed.
   bool assign(const select::Selection& selection, LabelCode code);
   /// Replaces the hand labels with `labels` (an import, a recovered autosave) as one
-  /// undoable edit. Throws std::invalid_argument for another point count.
+  /// undoable edit; the layer takes labels.foreign too. Throws std::invalid_argument for
+  /// another point count.
   bool replace(const LabelLayer& labels, const std::string& description);
   bool undo();
   bool redo();

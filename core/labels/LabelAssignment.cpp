@@ -2,13 +2,11 @@
 
 #include <stdexcept>
 
+#include "core/model/LabelClasses.h"
+
 namespace ghostlab::labels {
 
-std::string labelName(LabelCode code) {
-  if (code == label::kUnknown) return "unknown";
-  if (code == label::kStatic) return "static";
-  return "ghost of robot " + std::to_string(label::ghostRobot(code));
-}
+std::string labelName(LabelCode code) { return LabelClasses::builtIn().nameOf(code); }
 
 LabelChange assignLabel(const LabelLayer& layer, const select::Selection& selection, LabelCode code) {
   if (selection.size() != layer.size())

@@ -8,7 +8,7 @@
 
 namespace ghostlab::labels {
 
-/// "unknown", "static", "ghost of robot N".
+/// "unknown", "static", "ghost of robot N", "sensor noise": the built-in classes' names.
 std::string labelName(LabelCode code);
 
 /// The change that gives every selected point `code` ("label 120 points static").

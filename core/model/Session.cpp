@@ -127,6 +127,11 @@ void Session::setFramePose(std::size_t frame, const Pose2& estimate, const Eigen
   registerPoints(f, f.offset);
 }
 
+void Session::setClasses(LabelClasses classes) {
+  if (hasHand_) hand_ = recodeLabels(hand_, classes_, classes);
+  classes_ = std::move(classes);
+}
+
 void Session::setTruth(LabelLayer layer) {
   if (layer.size() != cloud_.size())
     throw std::invalid_argument("truth layer has " + std::to_string(layer.size()) +

@@ -10,6 +10,7 @@
 #include "core/fusion/PoseFilter.h"
 #include "core/model/Frame.h"
 #include "core/model/FusedCloud.h"
+#include "core/model/LabelClasses.h"
 #include "core/model/Labels.h"
 #include "core/model/Robot.h"
 #include "core/model/Room.h"
@@ -51,6 +52,14 @@ class Session {
   /// 0 everywhere, or one value everywhere, says nothing).
   bool intensityVaries() const;
 
+  /// The label classes (ghostlab --classes FILE, else the built-in set): names, ids in
+  /// label files, colours and keys.
+  const LabelClasses& classes() const { return classes_; }
+  /// Takes another class set. The hand labels are recoded (recodeLabels) so every point
+  /// keeps the id it was read with (files are read with the built-in set first); the truth,
+  /// made by the simulator or GhostLab, holds roles (unknown, static, ghost of r) and stays.
+  void setClasses(LabelClasses classes);
+
   bool hasTruth() const { return hasTruth_; }
   const LabelLayer& truth() const { return truth_; }
   /// Replaces the truth layer (one code per fused point).
@@ -86,6 +95,7 @@ class Session {
   std::vector<Frame> frames_;
   FusedCloud cloud_;
   LabelLayer truth_, hand_;
+  LabelClasses classes_ = LabelClasses::builtIn();
   bool hasTruth_ = false, hasHand_ = false, hasColour_ = false;
   std::vector<PoseFilter> filters_;          // one per robot
   std::vector<std::optional<Pose2>> lastOdom_;  // last odometry seen per robot

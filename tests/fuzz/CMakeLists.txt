@@ -15,6 +15,8 @@ set(GHOSTLAB_FUZZ_TARGETS
   "label_pcd LabelPcdFuzz.cpp"
   "scenario_json ScenarioJsonFuzz.cpp"
   "filter_params FilterParamsFuzz.cpp"
+  "label_classes LabelClassesFuzz.cpp"
+  "label_sidecar LabelSidecarFuzz.cpp"
   "ui_state UiStateFuzz.cpp"
   "input_recording InputRecordingFuzz.cpp"
   "kth_scan KthScanFuzz.cpp"

@@ -24,6 +24,7 @@
 #include "core/model/Session.h"
 #include "core/sim/TeamSimulator.h"
 #include "io/FilterParamsReader.h"
+#include "io/LabelSidecar.h"
 #include "io/FilterParamsWriter.h"
 #include "io/KthLayout.h"
 #include "io/LabelExchange.h"
@@ -176,6 +177,14 @@ void jsonFiles(const fs::path& out) {
     const auto filter = io::readFilterParams(e.path());
     put(out / "filter_params" / e.path().filename(), io::filterParamsToJson(*filter).dump(2));
   }
+  {
+    io::LabelSidecar sidecar;
+    sidecar.provenance = {"alice", 1766273000, 1766276600, 812.5, "ghostlab 0.1.0"};
+    put(out / "label_sidecar" / "hand.label.json", io::formatLabelSidecar(sidecar));
+    sidecar.review = labels::ReviewState{{"a.label", "b.label"}, {3, 9, 40}, {{1, 2, 0}, {2, 1, 243}}, {1, 0, 0}, 1};
+    put(out / "label_sidecar" / "review.label.json", io::formatLabelSidecar(sidecar));
+  }
+  put(out / "label_classes" / "classes.json", slurp(fs::path(GHOSTLAB_SOURCE_ASSETS) / "labels" / "classes.json"));
   ui::AppState state;
   put(out / "ui_state" / "default.json", ui::toJson(state));
   state.colourMode = "truth";

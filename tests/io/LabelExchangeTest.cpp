@@ -58,7 +58,8 @@ void writeLabelPcd(const std::filesystem::path& file, FieldType type, std::vecto
 TEST(LabelExchange, PcdRoundTripKeepsPointsAndCodes) {
   test::TempDir dir;
   const FusedCloud cloud = fiveP();
-  const LabelLayer labels = layer({0, 1, 2, 3, 255});
+  // The last is sensor noise: its code is 243, its id in the file 255.
+  const LabelLayer labels = layer({0, 1, 2, 3, label::kOtherBase + 1});
   exportLabels(dir / "labels.pcd", cloud, labels);
   EXPECT_EQ(importLabels(dir / "labels.pcd", 5).codes, labels.codes);
 
@@ -74,6 +75,9 @@ TEST(LabelExchange, PcdRoundTripKeepsPointsAndCodes) {
   std::memcpy(&zv, t.data.data() + 3 * t.pointStep + z->offset, 4);
   EXPECT_FLOAT_EQ(xv, 1.5f);
   EXPECT_FLOAT_EQ(zv, 6.0f);
+  std::uint32_t noise = 0;
+  std::memcpy(&noise, t.data.data() + 4 * t.pointStep + lab->offset, 4);
+  EXPECT_EQ(noise, 255u);
   // No temporary left beside it.
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()), {}), 1);
 }
@@ -114,8 +118,13 @@ TEST(LabelExchange, PcdLabelFieldTypesAndBadValues) {
   EXPECT_NE(messageOf([&] { importLabelsPcd(dir / "half.pcd", 1); }).find("half.pcd: label of point 0"), std::string::npos);
   writeLabelPcd<std::int32_t>(dir / "neg.pcd", FieldType::Int32, {1, -3});
   EXPECT_NE(messageOf([&] { importLabelsPcd(dir / "neg.pcd", 2); }).find("label of point 1"), std::string::npos);
-  writeLabelPcd<std::uint16_t>(dir / "big.pcd", FieldType::UInt16, {300});
-  EXPECT_THROW(importLabelsPcd(dir / "big.pcd", 1), std::runtime_error);
+  // An id that is no class (300) reads as unknown and is written back as it was.
+  writeLabelPcd<std::uint16_t>(dir / "big.pcd", FieldType::UInt16, {300, 1});
+  const LabelLayer big = importLabelsPcd(dir / "big.pcd", 2);
+  EXPECT_EQ(big.codes, layer({0, 1}).codes);
+  EXPECT_EQ(big.foreign, (std::vector<ForeignLabel>{{0, 300u}}));
+  exportLabels(dir / "big-back.label", fiveP(), LabelLayer{{0, 1, 1, 1, 1}, big.foreign});
+  EXPECT_EQ(readLabelValues(dir / "big-back.label"), (std::vector<std::uint32_t>{300, 1, 1, 1, 1}));
 
   PointTable noLabel;
   noLabel.addField("x", FieldType::Float32);
