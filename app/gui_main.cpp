@@ -18,10 +18,14 @@
 #include "app/CommandHint.h"
 #include "app/CommandRegistry.h"
 #include "core/model/WorldUp.h"
+#include "io/LabelClassFile.h"
 #include "io/SessionSource.h"
 
 #if GHOSTLAB_WITH_UI
+#include <nlohmann/json.hpp>
+
 #include "ui/app/PanelLayoutFile.h"
+#include "ui/app/UserConfigFile.h"
 #include "ui/state/VisiblePoints.h"
 #include "ui/app/WindowLoop.h"
 #include "ui/render/PngFile.h"
@@ -43,6 +47,8 @@ struct GuiOptions {
   std::string up;
   std::string size = "1280x800";
   std::string backend = "osmesa";
+  std::string classes;
+  std::string annotator;
   bool headless = false;
 };
 
@@ -51,9 +57,37 @@ bool parseSize(const std::string& s, int& w, int& h) {
 }
 
 #if GHOSTLAB_WITH_UI
-ui::ViewerOptions viewerOptions() {
+/// The label classes of --classes (the built-in set when none is given); a bad file is
+/// refused with its one-line message (exit code 2).
+LabelClasses classesOf(const GuiOptions& o) {
+  return o.classes.empty() ? LabelClasses::builtIn() : io::readLabelClasses(o.classes);
+}
+
+/// Who labels: --annotator, else "annotator" in the config file
+/// ($XDG_CONFIG_HOME/ghostlab/config.json), else $USER.
+std::string annotatorOf(const GuiOptions& o) {
+  if (!o.annotator.empty()) return o.annotator;
+  const std::string config = ui::userConfigFile("config.json");
+  if (!config.empty()) {
+    std::ifstream in(config);
+    if (in) {
+      const auto j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+      if (j.is_object() && j.contains("annotator") && j["annotator"].is_string()) return j["annotator"].get<std::string>();
+      if (j.is_discarded()) std::fprintf(stderr, "ghostlab: %s: not valid JSON (no annotator taken from it)\n", config.c_str());
+    }
+  }
+  const char* user = std::getenv("USER");
+  return user && *user ? user : "";
+}
+
+ui::ViewerOptions viewerOptions(const LabelClasses& classes = LabelClasses::builtIn(), std::string annotator = "") {
   ui::ViewerOptions v;
-  v.loader = [](const std::string& source, Progress& p) { return io::loadSession(source, &p); };
+  v.annotator = std::move(annotator);
+  v.loader = [classes](const std::string& source, Progress& p) {
+    Session s = io::loadSession(source, &p);
+    s.setClasses(classes);
+    return s;
+  };
   v.demoSource = kDemoSource;
   return v;
 }
@@ -98,10 +132,12 @@ int headlessDemo(const GuiOptions& o, int w, int h, const ui::AppState& state) {
   run.height = h;
   run.state = state;
   // The demo session, simulated once, is reported and rendered.
+  const LabelClasses classes = classesOf(o);
   auto session = std::make_shared<Session>(io::loadSession(o.path.empty() ? kDemoSource : o.path));
+  session->setClasses(classes);
   printDemoReport(*session, o.path.empty() ? kDemoSource : o.path);
   run.session = session;
-  ui::ViewerOptions vo = viewerOptions();
+  ui::ViewerOptions vo = viewerOptions(classes);
   vo.recentFile = "-";
   const std::string out = o.screenshot.empty() ? kHeadlessSnapshot : o.screenshot;
   ui::writePng(out, ui::renderWindowOffscreen(std::move(vo), run));
@@ -126,6 +162,11 @@ std::function<int()> setupDefault(CLI::App& cli) {
   cli.add_option("--size", o->size, "Window size WIDTHxHEIGHT")->capture_default_str();
   cli.add_option("--backend", o->backend, "Offscreen backend for --play and the headless demo: osmesa or egl")
       ->capture_default_str();
+  cli.add_option("--classes", o->classes,
+                 "Label class file (JSON: names, ids, colours, keys; io/FORMATS.md); default: the built-in classes");
+  cli.add_option("--annotator", o->annotator,
+                 "Who labels, kept beside the saved labels (default: \"annotator\" in ~/.config/ghostlab/config.json, "
+                 "else $USER)");
   cli.add_flag("--headless", o->headless, "Run the headless demo even when a display is available");
   return [o]() -> int {
     if (const std::string hint = notACommandHint(o->path); !hint.empty()) {
@@ -151,9 +192,10 @@ std::function<int()> setupDefault(CLI::App& cli) {
       }
       state.up = o->up;
     }
+    const LabelClasses classes = classesOf(*o);
     if (!o->play.empty()) {
       const ui::InputRecording rec = ui::readRecording(o->play);
-      ui::ViewerOptions vo = viewerOptions();
+      ui::ViewerOptions vo = viewerOptions(classes);
       vo.recentFile = "-";
       const std::string out = o->screenshot.empty() ? o->play + ".png" : o->screenshot;
       ui::writePng(out, ui::replayOffscreen(std::move(vo), rec, o->backend, o->path));
@@ -173,7 +215,7 @@ std::function<int()> setupDefault(CLI::App& cli) {
       run.state = state;
       run.stateJson = stateJson;
       try {
-        ui::ViewerOptions vo = viewerOptions();
+        ui::ViewerOptions vo = viewerOptions(classes, annotatorOf(*o));
         vo.labelsDir = windowLabelsDir();
         // The layout the user left is kept, unless a state was given or the run is a
         // scripted one (--frames: smoke tests and screenshots draw the same whoever runs them).

@@ -144,6 +144,7 @@ struct Viewer::Impl {
   double recolourMs = 0;
   FrameStats stats;
   std::uint64_t frameNo = 0;
+  double inputClock = 0;  // seconds: the sum of the frames' steps, for the labeling time
   bool quit = false, selectTab = true;
   int robotViewIndex = -1;
   std::vector<std::string> screenshotRequests;
@@ -299,6 +300,7 @@ void Viewer::show(std::shared_ptr<Session> s, std::string src) {
   LabelingTools::Options lo;
   lo.scratchDir = m.options.labelsDir;
   lo.autosaveInterval = std::chrono::milliseconds(std::int64_t(m.options.autosaveSeconds * 1000));
+  lo.annotator = m.options.annotator;
   m.labeling = std::make_unique<LabelingTools>(*m.session, src, lo, m.state, m.log);
   m.selectTab = true;  // tabs that need a session (Labels, Map) exist now: open the state's
   m.state.selectedPoints = m.labeling->selection().indices();
@@ -669,7 +671,10 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
   m.log.setFrame(m.frameNo);
   m.jobs.poll();
 
+  // Labeling time is counted on the frames' own steps (a replay counts as it was recorded).
+  m.inputClock += dt;
   for (const auto& e : events) {
+    if (m.labeling && e.kind != InputKind::Resize && e.kind != InputKind::Drop) m.labeling->noteInput(m.inputClock);
     if (e.kind == InputKind::Resize && !m.backend.hasWindow()) m.backend.resize(int(e.x), int(e.y));
     if (e.kind == InputKind::Drop && !e.paths.empty()) {
       if (e.paths.size() > 1) m.log.warning("dropped " + std::to_string(e.paths.size()) + " files: opening the first");

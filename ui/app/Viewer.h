@@ -63,6 +63,8 @@ struct ViewerOptions {
   /// Where the labels of simulated teams are kept ("" = nowhere: they can be exported
   /// only, and offscreen renders never pick up labels saved by someone's session).
   std::string labelsDir;
+  /// Who labels (--annotator, the config's "annotator", $USER): kept in the labels' sidecar.
+  std::string annotator;
   /// Wakes the window from its sleep at rest, from any thread (glfwPostEmptyEvent): called
   /// as a job finishes and as a live source's message comes in. Empty offscreen.
   std::function<void()> wake;

@@ -86,13 +86,18 @@ Rgb8 robotColour(const Session& s, int r) {
   return palette::kUnknownMuted;
 }
 
-/// Label-code colour table shared by the truth and hand-label modes: ghosts of robot r in
-/// r's colour, static muted, unknown darker.
+/// Label-code colour table shared by the truth and hand-label modes: the colours of the
+/// session's class file (built in: static muted, unknown darker), ghosts of robot r in r's
+/// colour unless the ghost class has a colour of its own; a code of no class as unknown.
 std::vector<Rgb8> labelTable(const Session& s) {
-  std::vector<Rgb8> t(256, palette::kUnknownMuted);
-  t[label::kStatic] = palette::kStaticMuted;
-  for (int code = label::kGhostBase; code < 256; ++code)
-    t[std::size_t(code)] = palette::vividRobotColour(s, label::ghostRobot(LabelCode(code)));
+  const LabelClasses& classes = s.classes();
+  const Rgb8 unknown = classes.ofRole(ClassRole::Unknown).colour.value_or(palette::kUnknownMuted);
+  std::vector<Rgb8> t(256, unknown);
+  t[label::kStatic] = classes.ofRole(ClassRole::Static).colour.value_or(palette::kStaticMuted);
+  const auto& ghost = classes.ofRole(ClassRole::Ghost).colour;
+  for (int code = label::kGhostBase; code < label::kOtherBase; ++code)
+    t[std::size_t(code)] = ghost ? *ghost : palette::vividRobotColour(s, label::ghostRobot(LabelCode(code)));
+  for (const LabelClassDef* c : classes.others()) t[c->code] = c->colour.value_or(unknown);
   return t;
 }
 
@@ -103,11 +108,18 @@ void paintByLabels(const Session& s, const LabelLayer& layer, const char* title,
   const LabelCode* codes = layer.codes.data();
   const std::size_t n = s.pointCount();
   const auto h = paintAndCount(n, table, [codes](std::size_t i) { return codes[i]; }, c.rgba);
-  for (int code = label::kGhostBase; code < 256; ++code)
-    addEntry(c.legend, table[std::size_t(code)], "ghost of " + robotName(s, label::ghostRobot(LabelCode(code))),
+  const LabelClasses& classes = s.classes();
+  const std::string ghost = classes.ofRole(ClassRole::Ghost).name;
+  for (int code = label::kGhostBase; code < label::kOtherBase; ++code)
+    addEntry(c.legend, table[std::size_t(code)], ghost + " of " + robotName(s, label::ghostRobot(LabelCode(code))),
              h[std::size_t(code)]);
-  addEntry(c.legend, palette::kStaticMuted, "static", h[label::kStatic]);
-  addEntry(c.legend, palette::kUnknownMuted, unknownName, h[label::kUnknown]);
+  for (const LabelClassDef* o : classes.others()) addEntry(c.legend, table[o->code], o->name, h[o->code]);
+  addEntry(c.legend, table[label::kStatic], classes.ofRole(ClassRole::Static).name, h[label::kStatic]);
+  // The unknown entry counts the codes of no class as well (none are made by GhostLab).
+  std::size_t unknownCount = h[label::kUnknown];
+  for (int code = label::kOtherBase + int(classes.others().size()); code < 256; ++code) unknownCount += h[std::size_t(code)];
+  const std::string unknownLabel = std::string(unknownName) == "unknown" ? classes.ofRole(ClassRole::Unknown).name : unknownName;
+  addEntry(c.legend, table[label::kUnknown], unknownLabel, unknownCount);
 }
 
 }  // namespace

@@ -172,9 +172,16 @@ void drawDataPanel(PanelContext& ctx, const PanelRect& r) {
     const LabelCounts* c = s.labelsFromHand ? ctx.handCounts : ctx.truthCounts;
     const std::size_t total = ses->pointCount();
     if (c) {
-      labelRow("ghost", &s.labelsShown.ghosts, c->ghosts, total, ctx);
-      labelRow("static", &s.labelsShown.staticPts, c->staticPts, total, ctx);
-      labelRow("unknown", &s.labelsShown.unknown, c->unknown, total, ctx);
+      const LabelClasses& classes = ses->classes();
+      labelRow(classes.ofRole(ClassRole::Ghost).name.c_str(), &s.labelsShown.ghosts, c->ghosts, total, ctx);
+      labelRow(classes.ofRole(ClassRole::Static).name.c_str(), &s.labelsShown.staticPts, c->staticPts, total, ctx);
+      labelRow(classes.ofRole(ClassRole::Unknown).name.c_str(), &s.labelsShown.unknown, c->unknown, total, ctx);
+      // The class file's further classes, shown and hidden with the unknown points.
+      for (const LabelClassDef* o : classes.others()) {
+        const std::size_t k = std::size_t(o->code - label::kOtherBase);
+        const std::size_t n = k < c->ofOther.size() ? c->ofOther[k] : 0;
+        ImGui::TextDisabled("  %s: %zu (%.2f %%)", o->name.c_str(), n, total ? 100.0 * double(n) / double(total) : 0.0);
+      }
     } else {
       ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
       ImGui::TextWrapped("no labels in this session (all points unknown)");

@@ -21,7 +21,8 @@ void drawHelpPanel(PanelContext& ctx) {
   for (const auto& g : gestures()) rows.push_back({g.input, g.description});
   for (const auto& [input, description] : labelGestures()) rows.push_back({input, description});
   for (const auto& sc : shortcuts()) rows.push_back({sc.keys, sc.description});
-  for (const auto& sc : labelShortcuts()) rows.push_back({sc.keys, sc.description});
+  const std::vector<LabelShortcut> labelKeys = labelShortcuts(ctx.session ? ctx.session->classes() : LabelClasses::builtIn());
+  for (const auto& sc : labelKeys) rows.push_back({sc.keys, sc.description});
   // As wide as its longest rows, so no key or action is cut; on a smaller window the
   // actions wrap and the table scrolls.
   float keysW = 0, actionW = 0;

@@ -4,6 +4,7 @@
 // frame), pre-labels from the last filter (proposed apart from confirmed), class counts,
 // and the label files (save, import, export).
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -14,6 +15,7 @@
 #include "core/labels/LabelAssignment.h"
 #include "ui/panels/PanelWindow.h"
 #include "ui/panels/Panels.h"
+#include "ui/tools/LabelingShortcuts.h"
 #include "ui/tools/LabelingTools.h"
 
 namespace ghostlab::ui {
@@ -72,22 +74,36 @@ void selectionSection(PanelContext& ctx, LabelingTools& lt) {
   }
 }
 
+/// The key that assigns `code` ("Ctrl+0"), or empty.
+std::string keyOf(const std::vector<LabelShortcut>& keys, LabelCode code) {
+  for (const auto& k : keys)
+    if ((k.action == LabelAction::AssignClass || k.action == LabelAction::AssignGhost) && k.code == code) return k.keys;
+  return {};
+}
+
 void assignSection(PanelContext& ctx, LabelingTools& lt) {
   const bool none = lt.selection().empty();
+  const LabelClasses& classes = ctx.session->classes();
+  const std::vector<LabelShortcut> keys = labelShortcuts(classes);
+  std::string ghostName = classes.ofRole(ClassRole::Ghost).name;
+  if (!ghostName.empty()) ghostName[0] = char(std::toupper(static_cast<unsigned char>(ghostName[0])));
   ImGui::BeginDisabled(none);
-  for (const auto& r : ctx.session->robots) {
-    ImGui::PushID(r.id);
-    ImGui::ColorButton("##c", toImColour(r.displayColour), ImGuiColorEditFlags_NoTooltip, ImVec2(14, 14));
+  auto button = [&](LabelCode code, Rgb8 colour, const std::string& text) {
+    ImGui::PushID(code);
+    ImGui::ColorButton("##c", toImColour(colour), ImGuiColorEditFlags_NoTooltip, ImVec2(14, 14));
     ImGui::SameLine();
-    char b[96];
-    std::snprintf(b, sizeof b, "Ghost of %s (robot %d)", r.name.c_str(), r.id);
-    if (ImGui::Button(b)) lt.assign(label::ghostOf(r.id));
-    if (r.id < 9 && ImGui::IsItemHovered()) ImGui::SetTooltip("Ctrl+%d", r.id + 1);
+    if (ImGui::Button(text.c_str())) lt.assign(code);
+    const std::string key = keyOf(keys, code);
+    if (!key.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", key.c_str());
     ImGui::PopID();
+  };
+  for (const auto& r : ctx.session->robots)
+    button(label::ghostOf(r.id), r.displayColour, ghostName + " of " + r.name + " (robot " + std::to_string(r.id) + ")");
+  for (ClassRole role : {ClassRole::Static, ClassRole::Unknown}) {
+    const LabelClassDef& c = classes.ofRole(role);
+    button(c.code, c.colour.value_or(Rgb8{}), c.name);
   }
-  if (ImGui::Button("Static")) lt.assign(label::kStatic);
-  ImGui::SameLine();
-  if (ImGui::Button("Unknown")) lt.assign(label::kUnknown);
+  for (const LabelClassDef* c : classes.others()) button(c->code, c->colour.value_or(Rgb8{}), c->name);
   ImGui::EndDisabled();
   const auto& h = lt.labeling().history();
   ImGui::BeginDisabled(!h.canUndo());
@@ -179,9 +195,16 @@ void countsSection(PanelContext& ctx) {
     return;
   }
   const LabelCounts& c = *ctx.handCounts;
-  ImGui::Text("unknown %zu | static %zu | ghosts %zu", c.unknown, c.staticPts, c.ghosts);
+  const LabelClasses& classes = ctx.session->classes();
+  ImGui::Text("%s %zu | %s %zu | %s %zu", classes.ofRole(ClassRole::Unknown).name.c_str(), c.unknown,
+              classes.ofRole(ClassRole::Static).name.c_str(), c.staticPts, classes.ofRole(ClassRole::Ghost).name.c_str(),
+              c.ghosts);
   for (std::size_t r = 0; r < c.ghostsOfRobot.size(); ++r)
-    ImGui::Text("  ghost of robot %zu: %zu", r, c.ghostsOfRobot[r]);
+    ImGui::Text("  %s: %zu", classes.nameOf(label::ghostOf(int(r))).c_str(), c.ghostsOfRobot[r]);
+  for (const LabelClassDef* o : classes.others()) {
+    const std::size_t k = std::size_t(o->code - label::kOtherBase);
+    ImGui::Text("%s %zu", o->name.c_str(), k < c.ofOther.size() ? c.ofOther[k] : 0);
+  }
 }
 
 void filesSection(LabelingTools& lt) {
@@ -195,6 +218,57 @@ void filesSection(LabelingTools& lt) {
   ImGui::SameLine();
   if (ImGui::Button("Export")) lt.exportLabels(lt.exchangePath());
   ImGui::TextDisabled(".label (SemanticKITTI) or .pcd (label field)");
+}
+void agreementSection(PanelContext& ctx, LabelingTools& lt) {
+  const LabelClasses& classes = ctx.session->classes();
+  ImGui::SetNextItemWidth(-70);
+  ImGui::InputText("##compare", &lt.comparePath());
+  ImGui::SameLine();
+  if (ImGui::Button("Compare")) lt.compareWith(lt.comparePath());
+  ImGui::TextDisabled("the hand labels (A) against another labeler's .label / .pcd (B)");
+  const auto& a = lt.agreement();
+  if (!a) return;
+  const labels::PairAgreement& p = a->pair;
+  ImGui::Text("Cohen's kappa %.4f, %.2f %% agree, %zu points differ", p.kappa,
+              p.points ? 100.0 * double(p.agreed) / double(p.points) : 100.0, a->disputed);
+  if (a->handTruth && a->otherTruth)
+    ImGui::Text("against the truth: A kappa %.4f, B kappa %.4f", a->handTruth->kappa, a->otherTruth->kappa);
+  if (ImGui::BeginTable("iou", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
+    for (const char* h : {"class", "IoU", "A", "B"}) ImGui::TableSetupColumn(h);
+    ImGui::TableHeadersRow();
+    for (const labels::ClassIou& c : p.iou) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(classes.nameOf(c.code).c_str());
+      ImGui::TableNextColumn();
+      ImGui::Text("%.3f", c.iou);
+      ImGui::TableNextColumn();
+      ImGui::Text("%llu", static_cast<unsigned long long>(c.inA));
+      ImGui::TableNextColumn();
+      ImGui::Text("%llu", static_cast<unsigned long long>(c.inB));
+    }
+    ImGui::EndTable();
+  }
+  ImGui::TextDisabled("confusion: rows A, columns B");
+  const int cols = int(p.classes.size()) + 1;
+  if (cols <= 64 && ImGui::BeginTable("confusion", cols, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    for (LabelCode c : p.classes) {
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(classes.nameOf(c).c_str());
+    }
+    for (std::size_t r = 0; r < p.classes.size(); ++r) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(classes.nameOf(p.classes[r]).c_str());
+      for (std::uint64_t n : p.confusion[r]) {
+        ImGui::TableNextColumn();
+        ImGui::Text("%llu", static_cast<unsigned long long>(n));
+      }
+    }
+    ImGui::EndTable();
+  }
 }
 }  // namespace
 
@@ -211,6 +285,7 @@ void drawLabelsTab(PanelContext& ctx) {
   if (ImGui::CollapsingHeader("Pre-labeling")) proposalSection(ctx, lt);
   if (ImGui::CollapsingHeader("Counts", ImGuiTreeNodeFlags_DefaultOpen)) countsSection(ctx);
   if (ImGui::CollapsingHeader("Files", ImGuiTreeNodeFlags_DefaultOpen)) filesSection(lt);
+  if (ImGui::CollapsingHeader("Agreement", lt.agreement() ? ImGuiTreeNodeFlags_DefaultOpen : 0)) agreementSection(ctx, lt);
 }
 
 }  // namespace ghostlab::ui

@@ -67,6 +67,7 @@ bool everyPointVisible(const Session& session, const AppState& state, const Time
 LabelCounts countLabels(const std::vector<LabelCode>& codes, std::size_t robots) {
   LabelCounts c;
   c.ghostsOfRobot.assign(robots, 0);
+  c.ofOther.assign(std::size_t(label::kMaxOtherClasses), 0);
   for (LabelCode l : codes) {
     if (label::isGhost(l)) {
       ++c.ghosts;
@@ -74,6 +75,8 @@ LabelCounts countLabels(const std::vector<LabelCode>& codes, std::size_t robots)
       if (std::size_t(r) < robots) ++c.ghostsOfRobot[std::size_t(r)];
     } else if (label::isStatic(l)) {
       ++c.staticPts;
+    } else if (label::isOther(l)) {
+      ++c.ofOther[std::size_t(l - label::kOtherBase)];
     } else {
       ++c.unknown;
     }

@@ -22,6 +22,7 @@ bool everyPointVisible(const Session& session, const AppState& state, const Time
 struct LabelCounts {
   std::size_t unknown = 0, staticPts = 0, ghosts = 0;
   std::vector<std::size_t> ghostsOfRobot;
+  std::vector<std::size_t> ofOther;  // the class file's further classes, by code - kOtherBase
 };
 LabelCounts countLabels(const std::vector<LabelCode>& codes, std::size_t robots);
 

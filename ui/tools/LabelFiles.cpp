@@ -34,10 +34,10 @@ LabelPaths labelPathsFor(const std::string& source, const fs::path& scratchDir) 
   return p;
 }
 
-void saveHandLabels(const LabelPaths& paths, const LabelLayer& labels) {
+void saveHandLabels(const LabelPaths& paths, const LabelLayer& labels, const LabelClasses& classes) {
   if (paths.sessionDirectory) {
     fs::create_directories(paths.saved.parent_path());
-    io::writeLabelFile(paths.saved, labels);
+    io::writeLabelFile(paths.saved, labels, classes);
     const fs::path manifest = paths.home / "manifest.json";
     io::SessionManifest m = io::readManifest(manifest);
     if (m.handLabels != kSessionLabels) {
@@ -47,13 +47,13 @@ void saveHandLabels(const LabelPaths& paths, const LabelLayer& labels) {
     return;
   }
   if (paths.saved.has_parent_path()) fs::create_directories(paths.saved.parent_path());
-  io::writeLabelFile(paths.saved, labels);
+  io::writeLabelFile(paths.saved, labels, classes);
 }
 
-std::optional<LabelLayer> readSavedLabels(const LabelPaths& paths, std::size_t points) {
+std::optional<LabelLayer> readSavedLabels(const LabelPaths& paths, std::size_t points, const LabelClasses& classes) {
   std::error_code ec;
   if (paths.sessionDirectory || !fs::is_regular_file(paths.saved, ec)) return std::nullopt;
-  return io::readLabelFile(paths.saved, points);
+  return io::readLabelFile(paths.saved, points, classes);
 }
 
 }  // namespace ghostlab::ui

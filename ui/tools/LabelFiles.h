@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "core/model/LabelClasses.h"
 #include "core/model/Labels.h"
 #include "core/model/Session.h"
 
@@ -26,11 +27,11 @@ LabelPaths labelPathsFor(const std::string& source, const std::filesystem::path&
 /// Saves `labels` (one per point of `session`) atomically; a session directory's manifest
 /// is rewritten (atomically) to name labels/hand.label when it did not. Throws
 /// std::runtime_error naming the file when it cannot write.
-void saveHandLabels(const LabelPaths& paths, const LabelLayer& labels);
+void saveHandLabels(const LabelPaths& paths, const LabelLayer& labels, const LabelClasses& classes);
 
 /// The saved labels of a source that is no session directory (the reader of a session
 /// directory loads its own), or nothing when there are none. Throws std::runtime_error
 /// naming the file for labels of another point count.
-std::optional<LabelLayer> readSavedLabels(const LabelPaths& paths, std::size_t points);
+std::optional<LabelLayer> readSavedLabels(const LabelPaths& paths, std::size_t points, const LabelClasses& classes);
 
 }  // namespace ghostlab::ui

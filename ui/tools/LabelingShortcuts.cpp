@@ -5,9 +5,24 @@
 
 namespace ghostlab::ui {
 
+namespace {
+/// The input code of a class key ("0".."9", "a".."z", "backspace") and how Help shows it.
+std::pair<int, std::string> inputOfKey(const std::string& key) {
+  if (key == "backspace") return {input::kBackspace, "Backspace"};
+  const char c = key[0];
+  if (c >= '0' && c <= '9') return {input::k0 + (c - '0'), std::string(1, c)};
+  return {input::letter(c), std::string(1, char(c - 'a' + 'A'))};
+}
+}  // namespace
+
 const std::vector<LabelShortcut>& labelShortcuts() {
+  static const std::vector<LabelShortcut> table = labelShortcuts(LabelClasses::builtIn());
+  return table;
+}
+
+std::vector<LabelShortcut> labelShortcuts(const LabelClasses& classes) {
   using namespace input;
-  static const std::vector<LabelShortcut> table = [] {
+  {
     std::vector<LabelShortcut> t{
         {LabelAction::Undo, letter('z'), kCtrl, -1, "Ctrl+Z", "Undo the last label edit"},
         {LabelAction::Redo, letter('y'), kCtrl, -1, "Ctrl+Y", "Redo"},
@@ -21,17 +36,22 @@ const std::vector<LabelShortcut>& labelShortcuts() {
         {LabelAction::InvertSelection, letter('i'), 0, -1, "I", "Invert the selection"},
         {LabelAction::ClearSelection, kDelete, 0, -1, "Delete", "Clear the selection"},
         {LabelAction::GrowSelection, letter('g'), 0, -1, "G", "Grow the selection to connected points"},
-        {LabelAction::AssignStatic, k0, kCtrl, -1, "Ctrl+0", "Label the selection static"},
-        {LabelAction::AssignUnknown, kBackspace, kCtrl, -1, "Ctrl+Backspace", "Label the selection unknown"},
         {LabelAction::ToggleHideLabeled, letter('h'), 0, -1, "H", "Hide / show labeled points"},
         {LabelAction::LabelsTab, kF6, 0, -1, "F6", "The Labels tab"},
     };
-    for (int r = 0; r < 9; ++r)
-      t.push_back({LabelAction::AssignGhost, k1 + r, kCtrl, r, "Ctrl+" + std::to_string(r + 1),
-                   "Label the selection ghost of robot " + std::to_string(r)});
+    for (const LabelClassDef& c : classes.classes()) {
+      if (c.key.empty()) continue;
+      const auto [code, shown] = inputOfKey(c.key);
+      if (c.role != ClassRole::Ghost) {
+        t.push_back({LabelAction::AssignClass, code, kCtrl, -1, "Ctrl+" + shown, "Label the selection " + c.name, c.code});
+        continue;
+      }
+      for (int r = 0; c.key[0] + r <= '9'; ++r)
+        t.push_back({LabelAction::AssignGhost, code + r, kCtrl, r, "Ctrl+" + std::to_string(c.key[0] - '0' + r),
+                     "Label the selection " + classes.nameOf(label::ghostOf(r)), label::ghostOf(r)});
+    }
     return t;
-  }();
-  return table;
+  }
 }
 
 const std::vector<std::pair<std::string, std::string>>& labelGestures() {
@@ -46,7 +66,7 @@ const std::vector<std::pair<std::string, std::string>>& labelGestures() {
 
 bool runLabelShortcut(int key, int mods, LabelingTools& tools, AppState& state) {
   const int relevant = mods & (input::kCtrl | input::kShift | input::kAlt);
-  for (const auto& s : labelShortcuts()) {
+  for (const auto& s : labelShortcuts(tools.classes())) {
     if (s.key != key || s.mods != relevant) continue;
     switch (s.action) {
       case LabelAction::Undo: tools.undo(); break;
@@ -60,8 +80,7 @@ bool runLabelShortcut(int key, int mods, LabelingTools& tools, AppState& state) 
       case LabelAction::InvertSelection: tools.invertSelection(state); break;
       case LabelAction::ClearSelection: tools.clearSelection(state); break;
       case LabelAction::GrowSelection: tools.growSelection(state.tools.growRadius, state); break;
-      case LabelAction::AssignStatic: tools.assign(label::kStatic); break;
-      case LabelAction::AssignUnknown: tools.assign(label::kUnknown); break;
+      case LabelAction::AssignClass: tools.assign(s.code); break;
       case LabelAction::AssignGhost:
         if (std::size_t(s.robot) < tools.robotCount()) tools.assign(label::ghostOf(s.robot));
         break;

@@ -8,6 +8,8 @@
 #include "core/select/BoxSelection.h"
 #include "core/select/SelectionGrowth.h"
 #include "io/LabelExchange.h"
+#include "io/LabelFile.h"
+#include "io/LabelSidecar.h"
 #include "ui/colour/ColourModes.h"
 #include "ui/tools/ViewCamera.h"
 
@@ -29,12 +31,23 @@ LabelingTools::LabelingTools(Session& session, std::string source, Options optio
   exchangePath_ = exportStem() + ".labels.label";
   if (!session_.hasHandLabels() && !paths_.saved.empty()) {
     try {
-      if (auto saved = readSavedLabels(paths_, session_.pointCount())) {
+      if (auto saved = readSavedLabels(paths_, session_.pointCount(), session_.classes())) {
         session_.setHandLabels(std::move(*saved));
         log_.info("labels: read " + paths_.saved.string());
       }
     } catch (const std::exception& e) {
       log_.error(std::string("labels: ") + e.what());
+    }
+  }
+  // Who labeled the saved labels, for how long: this session's time adds to theirs.
+  if (!paths_.saved.empty()) {
+    try {
+      if (const auto sc = io::readLabelSidecar(paths_.saved, session_.classes())) {
+        clock_ = labels::LabelingClock(sc->provenance.labelingSeconds);
+        created_ = sc->provenance.created;
+      }
+    } catch (const std::exception& e) {
+      log_.warning(std::string("labels: ") + e.what() + " (a new sidecar replaces it on saving)");
     }
   }
   labeling_ = std::make_unique<labels::HandLabeling>(session_);
@@ -361,6 +374,38 @@ void LabelingTools::paint(std::vector<std::uint8_t>& rgba, bool handLabelColours
     if (bits[i]) putRgb(rgba.data() + 4 * i, kSelectionColour);
 }
 
+bool LabelingTools::compareWith(const std::filesystem::path& file) {
+  try {
+    const LabelLayer other = io::importLabels(file, session_.pointCount(), session_.classes());
+    if (const std::string note = io::foreignLabelNote(file, other); !note.empty()) log_.warning("labels: " + note);
+    const LabelLayer hand = labeling_->labels().empty() ? LabelLayer{std::vector<LabelCode>(session_.pointCount(), label::kUnknown), {}}
+                                                        : labeling_->labels();
+    Agreement a;
+    a.other = file.string();
+    a.pair = labels::agreement(hand, other);
+    a.disputed = a.pair.points - a.pair.agreed;
+    if (session_.hasTruth()) {
+      a.handTruth = labels::agreement(hand, session_.truth());
+      a.otherTruth = labels::agreement(other, session_.truth());
+    }
+    agreement_ = std::move(a);
+    log_.info("labels: compared with " + file.string());
+    return true;
+  } catch (const std::exception& e) {
+    log_.error(std::string("labels: compare refused: ") + e.what());
+    return false;
+  }
+}
+
+void LabelingTools::writeSidecar(const std::filesystem::path& labelFile) {
+  const std::int64_t now = std::int64_t(
+      std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch()).count());
+  if (created_ == 0) created_ = now;
+  io::LabelSidecar sc;
+  sc.provenance = {options_.annotator, created_, now, clock_.seconds(), "ghostlab 0.1.0"};
+  io::writeLabelSidecar(labelFile, sc, session_.classes());
+}
+
 bool LabelingTools::save() {
   if (labeling_->labels().empty()) {
     log_.warning("labels: nothing to save (no hand labels yet)");
@@ -372,7 +417,8 @@ bool LabelingTools::save() {
   }
   try {
     waitForAutosave();
-    saveHandLabels(paths_, labeling_->labels());
+    saveHandLabels(paths_, labeling_->labels(), session_.classes());
+    writeSidecar(paths_.saved);
     labeling_->markSaved();
     if (autosave_) autosave_->savedAt(labeling_->revision());
     offer_.reset();
@@ -386,9 +432,10 @@ bool LabelingTools::save() {
 
 bool LabelingTools::importLabels(const std::filesystem::path& file) {
   try {
-    const LabelLayer layer = io::importLabels(file, session_.pointCount());
+    const LabelLayer layer = io::importLabels(file, session_.pointCount(), session_.classes());
     if (labeling_->replace(layer, "import " + file.filename().string())) labelsChanged();
     log_.info("labels: imported " + file.string());
+    if (const std::string note = io::foreignLabelNote(file, layer); !note.empty()) log_.warning("labels: " + note);
     return true;
   } catch (const std::exception& e) {
     log_.error(std::string("labels: import refused: ") + e.what());
@@ -400,7 +447,8 @@ bool LabelingTools::exportLabels(const std::filesystem::path& file) {
   try {
     const LabelLayer layer = labeling_->labels().empty() ? LabelLayer{std::vector<LabelCode>(session_.pointCount(), label::kUnknown)}
                                                          : labeling_->labels();
-    io::exportLabels(file, session_.cloud(), layer);
+    io::exportLabels(file, session_.cloud(), layer, session_.classes());
+    writeSidecar(file);
     log_.info("labels: exported " + file.string());
     return true;
   } catch (const std::exception& e) {
@@ -414,7 +462,7 @@ void LabelingTools::tick(io::LabelAutosave::Clock::time_point now) {
   std::error_code ec;
   if (paths_.home.has_parent_path() && !std::filesystem::is_directory(paths_.home.parent_path(), ec))
     std::filesystem::create_directories(paths_.home.parent_path(), ec);  // the labels folder, on first need
-  autosave_->tick(now, labeling_->revision(), labeling_->labels());
+  autosave_->tick(now, labeling_->revision(), labeling_->labels(), session_.classes());
 }
 
 std::optional<io::LabelAutosave::Clock::time_point> LabelingTools::autosaveDue() const {
@@ -435,7 +483,7 @@ LabelPrompt LabelingTools::prompt() const {
 bool LabelingTools::acceptRecovery() {
   if (!offer_) return false;
   try {
-    const LabelLayer layer = io::recoverLabels(*offer_, session_.pointCount());
+    const LabelLayer layer = io::recoverLabels(*offer_, session_.pointCount(), session_.classes());
     if (labeling_->replace(layer, "recover autosaved labels")) labelsChanged();
     log_.info("labels: recovered " + offer_->file.string());
     offer_.reset();

@@ -16,6 +16,8 @@
 #include <Eigen/Geometry>
 
 #include "core/labels/HandLabeling.h"
+#include "core/labels/LabelAgreement.h"
+#include "core/labels/LabelingClock.h"
 #include "core/labels/LabelConfusion.h"
 #include "core/labels/ViewFilter.h"
 #include "core/model/Session.h"
@@ -56,6 +58,7 @@ class LabelingTools {
   struct Options {
     std::filesystem::path scratchDir = ".";      // labels of simulated teams
     std::chrono::milliseconds autosaveInterval{60000};
+    std::string annotator;  // recorded in the labels' sidecar (io/LabelSidecar.h)
   };
   /// `session` outlives this. Reads saved labels beside a non-directory source, takes the
   /// selection from `state` (points and box) and looks for a recovery file to offer.
@@ -98,6 +101,14 @@ class LabelingTools {
   const labels::HandLabeling& labeling() const { return *labeling_; }
   bool modified() const { return labeling_->modified(); }
   std::size_t robotCount() const { return session_.robots.size(); }
+  const LabelClasses& classes() const { return session_.classes(); }
+
+  // --- who and how long (the sidecar written beside saved and exported labels) --------
+  /// An input event at time t (seconds on the window's clock): labeling time counts.
+  void noteInput(double t) { clock_.input(t); }
+  /// Seconds of labeling, those of the saved labels' sidecar included.
+  double labelingSeconds() const { return clock_.seconds(); }
+  const std::string& annotator() const { return options_.annotator; }
 
   // --- the labeling view ------------------------------------------------------------
   const labels::ViewFilter& viewFilter() const { return filter_; }
@@ -124,6 +135,19 @@ class LabelingTools {
   /// The import/export path the Labels tab edits: this session's own, starting as
   /// exportStem() + ".labels.label".
   std::string& exchangePath() { return exchangePath_; }
+
+  // --- agreement (the Labels tab's table) ---------------------------------------------
+  struct Agreement {
+    std::string other;                            // the file compared with
+    labels::PairAgreement pair;                   // the hand labels (A) against it (B)
+    std::optional<labels::PairAgreement> handTruth, otherTruth;  // each against the truth
+    std::size_t disputed = 0;
+  };
+  /// Compares the hand labels with another labeler's file (read with the session's classes);
+  /// false, with the reason logged, when it cannot be read or has another point count.
+  bool compareWith(const std::filesystem::path& file);
+  const std::optional<Agreement>& agreement() const { return agreement_; }
+  std::string& comparePath() { return comparePath_; }
   /// Saves the hand labels (atomically); false with a logged error when it failed.
   bool save();
   bool importLabels(const std::filesystem::path& file);
@@ -170,10 +194,17 @@ class LabelingTools {
 
   Session& session_;
   std::string source_;
+  /// The sidecar of `labelFile`: the annotator, the first and this save, labelingSeconds().
+  void writeSidecar(const std::filesystem::path& labelFile);
+
   Options options_;
+  labels::LabelingClock clock_;
+  std::int64_t created_ = 0;  // the saved labels' first save (their sidecar's), 0 for none
   LogBook& log_;
   LabelPaths paths_;
   std::string exchangePath_;
+  std::string comparePath_;
+  std::optional<Agreement> agreement_;
   std::unique_ptr<labels::HandLabeling> labeling_;
   std::unique_ptr<io::LabelAutosave> autosave_;
   select::Selection selection_;
