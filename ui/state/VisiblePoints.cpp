@@ -84,6 +84,7 @@ LabelCounts countLabels(const std::vector<LabelCode>& codes, std::size_t robots)
       });
   LabelCounts c;
   c.ghostsOfRobot.assign(robots, 0);
+  c.ofOther.assign(std::size_t(label::kMaxOtherClasses), 0);
   for (std::size_t k = 0; k < h.size(); ++k) {
     const LabelCode l = LabelCode(k);
     if (label::isGhost(l)) {
@@ -92,6 +93,8 @@ LabelCounts countLabels(const std::vector<LabelCode>& codes, std::size_t robots)
       if (std::size_t(r) < robots) c.ghostsOfRobot[std::size_t(r)] += h[k];
     } else if (label::isStatic(l)) {
       c.staticPts += h[k];
+    } else if (label::isOther(l)) {
+      c.ofOther[std::size_t(l - label::kOtherBase)] += h[k];
     } else {
       c.unknown += h[k];
     }
