@@ -36,6 +36,23 @@ void syncPath(const fs::path& p, bool directory) {
 
 }  // namespace
 
+std::size_t removeStrayTemporaries(const fs::path& target) {
+  std::string prefix(".");
+  prefix += target.filename().string();
+  prefix += ".tmp-";
+  const std::size_t nameLength = prefix.size() + 6;  // mkostemp's XXXXXX
+  std::error_code ec;
+  std::size_t removed = 0;
+  for (fs::directory_iterator it(parentOf(target), ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() != nameLength || name.compare(0, prefix.size(), prefix) != 0) continue;
+    std::error_code fec;
+    if (!it->is_regular_file(fec)) continue;
+    if (fs::remove(it->path(), fec)) ++removed;
+  }
+  return removed;
+}
+
 AtomicFile::AtomicFile(fs::path target) : target_(std::move(target)) {
   std::string hidden(".");  // (built step by step: GCC 12 warns falsely on "." + string)
   hidden += target_.filename().string();

@@ -37,6 +37,11 @@ class AtomicFile {
 /// Writes `bytes` to `target` atomically (an AtomicFile written and committed).
 void writeFileAtomically(const std::filesystem::path& target, std::string_view bytes);
 
+/// Removes the temporaries an AtomicFile for `target` leaves when its process dies before
+/// commit() (".NAME.tmp-XXXXXX" beside it). Only for a target that no live writer is
+/// writing: the one that owns it, on opening it again after a crash. Returns how many.
+std::size_t removeStrayTemporaries(const std::filesystem::path& target);
+
 class AtomicDirectory {
  public:
   /// Creates an empty DIR.tmp-XXXXXX beside `target` (target's parent must exist).

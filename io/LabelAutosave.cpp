@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "io/AtomicFile.h"
 #include "io/LabelFile.h"
 
 namespace ghostlab::io {
@@ -19,6 +20,10 @@ LabelAutosave::LabelAutosave(const fs::path& session, std::chrono::milliseconds 
     : path_(recoveryPathFor(session)), interval_(interval), last_(start) {
   if (interval.count() <= 0)
     throw std::invalid_argument("autosave interval must be positive (got " + std::to_string(interval.count()) + " ms)");
+  // An autosave killed before its rename (a crash, a SIGKILL) leaves its temporary beside
+  // the recovery file, and the recovery file before it whole: the temporary is never read,
+  // and goes when the session is opened again.
+  removeStrayTemporaries(path_);
 }
 
 LabelAutosave::~LabelAutosave() {

@@ -141,3 +141,34 @@ TEST(Autosave, InterruptedSaveLeavesThePreviousFileIntact) {
   ASSERT_TRUE(offer);
   EXPECT_EQ(recoverLabels(*offer, 3).codes, layer({4, 4, 4}).codes);
 }
+
+// An autosave killed between its temporary and the rename leaves ".NAME.recovery.label.tmp-
+// XXXXXX" beside the session; opening the session again (a new LabelAutosave) removes it,
+// and only it: the recovery file, the other files and other targets' temporaries stay.
+TEST(Autosave, OpeningAgainRemovesTheTemporaryOfAKilledAutosave) {
+  test::TempDir dir;
+  const fs::path session = dir / "s";
+  const fs::path recovery = LabelAutosave::recoveryPathFor(session);
+  writeLabelFile(recovery, layer({4, 4, 4}));
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    AtomicFile f(recovery);
+    f.write("partial", 7);
+    ::kill(::getpid(), SIGKILL);
+    ::_exit(3);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  std::ofstream(dir / ".other.label.tmp-abcdef") << "another target's";
+  std::ofstream(dir / ".s.recovery.label.tmp-notmine") << "not mkostemp's";
+  ASSERT_EQ(entries(dir.path()), 4u);
+
+  LabelAutosave reopened(session, 10s);
+  EXPECT_EQ(entries(dir.path()), 3u);
+  EXPECT_TRUE(fs::exists(dir / ".other.label.tmp-abcdef"));
+  EXPECT_TRUE(fs::exists(dir / ".s.recovery.label.tmp-notmine"));
+  EXPECT_EQ(readLabelFile(recovery, 3).codes, layer({4, 4, 4}).codes);
+  EXPECT_EQ(removeStrayTemporaries(recovery), 0u);
+}
