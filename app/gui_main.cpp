@@ -44,6 +44,7 @@ struct GuiOptions {
   std::string size = "1280x800";
   std::string backend = "osmesa";
   bool headless = false;
+  double autosaveSeconds = 60;  // the hand labels' autosave interval (ui::ViewerOptions::autosaveSeconds)
 };
 
 bool parseSize(const std::string& s, int& w, int& h) {
@@ -51,8 +52,9 @@ bool parseSize(const std::string& s, int& w, int& h) {
 }
 
 #if GHOSTLAB_WITH_UI
-ui::ViewerOptions viewerOptions() {
+ui::ViewerOptions viewerOptions(const GuiOptions& o) {
   ui::ViewerOptions v;
+  v.autosaveSeconds = o.autosaveSeconds;
   v.loader = [](const std::string& source, Progress& p) { return io::loadSession(source, &p); };
   v.demoSource = kDemoSource;
   return v;
@@ -101,7 +103,7 @@ int headlessDemo(const GuiOptions& o, int w, int h, const ui::AppState& state) {
   auto session = std::make_shared<Session>(io::loadSession(o.path.empty() ? kDemoSource : o.path));
   printDemoReport(*session, o.path.empty() ? kDemoSource : o.path);
   run.session = session;
-  ui::ViewerOptions vo = viewerOptions();
+  ui::ViewerOptions vo = viewerOptions(o);
   vo.recentFile = "-";
   const std::string out = o.screenshot.empty() ? kHeadlessSnapshot : o.screenshot;
   ui::writePng(out, ui::renderWindowOffscreen(std::move(vo), run));
@@ -127,9 +129,16 @@ std::function<int()> setupDefault(CLI::App& cli) {
   cli.add_option("--backend", o->backend, "Offscreen backend for --play and the headless demo: osmesa or egl")
       ->capture_default_str();
   cli.add_flag("--headless", o->headless, "Run the headless demo even when a display is available");
+  cli.add_option("--autosave", o->autosaveSeconds,
+                 "Seconds between autosaves of unsaved hand labels (to SESSION.recovery.label beside the session)")
+      ->capture_default_str();
   return [o]() -> int {
     if (const std::string hint = notACommandHint(o->path); !hint.empty()) {
       std::fprintf(stderr, "ghostlab: %s\n", hint.c_str());
+      return kBadInput;
+    }
+    if (!(o->autosaveSeconds >= 0.001 && o->autosaveSeconds <= 86400)) {
+      std::fprintf(stderr, "ghostlab: --autosave %g: expected seconds between 0.001 and 86400\n", o->autosaveSeconds);
       return kBadInput;
     }
     int w = 0, h = 0;
@@ -153,7 +162,7 @@ std::function<int()> setupDefault(CLI::App& cli) {
     }
     if (!o->play.empty()) {
       const ui::InputRecording rec = ui::readRecording(o->play);
-      ui::ViewerOptions vo = viewerOptions();
+      ui::ViewerOptions vo = viewerOptions(*o);
       vo.recentFile = "-";
       const std::string out = o->screenshot.empty() ? o->play + ".png" : o->screenshot;
       ui::writePng(out, ui::replayOffscreen(std::move(vo), rec, o->backend, o->path));
@@ -173,7 +182,7 @@ std::function<int()> setupDefault(CLI::App& cli) {
       run.state = state;
       run.stateJson = stateJson;
       try {
-        ui::ViewerOptions vo = viewerOptions();
+        ui::ViewerOptions vo = viewerOptions(*o);
         vo.labelsDir = windowLabelsDir();
         // The layout the user left is kept, unless a state was given or the run is a
         // scripted one (--frames: smoke tests and screenshots draw the same whoever runs them).

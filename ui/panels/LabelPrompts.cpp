@@ -42,7 +42,9 @@ void drawLabelPrompts(PanelContext& ctx) {
     const auto& offer = *lt.recoveryOffer();
     ImGui::Text("Labels autosaved at %s are newer than the saved ones.", when(offer.written).c_str());
     ImGui::TextDisabled("%s", offer.file.string().c_str());
-    if (ImGui::Button("Recover")) {
+    // Recover is the default answer: Enter gives it as the button does (ImGui 1.86: keys
+    // through the KeyMap).
+    if (ImGui::Button("Recover") || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Enter), false)) {
       lt.acceptRecovery();
       ImGui::CloseCurrentPopup();
     }
