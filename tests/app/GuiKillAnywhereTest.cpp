@@ -2,7 +2,8 @@
 // loop offscreen (OSMesa, no display) through a labeling session on a saved fig8-laser team:
 // rectangle strokes in the view, each followed by a label key, with the autosave every
 // kAutosaveSeconds so that several autosaves land during the strokes. It is SIGKILLed at a
-// seeded random moment; then GhostLab is started on the same team as a user would after a
+// seeded random moment (even rounds: a random delay over the whole run, start-up included;
+// odd rounds: as the nth autosave's temporary appears, to land inside writes); then GhostLab is started on the same team as a user would after a
 // crash: it offers the autosave, Enter recovers it, Ctrl+S saves the hand labels. Each round
 // checks, label by label:
 //   - the recovery file the kill left is whole: one of the label states the strokes made
@@ -15,7 +16,9 @@
 // each j. kRounds rounds, each a killed run and a recovery run (two GUI starts).
 #include <gtest/gtest.h>
 
+#include <poll.h>
 #include <signal.h>
+#include <sys/inotify.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -42,10 +45,10 @@ namespace fs = std::filesystem;
 using ghostlab::testing::runGhostlab;
 using ghostlab::testing::ScratchDir;
 
-// A round (a killed labeling run, then the start after the crash) takes about 2 s on 2 busy
-// cores: the normal suite runs kRounds (about 3 minutes); GHOSTLAB_GUI_KILL_ROUNDS=200 runs
-// the 200 kills issue #20 asks for (about 7 minutes).
-constexpr int kRounds = 80;
+// A round (a killed labeling run, then the start after the crash) takes 2-3 s on 2 busy
+// cores, after about 25 s learning the label states: the normal suite runs kRounds (about 3
+// minutes); GHOSTLAB_GUI_KILL_ROUNDS=200 runs the 200 kills issue #20 asks for (8-10 minutes).
+constexpr int kRounds = 60;
 
 int rounds() {
   if (const char* e = std::getenv("GHOSTLAB_GUI_KILL_ROUNDS"); e && std::atoi(e) > 0) return std::atoi(e);
@@ -246,12 +249,48 @@ TEST(KillAnywhere, GuiKilledMidLabelingRestoresTheLastAutosave) {
   const int total = rounds();
   for (int round = 0; round < total; ++round) {
     copyTeam(pristine, team);
+    // Even rounds: killed after a random delay. Odd rounds: killed as the nth autosave's
+    // temporary appears (inotify), so that kills land inside writes, which take well under a
+    // millisecond of the run's seconds.
+    const bool atWrite = round % 2 == 1;
     const double wait = delay(rng);
-    const std::string what = "round " + std::to_string(round) + " (killed after " + std::to_string(wait) + " s)";
+    const int nth = std::uniform_int_distribution<int>(1, kStrokes)(rng);
+    const std::string what = "round " + std::to_string(round) +
+                             (atWrite ? " (killed as autosave " + std::to_string(nth) + " began)"
+                                      : " (killed after " + std::to_string(wait) + " s)");
+    int watch = -1;
+    if (atWrite) {
+      watch = ::inotify_init1(IN_CLOEXEC | IN_NONBLOCK);
+      ASSERT_GE(watch, 0);
+      ASSERT_GE(::inotify_add_watch(watch, work.c_str(), IN_CREATE), 0);
+    }
     const pid_t pid = start(play(killScript));
-    std::this_thread::sleep_for(std::chrono::duration<double>(wait));
     int status = 0;
-    if (::waitpid(pid, &status, WNOHANG) == pid) {
+    bool exited = false;
+    if (atWrite) {
+      int seen = 0;
+      while (seen < nth && !exited) {
+        pollfd pfd{watch, POLLIN, 0};
+        if (::poll(&pfd, 1, 50) > 0) {
+          alignas(inotify_event) char buf[4096];
+          const ssize_t n = ::read(watch, buf, sizeof buf);
+          for (ssize_t off = 0; off < n;) {
+            const auto* ev = reinterpret_cast<const inotify_event*>(buf + off);
+            if (ev->len && std::string(ev->name).find(".recovery.label.tmp-") != std::string::npos && ++seen == nth) {
+              ::kill(pid, SIGKILL);
+              break;
+            }
+            off += ssize_t(sizeof(inotify_event) + ev->len);
+          }
+        }
+        if (seen < nth) exited = ::waitpid(pid, &status, WNOHANG) == pid;
+      }
+      ::close(watch);
+    } else {
+      std::this_thread::sleep_for(std::chrono::duration<double>(wait));
+      exited = ::waitpid(pid, &status, WNOHANG) == pid;
+    }
+    if (exited) {
       ++finishedFirst;
       ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << what << ": the labeling failed on its own";
     } else {
