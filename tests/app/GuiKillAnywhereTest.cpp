@@ -341,4 +341,5 @@ TEST(KillAnywhere, GuiKilledMidLabelingRestoresTheLastAutosave) {
   EXPECT_GT(restored, 0);
   EXPECT_GT(nothing, 0);
   EXPECT_GT(duringWrite + between, total / 2);
+  EXPECT_GT(duringWrite, 0) << "no kill landed inside an autosave write";
 }
