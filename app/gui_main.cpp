@@ -50,6 +50,7 @@ struct GuiOptions {
   std::string classes;
   std::string annotator;
   bool headless = false;
+  double autosaveSeconds = 60;  // the hand labels' autosave interval (ui::ViewerOptions::autosaveSeconds)
 };
 
 bool parseSize(const std::string& s, int& w, int& h) {
@@ -80,8 +81,10 @@ std::string annotatorOf(const GuiOptions& o) {
   return user && *user ? user : "";
 }
 
-ui::ViewerOptions viewerOptions(const LabelClasses& classes = LabelClasses::builtIn(), std::string annotator = "") {
+ui::ViewerOptions viewerOptions(const GuiOptions& o, const LabelClasses& classes = LabelClasses::builtIn(),
+                                std::string annotator = "") {
   ui::ViewerOptions v;
+  v.autosaveSeconds = o.autosaveSeconds;
   v.annotator = std::move(annotator);
   v.loader = [classes](const std::string& source, Progress& p) {
     Session s = io::loadSession(source, &p);
@@ -137,7 +140,7 @@ int headlessDemo(const GuiOptions& o, int w, int h, const ui::AppState& state) {
   session->setClasses(classes);
   printDemoReport(*session, o.path.empty() ? kDemoSource : o.path);
   run.session = session;
-  ui::ViewerOptions vo = viewerOptions(classes);
+  ui::ViewerOptions vo = viewerOptions(o, classes);
   vo.recentFile = "-";
   const std::string out = o.screenshot.empty() ? kHeadlessSnapshot : o.screenshot;
   ui::writePng(out, ui::renderWindowOffscreen(std::move(vo), run));
@@ -168,9 +171,16 @@ std::function<int()> setupDefault(CLI::App& cli) {
                  "Who labels, kept beside the saved labels (default: \"annotator\" in ~/.config/ghostlab/config.json, "
                  "else $USER)");
   cli.add_flag("--headless", o->headless, "Run the headless demo even when a display is available");
+  cli.add_option("--autosave", o->autosaveSeconds,
+                 "Seconds between autosaves of unsaved hand labels (to SESSION.recovery.label beside the session)")
+      ->capture_default_str();
   return [o]() -> int {
     if (const std::string hint = notACommandHint(o->path); !hint.empty()) {
       std::fprintf(stderr, "ghostlab: %s\n", hint.c_str());
+      return kBadInput;
+    }
+    if (!(o->autosaveSeconds >= 0.001 && o->autosaveSeconds <= 86400)) {
+      std::fprintf(stderr, "ghostlab: --autosave %g: expected seconds between 0.001 and 86400\n", o->autosaveSeconds);
       return kBadInput;
     }
     int w = 0, h = 0;
@@ -195,7 +205,7 @@ std::function<int()> setupDefault(CLI::App& cli) {
     const LabelClasses classes = classesOf(*o);
     if (!o->play.empty()) {
       const ui::InputRecording rec = ui::readRecording(o->play);
-      ui::ViewerOptions vo = viewerOptions(classes);
+      ui::ViewerOptions vo = viewerOptions(*o, classes);
       vo.recentFile = "-";
       const std::string out = o->screenshot.empty() ? o->play + ".png" : o->screenshot;
       ui::writePng(out, ui::replayOffscreen(std::move(vo), rec, o->backend, o->path));
@@ -215,7 +225,7 @@ std::function<int()> setupDefault(CLI::App& cli) {
       run.state = state;
       run.stateJson = stateJson;
       try {
-        ui::ViewerOptions vo = viewerOptions(classes, annotatorOf(*o));
+        ui::ViewerOptions vo = viewerOptions(*o, classes, annotatorOf(*o));
         vo.labelsDir = windowLabelsDir();
         // The layout the user left is kept, unless a state was given or the run is a
         // scripted one (--frames: smoke tests and screenshots draw the same whoever runs them).
