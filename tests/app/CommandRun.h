@@ -1,12 +1,15 @@
 #pragma once
 // Runs the built `ghostlab` binary as a process, as a user would, and captures its output.
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <string>
+#include <vector>
 
 namespace ghostlab::testing {
 
@@ -31,6 +34,23 @@ inline CommandRun runGhostlab(const std::string& args, const std::filesystem::pa
   r.out = slurp(out);
   r.err = slurp(err);
   return r;
+}
+
+/// Starts `ghostlab ARGS...` (no shell, so the pid is ghostlab's own: a test can kill it),
+/// output discarded, DISPLAY unset. The caller waits for it.
+inline pid_t startGhostlab(const std::vector<std::string>& args) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::freopen("/dev/null", "w", stdout);
+    std::freopen("/dev/null", "w", stderr);
+    ::unsetenv("DISPLAY");
+    std::vector<char*> argv{const_cast<char*>(GHOSTLAB_BINARY)};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(GHOSTLAB_BINARY, argv.data());
+    ::_exit(127);
+  }
+  return pid;
 }
 
 /// A fresh directory under the system temp dir, removed by the destructor.

@@ -44,6 +44,7 @@ namespace {
 namespace fs = std::filesystem;
 using ghostlab::testing::runGhostlab;
 using ghostlab::testing::ScratchDir;
+using ghostlab::testing::startGhostlab;
 
 // A round (a killed labeling run, then the start after the crash) takes 2-3 s on 2 busy
 // cores, after about 25 s learning the label states: the normal suite runs kRounds (about 3
@@ -137,24 +138,8 @@ Script recovery() {
   return s;
 }
 
-/// Starts `ghostlab ARGS...` (no shell, so the pid is ghostlab's own), output discarded.
-pid_t start(const std::vector<std::string>& args) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    std::freopen("/dev/null", "w", stdout);
-    std::freopen("/dev/null", "w", stderr);
-    ::unsetenv("DISPLAY");
-    std::vector<char*> argv{const_cast<char*>(GHOSTLAB_BINARY)};
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(GHOSTLAB_BINARY, argv.data());
-    ::_exit(127);
-  }
-  return pid;
-}
-
 int runToEnd(const std::vector<std::string>& args) {
-  const pid_t pid = start(args);
+  const pid_t pid = startGhostlab(args);
   int status = 0;
   ::waitpid(pid, &status, 0);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -264,7 +249,7 @@ TEST(KillAnywhere, GuiKilledMidLabelingRestoresTheLastAutosave) {
       ASSERT_GE(watch, 0);
       ASSERT_GE(::inotify_add_watch(watch, work.c_str(), IN_CREATE), 0);
     }
-    const pid_t pid = start(play(killScript));
+    const pid_t pid = startGhostlab(play(killScript));
     int status = 0;
     bool exited = false;
     if (atWrite) {

@@ -38,6 +38,7 @@ namespace fs = std::filesystem;
 using ghostlab::testing::CommandRun;
 using ghostlab::testing::runGhostlab;
 using ghostlab::testing::ScratchDir;
+using ghostlab::testing::startGhostlab;
 using ghostlab::testing::slurp;
 
 constexpr int kRounds = 50;
@@ -78,22 +79,6 @@ void copyOver(const fs::path& from, const fs::path& to) {
   fs::remove_all(to);
   if (fs::is_directory(from)) fs::copy(from, to, fs::copy_options::recursive);
   else fs::copy_file(from, to);
-}
-
-/// Starts `ghostlab ARGS...` (no shell, so the pid is ghostlab's own), output discarded.
-pid_t start(const std::vector<std::string>& args) {
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    std::freopen("/dev/null", "w", stdout);
-    std::freopen("/dev/null", "w", stderr);
-    ::unsetenv("DISPLAY");
-    std::vector<char*> argv{const_cast<char*>(GHOSTLAB_BINARY)};
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(GHOSTLAB_BINARY, argv.data());
-    ::_exit(127);
-  }
-  return pid;
 }
 
 struct Workload {
@@ -149,7 +134,7 @@ TEST_P(KillAnywhere, EveryFileIsTheOldOrTheNewOne) {
   const fs::path refOld = work / "ref-old", refNew = work / "ref-new", target = work / "out";
   ASSERT_EQ(runGhostlab("--version", work).code, 0);  // (warms the page cache for the binary)
   auto run = [&](const fs::path& in, const fs::path& out) {
-    const pid_t pid = start(argsFor(w, in, out));
+    const pid_t pid = startGhostlab(argsFor(w, in, out));
     int status = 0;
     ::waitpid(pid, &status, 0);
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -177,7 +162,7 @@ TEST_P(KillAnywhere, EveryFileIsTheOldOrTheNewOne) {
     fs::create_directories(target);
     copyOver(refOld / w.out, target / w.out);
     const double wait = delay(rng);
-    const pid_t pid = start(argsFor(w, teamB, target / w.out));
+    const pid_t pid = startGhostlab(argsFor(w, teamB, target / w.out));
     std::this_thread::sleep_for(std::chrono::duration<double>(wait));
     int status = 0;
     if (::waitpid(pid, &status, WNOHANG) == pid) {
