@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -92,7 +93,17 @@ DecodedPoints decodePoints(const PointTable& t, const std::filesystem::path& fil
       out.points.rgb.insert(out.points.rgb.end(), {channel(fr), channel(fg), channel(fb)});
     }
     if (fi) out.points.intensity.push_back(floatAt(rec + fi->offset, fi->type));
-    if (fl) out.labels.push_back(std::uint32_t(numberAt(rec + fl->offset, fl->type)));
+    if (fl) {
+      // A label is a whole number that fits 32 bits (SemanticKITTI's); a float field can hold
+      // anything else, which no cast may take.
+      const double v = numberAt(rec + fl->offset, fl->type);
+      if (!(v >= 0.0 && v <= 4294967295.0 && v == std::floor(v))) {
+        std::ostringstream what;
+        what << file.string() << ": point " << i << ": label " << v << " is not a whole number from 0 to 4294967295";
+        throw std::runtime_error(what.str());
+      }
+      out.labels.push_back(std::uint32_t(v));
+    }
   }
   return out;
 }
