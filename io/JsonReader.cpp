@@ -9,17 +9,31 @@ namespace {
 std::string typeName(const nlohmann::json& v) { return v.type_name(); }
 }  // namespace
 
+namespace {
+/// "[json.exception.parse_error.101] parse error at line 3, column 5: ..." -> after "] ".
+[[noreturn]] void failParse(const std::filesystem::path& file, const nlohmann::json::parse_error& e) {
+  std::string what = e.what();
+  const auto p = what.find("] ");
+  if (p != std::string::npos) what = what.substr(p + 2);
+  throw std::runtime_error(file.string() + ": not valid JSON: " + what);
+}
+}  // namespace
+
 JsonReader::json JsonReader::parseFile() const {
   std::ifstream in(file_);
   if (!in) throw std::runtime_error(file_.string() + ": no such file or not readable");
   try {
     return json::parse(in);
   } catch (const json::parse_error& e) {
-    std::string what = e.what();
-    // "[json.exception.parse_error.101] parse error at line 3, column 5: ..." -> after "] ".
-    const auto p = what.find("] ");
-    if (p != std::string::npos) what = what.substr(p + 2);
-    throw std::runtime_error(file_.string() + ": not valid JSON: " + what);
+    failParse(file_, e);
+  }
+}
+
+JsonReader::json JsonReader::parseText(std::string_view text) const {
+  try {
+    return json::parse(text.begin(), text.end());
+  } catch (const json::parse_error& e) {
+    failParse(file_, e);
   }
 }
 

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace ghostlab::io {
@@ -16,6 +17,8 @@ class JsonReader {
 
   /// Parses the file; throws "<file>: not valid JSON: ..." or "<file>: no such file".
   json parseFile() const;
+  /// Parses `text` (the file's contents, read by the caller); throws "<file>: not valid JSON: ...".
+  json parseText(std::string_view text) const;
 
   [[noreturn]] void fail(const std::string& keyPath, const std::string& problem) const;
   static std::string join(const std::string& path, const std::string& key) {

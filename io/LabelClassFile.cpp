@@ -1,4 +1,5 @@
 #include "io/LabelClassFile.h"
+#include "io/JsonReader.h"
 
 #include <fstream>
 #include <iterator>
@@ -66,15 +67,7 @@ LabelClassDef classOf(const json& e, std::size_t index) {
 }  // namespace
 
 LabelClasses parseLabelClasses(std::string_view text, const std::filesystem::path& file) {
-  json doc;
-  try {
-    doc = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
-    std::string what = e.what();
-    const auto p = what.find("] ");
-    if (p != std::string::npos) what = what.substr(p + 2);
-    throw std::runtime_error(file.string() + ": not valid JSON: " + what);
-  }
+  const json doc = JsonReader(file).parseText(text);
   try {
     if (!doc.is_object() || !doc.contains("classes") || !doc["classes"].is_array())
       throw std::invalid_argument("no \"classes\" array");

@@ -68,16 +68,8 @@ std::string formatLabelSidecar(const LabelSidecar& sc, const LabelClasses& class
 }
 
 LabelSidecar parseLabelSidecar(std::string_view text, const fs::path& file, const LabelClasses& classes) {
-  json j;
-  try {
-    j = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
-    std::string what = e.what();
-    const auto p = what.find("] ");
-    if (p != std::string::npos) what = what.substr(p + 2);
-    throw std::runtime_error(file.string() + ": not valid JSON: " + what);
-  }
   const JsonReader r(file);
+  const json j = r.parseText(text);
   if (r.string(j, "", "format") != kFormat) r.fail("format", std::string("must be \"") + kFormat + "\"");
   r.integer(j, "", "version", kVersion, kVersion);
   LabelSidecar sc;
