@@ -64,6 +64,7 @@ json robotJson(const Robot& r) {
                 {"beacon_height", r.body.beaconHeight},
                 {"colours", colours}}}};
   if (!r.hasBody) j["has_body"] = false;  // a lone sensor; left out (true) for robots
+  if (!r.body.centre.isZero()) j["body"]["centre"] = json::array({r.body.centre.x(), r.body.centre.y()});  // left out when 0
   return j;
 }
 
@@ -212,6 +213,11 @@ class ManifestParser {
     r.body.mastSize = vec3f(b, bp, "mast_size");
     r.body.beaconRadius = toFloat(r_.number(b, bp, "beacon_radius"), JsonReader::join(bp, "beacon_radius"));
     r.body.beaconHeight = toFloat(r_.number(b, bp, "beacon_height"), JsonReader::join(bp, "beacon_height"));
+    if (r_.has(b, "centre")) {
+      const auto c = r_.numbers(b, bp, "centre", 2);
+      const Path cp = JsonReader::join(bp, "centre");
+      r.body.centre = {toFloat(c[0], cp), toFloat(c[1], cp)};
+    }
     const json& cols = r_.array(b, bp, "colours", r.body.colours.size());
     for (std::size_t k = 0; k < cols.size(); ++k) r.body.colours[k] = rgbAt(cols[k], JsonReader::index(JsonReader::join(bp, "colours"), k));
     return r;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
@@ -59,14 +60,19 @@ std::optional<BodySightings> bodyFromSightings(const Session& s, int robot, cons
       if (!near) still.insert(voxelKey(q[0], q[1], q[2], p.voxel));
     }
 
-  // Sightings of `robot`, in its body frame.
-  std::vector<float> bx, by, bz;
+  // Sightings of `robot`, in its pose frame (signed: an estimated robot's pose is its
+  // sensor's, which sits off the body centre), each with the frame that returned it.
+  struct Seen {
+    float x, y, z;
+    std::size_t frame;
+  };
+  std::vector<Seen> seen;
   std::size_t seenFrames = 0;
   for (std::size_t f = 0; f < frames.size(); ++f) {
     if (frames[f].meta.robot == robot || !at[f][std::size_t(robot)]) continue;
     const Pose2& rp = *at[f][std::size_t(robot)];
     const double c = std::cos(rp.theta), sn = std::sin(rp.theta);
-    bool seen = false;
+    bool any = false;
     for (std::size_t i = frames[f].offset; i < frames[f].offset + frames[f].count; ++i) {
       const float* q = xyz + 3 * i;
       if (q[2] < p.floorGap || q[2] > p.maxHeight || !nearRobot(f, std::size_t(robot), q)) continue;
@@ -81,23 +87,48 @@ std::optional<BodySightings> bodyFromSightings(const Session& s, int robot, cons
         }
         if (nearer) continue;
       }
-      bx.push_back(float(std::abs(c * dx + sn * dy)));
-      by.push_back(float(std::abs(-sn * dx + c * dy)));
-      bz.push_back(q[2]);
-      seen = true;
+      seen.push_back({float(c * dx + sn * dy), float(-sn * dx + c * dy), q[2], f});
+      any = true;
     }
-    seenFrames += seen;
+    seenFrames += any;
   }
-  if (bx.size() < p.minSightings || seenFrames < p.minFrames) return std::nullopt;
+  if (seen.size() < p.minSightings || seenFrames < p.minFrames) return std::nullopt;
+
+  // The body moves with the robot; whatever else lies near it (a wall the static evidence
+  // missed, a team-mate driving by) moves in the robot's frame from one frame to the next.
+  // So a column of the robot's frame is body when many frames returned a point in it.
+  // Columns, not voxels: a tilted scan plane crosses the body at another height each time.
+  // (Counting the distinct places the robot was seen from, in place of frames, was measured
+  // too: better on the mirror teams, worse on the tilted lasers, worst seed 96.2 against 98.4.)
+  auto columnKey = [&](const Seen& x) { return voxelKey(x.x, x.y, 0.0f, p.cell); };
+  std::unordered_map<std::int64_t, std::pair<std::size_t, std::size_t>> columns;  // frames, last frame
+  for (const Seen& x : seen) {
+    auto& e = columns[columnKey(x)];
+    if (e.first == 0 || e.second != x.frame) {
+      ++e.first;
+      e.second = x.frame;
+    }
+  }
+  const std::size_t least =
+      std::max<std::size_t>(2, std::size_t(std::ceil(double(p.minFrameShare) * double(seenFrames))));
+  std::vector<float> bx, ay, bz;
+  for (const Seen& x : seen) {
+    if (columns[columnKey(x)].first < least) continue;
+    bx.push_back(x.x);
+    ay.push_back(std::abs(x.y));
+    bz.push_back(x.z);
+  }
+  if (bx.size() < p.minSightings) return std::nullopt;
 
   BodySightings out;
   out.sightings = bx.size();
   out.frames = seenFrames;
   RobotBody& b = out.body;
-  // A square footprint of the larger half-extent seen: team-mates see a robot from the sides
-  // their paths happen to face, so the narrower extent is what was seen, not what is there.
-  const float half = std::max(quantile(bx, 1 - p.trim), quantile(by, 1 - p.trim));
-  b.size = Eigen::Vector3f(2 * half, 2 * half, quantile(bz, 1 - p.trim));
+  // Forward and back as seen; left and right alike (a sensor on the robot's centre line).
+  const float back = quantile(bx, p.trim), front = quantile(bx, 1 - p.trim);
+  const float half = quantile(ay, 1 - p.trim);
+  b.size = Eigen::Vector3f(front - back, 2 * half, quantile(bz, 1 - p.trim));
+  b.centre = Eigen::Vector2f(0.5f * (front + back), 0.0f);
   b.wheelClearance = 0;
   b.mastSize = Eigen::Vector3f::Zero();  // one box: what was seen of the robot, mast and all
   b.beaconRadius = b.beaconHeight = 0;

@@ -81,12 +81,12 @@ Mask BodyFilter::runOn(const Session& session, const Mask* active, Progress* pro
       const double lmax = std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(cxy,
                                         Eigen::EigenvaluesOnly).eigenvalues().maxCoeff());
       const double sth = std::sqrt(std::max(0.0, m.covariance(2, 2)));
-      const float e = float(params.k * (std::sqrt(lmax) + sth * b.footprintRadius())) + params.margin;
+      const float e = float(params.k * (std::sqrt(lmax) + sth * b.reachRadius())) + params.margin;
       Mate mt;
-      mt.x = float(m.pose.x);
-      mt.y = float(m.pose.y);
       mt.c = float(std::cos(m.pose.theta));
       mt.s = float(std::sin(m.pose.theta));
+      mt.x = float(m.pose.x) + mt.c * b.centre.x() - mt.s * b.centre.y();
+      mt.y = float(m.pose.y) + mt.s * b.centre.x() + mt.c * b.centre.y();
       mt.hx = 0.5f * b.size.x() + e;
       mt.hy = 0.5f * b.size.y() + e;
       mt.z0 = std::max(b.wheelClearance, params.floorGap);

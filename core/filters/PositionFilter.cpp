@@ -41,7 +41,11 @@ Mask PositionFilter::runOn(const Session& session, const Mask* active, Progress*
       const RobotBody& b = session.robots[std::size_t(m.robot)].body;
       const float sigma = params.sigma > 0 ? params.sigma : b.footprintRadius();
       const float r = params.k * sigma;
-      spheres.push_back({float(m.pose.x), float(m.pose.y), 0.5f * (b.topOfMast() + b.beaconHeight), r * r});
+      // About the body's centre, which an estimated body may place off the pose (its sensor's).
+      const double c = std::cos(m.pose.theta), s = std::sin(m.pose.theta);
+      const float x = float(m.pose.x + c * b.centre.x() - s * b.centre.y());
+      const float y = float(m.pose.y + s * b.centre.x() + c * b.centre.y());
+      spheres.push_back({x, y, 0.5f * (b.topOfMast() + b.beaconHeight), r * r});
     }
     return spheres;
   }, keepOutsideSpheres);

@@ -36,6 +36,11 @@ Rgb8 teamColour(int index);
 struct RobotBody {
   Eigen::Vector3f size{0.5f, 0.5f, 0.3f};  // body box length, width, height (m)
   float wheelClearance = 0.0f;             // box starts this far above the floor (m)
+  /// Where the box (and the mast on it) is centred in the robot's pose frame (x forward, y
+  /// left, m). Zero for a robot whose pose is its body centre (the simulator, URDFs); a log
+  /// that gives only sensor poses (the KTH layout) has robots whose pose is their sensor's,
+  /// mounted off the centre, and their estimated bodies say where the box lies from it.
+  Eigen::Vector2f centre = Eigen::Vector2f::Zero();
   Eigen::Vector3f mastSize{0.12f, 0.12f, 0.35f};  // mast box on top of the body
   float beaconRadius = 0.05f;
   float beaconHeight = 0.10f;  // the cylinder sits on top of the mast
@@ -47,6 +52,8 @@ struct RobotBody {
   float beaconCentreHeight() const { return topOfMast() + 0.5f * beaconHeight; }
   /// Radius of the smallest vertical cylinder about the robot centre containing the body.
   float footprintRadius() const { return 0.5f * std::hypot(size.x(), size.y()); }
+  /// Radius about the robot's pose holding the body: its lever arm for a heading error.
+  float reachRadius() const { return centre.norm() + footprintRadius(); }
 };
 
 struct Robot {

@@ -40,6 +40,17 @@ TEST(SessionRoundTrip, KeepsTheUpAndASensorWithoutABody) {
   EXPECT_FALSE(back.robots[1].hasBody);
 }
 
+TEST(SessionRoundTrip, KeepsABodyCentredOffTheRobotsPose) {
+  TempDir d;
+  Session s = test::handBuiltSession();
+  s.robots[1].body.centre = {-0.25f, 0.03f};
+  writeSession(s, d / "session");
+  const Session back = readSession(d / "session");
+  EXPECT_TRUE(back.robots[0].body.centre.isZero());
+  EXPECT_FLOAT_EQ(back.robots[1].body.centre.x(), -0.25f);
+  EXPECT_FLOAT_EQ(back.robots[1].body.centre.y(), 0.03f);
+}
+
 TEST(SessionRoundTrip, SecondWriteOfReadSessionIsIdentical) {
   TempDir d;
   const Session s = test::handBuiltSession(false);

@@ -831,8 +831,9 @@ void Scene::showRobotsAt(std::optional<double> time) {
     if (!m.session->estimatedPoseAt(r.id, *time, pose) && !m.session->truePoseAt(r.id, *time, pose)) continue;
     const Eigen::Isometry3d body = pose.toIsometry();
     const RobotBody& b = r.body;
-    auto hull = bodyActor(b.size.cast<double>(), {0, 0, b.wheelClearance + 0.5 * b.size.z()}, r.displayColour);
-    auto mast = bodyActor(b.mastSize.cast<double>(), {0, 0, b.topOfBody() + 0.5 * b.mastSize.z()}, r.displayColour);
+    const double cx = b.centre.x(), cy = b.centre.y();
+    auto hull = bodyActor(b.size.cast<double>(), {cx, cy, b.wheelClearance + 0.5 * b.size.z()}, r.displayColour);
+    auto mast = bodyActor(b.mastSize.cast<double>(), {cx, cy, b.topOfBody() + 0.5 * b.mastSize.z()}, r.displayColour);
     for (auto& a : {hull, mast}) {
       a->SetUserMatrix(toVtk(body));
       m.robotActors.push_back(a);
