@@ -88,6 +88,9 @@ struct Viewer::LoadedParts {
   PreparedScene scene;
   UpConvention up = UpConvention::ZUp;  // the session's when the colours were made
   std::vector<std::uint8_t> blankSelection;  // a zero byte a point, touched
+  // The Data panel's label counts (a pass over every point's code: 40-60 ms at 36.8 M).
+  std::size_t points = 0;
+  std::optional<LabelCounts> truthCounts, handCounts;
 
   /// On the job thread: the parts for `mode` (Impl::openingMode()'s). A mode the session
   /// cannot be coloured in (an outcome, a mistyped name) gives no colours: show() colours it.
@@ -102,8 +105,19 @@ struct Viewer::LoadedParts {
     }
     reserveInHugePages(p.blankSelection, s.pointCount());
     p.blankSelection.resize(s.pointCount(), 0);
+    p.points = s.pointCount();
+    if (s.hasTruth()) p.truthCounts = countLabels(s.truth().codes, s.robots.size());
+    if (s.hasHandLabels()) p.handCounts = countLabels(s.handLabels().codes, s.robots.size());
     return p;
   }
+
+  /// On the job thread, once its parts are made: gives back to the system what the
+  /// loader's temporaries left free (see showSession). Here, not on a thread of its own
+  /// beside the frames that show the session: trimming for 40-60 ms after a 36.8 M-point
+  /// load, it held up those frames' allocations and page faults (measured at 36.8 M: the
+  /// show frame's render 60-110 ms with it beside, 26 ms without; the first image's
+  /// cloud pass 42-58 ms against 10).
+  static void trimAfterLoad() { malloc_trim(0); }
 };
 
 struct Viewer::Impl {
@@ -317,6 +331,7 @@ void Viewer::open(const std::string& requested) {
   m.openJob = m.jobs.start("open " + src, [this, loader, src, mode](Progress& p) -> JobRunner::Apply {
     auto s = std::make_shared<Session>(loader(src, p));
     auto prepared = std::make_shared<LoadedParts>(LoadedParts::of(*s, mode));
+    LoadedParts::trimAfterLoad();
     return [this, s, src, prepared] { showSession(s, src, prepared.get()); };
   });
   if (m.options.synchronousJobs && !m.inFrame) m.jobs.waitAll();
@@ -327,6 +342,7 @@ void Viewer::showLoaded(std::shared_ptr<Session> s, std::string src) {
   const std::string mode = m.openingMode();
   m.openJob = m.jobs.start("show " + src, [this, s, src, mode](Progress&) -> JobRunner::Apply {
     auto prepared = std::make_shared<LoadedParts>(LoadedParts::of(*s, mode));
+    LoadedParts::trimAfterLoad();
     return [this, s, src, prepared] { showSession(s, src, prepared.get()); };
   });
   if (m.options.synchronousJobs && !m.inFrame) m.jobs.waitAll();
@@ -394,8 +410,13 @@ void Viewer::showSession(std::shared_ptr<Session> s, std::string src, LoadedPart
   m.state.selectedBox.reset();
   m.truthCounts.reset();
   m.handCounts.reset();
-  if (m.session->hasTruth()) m.truthCounts = countLabels(m.session->truth().codes, m.session->robots.size());
-  if (m.session->hasHandLabels()) m.handCounts = countLabels(m.session->handLabels().codes, m.session->robots.size());
+  if (prepared && prepared->points == m.session->pointCount()) {  // (counted on the job thread)
+    m.truthCounts = std::move(prepared->truthCounts);
+    m.handCounts = std::move(prepared->handCounts);
+  } else {
+    if (m.session->hasTruth()) m.truthCounts = countLabels(m.session->truth().codes, m.session->robots.size());
+    if (m.session->hasHandLabels()) m.handCounts = countLabels(m.session->handLabels().codes, m.session->robots.size());
+  }
   m.metrics.clear();
   m.lastMask.reset();
   m.planeBefore.reset();
@@ -428,11 +449,12 @@ void Viewer::showSession(std::shared_ptr<Session> s, std::string src, LoadedPart
   if (m.session->pointCount() == 0) m.log.warning(src + ": the session has no points");
   for (const std::string& note : m.session->importNotes) m.log.warning(src + ": " + note);
   // The loader's temporaries (a simulation, a file's parse) were freed on a job thread:
-  // glibc keeps that arena's free pages resident until asked to give them back. Asked on
-  // a thread of its own (40-60 ms after a 36.8 M-point load, not the UI thread's to spend;
-  // glibc locks each arena as it trims it), except in deterministic runs.
+  // glibc keeps that arena's free pages resident until asked to give them back. A job's
+  // session was trimmed by its job, before it is shown (LoadedParts::trimAfterLoad); one
+  // handed to show() is trimmed on a thread of its own (40-60 ms after a 36.8 M-point load,
+  // not the UI thread's to spend); deterministic runs trim here.
   if (m.options.synchronousJobs) malloc_trim(0);
-  else m.trim.start();
+  else if (!prepared) m.trim.start();  // (a job's session: its job trimmed)
 }
 
 void Viewer::runFilter(const std::string& name) {
@@ -761,6 +783,11 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
   }
   m.lastFrameStart = t0;
   m.log.setFrame(m.frameNo);
+  // A session on its way: the frames meanwhile draw nothing, the scene readies the first
+  // progressive frame's buffer in one of them.
+  if (m.options.progressive && !m.options.synchronousJobs && m.openJob)
+    for (const JobView& j : m.jobs.active())
+      if (j.id == m.openJob) m.scene->prepareProgressive();
   m.jobs.poll();
 
   // Labeling time is counted on the frames' own steps (a replay counts as it was recorded).

@@ -208,6 +208,7 @@ struct Scene::Impl {
   bool pointShaderReady = false;  // a cloud point was drawn in this window
   std::size_t renders = 0;        // one-pass renders so far (the first sets the window up)
   int warmedStages = 0;           // of warmUp()'s, done
+  bool accumWanted = false;       // prepareProgressive(): size the accumulation buffer at the next idle render
   // A drawn set this small (not every point) is drawn from the blocks' subset copy: the
   // LOD subsample in motion, without keeping every block uploaded.
   static constexpr std::size_t kCopyLimit = std::size_t(1) << 19;
@@ -504,6 +505,21 @@ struct Scene::Impl {
     // now, unseen, a stage a render (see warmUp).
     const bool idle = count == 0 && renders > 0;
     std::vector<vtkSmartPointer<vtkActor>> warming;
+    const bool sizingAccum = idle && pointShaderReady && accumWanted && window->GetRenderFramebuffer();
+    if (sizingAccum) {
+      // A session on its way (prepareProgressive): its first progressive frame would
+      // otherwise make the whole-surface accumulation buffer, on fresh memory (measured
+      // at 1280x800 under load: 40-60 ms of that frame's copy into it). Made and touched
+      // now, in a frame that draws nothing.
+      int size[2] = {0, 0};
+      window->GetRenderFramebuffer()->GetLastSize(size);
+      if (size[0] > 0 && size[1] > 0 && (accumW != size[0] || accumH != size[1])) {
+        ensureAccum(size[0], size[1]);
+        copyFramebuffer(window->GetRenderFramebuffer(), accum, size[0], size[1]);
+        copyFramebuffer(accum, window->GetRenderFramebuffer(), size[0], size[1]);
+      }
+      accumWanted = false;
+    }
     if (idle && !pointShaderReady) {
       double bg[3], focal[3];
       renderer->GetBackground(bg);
@@ -513,7 +529,7 @@ struct Scene::Impl {
                                       std::uint8_t(std::lround(bg[2] * 255)), 255};
       blocks->showPoint(at, colour);
     } else {
-      if (idle) warming = warmUp();
+      if (idle && !sizingAccum) warming = warmUp();
       if (!blocks->drawingAll() && count <= kCopyLimit) blocks->showDrawnCopy();
       else blocks->showDrawn(0, count);
     }
@@ -954,6 +970,8 @@ void Scene::setProgressive(std::size_t pointsPerStep, std::vector<std::uint32_t>
   m.preview = std::move(ids);
   m.restart = true;
 }
+
+void Scene::prepareProgressive() { impl_->accumWanted = true; }
 
 bool Scene::progressive() const { return impl_->stepPoints > 0; }
 

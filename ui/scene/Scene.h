@@ -160,6 +160,10 @@ class Scene {
   /// Throws std::invalid_argument on a preview index out of range.
   void setProgressive(std::size_t pointsPerStep, std::vector<std::uint32_t> preview);
   bool progressive() const;
+  /// A session is on its way (loading): the next render that draws no cloud makes the
+  /// progressive draw's accumulation buffer at the surface's size and touches it, so the
+  /// first progressive frame need not (8 MB at 1280x800, kept from then on).
+  void prepareProgressive();
   /// True when the last render() finished the cloud (always true in one-pass mode).
   bool converged() const;
   /// Renders of the current progression (the preview included) and how many are done.
