@@ -123,6 +123,43 @@ TEST_P(ProgressiveSceneTest, ANewStepSizeGoesOnWithTheSameImage) {
   EXPECT_EQ(differingPixels(backend->readPixels(), onePass), 0u);
 }
 
+// A viewer whose session is loading asks the scene to make the progressive draw's
+// accumulation buffer beforehand (prepareProgressive), in a render that draws no cloud:
+// that render looks as one without it (the backdrop), and the session's progressive draw
+// afterwards gives the same frames (the preview, a middle step, the finished image) as
+// in a scene that made the buffer on its first progressive frame.
+TEST_P(ProgressiveSceneTest, TheBufferMadeWhileASessionLoadsChangesNoFrame) {
+  const Session& s = laserTeam();
+  const Session loading;  // the viewer's placeholder while the job runs
+  auto frames = [&](bool prepared) {
+    std::vector<RgbaImage> out;
+    auto backend = makeBackend(GetParam(), 320, 240);
+    Scene scene(loading);
+    for (int i = 0; i < 4; ++i) scene.render(*backend);  // the window set up, its shaders warmed
+    if (prepared) scene.prepareProgressive();
+    scene.render(*backend);
+    out.push_back(backend->readPixels());  // the frame that made the buffer (or not)
+    scene.setSession(s, ColourMode::TruthGhosts);
+    scene.setView(parseViewSpec("iso"));
+    scene.setProgressive(6000, everyNth(s.pointCount(), 9));
+    for (int guard = 0; guard < 1000 && !scene.converged(); ++guard) {
+      scene.render(*backend);
+      if (scene.progressDone() <= 3 || scene.converged()) out.push_back(backend->readPixels());
+    }
+    return out;
+  };
+  const std::vector<RgbaImage> plain = frames(false), prepared = frames(true);
+  ASSERT_EQ(prepared.size(), plain.size());
+  ASSERT_EQ(plain.size(), 5u);  // the idle frame, the preview, two steps, the finished image
+  for (std::size_t i = 0; i < plain.size(); ++i) EXPECT_EQ(differingPixels(prepared[i], plain[i]), 0u) << "frame " << i;
+  EXPECT_GT(differingPixels(prepared[2], prepared[4]), 100u);  // a partial frame is partial
+  if (const char* out = std::getenv("GHOSTLAB_TEST_OUTPUT")) {
+    const char* names[] = {"idle", "preview", "step1", "step2", "done"};
+    for (std::size_t i = 0; i < prepared.size(); ++i)
+      writePng(std::filesystem::path(out) / (std::string("prepared-") + names[i] + "-" + GetParam() + ".png"), prepared[i]);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Offscreen, ProgressiveSceneTest, ::testing::Values("osmesa", "egl"),
                          [](const auto& info) { return std::string(info.param); });
 
