@@ -390,6 +390,7 @@ void Viewer::showSession(std::shared_ptr<Session> s, std::string src, LoadedPart
     m.colouredAtShow.reset();
   }
   if (!m.colouredAtShow) m.scene->setSession(*m.session);
+  const bool freedASession = old && old->pointCount() > 0;  // (not the placeholder)
   old.reset();
   m.scene->showLegend(false);
   m.cut = TimelineCut(m.session->frames());
@@ -451,10 +452,11 @@ void Viewer::showSession(std::shared_ptr<Session> s, std::string src, LoadedPart
   // The loader's temporaries (a simulation, a file's parse) were freed on a job thread:
   // glibc keeps that arena's free pages resident until asked to give them back. A job's
   // session was trimmed by its job, before it is shown (LoadedParts::trimAfterLoad); one
-  // handed to show() is trimmed on a thread of its own (40-60 ms after a 36.8 M-point load,
-  // not the UI thread's to spend); deterministic runs trim here.
+  // handed to show(), or one that replaced a session just freed here (its frames' heap
+  // chunks), is trimmed on a thread of its own (40-60 ms after a 36.8 M-point load, not the
+  // UI thread's to spend); deterministic runs trim here.
   if (m.options.synchronousJobs) malloc_trim(0);
-  else if (!prepared) m.trim.start();  // (a job's session: its job trimmed)
+  else if (!prepared || freedASession) m.trim.start();
 }
 
 void Viewer::runFilter(const std::string& name) {
