@@ -23,6 +23,8 @@ bool HandLabeling::replace(const LabelLayer& labels, const std::string& descript
   return changed || foreignChanged;
 }
 
+bool HandLabeling::apply(LabelChange change) { return history_.apply(session_.editHandLabels(), std::move(change)); }
+
 bool HandLabeling::undo() { return history_.undo(session_.editHandLabels()); }
 bool HandLabeling::redo() { return history_.redo(session_.editHandLabels()); }
 

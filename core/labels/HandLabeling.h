@@ -24,6 +24,9 @@ class HandLabeling {
   /// undoable edit; the layer takes labels.foreign too. Throws std::invalid_argument for
   /// another point count.
   bool replace(const LabelLayer& labels, const std::string& description);
+  /// Applies an edit made against the current labels (a review's decision) as one undoable
+  /// step. False when it changes nothing.
+  bool apply(LabelChange change);
   bool undo();
   bool redo();
 
