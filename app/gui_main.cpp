@@ -49,6 +49,7 @@ struct GuiOptions {
   std::string backend = "osmesa";
   std::string classes;
   std::string annotator;
+  std::string review;
   bool headless = false;
   double autosaveSeconds = 60;  // the hand labels' autosave interval (ui::ViewerOptions::autosaveSeconds)
 };
@@ -86,6 +87,7 @@ ui::ViewerOptions viewerOptions(const GuiOptions& o, const LabelClasses& classes
   ui::ViewerOptions v;
   v.autosaveSeconds = o.autosaveSeconds;
   v.annotator = std::move(annotator);
+  v.review = o.review;
   v.loader = [classes](const std::string& source, Progress& p) {
     Session s = io::loadSession(source, &p);
     s.setClasses(classes);
@@ -170,6 +172,9 @@ std::function<int()> setupDefault(CLI::App& cli) {
   cli.add_option("--annotator", o->annotator,
                  "Who labels, kept beside the saved labels (default: \"annotator\" in ~/.config/ghostlab/config.json, "
                  "else $USER)");
+  cli.add_option("--review", o->review,
+                 "Open the review of a merged label file (ghostlab labels merge A B -o OUT --policy review): "
+                 "N next cluster, 1 takes A, 2 takes B, T toggles, Ctrl+S saves the progress");
   cli.add_flag("--headless", o->headless, "Run the headless demo even when a display is available");
   cli.add_option("--autosave", o->autosaveSeconds,
                  "Seconds between autosaves of unsaved hand labels (to SESSION.recovery.label beside the session)")

@@ -390,6 +390,15 @@ void Viewer::showSession(std::shared_ptr<Session> s, std::string src, LoadedPart
   lo.annotator = m.options.annotator;
   m.labeling = std::make_unique<LabelingTools>(*m.session, src, std::move(lo), m.state, m.log);
   m.selectTab = true;  // tabs that need a session (Labels, Map) exist now: open the state's
+  if (!m.options.review.empty()) {  // --review: once, with the first session
+    if (m.labeling->openReview(m.options.review)) {
+      m.state.colourMode = toString(ColourMode::HandLabels);
+      m.colourDirty = true;
+      m.state.panels.right = true;
+      m.state.rightTab = RightTab::Labels;
+    }
+    m.options.review.clear();
+  }
   m.state.selectedPoints = m.labeling->selection().indices();
   m.state.selectedBox.reset();
   m.truthCounts.reset();
@@ -898,6 +907,11 @@ void Viewer::frame(const std::vector<InputEvent>& events, double dt) {
     m.labeling->tick(Clock::now());
     const LabelingChanges ch = m.labeling->takeChanges();
     if (ch.colours) m.colourDirty = true;
+    if (const auto box = m.labeling->takeFocus(); box && m.hasSession) {  // the review frames its cluster
+      m.scene->focusOn(*box);
+      m.state.camera.reset();
+      m.ridingRobot = -1;
+    }
     if (ch.shown) m.visibleDirty = true;
     if (ch.labels) {
       if (m.session->hasHandLabels()) m.handCounts = countLabels(m.session->handLabels().codes, m.session->robots.size());

@@ -65,6 +65,9 @@ struct ViewerOptions {
   std::string labelsDir;
   /// Who labels (--annotator, the config's "annotator", $USER): kept in the labels' sidecar.
   std::string annotator;
+  /// A merged label file (labels merge --policy review) whose review opens with the first
+  /// session shown (--review): the Labels tab, the "labels" colours, the first cluster framed.
+  std::string review;
   /// Wakes the window from its sleep at rest, from any thread (glfwPostEmptyEvent): called
   /// as a job finishes and as a live source's message comes in. Empty offscreen.
   std::function<void()> wake;

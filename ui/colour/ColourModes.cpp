@@ -86,25 +86,10 @@ Rgb8 robotColour(const Session& s, int r) {
   return palette::kUnknownMuted;
 }
 
-/// Label-code colour table shared by the truth and hand-label modes: the colours of the
-/// session's class file (built in: static muted, unknown darker), ghosts of robot r in r's
-/// colour unless the ghost class has a colour of its own; a code of no class as unknown.
-std::vector<Rgb8> labelTable(const Session& s) {
-  const LabelClasses& classes = s.classes();
-  const Rgb8 unknown = classes.ofRole(ClassRole::Unknown).colour.value_or(palette::kUnknownMuted);
-  std::vector<Rgb8> t(256, unknown);
-  t[label::kStatic] = classes.ofRole(ClassRole::Static).colour.value_or(palette::kStaticMuted);
-  const auto& ghost = classes.ofRole(ClassRole::Ghost).colour;
-  for (int code = label::kGhostBase; code < label::kOtherBase; ++code)
-    t[std::size_t(code)] = ghost ? *ghost : palette::vividRobotColour(s, label::ghostRobot(LabelCode(code)));
-  for (const LabelClassDef* c : classes.others()) t[c->code] = c->colour.value_or(unknown);
-  return t;
-}
-
 void paintByLabels(const Session& s, const LabelLayer& layer, const char* title, const char* unknownName, Colouring& c) {
   c.legend = {};
   c.legend.title = title;
-  const auto table = labelTable(s);
+  const auto table = labelColourTable(s);
   const LabelCode* codes = layer.codes.data();
   const std::size_t n = s.pointCount();
   const auto h = paintAndCount(n, table, [codes](std::size_t i) { return codes[i]; }, c.rgba);
@@ -123,6 +108,21 @@ void paintByLabels(const Session& s, const LabelLayer& layer, const char* title,
 }
 
 }  // namespace
+
+/// Label-code colour table shared by the truth and hand-label modes: the colours of the
+/// session's class file (built in: static muted, unknown darker), ghosts of robot r in r's
+/// colour unless the ghost class has a colour of its own; a code of no class as unknown.
+std::vector<Rgb8> labelColourTable(const Session& s) {
+  const LabelClasses& classes = s.classes();
+  const Rgb8 unknown = classes.ofRole(ClassRole::Unknown).colour.value_or(palette::kUnknownMuted);
+  std::vector<Rgb8> t(256, unknown);
+  t[label::kStatic] = classes.ofRole(ClassRole::Static).colour.value_or(palette::kStaticMuted);
+  const auto& ghost = classes.ofRole(ClassRole::Ghost).colour;
+  for (int code = label::kGhostBase; code < label::kOtherBase; ++code)
+    t[std::size_t(code)] = ghost ? *ghost : palette::vividRobotColour(s, label::ghostRobot(LabelCode(code)));
+  for (const LabelClassDef* c : classes.others()) t[c->code] = c->colour.value_or(unknown);
+  return t;
+}
 
 const std::vector<ColourMode>& allColourModes() {
   static const std::vector<ColourMode> modes = [] {

@@ -112,6 +112,9 @@ Colouring colourByIntensity(const Session& s);
 Colouring colourByTruthGhosts(const Session& s);
 /// All "unlabelled" when the session has no hand labels.
 Colouring colourByHandLabels(const Session& s);
+/// The colour of each label code (256 entries), as the truth and hand-label modes paint:
+/// the class file's colours, ghosts of robot r in r's colour unless the ghost class has one.
+std::vector<Rgb8> labelColourTable(const Session& s);
 /// Throws std::invalid_argument when the mask or the truth does not have one entry per point.
 Colouring colourByFilterOutcome(const Session& s, const Mask& keep, const LabelLayer& truth);
 

@@ -270,6 +270,54 @@ void agreementSection(PanelContext& ctx, LabelingTools& lt) {
     ImGui::EndTable();
   }
 }
+void reviewSection(PanelContext& ctx, LabelingTools& lt) {
+  if (const labels::LabelReview* r = lt.review()) {
+    ImGui::TextWrapped("Reviewing %s", lt.reviewFile().string().c_str());
+    ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.3f, 1.0f), "%s", lt.reviewProgress().c_str());
+    ImGui::Text("%zu disputed points, %zu settled", r->disputedCount(), r->settledCount());
+    if (!r->clusters().empty())
+      ImGui::TextDisabled("this cluster: %zu points%s", r->clusters()[r->current()].members.size(),
+                          r->clusterSettled(r->current()) ? ", settled" : "");
+    if (ImGui::Button("< Previous")) lt.reviewStep(-1);
+    ImGui::SameLine();
+    if (ImGui::Button("Next >")) lt.reviewStep(1);
+    ImGui::SameLine();
+    ImGui::TextDisabled("Shift+N / N");
+    for (std::size_t s = 0; s < r->sourceCount(); ++s) {
+      const std::string name = std::string(1, char('A' + std::min<std::size_t>(s, 25)));
+      const std::string text = "Take " + name + " (" + std::to_string(s + 1) + ")";
+      if (s > 0) ImGui::SameLine();
+      if (ImGui::Button(text.c_str())) lt.reviewTakeSource(s);
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", r->state().sources[s].c_str());
+    }
+    const int shown = lt.reviewShown();
+    const std::string who = shown < 0 ? std::string("under review") : std::string(1, char('A' + shown));
+    if (ImGui::Button(("Showing: " + who + " (T)").c_str())) lt.reviewToggleShown();
+    ImGui::TextDisabled("another class: its Ctrl key with nothing selected");
+    if (ImGui::Button("Save review (Ctrl+S)")) lt.save();
+    ImGui::SameLine();
+    if (ImGui::Button("Close review")) lt.closeReview();
+    return;
+  }
+  ImGui::TextDisabled("a merged file (labels merge --policy review)");
+  ImGui::SetNextItemWidth(-70);
+  ImGui::InputText("##review", &lt.reviewPath());
+  ImGui::SameLine();
+  if (ImGui::Button("Open##review")) lt.openReview(lt.reviewPath());
+  ImGui::TextDisabled("or two labelers' files, merged into the file above");
+  ImGui::SetNextItemWidth(-70);
+  ImGui::InputText("A##review", &lt.reviewPathA());
+  ImGui::SetNextItemWidth(-70);
+  ImGui::InputText("B##review", &lt.reviewPathB());
+  if (ImGui::Button("Review A against B")) lt.openReview(lt.reviewPathA(), lt.reviewPathB(), lt.reviewPath());
+  ImGui::SetNextItemWidth(90);
+  ImGui::DragFloat("cluster radius", &lt.reviewRadius(), 0.005f, 0.005f, 2.0f, "%.3f m");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("disputed points closer than this are one cluster");
+  if (lt.review()) {
+    ctx.state.colourMode = "labels";
+    ctx.commands.stateChanged();
+  }
+}
 }  // namespace
 
 void drawLabelsTab(PanelContext& ctx) {
@@ -286,6 +334,7 @@ void drawLabelsTab(PanelContext& ctx) {
   if (ImGui::CollapsingHeader("Counts", ImGuiTreeNodeFlags_DefaultOpen)) countsSection(ctx);
   if (ImGui::CollapsingHeader("Files", ImGuiTreeNodeFlags_DefaultOpen)) filesSection(lt);
   if (ImGui::CollapsingHeader("Agreement", lt.agreement() ? ImGuiTreeNodeFlags_DefaultOpen : 0)) agreementSection(ctx, lt);
+  if (ImGui::CollapsingHeader("Review", lt.review() ? ImGuiTreeNodeFlags_DefaultOpen : 0)) reviewSection(ctx, lt);
 }
 
 }  // namespace ghostlab::ui

@@ -8,6 +8,7 @@
 
 #include "ui/panels/PanelWindow.h"
 #include "ui/panels/Panels.h"
+#include "ui/tools/LabelingTools.h"
 
 namespace ghostlab::ui {
 
@@ -70,6 +71,15 @@ float toolStrip(PanelContext& ctx, const PanelRect& c) {
     if (ctx.state.tools.tool == "orbit") ImGui::TextDisabled("orbit: drag, pan: right drag, zoom: wheel");
     else ImGui::TextDisabled("%s: left drag, %s mode%s | pan: right drag", ctx.state.tools.tool.c_str(),
                              ctx.state.tools.mode.c_str(), ctx.state.tools.visibleOnly ? ", visible only" : "");
+    if (ctx.labeling && ctx.labeling->review()) {  // the review's progress and keys
+      const LabelingTools& lt = *ctx.labeling;
+      const int shown = lt.reviewShown();
+      const std::string who = shown < 0 ? std::string("the labels under review")
+                                        : std::string(1, char('A' + shown)) + "'s labels (" +
+                                              std::filesystem::path(lt.review()->state().sources[std::size_t(shown)]).filename().string() + ")";
+      ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.3f, 1.0f), "Review: %s", lt.reviewProgress().c_str());
+      ImGui::TextDisabled("showing %s | N next, Shift+N back, 1 take A, 2 take B, T toggle, Ctrl+class key", who.c_str());
+    }
     ImGui::PopTextWrapPos();
     bottom = ImGui::GetWindowPos().y + ImGui::GetWindowSize().y;
   }

@@ -38,17 +38,25 @@ std::vector<LabelShortcut> labelShortcuts(const LabelClasses& classes) {
         {LabelAction::GrowSelection, letter('g'), 0, -1, "G", "Grow the selection to connected points"},
         {LabelAction::ToggleHideLabeled, letter('h'), 0, -1, "H", "Hide / show labeled points"},
         {LabelAction::LabelsTab, kF6, 0, -1, "F6", "The Labels tab"},
+        {LabelAction::ReviewNext, letter('n'), 0, -1, "N", "Review: the next cluster of disputed points"},
+        {LabelAction::ReviewPrevious, letter('n'), kShift, -1, "Shift+N", "Review: the previous cluster"},
+        {LabelAction::ReviewTakeSource, k1, 0, 0, "1", "Review: the cluster takes A's labels"},
+        {LabelAction::ReviewTakeSource, k2, 0, 1, "2", "Review: the cluster takes B's labels"},
+        {LabelAction::ReviewTakeSource, k3, 0, 2, "3", "Review: the cluster takes C's labels (three labelers or more)"},
+        {LabelAction::ReviewTakeSource, k4, 0, 3, "4", "Review: the cluster takes D's labels"},
+        {LabelAction::ReviewToggleShown, letter('t'), 0, -1, "T", "Review: show the labels under review, A's, B's, ... in turn"},
     };
     for (const LabelClassDef& c : classes.classes()) {
       if (c.key.empty()) continue;
       const auto [code, shown] = inputOfKey(c.key);
       if (c.role != ClassRole::Ghost) {
-        t.push_back({LabelAction::AssignClass, code, kCtrl, -1, "Ctrl+" + shown, "Label the selection " + c.name, c.code});
+        t.push_back({LabelAction::AssignClass, code, kCtrl, -1, "Ctrl+" + shown,
+                     "Label the selection " + c.name + " (in a review, nothing selected: the cluster)", c.code});
         continue;
       }
       for (int r = 0; c.key[0] + r <= '9'; ++r)
         t.push_back({LabelAction::AssignGhost, code + r, kCtrl, r, "Ctrl+" + std::to_string(c.key[0] - '0' + r),
-                     "Label the selection " + classes.nameOf(label::ghostOf(r)), label::ghostOf(r)});
+                     "Label the selection (in a review: the cluster) " + classes.nameOf(label::ghostOf(r)), label::ghostOf(r)});
     }
     return t;
   }
@@ -66,8 +74,13 @@ const std::vector<std::pair<std::string, std::string>>& labelGestures() {
 
 bool runLabelShortcut(int key, int mods, LabelingTools& tools, AppState& state) {
   const int relevant = mods & (input::kCtrl | input::kShift | input::kAlt);
+  const bool reviewing = tools.review() != nullptr;
+  const bool toCluster = reviewing && tools.selection().empty();  // class keys label the cluster
   for (const auto& s : labelShortcuts(tools.classes())) {
     if (s.key != key || s.mods != relevant) continue;
+    const bool reviewKey = s.action == LabelAction::ReviewNext || s.action == LabelAction::ReviewPrevious ||
+                           s.action == LabelAction::ReviewTakeSource || s.action == LabelAction::ReviewToggleShown;
+    if (reviewKey && !reviewing) return false;
     switch (s.action) {
       case LabelAction::Undo: tools.undo(); break;
       case LabelAction::Redo: tools.redo(); break;
@@ -80,10 +93,19 @@ bool runLabelShortcut(int key, int mods, LabelingTools& tools, AppState& state) 
       case LabelAction::InvertSelection: tools.invertSelection(state); break;
       case LabelAction::ClearSelection: tools.clearSelection(state); break;
       case LabelAction::GrowSelection: tools.growSelection(state.tools.growRadius, state); break;
-      case LabelAction::AssignClass: tools.assign(s.code); break;
-      case LabelAction::AssignGhost:
-        if (std::size_t(s.robot) < tools.robotCount()) tools.assign(label::ghostOf(s.robot));
+      case LabelAction::AssignClass:
+        if (toCluster) tools.reviewTakeClass(s.code);
+        else tools.assign(s.code);
         break;
+      case LabelAction::AssignGhost:
+        if (std::size_t(s.robot) >= tools.robotCount()) break;
+        if (toCluster) tools.reviewTakeClass(label::ghostOf(s.robot));
+        else tools.assign(label::ghostOf(s.robot));
+        break;
+      case LabelAction::ReviewNext: tools.reviewStep(1); break;
+      case LabelAction::ReviewPrevious: tools.reviewStep(-1); break;
+      case LabelAction::ReviewTakeSource: tools.reviewTakeSource(std::size_t(s.robot)); break;
+      case LabelAction::ReviewToggleShown: tools.reviewToggleShown(); break;
       case LabelAction::ToggleHideLabeled: {
         labels::ViewFilter f = tools.viewFilter();
         f.hideLabeled = !f.hideLabeled;

@@ -4,7 +4,9 @@
 // single letters as in point_labeler and CloudCompare's segmentation (Esc back to orbit,
 // I inverts), and the class file's keys, pressed with Ctrl, give the selection a class
 // (built in: Ctrl+0 static, Ctrl+Backspace unknown, Ctrl+1..9 ghost of robot 0..8, Ctrl+D
-// dynamic, not a robot, Ctrl+N sensor noise).
+// dynamic, not a robot, Ctrl+N sensor noise). While a review is open: N / Shift+N the next /
+// previous cluster, 1 takes A's labels, 2 B's (3, 4: C's, D's), T toggles which labels the
+// disputed points show, and a class key with nothing selected gives the cluster that class.
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,13 +22,15 @@ enum class LabelAction {
   Undo, Redo, Save, ToolOrbit, ToolRectangle, ToolLasso, ToolBrush, ToolBox,
   InvertSelection, ClearSelection, GrowSelection, AssignClass, AssignGhost,
   ToggleHideLabeled, LabelsTab,
+  // The review mode's (only while a review is open; Labels tab > Review):
+  ReviewNext, ReviewPrevious, ReviewTakeSource, ReviewToggleShown,
 };
 
 struct LabelShortcut {
   LabelAction action;
   int key;   // input::k* code
   int mods;  // exact modifiers among Ctrl, Shift and Alt
-  int robot; // AssignGhost: the robot
+  int robot; // AssignGhost: the robot; ReviewTakeSource: the labeler (0 = A)
   std::string keys, description;
   LabelCode code = label::kUnknown;  // AssignClass: the class
 };

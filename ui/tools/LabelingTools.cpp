@@ -29,6 +29,7 @@ LabelingTools::LabelingTools(Session& session, std::string source, Options optio
     : session_(session), source_(std::move(source)), options_(std::move(options)), log_(log) {
   paths_ = labelPathsFor(source_, options_.scratchDir);
   exchangePath_ = exportStem() + ".labels.label";
+  reviewPath_ = exportStem() + ".merged.label";
   if (!session_.hasHandLabels() && !paths_.saved.empty()) {
     try {
       if (auto saved = readSavedLabels(paths_, session_.pointCount(), session_.classes())) {
@@ -309,6 +310,7 @@ void LabelingTools::recountProposals() {
 
 void LabelingTools::labelsChanged() {
   changes_.colours = changes_.labels = true;
+  if (review_) review_->follow(labeling_->labels());
   if (!filter_.showsEverything()) changes_.shown = true;
   leaveApproved_ = false;
   recountProposals();
@@ -359,6 +361,7 @@ void LabelingTools::restrictDrawnToEveryPoint() {
 }
 
 void LabelingTools::paint(std::vector<std::uint8_t>& rgba, bool handLabelColours) const {
+  if (review_) paintReview(rgba);
   const std::size_t n = std::min(rgba.size() / 4, selection_.size());
   if (handLabelColours && labeling_->hasProposals()) {
     const LabelLayer& prop = labeling_->proposed();
@@ -411,6 +414,7 @@ void LabelingTools::writeSidecar(const std::filesystem::path& labelFile) {
 }
 
 bool LabelingTools::save() {
+  if (review_) return saveReview();
   if (labeling_->labels().empty()) {
     log_.warning("labels: nothing to save (no hand labels yet)");
     return false;

@@ -19,6 +19,7 @@
 #include "core/labels/LabelAgreement.h"
 #include "core/labels/LabelingClock.h"
 #include "core/labels/LabelConfusion.h"
+#include "core/labels/LabelReview.h"
 #include "core/labels/ViewFilter.h"
 #include "core/model/Session.h"
 #include "core/select/Camera.h"
@@ -152,7 +153,44 @@ class LabelingTools {
   bool compareWith(const std::filesystem::path& file);
   const std::optional<Agreement>& agreement() const { return agreement_; }
   std::string& comparePath() { return comparePath_; }
-  /// Saves the hand labels (atomically); false with a logged error when it failed.
+  // --- review (ui/tools/LabelingReview.cpp) -------------------------------------------
+  /// Opens the review of a merged file (`ghostlab labels merge --policy review`): its labels
+  /// become the hand labels (one undoable edit), its sidecar's review gives the disputed
+  /// points and the cluster it was at, and the camera goes there. While a review is open,
+  /// Save writes the merged file and its sidecar (settled points, current cluster). False,
+  /// with the reason logged, for a file with no review in its sidecar.
+  bool openReview(const std::filesystem::path& merged);
+  /// Reviews labeler A's file against B's, merged as --policy review does; Save writes
+  /// `merged` (.label or .pcd) and its sidecar.
+  bool openReview(const std::filesystem::path& a, const std::filesystem::path& b, const std::filesystem::path& merged);
+  /// Leaves the review (the labels stay as they are).
+  void closeReview();
+  const labels::LabelReview* review() const { return review_.get(); }
+  const std::filesystem::path& reviewFile() const { return reviewFile_; }
+  /// One cluster forward or back; the camera frames it.
+  bool reviewStep(int delta);
+  /// The current cluster's points take labeler s's labels (0 = A) or `code`: one undoable
+  /// edit; the review moves on to the next cluster not settled.
+  bool reviewTakeSource(std::size_t s);
+  bool reviewTakeClass(LabelCode code);
+  /// What the disputed points show: -1 the labels under review, s labeler s's labels. The
+  /// toggle cycles -1, 0, 1, ... and back.
+  int reviewShown() const { return reviewShown_; }
+  void reviewToggleShown();
+  /// "cluster 12 of 87, 93 % of disputed points settled" (empty without a review).
+  std::string reviewProgress() const;
+  /// The box the camera is to frame (the review moved to a cluster), handed out once.
+  std::optional<Eigen::AlignedBox3f> takeFocus();
+  /// The Labels tab's review fields.
+  std::string& reviewPath() { return reviewPath_; }
+  std::string& reviewPathA() { return reviewPathA_; }
+  std::string& reviewPathB() { return reviewPathB_; }
+  /// Disputed points closer than this (m) are one cluster: the next review opened uses it
+  /// (5 cm suits a stereo cloud; a laser's sparser points want more).
+  float& reviewRadius() { return reviewRadius_; }
+
+  /// Saves the hand labels (atomically), or the review's merged file while a review is
+  /// open; false with a logged error when it failed.
   bool save();
   bool importLabels(const std::filesystem::path& file);
   bool exportLabels(const std::filesystem::path& file);
@@ -195,6 +233,16 @@ class LabelingTools {
   void updateConfusion();
   select::PointSet pointSet() const;
   select::SelectionTool& toolFor(select::ToolKind kind);
+  /// Starts the review of `merged` labels with `state` (openReview's common part).
+  bool startReview(const LabelLayer& merged, labels::ReviewState state, const std::filesystem::path& file,
+                   std::int64_t created);
+  bool saveReview();
+  /// After a review's decision: the labels changed, on to the next cluster not settled.
+  bool reviewDecided(labels::LabelChange change);
+  void focusCluster();
+  /// Paints the review's view (the cluster under review bright, the rest dimmed; the
+  /// disputed points in the shown labeler's colours).
+  void paintReview(std::vector<std::uint8_t>& rgba) const;
 
   Session& session_;
   std::string source_;
@@ -231,6 +279,13 @@ class LabelingTools {
   bool leaveApproved_ = false;
   LabelingChanges changes_;
   std::optional<labels::LabelConfusion> confusion_;
+  std::unique_ptr<labels::LabelReview> review_;
+  std::filesystem::path reviewFile_;
+  std::int64_t reviewCreated_ = 0;
+  int reviewShown_ = -1;
+  std::optional<Eigen::AlignedBox3f> focus_;
+  std::string reviewPath_, reviewPathA_, reviewPathB_;
+  float reviewRadius_ = labels::LabelReview::kDefaultRadius;
 };
 
 }  // namespace ghostlab::ui

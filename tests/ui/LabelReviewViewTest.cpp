@@ -1,0 +1,228 @@
+// The review mode through the real Viewer: two labelers made from a simulated team's truth
+// with seeded mistakes (B misses a band of ghosts and calls a corner's static points ghosts
+// of robot 1), reviewed with the review keys (2 takes B, Ctrl+0 gives the class static,
+// 1 takes A, N steps, Ctrl+Z / Ctrl+Y undo and redo a decision); the review stops (Ctrl+S,
+// a new window) and resumes where it was, settles every cluster, and the merged file it
+// saves equals the labels the decisions give.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+
+#include "LabelingTestSupport.h"
+#include "io/LabelExchange.h"
+#include "io/LabelFile.h"
+#include "io/LabelSidecar.h"
+#include "ui/render/PngFile.h"
+#include "ui/render/RenderBackend.h"
+#include "ui/tools/LabelingTools.h"
+
+using namespace ghostlab;
+using namespace ghostlab::ui;
+namespace fs = std::filesystem;
+
+namespace {
+
+/// The laser team's points lie centimetres to decimetres apart: a 20 cm radius makes a few
+/// dozen pieces of the two mistakes (its sparse ghosts apart, the corner in few).
+constexpr float kRadius = 0.2f;
+
+/// A key pressed in one frame and released in the next (ImGui sees one state a frame).
+void press(Viewer& v, int key, int mods = 0) {
+  v.frame({InputEvent::key(key, input::kPress, mods)}, 0.05);
+  v.frame({InputEvent::key(key, input::kRelease, 0)}, 0.05);
+}
+
+/// Where a world point lands in the window (pixels, top row 0), through the view as drawn.
+Eigen::Vector2f pixelOf(Viewer& v, const Eigen::Vector3f& p, int w, int h) {
+  const Eigen::Vector4d c = v.worldToClip() * Eigen::Vector4d(p.x(), p.y(), p.z(), 1.0);
+  return {float((c.x() / c.w() + 1) * 0.5 * w), float((1 - c.y() / c.w()) * 0.5 * h)};
+}
+
+struct Labelers {
+  LabelLayer a, b;
+};
+
+/// A is the truth; B misses the ghosts between 0.25 and 0.45 m high (labels them static)
+/// and calls the static points of the corner x, y < 0.6 m ghosts of robot 1.
+Labelers labelers(const Session& s) {
+  Labelers l{s.truth(), s.truth()};
+  for (std::size_t i = 0; i < s.pointCount(); ++i) {
+    const Eigen::Vector3f p = s.cloud().point(i);
+    LabelCode& c = l.b.codes[i];
+    if (label::isGhost(c) && p.z() >= 0.25f && p.z() < 0.45f) c = label::kStatic;
+    else if (c == label::kStatic && p.x() < 0.6f && p.y() < 0.6f) c = label::ghostOf(1);
+  }
+  return l;
+}
+
+}  // namespace
+
+TEST(LabelReviewView, SettlesEveryClusterWithTheKeysStopsResumesAndSavesTheExpectedMergedFile) {
+  const fs::path dir = labeltest::freshDir("review");
+  auto backend = makeBackend("osmesa", 640, 480);
+  auto v = std::make_unique<Viewer>(*backend, labeltest::options(dir), labeltest::topDown());
+  v->open("sim:lap-laser:1");
+  ASSERT_NE(v->session(), nullptr);
+  ASSERT_TRUE(v->session()->hasTruth());
+  const Labelers l = labelers(*v->session());
+  const std::size_t points = v->session()->pointCount();
+  io::writeLabelFile(dir / "a.label", l.a);
+  io::writeLabelFile(dir / "b.label", l.b);
+  const fs::path merged = dir / "merged.label";
+
+  LabelingTools* lt = v->labeling();
+  lt->reviewRadius() = kRadius;
+  ASSERT_TRUE(lt->openReview(dir / "a.label", dir / "b.label", merged));
+  const labels::LabelReview* r = lt->review();
+  ASSERT_NE(r, nullptr);
+  const std::size_t clusters = r->clusters().size();
+  ASSERT_GE(clusters, 4u);
+  std::size_t disputed = 0;
+  for (std::size_t i = 0; i < points; ++i) disputed += l.a.codes[i] != l.b.codes[i];
+  EXPECT_EQ(r->disputedCount(), disputed);  // the truth knows every point: each difference is a dispute
+  for (std::size_t c = 1; c < clusters; ++c)
+    EXPECT_GE(r->clusters()[c - 1].members.size(), r->clusters()[c].members.size()) << "largest first";
+  EXPECT_EQ(lt->reviewProgress(), "cluster 1 of " + std::to_string(clusters) + ", 0 % of disputed points settled");
+
+  // Each step frames its cluster in the frame of the key: the centre of the cluster's box at
+  // the centre of the 3-D view (within 2 % of its size).
+  v->frame({}, 0.05);
+  const labeltest::ViewRegion view = labeltest::viewRegion(640, 480, v->state().panels);
+  const auto centred = [&](std::size_t c) {
+    const Eigen::Vector2f off = pixelOf(*v, r->clusters()[c].box.center(), 640, 480) - view.centre();
+    return std::abs(off.x()) < 0.02f * float(view.w) && std::abs(off.y()) < 0.02f * float(view.h);
+  };
+  EXPECT_TRUE(centred(0));
+  v->frame({InputEvent::key(input::letter('n'), input::kPress)}, 0.05);
+  EXPECT_EQ(r->current(), 1u);
+  EXPECT_TRUE(centred(1));
+  v->frame({InputEvent::key(input::letter('n'), input::kRelease)}, 0.05);
+  press(*v, input::letter('n'), input::kShift);
+  EXPECT_EQ(r->current(), 0u);
+
+  // The expected merged labels: A where the two agree; cluster 1 B's, cluster 2 static, the rest A's.
+  LabelLayer expected = l.a;
+  for (std::uint32_t i : r->pointsOf(0)) expected.codes[i] = l.b.codes[i];
+  for (std::uint32_t i : r->pointsOf(1)) expected.codes[i] = label::kStatic;
+
+  // T shows A's labels, B's, then the labels under review again.
+  press(*v, input::letter('t'));
+  EXPECT_EQ(lt->reviewShown(), 0);
+  press(*v, input::letter('t'));
+  EXPECT_EQ(lt->reviewShown(), 1);
+  press(*v, input::letter('t'));
+  EXPECT_EQ(lt->reviewShown(), -1);
+
+  press(*v, input::k2);  // cluster 1 takes B; on to cluster 2
+  const std::size_t first = r->clusters()[0].members.size();
+  EXPECT_EQ(r->settledCount(), first);
+  EXPECT_EQ(r->current(), 1u);
+  press(*v, input::k0, input::kCtrl);  // nothing selected: the class key labels the cluster
+  const std::size_t second = r->clusters()[1].members.size();
+  EXPECT_EQ(r->settledCount(), first + second);
+  EXPECT_EQ(r->current(), 2u);
+  // The decision is a label edit like any: undone, its points are unsettled again; redone, settled.
+  press(*v, input::letter('z'), input::kCtrl);
+  EXPECT_EQ(r->settledCount(), first);
+  for (std::uint32_t i : r->pointsOf(1)) ASSERT_EQ(v->session()->handLabels().codes[i], label::kUnknown);
+  press(*v, input::letter('y'), input::kCtrl);
+  EXPECT_EQ(r->settledCount(), first + second);
+  press(*v, input::k1);  // cluster 3 takes A
+  const std::size_t settledAtStop = r->settledCount();
+  const std::size_t clusterAtStop = r->current();
+  EXPECT_EQ(clusterAtStop, 3u);
+
+  // Stop: save, close the window; the merged file's sidecar keeps the progress.
+  press(*v, input::letter('s'), input::kCtrl);
+  ASSERT_TRUE(fs::exists(merged));
+  {
+    const auto sc = io::readLabelSidecar(merged);
+    ASSERT_TRUE(sc && sc->review);
+    EXPECT_EQ(sc->review->cluster, clusterAtStop);
+    EXPECT_EQ(sc->review->settledCount(), settledAtStop);
+  }
+  v.reset();
+
+  // Resume in a new window: the same cluster and progress.
+  v = std::make_unique<Viewer>(*backend, labeltest::options(dir), labeltest::topDown());
+  v->open("sim:lap-laser:1");
+  lt = v->labeling();
+  lt->reviewRadius() = kRadius;
+  ASSERT_TRUE(lt->openReview(merged));
+  r = lt->review();
+  EXPECT_EQ(r->clusters().size(), clusters);
+  EXPECT_EQ(r->current(), clusterAtStop);
+  EXPECT_EQ(r->settledCount(), settledAtStop);
+  // The rest take A, one key a cluster.
+  for (std::size_t k = 0; k < clusters && r->settledCount() < r->disputedCount(); ++k) press(*v, input::k1);
+  EXPECT_EQ(r->settledCount(), r->disputedCount());
+  EXPECT_EQ(lt->reviewProgress().substr(lt->reviewProgress().find(", ")), ", 100 % of disputed points settled");
+  press(*v, input::letter('s'), input::kCtrl);
+
+  const LabelLayer saved = io::importLabels(merged, points);
+  EXPECT_EQ(saved.codes, expected.codes);
+  const auto sc = io::readLabelSidecar(merged);
+  ASSERT_TRUE(sc && sc->review);
+  EXPECT_EQ(sc->review->settledCount(), disputed);
+  EXPECT_EQ(sc->review->sources, (std::vector<std::string>{(dir / "a.label").string(), (dir / "b.label").string()}));
+}
+
+TEST(LabelReviewView, AFileWithNoReviewIsRefusedWithTheCommandThatMakesOne) {
+  const fs::path dir = labeltest::freshDir("review-refused");
+  auto backend = makeBackend("osmesa", 320, 240);
+  Viewer v(*backend, labeltest::options(dir));
+  v.open("sim:lap-laser:1");
+  io::writeLabelFile(dir / "plain.label", v.session()->truth());
+  EXPECT_FALSE(v.labeling()->openReview(dir / "plain.label"));
+  EXPECT_EQ(v.labeling()->review(), nullptr);
+  bool named = false;
+  for (const auto& e : v.log().entries())
+    if (e.text.find("holds no review") != std::string::npos && e.text.find("--policy review") != std::string::npos) named = true;
+  EXPECT_TRUE(named);
+  // The review keys do nothing without a review (N is free for other uses then).
+  press(v, input::letter('n'));
+  EXPECT_EQ(v.labeling()->review(), nullptr);
+}
+
+// Not a check: with GHOSTLAB_REVIEW_SHOTS=DIR, the review mode and the Labels tab's
+// Agreement and Review sections on lap-stereo (dense points: the default 5 cm radius) are
+// written to DIR as PNGs for a person to look at. Skipped otherwise.
+TEST(LabelReviewView, ScreenshotsForAPersonToLookAt) {
+  const char* out = std::getenv("GHOSTLAB_REVIEW_SHOTS");
+  if (!out || !*out) GTEST_SKIP() << "set GHOSTLAB_REVIEW_SHOTS=DIR to write the screenshots";
+  const fs::path dir = labeltest::freshDir("review-shots");
+  auto backend = makeBackend("osmesa", 1280, 900);
+  AppState st;
+  st.panels.right = true;
+  st.rightTab = RightTab::Labels;
+  Viewer v(*backend, labeltest::options(dir), st);
+  v.open("sim:lap-stereo:1");
+  ASSERT_NE(v.session(), nullptr);
+  const Labelers l = labelers(*v.session());
+  io::writeLabelFile(dir / "a.label", l.a);
+  io::writeLabelFile(dir / "b.label", l.b);
+  LabelingTools* lt = v.labeling();
+  ASSERT_TRUE(lt->importLabels(dir / "a.label"));
+  ASSERT_TRUE(lt->compareWith(dir / "b.label"));
+  auto shot = [&](const char* name) {
+    for (int i = 0; i < 4; ++i) v.frame({}, 0.05);
+    for (int i = 0; i < 100 && (v.coarse() || !v.converged()); ++i) v.frame({}, 0.05);
+    writePng(fs::path(out) / name, v.capture());
+  };
+  shot("p21-agreement.png");
+  ASSERT_TRUE(lt->openReview(dir / "a.label", dir / "b.label", dir / "merged.label"));
+  v.state().colourMode = "labels";
+  shot("p21-review-cluster1.png");
+  press(v, input::letter('t'));
+  shot("p21-review-cluster1-A.png");
+  press(v, input::letter('t'));
+  shot("p21-review-cluster1-B.png");
+  press(v, input::letter('t'));
+  press(v, input::k2);
+  press(v, input::letter('n'));
+  shot("p21-review-cluster3.png");
+  v.state().panels.help = true;
+  shot("p21-help.png");
+}
