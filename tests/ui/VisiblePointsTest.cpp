@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/ui/GuiTestSession.h"
+#include "ui/state/AppState.h"
 #include "ui/state/VisiblePoints.h"
 
 namespace ghostlab::ui {
@@ -36,6 +37,33 @@ TEST(VisiblePoints, EveryPointIsSaidExactlyWhenAllAreListed) {
     EXPECT_EQ(everyPointVisible(s, st, cut), c.every) << c.what;
     EXPECT_EQ(listed == s.pointCount(), c.every) << c.what << ": " << listed << " listed";
   }
+}
+
+// Each further class of the class file (dynamic, sensor noise) has its own toggle: hiding
+// one hides exactly its points, the others and the unknown points stay; the state's JSON
+// keeps the toggles.
+TEST(VisiblePoints, EachFurtherClassHasItsOwnToggle) {
+  Session s = guitest::teamSession();
+  const TimelineCut cut(s.frames());
+  LabelLayer hand{std::vector<LabelCode>(s.pointCount(), label::kUnknown), {}};
+  for (std::size_t i = 0; i < hand.size(); i += 10) hand.codes[i] = label::kOtherBase;          // dynamic: 84
+  for (std::size_t i = 5; i < hand.size(); i += 20) hand.codes[i] = LabelCode(label::kOtherBase + 1);  // noise: 42
+  s.setHandLabels(hand);
+  AppState st;
+  st.time = 3.0;
+  st.labelsFromHand = true;
+  EXPECT_TRUE(everyPointVisible(s, st, cut));
+  st.labelsShown.showOther(1, false);
+  EXPECT_FALSE(everyPointVisible(s, st, cut));
+  EXPECT_EQ(visiblePoints(s, st, cut).size(), s.pointCount() - 42);
+  st.labelsShown.showOther(0, false);
+  const auto shown = visiblePoints(s, st, cut);
+  EXPECT_EQ(shown.size(), s.pointCount() - 84 - 42);
+  for (auto i : shown) ASSERT_FALSE(label::isOther(s.handLabels().codes[i]));
+  st.labelsShown.showOther(1, true);
+  EXPECT_EQ(visiblePoints(s, st, cut).size(), s.pointCount() - 84);
+  const AppState back = appStateFromJson(toJson(st), "test");
+  EXPECT_EQ(back.labelsShown.others, (std::vector<std::uint8_t>{0, 1}));
 }
 
 // countLabels counts by a histogram of the codes (in parallel): every class, and the

@@ -176,11 +176,13 @@ void drawDataPanel(PanelContext& ctx, const PanelRect& r) {
       labelRow(classes.ofRole(ClassRole::Ghost).name.c_str(), &s.labelsShown.ghosts, c->ghosts, total, ctx);
       labelRow(classes.ofRole(ClassRole::Static).name.c_str(), &s.labelsShown.staticPts, c->staticPts, total, ctx);
       labelRow(classes.ofRole(ClassRole::Unknown).name.c_str(), &s.labelsShown.unknown, c->unknown, total, ctx);
-      // The class file's further classes, shown and hidden with the unknown points.
+      // The class file's further classes, each with its own toggle.
       for (const LabelClassDef* o : classes.others()) {
         const std::size_t k = std::size_t(o->code - label::kOtherBase);
         const std::size_t n = k < c->ofOther.size() ? c->ofOther[k] : 0;
-        ImGui::TextDisabled("  %s: %zu (%.2f %%)", o->name.c_str(), n, total ? 100.0 * double(n) / double(total) : 0.0);
+        bool shown = s.labelsShown.otherShown(k);
+        labelRow(o->name.c_str(), &shown, n, total, ctx);
+        if (shown != s.labelsShown.otherShown(k)) s.labelsShown.showOther(k, shown);
       }
     } else {
       ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));

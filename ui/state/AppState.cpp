@@ -132,6 +132,8 @@ std::string toJson(const AppState& s) {
   for (int k = 0; k < kSensorKindCount; ++k) sensors[toString(SensorKind(k))] = s.sensorShown[std::size_t(k)];
   j["sensors_shown"] = sensors;
   j["labels_shown"] = {{"unknown", s.labelsShown.unknown}, {"static", s.labelsShown.staticPts}, {"ghost", s.labelsShown.ghosts}};
+  if (!s.labelsShown.others.empty())
+    j["labels_shown"]["others"] = std::vector<bool>(s.labelsShown.others.begin(), s.labelsShown.others.end());
   j["labels_from_hand"] = s.labelsFromHand;
   j["show"] = {{"trajectories", s.showTrajectories}, {"bodies", s.showBodies}, {"floor_plane", s.showFloorPlane}};
   if (s.time < 1e29) j["time"] = s.time;
@@ -189,6 +191,9 @@ AppState appStateFromJson(const std::string& text, const std::string& source) {
     lr.get("unknown", s.labelsShown.unknown);
     lr.get("static", s.labelsShown.staticPts);
     lr.get("ghost", s.labelsShown.ghosts);
+    std::vector<bool> others;
+    lr.get("others", others);
+    s.labelsShown.others.assign(others.begin(), others.end());
     lr.finish();
   }
   r.get("labels_from_hand", s.labelsFromHand);

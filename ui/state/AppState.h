@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 // What the user has set up in the window, as plain data: which panels are open, the colour
 // mode, point size, what is shown, the time on the timeline, the camera, the selection.
 // The window edits it; `ghostlab render --ui --ui-state FILE` and recordings start from it
@@ -45,6 +46,16 @@ struct PanelsOpen {
 /// Label classes the Data panel can hide.
 struct LabelClassesShown {
   bool unknown = true, staticPts = true, ghosts = true;
+  /// The class file's further classes (dynamic, sensor noise, ...), by their index among
+  /// them (code - label::kOtherBase): 0 hides one; a class past the end is shown.
+  std::vector<std::uint8_t> others;
+  bool otherShown(std::size_t k) const { return k >= others.size() || others[k]; }
+  bool allOthersShown() const { return std::find(others.begin(), others.end(), std::uint8_t(0)) == others.end(); }
+  /// Shows (hides) further class k, growing `others` as needed.
+  void showOther(std::size_t k, bool shown) {
+    if (k >= others.size()) others.resize(k + 1, 1);
+    others[k] = shown ? 1 : 0;
+  }
 };
 
 /// The labeling tools' settings (ui/tools), so a UI render shows the active tool.

@@ -25,7 +25,7 @@ std::vector<std::uint32_t> visiblePoints(const Session& session, const AppState&
   const auto& frames = session.frames();
   const LabelLayer* labels = shownLayer(session, state);
   const auto& ls = state.labelsShown;
-  const bool allClasses = ls.unknown && ls.staticPts && ls.ghosts;
+  const bool allClasses = ls.unknown && ls.staticPts && ls.ghosts && ls.allOthersShown();
   // Without a label layer every point is "unknown".
   if (!labels && !ls.unknown) return {};
 
@@ -53,7 +53,10 @@ std::vector<std::uint32_t> visiblePoints(const Session& session, const AppState&
     const LabelCode* c = labels->codes.data();
     for (std::size_t i = b; i < e; ++i) {
       const LabelCode l = c[i];
-      const bool keep = label::isGhost(l) ? ls.ghosts : (label::isStatic(l) ? ls.staticPts : ls.unknown);
+      const bool keep = label::isGhost(l)    ? ls.ghosts
+                        : label::isStatic(l) ? ls.staticPts
+                        : label::isOther(l)  ? ls.otherShown(std::size_t(l - label::kOtherBase))
+                                             : ls.unknown;
       if (keep) out.push_back(std::uint32_t(i));
     }
   }
@@ -62,7 +65,8 @@ std::vector<std::uint32_t> visiblePoints(const Session& session, const AppState&
 
 bool everyPointVisible(const Session& session, const AppState& state, const TimelineCut& cut) {
   const auto& ls = state.labelsShown;
-  if (!(shownLayer(session, state) ? ls.unknown && ls.staticPts && ls.ghosts : ls.unknown)) return false;
+  if (!(shownLayer(session, state) ? ls.unknown && ls.staticPts && ls.ghosts && ls.allOthersShown() : ls.unknown))
+    return false;
   for (std::size_t f = 0; f < session.frames().size(); ++f)
     if (!frameShownAt(session, state, cut, f)) return false;
   return true;
