@@ -26,7 +26,7 @@ add_dependencies(ghostlab ghostlab_main)  # building `ghostlab` builds what it r
 if(GHOSTLAB_BUILD_BENCH)
   file(GLOB GHOSTLAB_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
   if(NOT GHOSTLAB_WITH_UI)
-    foreach(f UiBench.cpp RenderBench.cpp LiveUiBench.cpp FoxgloveLiveBench.cpp DrawFloorBench.cpp)
+    foreach(f UiBench.cpp RenderBench.cpp LiveUiBench.cpp FoxgloveLiveBench.cpp DrawFloorBench.cpp LabelReviewBench.cpp)
       list(REMOVE_ITEM GHOSTLAB_BENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/bench/${f})
     endforeach()
   endif()
