@@ -17,6 +17,7 @@
 #include "ui/colour/ColourModes.h"
 #include "ui/render/PngFile.h"
 #include "ui/app/WindowLoop.h"
+#include "io/LabelClassFile.h"
 #include "ui/render/RenderBackend.h"
 #include "ui/scene/CameraPose.h"
 #include "ui/scene/Scene.h"
@@ -43,6 +44,8 @@ struct RenderOptions {
   bool ui = false;          // the whole window, panels included (ui/app/Viewer)
   std::string uiState;      // --ui-state FILE: panels, colour mode, camera, selection
   std::string play;         // --play FILE: replay a recorded interaction, then render
+  std::string classes;      // --classes FILE: the label classes (as the GUI's)
+  std::string review;       // --ui/--play --review FILE: open a merged file's review
 };
 
 std::pair<int, int> parseSize(const std::string& s) {
@@ -60,8 +63,14 @@ int runUiRender(const RenderOptions& o, int w, int h) {
   if (!o.filter.empty() || !o.params.empty())
     throw std::invalid_argument("--ui: run filters through the recorded interaction (--play), not --filter/--params");
   ui::ViewerOptions vo;
-  vo.loader = [](const std::string& source, Progress& p) { return io::loadSession(source, &p); };
+  const LabelClasses classes = o.classes.empty() ? LabelClasses::builtIn() : io::readLabelClasses(o.classes);
+  vo.loader = [classes](const std::string& source, Progress& p) {
+    Session s = io::loadSession(source, &p);
+    s.setClasses(classes);
+    return s;
+  };
   vo.recentFile = "-";
+  vo.review = o.review;
   if (!o.play.empty()) {
     const ui::InputRecording rec = ui::readRecording(o.play);
     ui::writePng(o.out, ui::replayOffscreen(std::move(vo), rec, o.backend, o.path));
@@ -89,6 +98,9 @@ int runRender(const RenderOptions& o) {
   if (o.backend != "osmesa" && o.backend != "egl")
     throw std::invalid_argument("--backend '" + o.backend + "': expected osmesa or egl");
   if (o.ui || !o.play.empty()) return runUiRender(o, w, h);
+  if (!o.review.empty()) throw std::invalid_argument("--review shows the review mode in the window: add --ui (or --play)");
+  // A bad class file is refused before the (slow) load.
+  const LabelClasses classes = o.classes.empty() ? LabelClasses::builtIn() : io::readLabelClasses(o.classes);
   UpConvention up = UpConvention::ZUp;
   if (!o.up.empty() && !parseUpConvention(o.up, up))
     throw std::invalid_argument("--up '" + o.up + "': expected " + upConventionNames());
@@ -119,6 +131,7 @@ int runRender(const RenderOptions& o) {
     session = io::loadSession(o.path, &progress);
   }
   if (!o.up.empty()) session.up = up;
+  session.setClasses(classes);
   if (!mode) mode = ui::firstLookColourMode(session);  // as the window opens it
   if (!view) view = ui::firstLookView(session);
   std::optional<Mask> keep;
@@ -197,6 +210,9 @@ RegisterCommand reg("render", 60, [](CLI::App& parent) -> std::function<int()> {
   c->add_flag("--timing", o->timing, "Print colouring and frame times");
   c->add_flag("--ui", o->ui, "Render the whole window, panels included (the GUI's frame loop, offscreen)");
   c->add_option("--ui-state", o->uiState, "With --ui: the UI state to start from (JSON: panels, colour mode, camera, selection)");
+  c->add_option("--classes", o->classes,
+                 "Label class file (JSON: names, ids, colours; io/FORMATS.md), as the GUI's --classes; default: the built-in classes");
+  c->add_option("--review", o->review, "With --ui or --play: open the review of a merged label file (labels merge --policy review)");
   c->add_option("--play", o->play, "Replay a recorded interaction (ghostlab --record FILE) and render its last frame; PATH overrides its source");
   return [o] {
     try {

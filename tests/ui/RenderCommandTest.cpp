@@ -76,5 +76,44 @@ TEST(RenderCommand, BadInputIsOneLineAndExitCodeTwo) {
   EXPECT_FALSE(fs::exists(tempPng("-bad.png")));
 }
 
+// --classes FILE as the GUI's: the truth colours follow the class file (static in pure
+// green here: most of the room's pixels), and a bad class file is one line naming the class.
+TEST(RenderCommand, ClassesFileColoursTheLabelsAndABadOneIsRefused) {
+  const fs::path classes = tempPng("-classes.json"), bad = tempPng("-bad-classes.json");
+  std::ofstream(classes) << R"({"classes": [
+    {"name": "unknown", "role": "unknown", "id": 0, "colour": [90, 90, 96]},
+    {"name": "wall", "role": "static", "id": 1, "colour": [0, 255, 0]},
+    {"name": "ghost", "role": "ghost", "id": 2, "colour": "robot"}]})";
+  std::ofstream(bad) << R"({"classes": [
+    {"name": "unknown", "role": "unknown", "id": 0, "colour": [90, 90, 96]},
+    {"name": "wall", "role": "static", "id": 1, "colour": [0, 255, 0]},
+    {"name": "door", "id": 1, "colour": [9, 9, 9]},
+    {"name": "ghost", "role": "ghost", "id": 2, "colour": "robot"}]})";
+  const fs::path out = tempPng("-classes.png");
+  const std::string common = "sim:lap-laser:1 -o '" + out.string() + "' --size 160x100 --view top --color-by truth --no-legend";
+  auto greens = [&] {
+    const RgbaImage img = readPng(out);
+    std::size_t n = 0;
+    for (std::size_t i = 0; i + 3 < img.pixels.size(); i += 4)  // green, give or take the shading
+      n += img.pixels[i] < 60 && img.pixels[i + 1] > 200 && img.pixels[i + 2] < 60;
+    return n;
+  };
+  CommandRun r = render(common);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::size_t builtIn = greens();  // static is grey (green: a robot's marks only)
+  r = render(common + " --classes '" + classes.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::size_t walls = greens();
+  EXPECT_GT(walls, builtIn + 1000) << builtIn << " green pixels built in, " << walls << " with the class file";
+  fs::remove(out);
+  r = render(common + " --classes '" + bad.string() + "'");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("door"), std::string::npos) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+  fs::remove(classes);
+  fs::remove(bad);
+}
+
 }  // namespace
 }  // namespace ghostlab::ui
