@@ -211,9 +211,13 @@ TEST(LabelReviewView, ScreenshotsForAPersonToLookAt) {
     for (int i = 0; i < 100 && (v.coarse() || !v.converged()); ++i) v.frame({}, 0.05);
     writePng(fs::path(out) / name, v.capture());
   };
+  // The Agreement section sits below the fold: the wheel over the Labels tab scrolls to it.
+  v.frame({InputEvent::move(1100, 500)}, 0.05);
+  for (int i = 0; i < 6; ++i) v.frame({InputEvent::scroll(0, -10)}, 0.05);
   shot("p21-agreement.png");
   ASSERT_TRUE(lt->openReview(dir / "a.label", dir / "b.label", dir / "merged.label"));
   v.state().colourMode = "labels";
+  for (int i = 0; i < 6; ++i) v.frame({InputEvent::scroll(0, -10)}, 0.05);  // down to the Review section
   shot("p21-review-cluster1.png");
   press(v, input::letter('t'));
   shot("p21-review-cluster1-A.png");
