@@ -27,7 +27,7 @@ std::vector<LabelShortcut> labelShortcuts(const LabelClasses& classes) {
         {LabelAction::Undo, letter('z'), kCtrl, -1, "Ctrl+Z", "Undo the last label edit"},
         {LabelAction::Redo, letter('y'), kCtrl, -1, "Ctrl+Y", "Redo"},
         {LabelAction::Redo, letter('z'), kCtrl | kShift, -1, "Ctrl+Shift+Z", "Redo"},
-        {LabelAction::Save, letter('s'), kCtrl, -1, "Ctrl+S", "Save the hand labels"},
+        {LabelAction::Save, letter('s'), kCtrl, -1, "Ctrl+S", "Save the hand labels (in a review: the merged file and its progress)"},
         {LabelAction::ToolOrbit, kEscape, 0, -1, "Esc", "Orbit tool (cancels a selection gesture)"},
         {LabelAction::ToolRectangle, letter('s'), 0, -1, "S", "Rectangle selection"},
         {LabelAction::ToolLasso, letter('l'), 0, -1, "L", "Lasso selection"},
