@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -25,6 +26,8 @@ struct LocalizeOptions {
   std::string session;
   std::string mode = "cooperative";
   int observer = 0;
+  std::string anchoring = "observer";
+  bool noRefine = false;
   bool json = false;
 };
 
@@ -63,6 +66,12 @@ int runLocalize(const LocalizeOptions& o) {
     return kBadInput;
   }
   params.observer = o.observer;
+  if (!parseAnchoring(o.anchoring, params.anchoring)) {
+    std::fprintf(stderr, "ghostlab localize: --anchoring must be observer or truth_starts, not '%s'\n",
+                 o.anchoring.c_str());
+    return kBadInput;
+  }
+  params.refinement.enabled = !o.noRefine;
   Progress progress;
   Session session;
   try {
@@ -89,6 +98,7 @@ int runLocalize(const LocalizeOptions& o) {
     j["session"] = session.name;
     j["mode"] = toString(rep.mode);
     j["observer"] = params.observer;
+    j["anchoring"] = toString(rep.anchoring);
     j["has_truth"] = rep.hasTruth;
     j["evaluated_scans"] = rep.evaluated;
     j["mean_position_error_m"] = rep.meanPositionError;
@@ -96,6 +106,17 @@ int runLocalize(const LocalizeOptions& o) {
     j["max_position_error_m"] = rep.maxPositionError;
     j["mean_heading_error_deg"] = rep.meanHeadingError * kDeg;
     j["mean_odometry_error_m"] = rep.meanOdometryError;
+    j["sequential"] = {{"mean_position_error_m", rep.meanSequentialError},
+                       {"mean_heading_error_deg", rep.meanSequentialHeadingError * kDeg}};
+    if (rep.refined) {
+      std::map<std::string, int> kinds;
+      for (const PoseConstraint& c : rep.refinement.graph.constraints) ++kinds[toString(c.kind)];
+      j["refinement"] = {{"rounds", rep.refinement.rounds},
+                         {"seconds", rep.refinement.seconds},
+                         {"solve_seconds", rep.refinement.solution.seconds},
+                         {"map_disagreement", rep.refinement.disagreement},
+                         {"constraints", kinds}};
+    }
     j["histogram"] = {{"bin_width_m", rep.binWidth}, {"counts", rep.histogram}};
     j["sightings"] = rep.sightings;
     j["associated_sightings"] = rep.associated;
@@ -111,8 +132,10 @@ int runLocalize(const LocalizeOptions& o) {
                           {"score", sc.score},         {"x", sc.pose.x},
                           {"y", sc.pose.y},            {"theta_deg", sc.pose.theta * kDeg}};
       if (sc.partner >= 0) e["partner"] = sc.partner;
+      if (rep.refined) e["sequential"] = {{"x", sc.sequential.x}, {"y", sc.sequential.y}, {"theta_deg", sc.sequential.theta * kDeg}};
       if (sc.truth) {
         e["position_error_m"] = sc.positionError;
+        if (rep.refined) e["sequential_position_error_m"] = sc.sequentialPositionError;
         e["heading_error_deg"] = sc.headingError * kDeg;
         e["odometry_error_m"] = sc.odometryPositionError;
       }
@@ -123,8 +146,8 @@ int runLocalize(const LocalizeOptions& o) {
     return kOk;
   }
 
-  std::printf("%s: %s localization, %zu scans of %zu robots (observer %d)\n", session.name.c_str(),
-              toString(rep.mode), rep.scans.size(), session.robots.size(), params.observer);
+  std::printf("%s: %s localization, %zu scans of %zu robots (observer %d, anchoring %s)\n", session.name.c_str(),
+              toString(rep.mode), rep.scans.size(), session.robots.size(), params.observer, toString(rep.anchoring));
   std::printf("%6s %5s %8s %-9s %5s %8s %8s %8s %9s %9s\n", "frame", "robot", "stamp", "fix", "score", "x", "y",
               "theta", "err_m", "err_deg");
   for (const ScanLocalization& sc : rep.scans) {
@@ -140,6 +163,10 @@ int runLocalize(const LocalizeOptions& o) {
                 rep.evaluated, rep.meanPositionError, rep.medianPositionError, rep.maxPositionError,
                 rep.meanHeadingError * kDeg);
     std::printf("odometry alone: mean %.3f m\n", rep.meanOdometryError);
+    if (rep.refined)
+      std::printf("sequential placement (before the pose graph): mean %.3f m, heading %.2f deg; refined in %d rounds, %.2f s\n",
+                  rep.meanSequentialError, rep.meanSequentialHeadingError * kDeg, rep.refinement.rounds,
+                  rep.refinement.seconds);
     std::printf("error distribution (%.2f m bins):", rep.binWidth);
     for (std::size_t b = 0; b < rep.histogram.size(); ++b)
       if (rep.histogram[b]) std::printf(" %s%.2f:%zu", b + 1 == rep.histogram.size() ? ">=" : "<",
@@ -162,6 +189,11 @@ RegisterCommand reg("localize", 60, [](CLI::App& parent) -> std::function<int()>
   c->add_option("--mode", opts->mode, "single (each robot on its own map) or cooperative (shared map, sightings)")
       ->capture_default_str();
   c->add_option("--observer", opts->observer, "Robot whose frame the cooperative map is kept in")->capture_default_str();
+  c->add_option("--anchoring", opts->anchoring,
+                 "observer (only the observer's first pose is known; the default) or truth_starts (every robot's "
+                 "first scan at its true start pose, borrowing the simulator's truth)")
+      ->capture_default_str();
+  c->add_flag("--no-refine", opts->noRefine, "Cooperative mode: keep the sequential placement (no team pose graph)");
   c->add_flag("--json", opts->json, "Print the report as JSON");
   return [opts] { return runLocalize(*opts); };
 });

@@ -21,6 +21,15 @@ bool parseLocalizationMode(const std::string& s, LocalizationMode& out) {
   return true;
 }
 
+const char* toString(Anchoring a) { return a == Anchoring::Observer ? "observer" : "truth_starts"; }
+
+bool parseAnchoring(const std::string& s, Anchoring& out) {
+  if (s == "observer") out = Anchoring::Observer;
+  else if (s == "truth_starts") out = Anchoring::TruthStarts;
+  else return false;
+  return true;
+}
+
 const char* toString(PoseFix f) {
   switch (f) {
     case PoseFix::Anchor: return "anchor";
@@ -35,16 +44,8 @@ const char* toString(PoseFix f) {
 
 namespace {
 
-/// x-y (body frame) of the frame's returns whose height lies in the band.
 std::vector<Eigen::Vector2d> sectionPoints(const Session& s, std::size_t frame, const HeightBand& band) {
-  const Frame& f = s.frames()[frame];
-  const Eigen::Isometry3d& mount = s.robotOfFrame(frame).mount;
-  std::vector<Eigen::Vector2d> out;
-  for (std::size_t i = 0; i < f.count; ++i) {
-    const Eigen::Vector3d q = mount * Eigen::Vector3d(f.localXyz[3 * i], f.localXyz[3 * i + 1], f.localXyz[3 * i + 2]);
-    if (band.contains(q.z())) out.emplace_back(q.x(), q.y());
-  }
-  return out;
+  return bodySectionPoints(s, frame, band);
 }
 
 void insertFrame(OccupancyList& list, const Session& s, std::size_t frame, const Eigen::Isometry3d& sensorPose) {
@@ -58,6 +59,15 @@ void insertFrame(OccupancyList& list, const Session& s, std::size_t frame, const
     world[3 * i + 2] = w.z();
   }
   list.insertScan(sensor.translation(), world.data(), f.count);
+}
+
+std::vector<Eigen::Vector2i> cellsAtPose(const std::vector<Eigen::Vector2d>& scan, const Pose2& pose, double r) {
+  const double c = std::cos(pose.theta), sn = std::sin(pose.theta);
+  std::vector<Eigen::Vector2i> out;
+  out.reserve(scan.size());
+  for (const Eigen::Vector2d& q : scan)
+    out.emplace_back(cellIndex(c * q.x() - sn * q.y() + pose.x, r), cellIndex(sn * q.x() + c * q.y() + pose.y, r));
+  return out;
 }
 
 struct Placement {
@@ -104,6 +114,50 @@ class Localizer {
           ++n;
         }
     return {sx / n, sy / n, Pose2::wrapAngle(at.theta + st / n)};
+  }
+
+  /// A robot's first scan with no anchor and no prediction: a mutual detection with a
+  /// placed robot (matched by range) when the map supports it; else the best of the
+  /// sighting loci over every heading, or a search over the whole map, when it scores at
+  /// least firstScanMinScore; else the best mutual or locus pose found.
+  Placement placeFirst(const CrossSectionGrid& grid, const std::vector<Eigen::Vector2d>& scan,
+                       const std::vector<std::vector<Sighting>>& raw, const std::vector<std::optional<Pose2>>& placed,
+                       const std::vector<std::size_t>& frameOf, std::size_t noFrame, std::size_t r) const {
+    std::optional<Placement> mutualBest, sweptBest;
+    auto consider = [&](std::optional<Placement>& best, const Pose2& q, PoseFix fix, int partner) {
+      const int score = grid.width() ? scoreAtPose(grid, scan, q) : 0;
+      if (!best || score > best->score) best = Placement{q, fix, score, partner};
+    };
+    for (std::size_t sIdx = 0; sIdx < placed.size(); ++sIdx) {
+      if (sIdx == r || !placed[sIdx] || frameOf[sIdx] >= noFrame) continue;
+      const Pose2& sp = *placed[sIdx];
+      for (const Sighting& x : raw[sIdx]) {  // S sees something: is it r?
+        for (const Sighting& y : raw[r])
+          if (std::abs(x.range - y.range) <= p_.mutual.maxRangeGap)
+            consider(mutualBest, locusFromMutual(sp, x, y).fixed, PoseFix::Mutual, int(sIdx));
+        for (const Pose2& q : locusFromSeenBy(sp, x).sample(p_.angleStep)) consider(sweptBest, q, PoseFix::SeenBy, int(sIdx));
+      }
+      for (const Sighting& y : raw[r])  // r sees something: is it S?
+        for (const Pose2& q : locusFromSeeing(sp, y).sample(p_.angleStep)) consider(sweptBest, q, PoseFix::Seeing, int(sIdx));
+    }
+    auto finish = [&](Placement pl) {
+      if (grid.width() && p_.subCell && pl.fix != PoseFix::Mutual && pl.score >= p_.minScore)
+        pl.pose = subCell(grid, scan, pl.pose);
+      return pl;
+    };
+    if (mutualBest && mutualBest->score >= p_.minScore) return finish(*mutualBest);
+    if (sweptBest && sweptBest->score >= p_.firstScanMinScore) return finish(*sweptBest);
+    if (grid.width() && !scan.empty()) {
+      const double r0 = p_.resolution;
+      const Pose2 centre{(grid.originX() + 0.5 * grid.width()) * r0, (grid.originY() + 0.5 * grid.height()) * r0, 0};
+      const SearchWindow w =
+          SearchWindow::around(centre, 0.5 * std::max(grid.width(), grid.height()) * r0, M_PI, r0, p_.angleStep);
+      const SearchResult res = searchFast(grid, scan, w);
+      if (res.best.score >= p_.firstScanMinScore) return finish({res.best.pose, PoseFix::Search, res.best.score});
+    }
+    if (mutualBest) return *mutualBest;
+    if (sweptBest) return *sweptBest;
+    return {Pose2{}, PoseFix::Odometry, 0};
   }
 
   /// Best-scoring pose of the locus within the search window about the prediction.
@@ -181,6 +235,7 @@ LocalizationReport localize(const Session& s, const LocalizationParams& p, Progr
     // Predictions (or anchors) of every robot scanning now.
     std::vector<std::optional<Pose2>> pred(nRobots), placedPose(nRobots);
     std::vector<std::size_t> frameOf(nRobots, frames.size());
+    std::vector<bool> firstScan(nRobots, false);
     for (std::size_t fi : group) {
       const FrameMeta& m = frames[fi].meta;
       const std::size_t r = std::size_t(m.robot);
@@ -190,7 +245,10 @@ LocalizationReport localize(const Session& s, const LocalizationParams& p, Progr
       sc.robot = m.robot;
       sc.stamp = m.stamp;
       sc.truth = m.truth;
-      if (!last[r]) {
+      if (!last[r] && coop && p.anchoring == Anchoring::Observer && r != std::size_t(p.observer)) {
+        firstScan[r] = true;  // placed from sightings or by search below
+        sc.fix = PoseFix::Search;
+      } else if (!last[r]) {
         const Pose2 anchor = m.truth ? *m.truth : m.estimate;
         sc.pose = sc.odometry = anchor;
         sc.fix = PoseFix::Anchor;
@@ -211,6 +269,10 @@ LocalizationReport localize(const Session& s, const LocalizationParams& p, Progr
       sc.score = pl.score;
       sc.partner = pl.partner;
       placedPose[r] = pl.pose;
+      if (!dead[r]) {  // a first scan placed without an anchor: dead reckoning starts here
+        dead[r] = pl.pose;
+        sc.odometry = pl.pose;
+      }
     };
 
     if (!coop) {
@@ -222,9 +284,33 @@ LocalizationReport localize(const Session& s, const LocalizationParams& p, Progr
       }
     } else {
       const CrossSectionGrid grid = CrossSectionGrid::fromCells(crossSectionCells(maps[0], p.band), p.resolution);
-      // Sightings of this instant, named by the predicted poses.
+      std::vector<std::vector<Eigen::Vector2d>> scan(nRobots);
+      for (std::size_t fi : group) scan[std::size_t(frames[fi].meta.robot)] = sectionPoints(s, fi, p.band);
+      const std::size_t obs = std::size_t(p.observer);
+      if (frameOf[obs] < frames.size() && !placedPose[obs]) place(obs, loc.search(grid, scan[obs], *pred[obs]));
+
+      // First scans with no anchor: placed from the raw sightings of robots placed now, or
+      // by a search over the whole map (with this instant's placed scans in it).
+      if (std::any_of(firstScan.begin(), firstScan.end(), [](bool b) { return b; })) {
+        std::vector<std::vector<Sighting>> raw(nRobots);
+        for (std::size_t fi : group) raw[std::size_t(frames[fi].meta.robot)] = detectBeacons(s, fi, p.beacons);
+        for (std::size_t r = 0; r < nRobots; ++r) {
+          if (!firstScan[r] || placedPose[r]) continue;
+          std::vector<Eigen::Vector2i> cells = crossSectionCells(maps[0], p.band);
+          for (std::size_t q = 0; q < nRobots; ++q) {
+            if (!placedPose[q] || frameOf[q] >= frames.size()) continue;
+            const auto qc = cellsAtPose(scan[q], *placedPose[q], p.resolution);
+            cells.insert(cells.end(), qc.begin(), qc.end());
+          }
+          const CrossSectionGrid g0 = CrossSectionGrid::fromCells(cells, p.resolution);
+          place(r, loc.placeFirst(g0, scan[r], raw, placedPose, frameOf, frames.size(), r));
+        }
+      }
+
+      // Sightings of this instant, named by the placed or predicted poses.
       std::vector<Pose2> believed(nRobots);
-      for (std::size_t r = 0; r < nRobots; ++r) believed[r] = pred[r] ? *pred[r] : (last[r] ? *last[r] : Pose2{});
+      for (std::size_t r = 0; r < nRobots; ++r)
+        believed[r] = placedPose[r] ? *placedPose[r] : (pred[r] ? *pred[r] : (last[r] ? *last[r] : Pose2{1e6, 1e6, 0}));
       std::vector<Sighting> sightings;
       for (std::size_t fi : group) {
         auto found = detectBeacons(s, fi, p.beacons);
@@ -240,11 +326,11 @@ LocalizationReport localize(const Session& s, const LocalizationParams& p, Progr
       }
       const auto mutual = findMutualDetections(sightings, p.mutual);
       rep.mutualDetections += mutual.size();
-      std::vector<std::vector<Eigen::Vector2d>> scan(nRobots);
-      for (std::size_t fi : group) scan[std::size_t(frames[fi].meta.robot)] = sectionPoints(s, fi, p.band);
-
-      const std::size_t obs = std::size_t(p.observer);
-      if (frameOf[obs] < frames.size() && !placedPose[obs]) place(obs, loc.search(grid, scan[obs], *pred[obs]));
+      for (std::size_t k = 0; k < sightings.size(); ++k) {
+        TeamSighting ts{sightings[k], frameOf[std::size_t(sightings[k].target)], false};
+        for (const auto& m : mutual) ts.mutual = ts.mutual || m.first == k || m.second == k;
+        rep.teamSightings.push_back(ts);
+      }
 
       // Place the others by their strongest sighting of a robot already placed.
       for (;;) {
@@ -313,35 +399,64 @@ LocalizationReport localize(const Session& s, const LocalizationParams& p, Progr
     reportProgress(progress, double(ii + 1) / double(instants.size()));
   }
 
-  // Errors against the truth.
+  for (ScanLocalization& sc : rep.scans) sc.sequential = sc.pose;
+  rep.anchoring = coop ? p.anchoring : Anchoring::TruthStarts;
+
+  // The team pose graph over every scan, the sequential poses its initial guess.
+  if (coop && p.refinement.enabled && !frames.empty()) {
+    std::vector<Pose2> initial(frames.size());
+    std::vector<bool> fixed(frames.size());
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      initial[i] = rep.scans[i].pose;
+      fixed[i] = rep.scans[i].fix == PoseFix::Anchor;
+    }
+    rep.refinement = refineTeam(s, initial, fixed, rep.teamSightings, p.resolution, p.band, p.angleStep, p.occupancy,
+                                p.refinement);
+    rep.refined = true;
+    for (std::size_t i = 0; i < frames.size(); ++i) rep.scans[i].pose = rep.refinement.poses[i];
+  }
+  scoreLocalization(rep);
+  return rep;
+}
+
+void scoreLocalization(LocalizationReport& rep) {
   std::vector<double> errs;
-  double headSum = 0, odoSum = 0;
+  double headSum = 0, odoSum = 0, seqSum = 0, seqHeadSum = 0;
+  rep.hasTruth = false;
   for (ScanLocalization& sc : rep.scans) {
     if (!sc.truth) continue;
     rep.hasTruth = true;
     sc.positionError = sc.pose.distanceTo(*sc.truth);
     sc.headingError = std::abs(Pose2::wrapAngle(sc.pose.theta - sc.truth->theta));
     sc.odometryPositionError = sc.odometry.distanceTo(*sc.truth);
+    sc.sequentialPositionError = sc.sequential.distanceTo(*sc.truth);
+    sc.sequentialHeadingError = std::abs(Pose2::wrapAngle(sc.sequential.theta - sc.truth->theta));
     if (sc.fix == PoseFix::Anchor) continue;
     errs.push_back(sc.positionError);
     headSum += sc.headingError;
     odoSum += sc.odometryPositionError;
+    seqSum += sc.sequentialPositionError;
+    seqHeadSum += sc.sequentialHeadingError;
   }
   rep.evaluated = errs.size();
   rep.histogram.assign(21, 0);
+  rep.meanPositionError = rep.meanHeadingError = rep.meanOdometryError = rep.maxPositionError = 0;
+  rep.medianPositionError = rep.meanSequentialError = rep.meanSequentialHeadingError = 0;
   if (!errs.empty()) {
-    rep.meanPositionError = std::accumulate(errs.begin(), errs.end(), 0.0) / double(errs.size());
-    rep.meanHeadingError = headSum / double(errs.size());
-    rep.meanOdometryError = odoSum / double(errs.size());
+    const double n = double(errs.size());
+    rep.meanPositionError = std::accumulate(errs.begin(), errs.end(), 0.0) / n;
+    rep.meanHeadingError = headSum / n;
+    rep.meanOdometryError = odoSum / n;
+    rep.meanSequentialError = seqSum / n;
+    rep.meanSequentialHeadingError = seqHeadSum / n;
     rep.maxPositionError = *std::max_element(errs.begin(), errs.end());
     std::vector<double> sorted = errs;
     std::sort(sorted.begin(), sorted.end());
-    const std::size_t n = sorted.size();
-    rep.medianPositionError = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+    const std::size_t m = sorted.size();
+    rep.medianPositionError = m % 2 ? sorted[m / 2] : 0.5 * (sorted[m / 2 - 1] + sorted[m / 2]);
     for (double e : errs)
       ++rep.histogram[std::min(rep.histogram.size() - 1, std::size_t(e / rep.binWidth))];
   }
-  return rep;
 }
 
 void applyLocalization(Session& s, const LocalizationReport& rep) {

@@ -9,8 +9,18 @@
 //                order mutual detection (pose fixed), seen by a placed robot (heading
 //                swept), seeing a placed robot (circle swept), matching along the locus;
 //                a robot with none is aligned by exhaustive search like the observer.
-// Every robot's first scan is anchored at its known start pose (the truth when the
-// session has it, its estimate otherwise), which fixes the observer's frame.
+//                Then the team pose graph refines every scan of every robot together
+//                (TeamRefinement.h), the sequential poses its initial guess.
+// Anchoring (what the map frame and the first scans are tied to):
+//   observer:    only the observer's first pose is anchored (at its start pose, the frame
+//                of the map: the truth when the session has it, so errors are in the truth's
+//                frame, its estimate otherwise). Every other robot's first scan is placed
+//                from sightings of robots already placed or by a search over the whole map,
+//                as a real team would. The default.
+//   truth_starts: every robot's first scan at its known start pose (the truth when the
+//                session has it): the earlier behaviour, kept for comparison; it borrows
+//                what a real team does not know.
+// Single mode anchors every robot's first scan at its start pose (each robot's own map).
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -21,6 +31,7 @@
 #include "core/mapping/CrossSection.h"
 #include "core/mapping/OccupancyList.h"
 #include "core/mapping/Sighting.h"
+#include "core/mapping/TeamRefinement.h"
 #include "core/model/Pose2.h"
 
 namespace ghostlab {
@@ -31,6 +42,11 @@ enum class LocalizationMode { Single, Cooperative };
 const char* toString(LocalizationMode m);
 /// Parses "single" / "cooperative"; false on anything else.
 bool parseLocalizationMode(const std::string& s, LocalizationMode& out);
+
+enum class Anchoring { Observer, TruthStarts };
+const char* toString(Anchoring a);
+/// Parses "observer" / "truth_starts"; false on anything else.
+bool parseAnchoring(const std::string& s, Anchoring& out);
 
 struct LocalizationParams {
   LocalizationMode mode = LocalizationMode::Cooperative;
@@ -52,6 +68,11 @@ struct LocalizationParams {
   BeaconDetectionParams beacons;
   MutualDetectionParams mutual;
   OccupancyUpdate occupancy;
+  Anchoring anchoring = Anchoring::Observer;  // cooperative mode only
+  /// Coincident cells a swept placement of a robot's first unanchored scan needs (a sighting
+  /// locus over every heading, or a search over the whole map and every heading).
+  int firstScanMinScore = 30;
+  RefinementParams refinement;   // the team pose graph after the sequential placement
 };
 
 /// How a scan's pose was found.
@@ -62,11 +83,13 @@ struct ScanLocalization {
   std::size_t frame = 0;
   int robot = 0;
   double stamp = 0;
-  Pose2 pose;        // localized body pose
+  Pose2 pose;        // localized body pose (refined when the refinement ran)
+  Pose2 sequential;  // the sequential placement (the refinement's initial guess)
   Pose2 odometry;    // dead-reckoned from the anchor (no correction), for comparison
   std::optional<Pose2> truth;
   double positionError = 0, headingError = 0;        // vs truth (m, rad); 0 without truth
   double odometryPositionError = 0;                  // dead reckoning vs truth (m)
+  double sequentialPositionError = 0, sequentialHeadingError = 0;
   PoseFix fix = PoseFix::Anchor;
   int score = 0;     // coincident cells of the accepted pose (0 for anchors)
   int partner = -1;  // the placed robot of a sighting fix
@@ -81,6 +104,12 @@ struct LocalizationReport {
   double meanPositionError = 0, medianPositionError = 0, maxPositionError = 0;
   double meanHeadingError = 0;     // rad
   double meanOdometryError = 0;    // dead reckoning, m
+  double meanSequentialError = 0, meanSequentialHeadingError = 0;  // before refinement
+  Anchoring anchoring = Anchoring::Observer;
+  /// The sightings used (associated to a team-mate scanning at the same instant).
+  std::vector<TeamSighting> teamSightings;
+  bool refined = false;
+  RefinementResult refinement;  // when refined
   /// Position errors in bins of `binWidth` m; the last bin holds everything beyond.
   double binWidth = 0.05;
   std::vector<std::size_t> histogram;
@@ -92,6 +121,10 @@ struct LocalizationReport {
 /// robots with no body points, or a non-positive resolution.
 LocalizationReport localize(const Session& session, const LocalizationParams& params = {},
                             Progress* progress = nullptr);
+
+/// (Re)computes the errors and the summary of the report from each scan's pose, sequential
+/// pose and odometry against the truth (after a re-solve of the graph, say).
+void scoreLocalization(LocalizationReport& report);
 
 /// Moves every frame to its localized pose (the cloud is re-registered from the kept
 /// sensor-frame points).
