@@ -115,6 +115,7 @@ int runLocalize(const LocalizeOptions& o) {
                          {"seconds", rep.refinement.seconds},
                          {"solve_seconds", rep.refinement.solution.seconds},
                          {"map_disagreement", rep.refinement.disagreement},
+                         {"graph_error", rep.refinement.graphError},
                          {"constraints", kinds}};
     }
     j["histogram"] = {{"bin_width_m", rep.binWidth}, {"counts", rep.histogram}};

@@ -124,7 +124,7 @@ GraphSolveResult solve(const TeamPoseGraph& g, const GraphSolveOptions& o) {
   std::vector<ceres::ResidualBlockId> blocks(g.constraints.size(), nullptr);
   for (std::size_t k = 0; k < g.constraints.size(); ++k) {
     const PoseConstraint& c = g.constraints[k];
-    if (c.a >= n || (c.kind != ConstraintKind::ScanMatch && c.b >= n))
+    if (c.a >= n || c.b >= n)
       throw std::invalid_argument("pose graph: constraint " + std::to_string(k) + " names a node out of range");
     if (!c.enabled) continue;
     ceres::LossFunction* loss = o.robust && c.kind != ConstraintKind::Odometry ? &cauchy : nullptr;
@@ -147,6 +147,13 @@ GraphSolveResult solve(const TeamPoseGraph& g, const GraphSolveOptions& o) {
         used[c.b] = true;
         break;
       case ConstraintKind::ScanMatch:
+        if (c.b != c.a) {  // a scan matched on one other scan: relative
+          blocks[k] = problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BetweenCost, 3, 3, 3>(
+                                                   new BetweenCost{c.relative, sqrtInformation(c.information)}),
+                                               loss, pa, &x[3 * c.b]);
+          used[c.b] = true;
+          break;
+        }
         blocks[k] = problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PriorCost, 3, 3>(
                                                  new PriorCost{c.relative, sqrtInformation(c.information)}),
                                              loss, pa);

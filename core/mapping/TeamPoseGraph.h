@@ -12,8 +12,10 @@
 //                end is fixed.
 //   Mutual       one of the two sightings of a mutual detection (a Sighting factor each;
 //                together they fix the relative pose).
-//   ScanMatch    a's pose in the map frame, from matching its cross-section on the map of
-//                the other scans; information from the score distribution of the search.
+//   ScanMatch    with b == a: a's pose in the map frame, from matching its cross-section on
+//                the map of the other scans; with b != a: b in a's frame, from matching scan b
+//                on scan a (the same robot's, or another robot's at the same instant).
+//                Information from the score distribution of the search.
 //   LoopClosure  b in a's frame, from matching scan b on scan a of another robot taken at
 //                another time.
 // Every constraint but odometry goes through a robust loss (Cauchy), so one false sighting
@@ -31,8 +33,8 @@ const char* toString(ConstraintKind k);
 
 struct PoseConstraint {
   ConstraintKind kind = ConstraintKind::Odometry;
-  std::size_t a = 0, b = 0;   // node indices (ScanMatch uses a only)
-  Pose2 relative;             // Odometry, LoopClosure: b in a's frame; ScanMatch: a in the map
+  std::size_t a = 0, b = 0;   // node indices (a unary ScanMatch has b == a)
+  Pose2 relative;             // b in a's frame; a unary ScanMatch: a in the map
   Eigen::Vector2d seen{0, 0}; // Sighting, Mutual: b's body centre in a's body frame (m)
   /// Odometry, LoopClosure, ScanMatch: 3x3 over (x, y, theta); Sighting, Mutual: the
   /// top-left 2x2 over (x, y) is used.

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -41,14 +42,25 @@ struct FrameRays {
   Eigen::Isometry3d mount = Eigen::Isometry3d::Identity();
 };
 
-std::vector<FrameRays> frameRays(const Session& s, const HeightBand& band, float resolution) {
+std::vector<FrameRays> frameRays(const Session& s, const HeightBand& band, float resolution, double thinning) {
   const std::size_t n = s.frames().size();
   std::vector<FrameRays> out(n);
   tbb::parallel_for(std::size_t(0), n, [&](std::size_t fi) {
     const Frame& f = s.frames()[fi];
     FrameRays& fr = out[fi];
     fr.mount = s.robotOfFrame(fi).mount;
-    fr.section = bodySectionPoints(s, fi, band);
+    // One point per `thinning` of a cell: the match scores distinct cells, so points that
+    // close add little but time.
+    {
+      std::vector<Eigen::Vector2d> all = bodySectionPoints(s, fi, band);
+      std::vector<std::pair<std::int64_t, std::size_t>> key(all.size());
+      const double q = std::max(thinning, 1e-6) * resolution;
+      for (std::size_t i = 0; i < all.size(); ++i)
+        key[i] = {(std::int64_t(std::floor(all[i].x() / q)) << 32) ^ (std::int64_t(std::floor(all[i].y() / q)) & 0xffffffff), i};
+      std::sort(key.begin(), key.end());
+      for (std::size_t i = 0; i < key.size(); ++i)
+        if (i == 0 || key[i].first != key[i - 1].first) fr.section.push_back(all[key[i].second]);
+    }
     // A ray rises monotonically from a sensor below the band, so one ending below the
     // lowest band voxel's floor never touches a band voxel (centre in the band).
     const double zLow = band.zMin - resolution;
@@ -262,51 +274,59 @@ TeamPoseGraph buildGraph(const Session& s, const std::vector<FrameRays>& rays, c
   }
 
   // Scan matches and loop closures, one scan at a time in parallel.
-  std::vector<std::optional<PoseConstraint>> matchOf(n), loopOf(n);
+  std::vector<std::optional<PoseConstraint>> matchOf(n);
+  std::vector<std::vector<PoseConstraint>> pairsOf(n);
   tbb::parallel_for(std::size_t(0), n, [&](std::size_t i) {
     if (fixed[i]) return;
+    if (p.mapPriors)
     if (auto m = matchScan(map.without(i), rays[i].section, poses[i], angleStep, p)) {
       PoseConstraint c;
       c.kind = ConstraintKind::ScanMatch;
       c.a = c.b = i;
       c.relative = m->pose;
-      c.information = m->covariance.inverse();
+      c.information = p.mapPriorWeight * m->covariance.inverse();
       matchOf[i] = c;
     }
-    if (!p.loopClosures) return;
-    // The earlier scan of another robot that overlaps this one most.
-    std::size_t bestJ = n, bestOverlap = 0;
+    if (p.pairMatchesPerScan <= 0) return;
+    // The scans this one overlaps most among those taken earlier (or at the same instant by
+    // a robot listed before it): each a relative constraint, a loop closure when it is
+    // another robot's scan from another time.
+    std::vector<std::pair<std::size_t, std::size_t>> cand;  // (overlap, j)
     for (std::size_t j = 0; j < n; ++j) {
-      if (frames[j].meta.robot == frames[i].meta.robot) continue;
-      if (frames[j].meta.stamp > frames[i].meta.stamp - 1.0) continue;  // another (earlier) time
+      if (j == i) continue;
+      const double dt = frames[i].meta.stamp - frames[j].meta.stamp;
+      const bool sameInstant = std::abs(dt) <= 1.0;
+      if (sameInstant ? (frames[j].meta.robot == frames[i].meta.robot || j > i) : dt < 0) continue;
       if (poses[j].distanceTo(poses[i]) > p.loopMaxDistance) continue;
       const std::size_t ov = commonCells(map.cells[i], map.cells[j]);
-      if (ov > bestOverlap) {
-        bestOverlap = ov;
-        bestJ = j;
-      }
+      if (int(ov) >= p.minLoopScore) cand.emplace_back(ov, j);
     }
-    if (bestJ == n || int(bestOverlap) < p.minLoopScore) return;
-    const CrossSectionGrid other = CrossSectionGrid::fromCells(map.cells[bestJ], map.r);
+    std::sort(cand.begin(), cand.end(), [](const auto& x, const auto& y) { return x.first > y.first || (x.first == y.first && x.second < y.second); });
+    if (cand.size() > std::size_t(p.pairMatchesPerScan)) cand.resize(std::size_t(p.pairMatchesPerScan));
     RefinementParams lp = p;
     lp.minMatchScore = p.minLoopScore;
-    if (auto m = matchScan(other, rays[i].section, poses[i], angleStep, lp)) {
+    for (const auto& [overlap, jj] : cand) {
+      const std::size_t j = jj;
+      const CrossSectionGrid other = CrossSectionGrid::fromCells(map.cells[j], map.r);
+      const auto m = matchScan(other, rays[i].section, poses[i], angleStep, lp);
+      if (!m) continue;
       PoseConstraint c;
-      c.kind = ConstraintKind::LoopClosure;
-      c.a = bestJ;
+      const bool loop = frames[j].meta.robot != frames[i].meta.robot && std::abs(frames[i].meta.stamp - frames[j].meta.stamp) > 1.0;
+      c.kind = loop ? ConstraintKind::LoopClosure : ConstraintKind::ScanMatch;
+      c.a = j;
       c.b = i;
-      c.relative = poses[bestJ].between(m->pose);
+      c.relative = poses[j].between(m->pose);
       // The spread is in the map frame; the residual is in scan a's frame.
       Eigen::Matrix3d J = Eigen::Matrix3d::Identity();
-      const double ca = std::cos(poses[bestJ].theta), sa = std::sin(poses[bestJ].theta);
+      const double ca = std::cos(poses[j].theta), sa = std::sin(poses[j].theta);
       J.topLeftCorner<2, 2>() << ca, sa, -sa, ca;
       c.information = (J * m->covariance * J.transpose()).inverse();
-      loopOf[i] = c;
+      pairsOf[i].push_back(c);
     }
   });
   for (std::size_t i = 0; i < n; ++i) {
     if (matchOf[i]) g.constraints.push_back(*matchOf[i]);
-    if (loopOf[i]) g.constraints.push_back(*loopOf[i]);
+    for (const PoseConstraint& c : pairsOf[i]) g.constraints.push_back(c);
   }
   return g;
 }
@@ -322,7 +342,7 @@ double meanDisagreement(const TeamMap& m) {
 
 double mapDisagreement(const Session& s, const std::vector<Pose2>& poses, float resolution, const HeightBand& band,
                        const OccupancyUpdate& occupancy) {
-  const std::vector<FrameRays> rays = frameRays(s, band, resolution);
+  const std::vector<FrameRays> rays = frameRays(s, band, resolution, RefinementParams{}.scanThinning);
   return meanDisagreement(buildMap(s, rays, poses, resolution, band, occupancy));
 }
 
@@ -337,7 +357,7 @@ RefinementResult refineTeam(const Session& s, const std::vector<Pose2>& initial,
     if (ts.sighting.frame >= n || ts.targetFrame >= n)
       throw std::invalid_argument("team refinement: a sighting names a frame out of range");
   RefinementResult out;
-  const std::vector<FrameRays> rays = frameRays(s, band, resolution);
+  const std::vector<FrameRays> rays = frameRays(s, band, resolution, p.scanThinning);
   std::vector<Pose2> poses = initial;
   out.poses = initial;
   double best = 0;
@@ -345,24 +365,30 @@ RefinementResult refineTeam(const Session& s, const std::vector<Pose2>& initial,
   GraphSolveResult lastSolution;
   for (int round = 0;; ++round) {
     const TeamMap map = buildMap(s, rays, poses, resolution, band, occupancy);
-    const double d = meanDisagreement(map);
-    out.disagreement.push_back(d);
-    if (round > 0 && !(d < best - 1e-4)) break;  // no better than the poses before: keep those
-    best = d;
+    out.disagreement.push_back(meanDisagreement(map));
+    TeamPoseGraph g = buildGraph(s, rays, map, poses, fixed, sightings, angleStep, p);
+    GraphSolveOptions so = p.solver;
+    if (round == p.maxRounds) so.maxIterations = 0;  // the last round only scores its poses
+    GraphSolveResult sol = solve(g, so);
+    // The graph's error at the poses it was measured from: how far they are from agreeing
+    // with the odometry, the sightings and the fresh matches.
+    const double err = sol.initialCost / double(std::max<std::size_t>(1, g.constraints.size()));
+    out.graphError.push_back(err);
+    if (round > p.minRounds && !(err < best * (1 - 1e-3))) break;  // no better: keep the poses before
+    best = err;
     out.poses = poses;
     out.rounds = round;
-    if (round > 0) {
-      out.graph = lastGraph;  // the graph whose solution these poses are
-      out.solution = lastSolution;
+    if (round == 0) {  // the graph at the initial poses (for the view when no round improves)
+      out.graph = g;
+      out.solution = sol;
+    } else {  // the graph whose solution these poses are
+      out.graph = std::move(lastGraph);
+      out.solution = std::move(lastSolution);
     }
     if (round == p.maxRounds) break;
-    lastGraph = buildGraph(s, rays, map, poses, fixed, sightings, angleStep, p);
-    lastSolution = solve(lastGraph, p.solver);
-    if (round == 0) {  // in case no round improves: the first graph, for the view
-      out.graph = lastGraph;
-      out.solution = lastSolution;
-    }
-    poses = lastSolution.poses;
+    poses = sol.poses;
+    lastGraph = std::move(g);
+    lastSolution = std::move(sol);
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;

@@ -12,8 +12,11 @@
 //      most (a LoopClosure constraint, the same way),
 //   4. adds odometry between a robot's consecutive stops and the sightings of the
 //      placement (each with its beacon-measurement covariance), and solves.
-// Rounds go on while the map disagreement (the mean fraction of a scan's cross-section
-// cells that the other scans' map does not hold) drops; the best round is kept.
+// Rounds go on while the graph's error drops: the cost per constraint of the graph measured
+// at a round's poses, evaluated at those poses (how far they are from agreeing with the
+// odometry, the sightings and the fresh matches); the best round is kept. The map
+// disagreement (the mean fraction of a scan's cross-section cells the other scans' map does
+// not hold) is reported alongside.
 #include <cstddef>
 #include <vector>
 
@@ -30,13 +33,19 @@ class Session;
 struct RefinementParams {
   bool enabled = true;
   int maxRounds = 4;
+  int minRounds = 0;             // rounds kept whatever the disagreement says
   double matchHalfMetres = 0.3;  // best-pose search about the current pose
   double matchHalfAngle = 3.0 * M_PI / 180.0;
+  double scanThinning = 0.125;   // cells: one band point kept per square of this side
   int minMatchScore = 8;         // weaker matches add no constraint
   double temperature = 2.0;      // coincident cells: the score distribution's softness
   double floorSigmaXY = 0.02;    // m, added to every match's spread (cells quantize)
   double floorSigmaTheta = 0.3 * M_PI / 180.0;
-  bool loopClosures = true;
+  bool mapPriors = false;         // ScanMatch on the map of all other scans (absolute; see below)
+  /// Scales the map matches' information: the map is built from the poses being refined,
+  /// so an absolute match partly pins a scan to the team's current errors.
+  double mapPriorWeight = 1.0;
+  int pairMatchesPerScan = 2;     // relative matches on the most overlapping earlier scans
   int minLoopScore = 20;         // coincident cells between the two scans
   double loopMaxDistance = 4.0;  // m between the two scans' poses
   // Odometry: sigma = base + per metre driven.
@@ -62,7 +71,10 @@ struct RefinementResult {
   TeamPoseGraph graph;
   GraphSolveResult solution;
   int rounds = 0;                  // rounds whose solution was kept (0: the initial poses)
-  std::vector<double> disagreement;  // before the first round, then after each
+  std::vector<double> disagreement;  // map disagreement at the poses of each round
+  /// Mean graph cost per constraint at the poses of each round, the graph measured there
+  /// (rounds go on while it drops).
+  std::vector<double> graphError;
   double seconds = 0;              // whole refinement
 };
 

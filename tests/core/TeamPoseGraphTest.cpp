@@ -78,7 +78,7 @@ Team consistentTeam() {
   for (int k = 1; k < 4; ++k) {
     PoseConstraint c;
     c.kind = ConstraintKind::ScanMatch;
-    c.a = node(0, k);
+    c.a = c.b = node(0, k);  // unary: the pose in the map
     c.relative = t.truth[c.a];
     c.information = info(0.05, 1 * kDeg);
     t.graph.constraints.push_back(c);

@@ -16,6 +16,8 @@
 // seeds and numerics; each seed's run takes a few seconds.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "core/mapping/CooperativeLocalizer.h"
 #include "core/sim/TeamSimulator.h"
 #include "io/ScenarioReader.h"
@@ -30,9 +32,10 @@ Session hallSession(std::uint64_t seed) {
   return sim::simulate(spec, seed);
 }
 
-LocalizationReport run(const Session& s, LocalizationMode m) {
+LocalizationReport run(const Session& s, LocalizationMode m, Anchoring a = Anchoring::Observer) {
   LocalizationParams p;
   p.mode = m;
+  p.anchoring = a;
   return localize(s, p);
 }
 
@@ -48,7 +51,10 @@ TEST_P(LocalizationMirrorTeamHall, CooperatingHalvesTheErrorOfRobotsAlone) {
   const LocalizationReport coop = run(s, LocalizationMode::Cooperative);
   ASSERT_TRUE(single.hasTruth);
   EXPECT_EQ(single.evaluated, 36u);
-  EXPECT_EQ(coop.evaluated, 36u);
+  // Cooperating, only the observer's first scan is anchored: the other three first scans
+  // are placed (and scored) too.
+  EXPECT_EQ(coop.evaluated, 39u);
+  EXPECT_EQ(coop.anchoring, Anchoring::Observer);
   // The paper's shape: about 0.1 m cooperating, several times that alone.
   EXPECT_LT(coop.meanPositionError, 0.5 * single.meanPositionError);
   EXPECT_LT(coop.meanPositionError, 0.2);
@@ -60,6 +66,40 @@ TEST_P(LocalizationMirrorTeamHall, CooperatingHalvesTheErrorOfRobotsAlone) {
     bySighting += sc.fix == PoseFix::Mutual || sc.fix == PoseFix::SeenBy || sc.fix == PoseFix::Seeing;
   EXPECT_GT(bySighting, 0u);
   EXPECT_GT(coop.mutualDetections, 0u);
+}
+
+// The team pose graph on the first 10 stops (40 scans): only the observer's first pose is
+// known; the other first scans are placed by sightings. Measured on seed 2: sequential
+// 0.082 m -> refined 0.039 m (heading 0.32 -> 0.24 deg), 1 round, about 1 s. The bound
+// 0.08 m leaves a factor of 2 for numerics while staying under the paper's 0.1 m.
+TEST(LocalizationMirrorTeamHallGraph, RefinementImprovesOnTheSequentialPlacementWithNoBorrowedTruth) {
+  const Session s = hallSession(2);
+  const LocalizationReport coop = run(s, LocalizationMode::Cooperative);
+  ASSERT_TRUE(coop.refined);
+  std::size_t anchors = 0;
+  for (const auto& sc : coop.scans) anchors += sc.fix == PoseFix::Anchor;
+  EXPECT_EQ(anchors, 1u);  // the observer's first pose alone
+  // Every first scan of the others was placed from a sighting of the observer.
+  for (const auto& sc : coop.scans)
+    if (sc.stamp < 1 && sc.robot != 0) {
+      EXPECT_TRUE(sc.fix == PoseFix::Mutual || sc.fix == PoseFix::SeenBy || sc.fix == PoseFix::Seeing) << sc.robot;
+      EXPECT_LT(sc.sequentialPositionError, 0.1) << sc.robot;
+    }
+  std::printf("seed 2, 10 stops: sequential %.3f m, refined %.3f m (heading %.2f -> %.2f deg), %d rounds, %.2f s\n",
+              coop.meanSequentialError, coop.meanPositionError, coop.meanSequentialHeadingError * 57.2958,
+              coop.meanHeadingError * 57.2958, coop.refinement.rounds, coop.refinement.seconds);
+  EXPECT_GE(coop.refinement.rounds, 1);
+  EXPECT_LT(coop.meanPositionError, coop.meanSequentialError);
+  EXPECT_LT(coop.meanPositionError, 0.08);
+  std::size_t kinds[5] = {0, 0, 0, 0, 0};
+  for (const auto& c : coop.refinement.graph.constraints) ++kinds[int(c.kind)];
+  EXPECT_EQ(kinds[int(ConstraintKind::Odometry)], 36u);  // 4 robots x 9 steps
+  EXPECT_GT(kinds[int(ConstraintKind::Mutual)], 0u);
+  EXPECT_GT(kinds[int(ConstraintKind::ScanMatch)], 0u);
+
+  // The old truth-anchored mode is still there, for comparison.
+  const LocalizationReport borrowed = run(s, LocalizationMode::Cooperative, Anchoring::TruthStarts);
+  EXPECT_EQ(borrowed.evaluated, 36u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, LocalizationMirrorTeamHall, ::testing::Values(1, 2, 3));
