@@ -85,6 +85,10 @@ TEST(MapApplyLocalization, ClickingTheButtonMovesTheFramesAndReRegistersTheCloud
   const RgbaImage imageBefore = v.capture();
   ASSERT_FALSE(v.map().tab.report);
 
+  // mirror-team's square room is ambiguous at the first stop without the true starts (see
+  // tests/io/LocalizationMirrorTeamTest.cpp); this test is about applying, so it borrows them.
+  v.map().tab.anchoring = 1;
+  v.frame({}, 0.1);
   ASSERT_TRUE(clickLastRowButton(v, "Apply localization"));
   for (int i = 0; i < 4; ++i) v.frame({}, 0.1);
   v.waitForJobs();

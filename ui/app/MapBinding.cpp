@@ -121,6 +121,7 @@ void MapBinding::afterPanels(MapHost& host) {
     params.mode = tab.mode == 0 ? LocalizationMode::Single : LocalizationMode::Cooperative;
     params.band = tab.band();
     params.resolution = tab.resolution;
+    params.anchoring = tab.anchoring == 1 ? Anchoring::TruthStarts : Anchoring::Observer;
     host.jobs.start(std::string("localize (") + toString(params.mode) + ")",
                     [this, session, params, epoch](Progress& p) -> JobRunner::Apply {
                       auto report = localize(*session, params, &p);

@@ -215,11 +215,22 @@ void drawMapPanel(PanelContext& ctx, MapTab& tab) {
   ImGui::RadioButton("single", &tab.mode, 0);
   ImGui::SameLine();
   ImGui::RadioButton("cooperative", &tab.mode, 1);
-  ImGui::SameLine();
+  if (tab.mode == 1) {
+    ImGui::TextDisabled("anchor:");
+    ImGui::SameLine();
+    ImGui::RadioButton("observer", &tab.anchoring, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("true starts", &tab.anchoring, 1);
+  }
   if (ImGui::Button("Apply localization")) tab.localizeRequested = true;
-  if (tab.report && tab.report->hasTruth)
+  if (tab.report && tab.report->hasTruth) {
     ImGui::Text("%s: mean position error %.3f m (odometry %.3f m), %zu scans", toString(tab.report->mode),
                 tab.report->meanPositionError, tab.report->meanOdometryError, tab.report->evaluated);
+    if (tab.report->refined)
+      ImGui::Text("pose graph: %.3f m before, %.3f m after (%d rounds, %zu constraints, %.2f s)",
+                  tab.report->meanSequentialError, tab.report->meanPositionError, tab.report->refinement.rounds,
+                  tab.report->refinement.graph.constraints.size(), tab.report->refinement.seconds);
+  }
   if (!tab.message.empty()) ImGui::TextWrapped("%s", tab.message.c_str());
 }
 

@@ -59,6 +59,7 @@ struct MapTab {
   float searchHalfAngleDeg = 10.0f;
   bool showDepth = true, showSection = true, showPoses = true, showSightings = true;
   int mode = 1;  // 0 single, 1 cooperative (localization)
+  int anchoring = 0;  // cooperative: 0 the observer's first pose only, 1 every robot's true start
   // Cached layers and results.
   std::optional<MapLayers> layers;
   const Session* layersOf = nullptr;
