@@ -85,8 +85,9 @@ Mask BodyFilter::runOn(const Session& session, const Mask* active, Progress* pro
       Mate mt;
       mt.c = float(std::cos(m.pose.theta));
       mt.s = float(std::sin(m.pose.theta));
-      mt.x = float(m.pose.x) + mt.c * b.centre.x() - mt.s * b.centre.y();
-      mt.y = float(m.pose.y) + mt.s * b.centre.x() + mt.c * b.centre.y();
+      const Pose2 centre = m.pose.compose({b.centre.x(), b.centre.y(), 0.0});  // an estimated body's box off the pose
+      mt.x = float(centre.x);
+      mt.y = float(centre.y);
       mt.hx = 0.5f * b.size.x() + e;
       mt.hy = 0.5f * b.size.y() + e;
       mt.z0 = std::max(b.wheelClearance, params.floorGap);

@@ -42,10 +42,8 @@ Mask PositionFilter::runOn(const Session& session, const Mask* active, Progress*
       const float sigma = params.sigma > 0 ? params.sigma : b.footprintRadius();
       const float r = params.k * sigma;
       // About the body's centre, which an estimated body may place off the pose (its sensor's).
-      const double c = std::cos(m.pose.theta), s = std::sin(m.pose.theta);
-      const float x = float(m.pose.x + c * b.centre.x() - s * b.centre.y());
-      const float y = float(m.pose.y + s * b.centre.x() + c * b.centre.y());
-      spheres.push_back({x, y, 0.5f * (b.topOfMast() + b.beaconHeight), r * r});
+      const Pose2 centre = m.pose.compose({b.centre.x(), b.centre.y(), 0.0});
+      spheres.push_back({float(centre.x), float(centre.y), 0.5f * (b.topOfMast() + b.beaconHeight), r * r});
     }
     return spheres;
   }, keepOutsideSpheres);
