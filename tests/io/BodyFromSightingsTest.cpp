@@ -78,7 +78,7 @@ TEST(BodyFromSightings, ARobotNobodySawKeepsItsDefault) {
 // seed 20 (a tuning seed: five mirror-scanner robots in one room, which pass close to each
 // other and to the walls) gave boxes 2-3 times too large, centred on the sensor, before the
 // estimate took the columns of the robot's frame that many frames see (benchmark-layout AA of
-// the recommended pipeline 95.66 then, 99.88 now).
+// the recommended pipeline 95.66 then, 98.85 now).
 TEST(BodyFromSightings, SensorPosesOnlyGiveTheBoxWhereTheBodyIsFromTheSensor) {
   const Session truth = sim::simulate(sim::drawFamily(20).spec, 20);
   const Session s = asUnnamedLog(truth);
