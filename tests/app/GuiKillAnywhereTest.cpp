@@ -47,9 +47,10 @@ using ghostlab::testing::ScratchDir;
 using ghostlab::testing::startGhostlab;
 
 // A round (a killed labeling run, then the start after the crash) takes 2-3 s on 2 busy
-// cores, after about 25 s learning the label states: the normal suite runs kRounds (about 3
-// minutes); GHOSTLAB_GUI_KILL_ROUNDS=200 runs the 200 kills issue #20 asks for (8-10 minutes).
-constexpr int kRounds = 60;
+// cores, after about 25 s learning the label states: the normal suite runs kRounds (about 2
+// minutes; 60 took 3.3 of CI's 60); GHOSTLAB_GUI_KILL_ROUNDS=200 runs the 200 kills issue #20
+// asks for (8-10 minutes).
+constexpr int kRounds = 40;
 
 int rounds() {
   if (const char* e = std::getenv("GHOSTLAB_GUI_KILL_ROUNDS"); e && std::atoi(e) > 0) return std::atoi(e);
