@@ -6,6 +6,7 @@
 
 #include "core/mapping/BeaconDetector.h"
 #include "core/mapping/CooperativeLocalizer.h"
+#include "core/mapping/TeamRefinement.h"
 
 namespace ghostlab::ui {
 
@@ -24,12 +25,7 @@ ScoreSurface scoreSurfaceOf(const Session& s, std::size_t frame, const HeightBan
   }
   const CrossSectionGrid map = CrossSectionGrid::fromCells(cells, r);
   // The scan: its returns in the body frame (the robot's mount), those in the band.
-  const Eigen::Isometry3d& mount = s.robotOfFrame(frame).mount;
-  std::vector<Eigen::Vector2d> scan;
-  for (std::size_t i = 0; i < f.count; ++i) {
-    const Eigen::Vector3d q = mount * Eigen::Vector3d(f.localXyz[3 * i], f.localXyz[3 * i + 1], f.localXyz[3 * i + 2]);
-    if (band.contains(q.z())) scan.emplace_back(q.x(), q.y());
-  }
+  const std::vector<Eigen::Vector2d> scan = bodySectionPoints(s, frame, band);
   ScoreSurface out;
   out.frame = frame;
   out.resolution = r;
