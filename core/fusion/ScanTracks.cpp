@@ -46,12 +46,18 @@ struct Track {
 double cost(const Track& t, const ScanFeature& f, std::size_t index, const ScanTrackParams& p) {
   const double gap = double(index - t.lastIndex);
   const Eigen::Vector2d pred = t.last.xy + t.velocity * gap;
-  const double dxy = (f.xy - pred).norm();
+  // A robot's scans one or two places apart in the log are a fraction of its step apart.
+  const double scale = std::min(p.posScale, p.posFloor + p.posPerIndex * gap);
+  // Where the robot goes on at its velocity, or anywhere within a step of its speed from
+  // where it was (it turned back, stopped or started): whichever fits the scan better, so a
+  // U-turn at a long step between scans does not start a new track.
+  const double onward = (f.xy - pred).norm() / scale;
+  const double anyway = (f.xy - t.last.xy).norm() / (scale + t.velocity.norm() * gap);
+  const double a = std::min(onward, anyway);
   const double dz = f.z - t.z;
   const double tilt = std::acos(std::clamp(f.down.dot(t.down.normalized()), -1.0, 1.0));
   const double dh = wrap(f.heading - (t.last.heading + t.headingRate * gap));
-  const double a = dxy / p.posScale, b = dz / p.heightScale, c = tilt / (p.tiltScaleDeg * kDeg),
-               d = dh / (p.headingScaleDeg * kDeg);
+  const double b = dz / p.heightScale, c = tilt / (p.tiltScaleDeg * kDeg), d = dh / (p.headingScaleDeg * kDeg);
   return a * a + b * b + c * c + d * d;
 }
 
@@ -135,20 +141,25 @@ ScanTracks inferScanTracks(const std::vector<Eigen::Isometry3d>& poses, const Sc
     int next = int(tracks.size());
     for (auto& tracked : scansOf) {
       const std::vector<std::size_t>& idx = tracked.second;  // (clang 14 lets no lambda capture a structured binding)
-      auto medianStep = [&](std::size_t lag) {
+      // The q-quantile of the steps between scans `lag` apart in the track.
+      auto stepQuantile = [&](std::size_t lag, double q) {
         std::vector<double> d;
         for (std::size_t k = 0; k + lag < idx.size(); ++k) d.push_back((feat[idx[k + lag]].xy - feat[idx[k]].xy).norm());
         if (d.empty()) return std::numeric_limits<double>::infinity();
-        std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(d.size() / 2), d.end());
-        return d[d.size() / 2];
+        const std::size_t at = std::min(d.size() - 1, std::size_t(q * double(d.size())));
+        std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(at), d.end());
+        return d[at];
       };
-      const double m1 = medianStep(1);
+      // Robots abreast are apart at every step, so even the short steps (the 10th percentile)
+      // are long; one robot that stops and goes has many steps near zero, and its steps at
+      // some lag can be as short as its stops are long: it must not be split.
+      const double m1 = stepQuantile(1, 0.1);
       if (!(m1 > p.splitMinStep)) continue;
       std::size_t bestLag = 0;
       double best = m1;
       for (std::size_t lag = 2; lag <= std::size_t(p.splitMaxLag); ++lag) {
         if (idx.size() < 4 * lag) break;
-        const double m = medianStep(lag);
+        const double m = stepQuantile(lag, 0.5);
         if (m < best) {
           best = m;
           bestLag = lag;

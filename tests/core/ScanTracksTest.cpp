@@ -131,6 +131,57 @@ TEST(ScanTracks, RobotsScanningAtDifferentRatesAreToldApart) {
   EXPECT_EQ(robots, 2);
 }
 
+// Family members' logs made harder (tuning seeds only): the greedy tracker once split or
+// merged robots on each of these. A log as the chosen scans of the team, in log order.
+double agreementOn(const Session& s, const std::vector<bool>& keep, bool oneMount) {
+  std::vector<Eigen::Isometry3d> poses;
+  std::vector<int> truth;
+  for (std::size_t i = 0; i < s.frames().size(); ++i) {
+    if (!keep[i]) continue;
+    Eigen::Isometry3d p = s.frames()[i].meta.sensorPose;
+    if (oneMount) {  // every robot's sensor at one height, level: only the track tells them apart
+      const Eigen::Vector3d ax = p.linear().col(0), az = p.linear().col(2);
+      const Eigen::Vector3d fwd = std::hypot(ax.x(), ax.y()) > 0.3 ? ax : az;
+      p.linear() = Eigen::AngleAxisd(std::atan2(fwd.y(), fwd.x()), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      p.translation().z() = 0.5;
+    }
+    poses.push_back(p);
+    truth.push_back(s.frames()[i].meta.robot);
+  }
+  return trackAgreement(inferScanTracks(poses).robotOfScan, truth);
+}
+
+std::vector<bool> everyNthOfEachRobot(const Session& s, int nth) {
+  std::vector<bool> keep;
+  std::vector<int> seen(s.robots.size(), 0);
+  for (const Frame& f : s.frames()) keep.push_back(seen[std::size_t(f.meta.robot)]++ % nth == 0);
+  return keep;
+}
+
+TEST(ScanTracks, FamilyLogsWithLongerStepsOrOneMountKeepTheirRobots) {
+  auto team = [](std::uint64_t seed) { return sim::simulate(sim::drawFamily(seed).spec, seed); };
+  {
+    // Seed 7, every 2nd scan: robot 4 stops and goes; the abreast split cut it in four.
+    const Session s = team(7);
+    EXPECT_DOUBLE_EQ(agreementOn(s, everyNthOfEachRobot(s, 2), false), 1.0);
+  }
+  {
+    // Seed 53, every 3rd scan: robot 2 turns back at 0.4 m a step; the constant-velocity
+    // prediction alone missed by 1.25 m and started a new track at every turn.
+    const Session s = team(53);
+    EXPECT_DOUBLE_EQ(agreementOn(s, everyNthOfEachRobot(s, 3), false), 1.0);
+  }
+  {
+    // Seed 30, one mount: robots 1-3 start within a metre of each other, one place apart in
+    // the log; robot 2's first scan joined robot 1's track and the track took robot 3 next.
+    const Session s = team(30);
+    EXPECT_GE(agreementOn(s, std::vector<bool>(s.frames().size(), true), true), 0.74);  // 0.70 before
+    // Seed 69, one mount, every 2nd scan (two of three robots split in four before).
+    const Session t = team(69);
+    EXPECT_DOUBLE_EQ(agreementOn(t, everyNthOfEachRobot(t, 2), true), 1.0);
+  }
+}
+
 // The target: >= 99 % of scans get their true robot on family members.
 TEST(ScanTracks, FamilyMembersWithoutIdsGetTheirRobotsBack) {
   std::size_t scans = 0;
