@@ -8,6 +8,7 @@
 #include "app/CommandHint.h"
 #include "app/CommandRegistry.h"
 #include "app/HugePages.h"
+#include "core/ThreadLimit.h"
 
 namespace ghostlab::app {
 std::vector<CommandEntry>& commandRegistry() {
@@ -48,6 +49,8 @@ int main(int argc, char** argv) {
     return cli.exit(e);
   }
   try {
+    // GHOSTLAB_THREADS=n caps TBB's parallel loops at n threads for the whole run.
+    const auto threadLimit = ghostlab::limitThreads(ghostlab::threadLimitFromEnvironment());
     for (auto& [sub, run] : runs)
       if (sub && sub->parsed()) return run();
     return runDefault();

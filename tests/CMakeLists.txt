@@ -6,8 +6,9 @@ set(GHOSTLAB_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR})
 
 function(ghostlab_test_suite name)
   cmake_parse_arguments(S "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${S_SOURCES})
-  target_link_libraries(${name} PRIVATE ${S_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
+  # TestMain.cpp in place of gtest_main: it honours GHOSTLAB_THREADS (core/ThreadLimit.h).
+  add_executable(${name} ${S_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/TestMain.cpp)
+  target_link_libraries(${name} PRIVATE ${S_LIBS} GTest::gtest GTest::gmock)
   target_compile_definitions(${name} PRIVATE
     GHOSTLAB_TEST_DATA="${GHOSTLAB_TEST_DATA}"
     GHOSTLAB_BINARY="$<TARGET_FILE:ghostlab>")

@@ -80,13 +80,19 @@ endforeach()
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/FuzzTargets.inc.in "${_target_list}")
 configure_file(${CMAKE_CURRENT_BINARY_DIR}/FuzzTargets.inc.in ${CMAKE_CURRENT_BINARY_DIR}/FuzzTargets.inc COPYONLY)
 
-add_executable(fuzz_regressions FuzzRegressionTest.cpp ${_regression_sources})
+add_executable(fuzz_regressions FuzzRegressionTest.cpp ${_regression_sources} ${PROJECT_SOURCE_DIR}/tests/TestMain.cpp)
 target_include_directories(fuzz_regressions PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(fuzz_regressions PRIVATE ghostlab_fuzz_ui GTest::gtest GTest::gtest_main)
+target_link_libraries(fuzz_regressions PRIVATE ghostlab_fuzz_ui GTest::gtest)
 target_compile_definitions(fuzz_regressions PRIVATE
   GHOSTLAB_FUZZ_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/regressions"
   GHOSTLAB_FUZZ_CORPUS="${GHOSTLAB_FUZZ_CORPUS}")
-gtest_discover_tests(fuzz_regressions DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED fuzz-corpus LABELS fuzz)
+# (Under TSan listed when ctest runs, with the preset's suppressions: tests/CMakeLists.txt.)
+if(GHOSTLAB_SANITIZE STREQUAL "thread")
+  set(_discovery DISCOVERY_MODE PRE_TEST)
+else()
+  set(_discovery "")
+endif()
+gtest_discover_tests(fuzz_regressions DISCOVERY_TIMEOUT 120 ${_discovery} PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED fuzz-corpus LABELS fuzz)
 
 # The seed corpus, written once per test run from the simulator.
 add_test(NAME fuzz-corpus COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/make_corpus.sh $<TARGET_FILE:ghostlab_fuzz_corpus> ${GHOSTLAB_FUZZ_CORPUS})
