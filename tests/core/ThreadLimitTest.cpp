@@ -4,9 +4,13 @@
 
 #include <cstdlib>
 #include <stdexcept>
+#include <mutex>
+#include <set>
 #include <string>
+#include <thread>
 
 #include <gtest/gtest.h>
+#include <tbb/parallel_for.h>
 
 namespace {
 
@@ -71,4 +75,16 @@ TEST(ThreadLimit, HoldsTbbToTheCountWhileItLives) {
     EXPECT_EQ(global_control::active_value(global_control::max_allowed_parallelism), 1u);
   }
   EXPECT_EQ(global_control::active_value(global_control::max_allowed_parallelism), before);
+}
+
+TEST(ThreadLimit, OneThreadRunsTbbLoopsOnTheCallingThreadAlone) {
+  const auto limit = ghostlab::limitThreads(1);
+  std::mutex mutex;
+  std::set<std::thread::id> threads;
+  tbb::parallel_for(0, 20000, [&](int) {
+    std::lock_guard lock(mutex);
+    threads.insert(std::this_thread::get_id());
+  });
+  ASSERT_EQ(threads.size(), 1u);
+  EXPECT_EQ(*threads.begin(), std::this_thread::get_id());
 }
