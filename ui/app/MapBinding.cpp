@@ -6,6 +6,7 @@
 
 #include "core/mapping/BeaconDetector.h"
 #include "core/mapping/CooperativeLocalizer.h"
+#include "core/mapping/TeamPoseGraph.h"
 #include "core/mapping/TeamRefinement.h"
 
 namespace ghostlab::ui {
@@ -41,6 +42,12 @@ void MapBinding::sessionChanged() {
   tab.sightings.clear();
   tab.sightingObservers.clear();
   tab.report.reset();
+  tab.graph.reset();
+  tab.solution = {};
+  ++tab.graphRevision;
+  tab.resolving = tab.resolved = tab.resolveRequested = false;
+  tab.graphLines.clear();
+  tab.hoveredConstraint = -1;
   tab.layers.reset();
   tab.message.clear();
   ++sessionEpoch_;
@@ -51,19 +58,72 @@ void MapBinding::applyPending(MapHost& host) {
   LocalizationReport report = std::move(*pending_);
   pending_.reset();
   applyLocalization(*host.session, report);  // on the UI thread, no job reading: the scene shares the xyz
-  char b[160];
-  std::snprintf(b, sizeof b, "localization applied to %zu scans (%s)%s", report.scans.size(), toString(report.mode),
-                report.hasTruth ? "" : ", no truth to compare");
+  char b[200];
+  if (pendingResolved_) {
+    const auto off = tab.graph ? std::count_if(tab.graph->constraints.begin(), tab.graph->constraints.end(),
+                                               [](const PoseConstraint& c) { return !c.enabled; })
+                               : 0;
+    std::snprintf(b, sizeof b, "re-solved poses applied to %zu scans (%td constraints off)", report.scans.size(), off);
+  } else {
+    std::snprintf(b, sizeof b, "localization applied to %zu scans (%s)%s", report.scans.size(), toString(report.mode),
+                  report.hasTruth ? "" : ", no truth to compare");
+  }
   tab.message = b;
   host.log.info(tab.message);
-  tab.report = std::move(report);
+  if (pendingResolved_) {
+    tab.report = std::move(report);  // the graph and its switches stay
+    tab.resolved = false;
+  } else {
+    tab.setReport(std::move(report));
+  }
+  pendingResolved_ = false;
   ++tab.epoch;  // the layers follow the moved cloud
   tab.surface.reset();
   if (host.reregistered) host.reregistered();
 }
 
+void MapBinding::resolveGraph(MapHost& host) {
+  tab.resolveRequested = false;
+  if (!tab.graph) return;
+  tab.resolving = true;
+  const std::uint64_t epoch = sessionEpoch_, revision = tab.graphRevision;
+  const GraphSolveOptions options = LocalizationParams{}.refinement.solver;  // what the tab's localization used
+  host.jobs.start("re-solve the pose graph",
+                  [this, graph = *tab.graph, options, epoch, revision](Progress&) -> JobRunner::Apply {
+                    GraphSolveResult solution = solve(graph, options);
+                    return [this, solution = std::move(solution), epoch, revision]() mutable {
+                      // A switch since (or a new session) has a newer re-solve coming, or none.
+                      if (epoch != sessionEpoch_ || revision != tab.graphRevision || !tab.report) return;
+                      tab.resolving = false;
+                      tab.solution = std::move(solution);
+                      if (tab.report->scans.size() == tab.solution.poses.size())
+                        for (std::size_t i = 0; i < tab.solution.poses.size(); ++i)
+                          tab.report->scans[i].pose = tab.solution.poses[i];
+                      scoreLocalization(*tab.report);
+                      tab.resolved = true;
+                      char b[160];
+                      std::snprintf(b, sizeof b, "pose graph re-solved in %.2f s (%d iterations)", tab.solution.seconds,
+                                    tab.solution.iterations);
+                      tab.message = b;
+                    };
+                  });
+}
+
 void MapBinding::afterPanels(MapHost& host) {
   applyPending(host);
+  if (tab.resolveRequested) resolveGraph(host);
+  if (tab.localizeRequested && tab.resolving) {
+    tab.localizeRequested = false;
+    tab.message = "the pose graph is being re-solved: apply when it is done";
+  }
+  if (tab.localizeRequested && tab.resolved && tab.report) {
+    // "Apply localization" after a re-solve applies the re-solved poses (no new localization).
+    tab.localizeRequested = false;
+    pending_ = *tab.report;
+    pendingResolved_ = true;
+    tab.message = "applying the re-solved poses when the running jobs end";
+    applyPending(host);
+  }
   const bool ask = tab.surfaceRequested || tab.sightingsRequested || tab.localizeRequested;
   if (!ask) return;
   auto session = host.session;
@@ -124,6 +184,7 @@ void MapBinding::afterPanels(MapHost& host) {
                       return [this, report = std::move(report), epoch]() mutable {
                         if (epoch != sessionEpoch_) return;
                         pending_ = std::move(report);  // applied once no job reads the session
+                        pendingResolved_ = false;
                         tab.message = "localized; applying when the running jobs end";
                       };
                     });

@@ -3,7 +3,9 @@
 // the match-score surface of a scan (searchDistribution of the scan's cross-section against
 // the other scans' map), the beacon sightings of every frame, and localization (localize in
 // a job; applyLocalization on the UI thread once no other job reads the session, then the
-// viewer re-registers the scene and the view follows).
+// viewer re-registers the scene and the view follows), and the re-solve of the pose graph
+// after a constraint was switched in the tab (solve() in a job; the report's poses and
+// errors follow; "Apply localization" then applies those poses).
 #include <functional>
 #include <memory>
 #include <optional>
@@ -41,7 +43,10 @@ class MapBinding {
  private:
   /// Moves the frames to a finished localization once no job reads the session.
   void applyPending(MapHost& host);
+  /// Re-solves the tab's graph in a job.
+  void resolveGraph(MapHost& host);
   std::optional<LocalizationReport> pending_;
+  bool pendingResolved_ = false;  // pending_ is the tab's re-solved report, not a fresh localization
   std::uint64_t sessionEpoch_ = 0;
 };
 

@@ -5,8 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
+#include <map>
+#include <utility>
 
 #include "ui/colour/ColourModes.h"
 
@@ -67,6 +70,49 @@ const MapLayers& MapTab::layersFor(const Session& s) {
   return *layers;
 }
 
+void MapTab::setReport(LocalizationReport r) {
+  report = std::move(r);
+  graph.reset();
+  solution = {};
+  if (report->refined) {
+    graph = report->refinement.graph;
+    solution = report->refinement.solution;
+  }
+  ++graphRevision;
+  resolving = resolved = false;
+  graphLines.clear();
+  hoveredConstraint = -1;
+}
+
+void MapTab::toggleConstraint(std::size_t k) {
+  if (!graph || k >= graph->constraints.size()) return;
+  graph->constraints[k].enabled = !graph->constraints[k].enabled;
+  ++graphRevision;
+  resolveRequested = true;
+}
+
+std::uint32_t constraintColour(ConstraintKind k) {
+  // Apart from each other and from the robots' own red, blue, green and yellow (the nodes).
+  switch (k) {
+    case ConstraintKind::Odometry: return IM_COL32(190, 190, 190, 255);     // light grey
+    case ConstraintKind::Sighting: return IM_COL32(255, 140, 0, 255);       // orange
+    case ConstraintKind::Mutual: return IM_COL32(255, 50, 200, 255);        // magenta
+    case ConstraintKind::ScanMatch: return IM_COL32(0, 220, 180, 255);      // teal
+    case ConstraintKind::LoopClosure: return IM_COL32(170, 140, 255, 255);  // lavender
+  }
+  return IM_COL32(255, 255, 255, 255);
+}
+
+double constraintStrength(const PoseConstraint& c, double weight) {
+  const double meanInfo = 0.5 * (c.information(0, 0) + c.information(1, 1));
+  return std::max(0.0, weight) * std::sqrt(std::max(0.0, meanInfo));
+}
+
+float constraintWidth(double strength) {
+  if (!(strength > 10.0)) return 1.0f;
+  return std::min(kMaxConstraintWidth, 1.0f + float(std::log2(strength / 10.0)));
+}
+
 namespace {
 
 ImU32 toImU32(Rgb8 c, int a = 255) { return IM_COL32(c.r, c.g, c.b, a); }
@@ -93,31 +139,196 @@ void drawCells(ImDrawList* dl, const Canvas& cv, double r, int ox, int oy, int w
       }
 }
 
+/// The graph's nodes as drawn: each frame's localized pose (the re-solved one after a
+/// re-solve), or the graph's own when the report does not match it.
+std::vector<Pose2> graphNodes(const MapTab& tab) {
+  const TeamPoseGraph& g = *tab.graph;
+  std::vector<Pose2> nodes = g.poses;
+  if (tab.report && tab.report->scans.size() == nodes.size())
+    for (std::size_t i = 0; i < nodes.size(); ++i) nodes[i] = tab.report->scans[i].pose;
+  return nodes;
+}
+
+Eigen::Vector2f toVec(ImVec2 p) { return Eigen::Vector2f(p.x, p.y); }
+ImVec2 toIm(const Eigen::Vector2f& p) { return ImVec2(p.x(), p.y()); }
+
+/// Each constraint's line on the canvas, from its node a to its node b (a unary scan match:
+/// from the pose the match measured to the node); the lines joining the same two nodes are
+/// spread kConstraintSpacing apart across their direction.
+std::vector<ScreenSegment> graphLinesOn(const Canvas& cv, const TeamPoseGraph& g, const std::vector<Pose2>& nodes) {
+  std::vector<ScreenSegment> lines(g.constraints.size());
+  std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t>> joining;
+  for (std::size_t k = 0; k < g.constraints.size(); ++k) {
+    const PoseConstraint& c = g.constraints[k];
+    if (c.a < nodes.size() && c.b < nodes.size()) joining[std::minmax(c.a, c.b)].push_back(k);
+  }
+  for (const auto& group : joining) {
+    const std::size_t lo = group.first.first, hi = group.first.second;
+    const std::vector<std::size_t>& ks = group.second;
+    for (std::size_t j = 0; j < ks.size(); ++j) {
+      const PoseConstraint& c = g.constraints[ks[j]];
+      Eigen::Vector2f p = toVec(cv.at(nodes[lo].x, nodes[lo].y)), q = toVec(cv.at(nodes[hi].x, nodes[hi].y));
+      if (lo == hi) p = toVec(cv.at(c.relative.x, c.relative.y));
+      const Eigen::Vector2f d = q - p;
+      const Eigen::Vector2f across = d.norm() > 0.5f ? Eigen::Vector2f(-d.y(), d.x()) / d.norm() : Eigen::Vector2f(0, 0);
+      const Eigen::Vector2f off = across * (float(j) - 0.5f * float(ks.size() - 1)) * kConstraintSpacing;
+      ScreenSegment seg{p + off, q + off};
+      if (c.a != lo) std::swap(seg.a, seg.b);  // a -> b as the constraint has it
+      lines[ks[j]] = seg;
+    }
+  }
+  return lines;
+}
+
+void dashedLine(ImDrawList* dl, ImVec2 a, ImVec2 b, ImU32 col, float width) {
+  const float len = std::hypot(b.x - a.x, b.y - a.y);
+  if (len < 1.0f) return;
+  const ImVec2 u((b.x - a.x) / len, (b.y - a.y) / len);
+  for (float t = 0; t < len; t += 8.0f) {
+    const float e = std::min(len, t + 4.0f);
+    dl->AddLine(ImVec2(a.x + u.x * t, a.y + u.y * t), ImVec2(a.x + u.x * e, a.y + u.y * e), col, width);
+  }
+}
+
+/// The graph over the map: constraints, then the nodes on top.
+void drawGraph(PanelContext& ctx, const MapTab& tab, const Canvas& cv, const std::vector<Pose2>& nodes) {
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const TeamPoseGraph& g = *tab.graph;
+  for (std::size_t k = 0; k < g.constraints.size() && k < tab.graphLines.size(); ++k) {
+    const PoseConstraint& c = g.constraints[k];
+    const ScreenSegment& seg = tab.graphLines[k];
+    const ImU32 col = constraintColour(c.kind);
+    if (int(k) == tab.hoveredConstraint)
+      dl->AddLine(toIm(seg.a), toIm(seg.b), IM_COL32(255, 255, 255, 255), kMaxConstraintWidth + 3.0f);
+    if (!c.enabled) {
+      dashedLine(dl, toIm(seg.a), toIm(seg.b), (col & ~IM_COL32_A_MASK) | IM_COL32(0, 0, 0, 150), 1.5f);
+      continue;
+    }
+    const double weight = k < tab.solution.weight.size() ? tab.solution.weight[k] : 1.0;
+    const float width = constraintWidth(constraintStrength(c, weight));
+    if (c.a == c.b && (seg.b - seg.a).norm() < 2.0f) {
+      dl->AddCircle(toIm(seg.b), 6.0f, col, 12, width);  // a unary match on its own node
+      continue;
+    }
+    dl->AddLine(toIm(seg.a), toIm(seg.b), col, width);
+    if (c.kind == ConstraintKind::Sighting) {  // one-way: an arrowhead at the robot seen
+      const Eigen::Vector2f d = seg.b - seg.a;
+      const float len = d.norm();
+      if (len > 14.0f) {
+        const Eigen::Vector2f u = d / len, n(-u.y(), u.x());
+        const Eigen::Vector2f tip = seg.b - 5.0f * u, base = tip - 7.0f * u;
+        dl->AddTriangleFilled(toIm(tip), toIm(base + 4.0f * n), toIm(base - 4.0f * n), col);
+      }
+    }
+  }
+  const auto& frames = ctx.session->frames();
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const int robot = i < frames.size() ? frames[i].meta.robot : -1;
+    const Rgb8 rc = robot >= 0 && std::size_t(robot) < ctx.session->robots.size()
+                        ? ctx.session->robots[std::size_t(robot)].displayColour
+                        : Rgb8{200, 200, 200};
+    const ImVec2 p = cv.at(nodes[i].x, nodes[i].y);
+    if (i < g.fixed.size() && g.fixed[i]) {  // the anchor: a square
+      dl->AddRectFilled(ImVec2(p.x - 4, p.y - 4), ImVec2(p.x + 4, p.y + 4), IM_COL32(0, 0, 0, 255));
+      dl->AddRectFilled(ImVec2(p.x - 3, p.y - 3), ImVec2(p.x + 3, p.y + 3), toImU32(rc));
+    } else {
+      dl->AddCircleFilled(p, 4.0f, IM_COL32(0, 0, 0, 255));
+      dl->AddCircleFilled(p, 3.0f, toImU32(rc));
+    }
+  }
+}
+
+void graphTooltip(const MapTab& tab) {
+  const std::size_t k = std::size_t(tab.hoveredConstraint);
+  const PoseConstraint& c = tab.graph->constraints[k];
+  ImGui::BeginTooltip();
+  ImGui::Text("%s, scan %zu -> scan %zu", toString(c.kind), c.a, c.b);
+  if (c.enabled && k < tab.solution.residual.size())
+    ImGui::Text("residual %.2f sigma, weight %.2f", tab.solution.residual[k], tab.solution.weight[k]);
+  ImGui::TextDisabled(c.enabled ? "click: switch off and re-solve" : "switched off; click: switch on and re-solve");
+  ImGui::EndTooltip();
+}
+
+/// One row per kind: a sample of its line, its name and how many of its constraints are on.
+void graphLegend(const TeamPoseGraph& g) {
+  static constexpr ConstraintKind kinds[] = {ConstraintKind::Odometry, ConstraintKind::Mutual, ConstraintKind::Sighting,
+                                             ConstraintKind::ScanMatch, ConstraintKind::LoopClosure};
+  static constexpr const char* names[] = {"odometry", "mutual sighting", "sighting (seeing -> seen)", "scan match",
+                                          "loop closure"};
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const float h = ImGui::GetTextLineHeight();
+  bool first = true;
+  for (int i = 0; i < 5; ++i) {
+    std::size_t on = 0, all = 0;
+    for (const PoseConstraint& c : g.constraints)
+      if (c.kind == kinds[i]) {
+        ++all;
+        on += c.enabled;
+      }
+    char label[80];
+    if (on == all)
+      std::snprintf(label, sizeof label, "%s %zu", names[i], all);
+    else
+      std::snprintf(label, sizeof label, "%s %zu (%zu off)", names[i], all, all - on);
+    const float width = 22.0f + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(label).x;
+    if (!first) sameLineIfFits(width + ImGui::GetStyle().ItemSpacing.x);
+    first = false;
+    const ImVec2 o = ImGui::GetCursorScreenPos();
+    dl->AddLine(ImVec2(o.x + 1, o.y + 0.5f * h), ImVec2(o.x + 21, o.y + 0.5f * h), constraintColour(kinds[i]), 3.0f);
+    ImGui::Dummy(ImVec2(22.0f, h));
+    ImGui::SameLine(0, ImGui::GetStyle().ItemInnerSpacing.x);
+    ImGui::TextUnformatted(label);
+  }
+  ImGui::TextDisabled("thicker = stronger (information x robust weight), dashed = off; click a line to switch it");
+}
+
 void mapView(PanelContext& ctx, MapTab& tab, const MapLayers& L) {
   const float w = ImGui::GetContentRegionAvail().x;
-  const ImVec2 size(w, std::max(160.0f, std::min(w, 360.0f)));
-  Canvas cv{ImGui::GetCursorScreenPos(), size, L.extent, 1};
-  if (L.extent.isEmpty() || L.extent.sizes().maxCoeff() <= 0) {
+  const bool graph = tab.showGraph && tab.graph;
+  const std::vector<Pose2> nodes = graph ? graphNodes(tab) : std::vector<Pose2>{};
+  Eigen::AlignedBox2d world = L.extent;
+  for (const Pose2& p : nodes) world.extend(Eigen::Vector2d(p.x, p.y));
+  // As tall as the world's aspect asks at the panel's width, within 160-480 px.
+  const double aspect = world.isEmpty() || world.sizes().x() <= 0 ? 1.0 : world.sizes().y() / world.sizes().x();
+  const ImVec2 size(w, std::clamp(float(w * aspect), 160.0f, 480.0f));
+  Canvas cv{ImGui::GetCursorScreenPos(), size, world, 1};
+  if (world.isEmpty() || world.sizes().maxCoeff() <= 0) {
     ImGui::TextDisabled("no points");
     return;
   }
-  cv.scale = std::min(size.x / L.extent.sizes().x(), size.y / L.extent.sizes().y());
+  cv.scale = std::min(size.x / std::max(1e-9, world.sizes().x()), size.y / std::max(1e-9, world.sizes().y()));
   ImDrawList* dl = ImGui::GetWindowDrawList();
   dl->AddRectFilled(cv.origin, ImVec2(cv.origin.x + size.x, cv.origin.y + size.y), IM_COL32(20, 20, 24, 255));
+  // The canvas takes the clicks (a constraint switched by clicking its line).
+  ImGui::InvisibleButton("##map canvas", size);
+  const bool clicked = ImGui::IsItemClicked(ImGuiMouseButton_Left);
+  const bool hovered = ImGui::IsItemHovered();
+  tab.hoveredConstraint = -1;
+  if (graph) {
+    tab.graphLines = graphLinesOn(cv, *tab.graph, nodes);
+    if (hovered)
+      if (auto k = nearestSegment(toVec(ImGui::GetIO().MousePos), tab.graphLines, kConstraintPickReach)) {
+        tab.hoveredConstraint = int(*k);
+        if (clicked) tab.toggleConstraint(*k);
+      }
+  } else {
+    tab.graphLines.clear();
+  }
   const double r = tab.resolution;
+  const int layerAlpha = graph ? 90 : 150;  // the graph's colours stand out over a dimmed map
   if (tab.showDepth)
     drawCells(dl, cv, r, L.depthOriginX, L.depthOriginY, L.depthWidth, L.depthHeight, [&](int x, int y) -> std::optional<ImU32> {
       const float z = L.depthTop[std::size_t(y) * std::size_t(L.depthWidth) + std::size_t(x)];
       if (std::isnan(z)) return std::nullopt;
-      return toImU32(palette::heightRamp((z - L.zLow) / (L.zHigh - L.zLow)), 150);
+      return toImU32(palette::heightRamp((z - L.zLow) / (L.zHigh - L.zLow)), layerAlpha);
     });
   if (tab.showSection)
     drawCells(dl, cv, r, L.section.originX(), L.section.originY(), L.section.width(), L.section.height(),
               [&](int x, int y) -> std::optional<ImU32> {
                 if (!L.section.occupied(x, y)) return std::nullopt;
-                return IM_COL32(255, 255, 255, 255);
+                return graph ? IM_COL32(85, 85, 90, 255) : IM_COL32(255, 255, 255, 255);
               });
-  if (tab.showPoses && ctx.session)
+  if (tab.showPoses && ctx.session && !graph)  // the graph's nodes are the poses when it is shown
     for (std::size_t rb = 0; rb < L.poses.size(); ++rb) {
       const ImU32 col = toImU32(rb < ctx.session->robots.size() ? ctx.session->robots[rb].displayColour : Rgb8{200, 200, 200});
       const auto& track = L.poses[rb];
@@ -143,7 +354,11 @@ void mapView(PanelContext& ctx, MapTab& tab, const MapLayers& L) {
     dl->AddRect(cv.at(sf.window.centreX - hx, sf.window.centreY + hy), cv.at(sf.window.centreX + hx, sf.window.centreY - hy),
                 IM_COL32(255, 60, 60, 255));
   }
-  ImGui::Dummy(size);
+  if (graph) {
+    drawGraph(ctx, tab, cv, nodes);
+    if (tab.hoveredConstraint >= 0) graphTooltip(tab);
+    graphLegend(*tab.graph);
+  }
   const auto named = std::count_if(tab.sightings.begin(), tab.sightings.end(), [](const Sighting& s) { return s.target >= 0; });
   ImGui::TextDisabled("%zu cross-section cells, %dx%d depth cells", L.section.occupiedCount(), L.depthWidth, L.depthHeight);
   if (!tab.sightings.empty())
@@ -195,6 +410,10 @@ void drawMapPanel(PanelContext& ctx, MapTab& tab) {
   ImGui::Checkbox("poses", &tab.showPoses);
   sameLineIfFits(checkboxWidth("sightings"));
   ImGui::Checkbox("sightings", &tab.showSightings);
+  if (tab.graph) {
+    sameLineIfFits(checkboxWidth("pose graph"));
+    ImGui::Checkbox("pose graph", &tab.showGraph);
+  }
   mapView(ctx, tab, tab.layersFor(*ctx.session));
 
   if (ImGui::Button("Detect sightings")) tab.sightingsRequested = true;
@@ -226,10 +445,28 @@ void drawMapPanel(PanelContext& ctx, MapTab& tab) {
   if (tab.report && tab.report->hasTruth) {
     ImGui::Text("%s: mean position error %.3f m (odometry %.3f m), %zu scans", toString(tab.report->mode),
                 tab.report->meanPositionError, tab.report->meanOdometryError, tab.report->evaluated);
-    if (tab.report->refined)
+    if (tab.report->refined) {
       ImGui::Text("pose graph: %.3f m before, %.3f m after (%d rounds, %zu constraints, %.2f s)",
                   tab.report->meanSequentialError, tab.report->meanPositionError, tab.report->refinement.rounds,
                   tab.report->refinement.graph.constraints.size(), tab.report->refinement.seconds);
+      ImGui::Text("heading: %.2f deg before, %.2f deg after", tab.report->meanSequentialHeadingError * 180.0 / M_PI,
+                  tab.report->meanHeadingError * 180.0 / M_PI);
+    }
+  }
+  if (tab.graph) {
+    const auto off = std::count_if(tab.graph->constraints.begin(), tab.graph->constraints.end(),
+                                   [](const PoseConstraint& c) { return !c.enabled; });
+    if (tab.resolving)
+      ImGui::TextDisabled("re-solving the pose graph...");
+    else if (tab.resolved)
+      ImGui::TextDisabled("re-solved with %td constraints off: Apply localization applies these poses", off);
+    if (off > 0) {
+      if (ImGui::Button("All constraints on")) {
+        for (PoseConstraint& c : tab.graph->constraints) c.enabled = true;
+        ++tab.graphRevision;
+        tab.resolveRequested = true;
+      }
+    }
   }
   if (!tab.message.empty()) ImGui::TextWrapped("%s", tab.message.c_str());
 }
