@@ -13,7 +13,8 @@
 // false sighting about 20 sigmas off and a weight near 0.01; with the mutual 0 -> 1 off, the
 // remaining constraints agree exactly at robot 1's poses rotated 20 degrees about (1, 1).
 //
-// GHOSTLAB_MAP_GRAPH_PNG=DIR also renders the Map tab with the graph of mirror-team-hall
+// GHOSTLAB_MAP_GRAPH_PNG=DIR writes this test's window before and after the switch to
+// DIR/map-graph-team.png and DIR/map-graph-team-off.png, and renders the Map tab with the graph of mirror-team-hall
 // seed 1 (a cooperative localization, some 20 s here) and after switching its strongest
 // mutual sighting off, to DIR/map-graph-hall.png and DIR/map-graph-hall-off.png.
 #include <gtest/gtest.h>
@@ -204,6 +205,8 @@ TEST(MapPoseGraph, DrawnByKindAClickSwitchesASightingOffAndTheReSolveFollowsTheF
   v.frame({}, 0.1);
   ASSERT_EQ(tab.graphLines.size(), nc);
   const RgbaImage drawn = v.capture();
+  const char* pngDir = std::getenv("GHOSTLAB_MAP_GRAPH_PNG");
+  if (pngDir) writePng(std::string(pngDir) + "/map-graph-team.png", drawn);
   // Every constraint at full weight is drawn in its kind's colour along its line (the false
   // sighting, at weight 0.01, is the 1 px faint one: left out).
   for (std::size_t k = 0; k < nc; ++k) {
@@ -268,6 +271,7 @@ TEST(MapPoseGraph, DrawnByKindAClickSwitchesASightingOffAndTheReSolveFollowsTheF
 
   // The switched-off line is drawn dashed and faded: little of it in the full colour.
   const RgbaImage off = v.capture();
+  if (pngDir) writePng(std::string(pngDir) + "/map-graph-team-off.png", off);
   const double offShare = shareOfColourAlong(off, tab.graphLines[h.goodMutual], constraintColour(ConstraintKind::Mutual));
   std::printf("switched-off mutual sighting: %.0f %% of its line in full colour\n", 100 * offShare);
   EXPECT_LT(offShare, 0.1);
