@@ -9,11 +9,18 @@
 // scan slides back onto the part already mapped, so it lags and carries that offset into
 // the rooms. Cooperating, the sightings place it along the corridor and the shared map is
 // already built where it goes.
-// Measured, first 10 stops of each robot (36 evaluated scans), mean position error
-// single / cooperative (m): seed 1 0.372 / 0.127, seed 2 0.558 / 0.078, seed 3 0.475 / 0.150
-// (seeds 4 and 5: 0.442 / 0.128, 0.552 / 0.114); the full 20 stops over seeds 1-5 give
-// single 0.43-0.68 and cooperative 0.11-0.18. A factor of 2 and 0.2 m leave room for
-// seeds and numerics; each seed's run takes a few seconds.
+// Cooperating, only the observer's first pose is anchored (the other first scans are placed
+// from sightings) and the team pose graph refines the sequential placement.
+// Measured, first 10 stops of each robot (36 scans evaluated alone, 39 cooperating), mean
+// position error alone / cooperative sequential / cooperative refined, odometry (m), and
+// the cooperative heading error sequential -> refined (deg):
+//   seed 1  0.372 / 0.146 / 0.101, odometry 0.377; heading 0.31 -> 0.47
+//   seed 2  0.558 / 0.082 / 0.039, odometry 0.705; heading 0.32 -> 0.24
+//   seed 3  0.475 / 0.137 / 0.056, odometry 0.394; heading 0.31 -> 0.22
+// (the full 20 stops, as issue 23 reports: refined mean 0.066 m over seeds 1-5, 0.059 m over
+// seeds 6-25). A
+// factor of 2 and 0.2 m leave room for seeds and numerics; each seed's run takes a few
+// seconds.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -49,6 +56,9 @@ TEST_P(LocalizationMirrorTeamHall, CooperatingHalvesTheErrorOfRobotsAlone) {
   ASSERT_EQ(s.frames().size(), 40u);
   const LocalizationReport single = run(s, LocalizationMode::Single);
   const LocalizationReport coop = run(s, LocalizationMode::Cooperative);
+  std::printf("seed %d, 10 stops: single %.3f m, sequential %.3f m, refined %.3f m, odometry %.3f m; heading %.2f -> %.2f deg\n",
+              GetParam(), single.meanPositionError, coop.meanSequentialError, coop.meanPositionError,
+              coop.meanOdometryError, coop.meanSequentialHeadingError * 57.2958, coop.meanHeadingError * 57.2958);
   ASSERT_TRUE(single.hasTruth);
   EXPECT_EQ(single.evaluated, 36u);
   // Cooperating, only the observer's first scan is anchored: the other three first scans
