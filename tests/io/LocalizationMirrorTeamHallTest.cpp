@@ -18,9 +18,8 @@
 //   seed 2  0.558 / 0.082 / 0.039, odometry 0.705; heading 0.32 -> 0.24
 //   seed 3  0.475 / 0.137 / 0.056, odometry 0.394; heading 0.31 -> 0.22
 // (the full 20 stops, as issue 23 reports: refined mean 0.066 m over seeds 1-5, 0.059 m over
-// seeds 6-25). A
-// factor of 2 and 0.2 m leave room for seeds and numerics; each seed's run takes a few
-// seconds.
+// seeds 6-25). A factor of 2 and 0.2 m leave room for seeds and numerics; each seed's run
+// takes a few seconds.
 #include <gtest/gtest.h>
 
 #include <cstdio>

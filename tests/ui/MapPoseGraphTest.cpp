@@ -1,6 +1,7 @@
 // The team pose graph in the Map tab (issue 23, part 4), through the real Viewer: a
 // hand-built graph on the GUI test team (two robots, four stops each; node i = frame i) is
-// drawn over the map, each constraint a line of its kind's colour; a pointer click on the
+// drawn over the map, each constraint a line of its kind's colour (faint when the robust
+// loss turned it down); a pointer click on the
 // line of the good mutual sighting switches it off (drawn dashed), the graph is re-solved in
 // a job and the false one-way sighting it outvoted takes over: robot 1 turns 20 degrees
 // about robot 0's first pose, exactly where the false sighting and robot 1's own sighting
@@ -221,6 +222,8 @@ TEST(MapPoseGraph, DrawnByKindAClickSwitchesASightingOffAndTheReSolveFollowsTheF
       EXPECT_GT(share, k == 7 ? 0.65 : 0.9) << k << " " << toString(c.kind);
     }
   }
+  // The outvoted false sighting is drawn faint (30 % opacity at weight 0, 1 px).
+  EXPECT_LT(shareOfColourAlong(drawn, tab.graphLines[h.falseSighting], constraintColour(ConstraintKind::Sighting)), 0.1);
   // Thicker for the stronger: scan match and loop closure (2 cm) over odometry (5 cm) over
   // the outvoted false sighting.
   const float odo = constraintWidth(constraintStrength(h.graph.constraints[0], 1.0));

@@ -197,15 +197,18 @@ void drawGraph(PanelContext& ctx, const MapTab& tab, const Canvas& cv, const std
   for (std::size_t k = 0; k < g.constraints.size() && k < tab.graphLines.size(); ++k) {
     const PoseConstraint& c = g.constraints[k];
     const ScreenSegment& seg = tab.graphLines[k];
-    const ImU32 col = constraintColour(c.kind);
+    const ImU32 base = constraintColour(c.kind);
     if (int(k) == tab.hoveredConstraint)
       dl->AddLine(toIm(seg.a), toIm(seg.b), IM_COL32(255, 255, 255, 255), kMaxConstraintWidth + 3.0f);
     if (!c.enabled) {
-      dashedLine(dl, toIm(seg.a), toIm(seg.b), (col & ~IM_COL32_A_MASK) | IM_COL32(0, 0, 0, 150), 1.5f);
+      dashedLine(dl, toIm(seg.a), toIm(seg.b), (base & ~IM_COL32_A_MASK) | IM_COL32(0, 0, 0, 150), 1.5f);
       continue;
     }
     const double weight = k < tab.solution.weight.size() ? tab.solution.weight[k] : 1.0;
     const float width = constraintWidth(constraintStrength(c, weight));
+    // Faded as the robust loss turns it down: a rejected sighting is a faint line.
+    const auto alpha = ImU32(std::lround(255.0 * (0.3 + 0.7 * std::clamp(weight, 0.0, 1.0))));
+    const ImU32 col = (base & ~IM_COL32_A_MASK) | (alpha << IM_COL32_A_SHIFT);
     if (c.a == c.b && (seg.b - seg.a).norm() < 2.0f) {
       dl->AddCircle(toIm(seg.b), 6.0f, col, 12, width);  // a unary match on its own node
       continue;
@@ -279,7 +282,10 @@ void graphLegend(const TeamPoseGraph& g) {
     ImGui::SameLine(0, ImGui::GetStyle().ItemInnerSpacing.x);
     ImGui::TextUnformatted(label);
   }
-  ImGui::TextDisabled("thicker = stronger (information x robust weight), dashed = off; click a line to switch it");
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("thicker = stronger (information x robust weight), faint = turned down by the robust loss, "
+                     "dashed = off; click a line to switch it off or on");
+  ImGui::PopStyleColor();
 }
 
 void mapView(PanelContext& ctx, MapTab& tab, const MapLayers& L) {

@@ -5,7 +5,7 @@
 // a chosen scan (the paper's Fig. 4) and "apply localization". After a cooperative
 // localization it draws the team pose graph (issue 23): the refined poses as nodes, each
 // constraint a line coloured by its kind, thicker the stronger (information x the robust
-// loss's weight); clicking a line switches the constraint off (dashed) or on again and the
+// loss's weight) and fainter the lower that weight; clicking a line switches the constraint off (dashed) or on again and the
 // graph is re-solved in a job; "Apply localization" then applies the re-solved poses. The
 // heavy work (score surface, sightings, localization, re-solve) runs in the viewer's jobs
 // (ui/app/MapBinding): the tab only asks for it through its events and shows the results
