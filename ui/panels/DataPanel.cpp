@@ -25,12 +25,31 @@ double meanPoseError(const Session& s, int robot) {
   return n ? sum / double(n) : -1;
 }
 
-void labelRow(const char* name, bool* shown, std::size_t count, std::size_t total, PanelContext& ctx) {
+/// Where a class row's numbers end (window-local x): the percentages right-aligned at the
+/// panel's right edge, the counts right-aligned before them. A class file may name classes
+/// ("dynamic, not a robot") too long for the counts beside them in a narrow panel (they ran
+/// into a fixed column at 120 px): such a row's numbers go under its name, in the same columns.
+struct CountColumns {
+  float countRight = 0, percentRight = 0;
+};
+CountColumns countColumns() {
+  const float right = ImGui::GetCursorPosX() + ImGui::GetContentRegionAvail().x;
+  const float gap = 2 * ImGui::GetStyle().ItemSpacing.x;
+  return {right - ImGui::CalcTextSize("100.00 %").x - gap, right};
+}
+void labelRow(const char* name, bool* shown, std::size_t count, std::size_t total, const CountColumns& cols,
+              PanelContext& ctx) {
   if (ImGui::Checkbox(name, shown)) ctx.commands.stateChanged();
-  ImGui::SameLine(120);
-  ImGui::Text("%zu", count);
-  ImGui::SameLine(200);
-  ImGui::Text("%.2f %%", total ? 100.0 * double(count) / double(total) : 0.0);
+  char n[32], pct[32];
+  std::snprintf(n, sizeof n, "%zu", count);
+  std::snprintf(pct, sizeof pct, "%.2f %%", total ? 100.0 * double(count) / double(total) : 0.0);
+  const float countX = cols.countRight - ImGui::CalcTextSize(n).x;
+  const float nameEnd = ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x + ImGui::GetScrollX();
+  if (nameEnd + ImGui::GetStyle().ItemSpacing.x <= countX) ImGui::SameLine(countX);
+  else ImGui::SetCursorPosX(countX);  // (the checkbox ended the line: the numbers start the next)
+  ImGui::TextUnformatted(n);
+  ImGui::SameLine(cols.percentRight - ImGui::CalcTextSize(pct).x);
+  ImGui::TextUnformatted(pct);
 }
 // A benchmark-layout folder names no robots: its scans were given to robots by pose
 // continuity (or robot_ids.txt). The user corrects that here: robot A's scans in a range go
@@ -173,15 +192,16 @@ void drawDataPanel(PanelContext& ctx, const PanelRect& r) {
     const std::size_t total = ses->pointCount();
     if (c) {
       const LabelClasses& classes = ses->classes();
-      labelRow(classes.ofRole(ClassRole::Ghost).name.c_str(), &s.labelsShown.ghosts, c->ghosts, total, ctx);
-      labelRow(classes.ofRole(ClassRole::Static).name.c_str(), &s.labelsShown.staticPts, c->staticPts, total, ctx);
-      labelRow(classes.ofRole(ClassRole::Unknown).name.c_str(), &s.labelsShown.unknown, c->unknown, total, ctx);
+      const CountColumns column = countColumns();
+      labelRow(classes.ofRole(ClassRole::Ghost).name.c_str(), &s.labelsShown.ghosts, c->ghosts, total, column, ctx);
+      labelRow(classes.ofRole(ClassRole::Static).name.c_str(), &s.labelsShown.staticPts, c->staticPts, total, column, ctx);
+      labelRow(classes.ofRole(ClassRole::Unknown).name.c_str(), &s.labelsShown.unknown, c->unknown, total, column, ctx);
       // The class file's further classes, each with its own toggle.
       for (const LabelClassDef* o : classes.others()) {
         const std::size_t k = std::size_t(o->code - label::kOtherBase);
         const std::size_t n = k < c->ofOther.size() ? c->ofOther[k] : 0;
         bool shown = s.labelsShown.otherShown(k);
-        labelRow(o->name.c_str(), &shown, n, total, ctx);
+        labelRow(o->name.c_str(), &shown, n, total, column, ctx);
         if (shown != s.labelsShown.otherShown(k)) s.labelsShown.showOther(k, shown);
       }
     } else {
