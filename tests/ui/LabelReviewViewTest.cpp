@@ -215,6 +215,25 @@ TEST(LabelReviewView, ScreenshotsForAPersonToLookAt) {
   v.frame({InputEvent::move(1100, 500)}, 0.05);
   for (int i = 0; i < 6; ++i) v.frame({InputEvent::scroll(0, -10)}, 0.05);
   shot("p21-agreement.png");
+  {  // A third labeler who also calls points "dynamic, not a robot" and "sensor noise": five
+     // classes in the matrix (wider than the panel), and the Data panel's long class name
+     // beside a count of thousands (its labels imported as the hand labels).
+    LabelLayer c = l.b;
+    const auto others = v.session()->classes().others();
+    for (std::size_t i = 0; i < v.session()->pointCount(); ++i) {
+      const Eigen::Vector3f p = v.session()->cloud().point(i);
+      if (c.codes[i] != label::kStatic) continue;
+      if (p.x() > 3.6f) c.codes[i] = others.at(0)->code;
+      else if (p.y() > 3.6f) c.codes[i] = others.at(1)->code;
+    }
+    io::writeLabelFile(dir / "c.label", c, v.session()->classes());
+    ASSERT_TRUE(lt->importLabels(dir / "c.label"));
+    v.state().labelsFromHand = true;
+    ASSERT_TRUE(lt->compareWith(dir / "a.label"));
+    for (int i = 0; i < 6; ++i) v.frame({InputEvent::scroll(0, -10)}, 0.05);  // down to the matrix
+    shot("p21-agreement-5-classes.png");
+    ASSERT_TRUE(lt->importLabels(dir / "a.label"));
+  }
   ASSERT_TRUE(lt->openReview(dir / "a.label", dir / "b.label", dir / "merged.label"));
   v.state().colourMode = "labels";
   for (int i = 0; i < 6; ++i) v.frame({InputEvent::scroll(0, -10)}, 0.05);  // down to the Review section

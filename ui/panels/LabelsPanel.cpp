@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -219,6 +220,62 @@ void filesSection(LabelingTools& lt) {
   if (ImGui::Button("Export")) lt.exportLabels(lt.exchangePath());
   ImGui::TextDisabled(".label (SemanticKITTI) or .pcd (label field)");
 }
+/// `flags` for a fixed-fit table of columns `widths` wide (their widest texts) and `rows`
+/// rows that fits the panel's width; one wider scrolls sideways (ScrollX: a child window,
+/// `size` its height: the rows and the scroll bar). The caller freezes the first column.
+ImGuiTableFlags fittingTable(const std::vector<float>& widths, int rows, ImVec2& size, ImGuiTableFlags flags) {
+  const ImGuiStyle& st = ImGui::GetStyle();
+  float width = 1;
+  for (float w : widths) width += w + 2 * st.CellPadding.x + 1;  // padding both sides and a border line
+  size = ImVec2(0, 0);
+  if (width <= ImGui::GetContentRegionAvail().x) return flags;
+  size.y = float(rows) * (ImGui::GetTextLineHeight() + 2 * st.CellPadding.y + 1) + st.ScrollbarSize + 2;
+  return flags | ImGuiTableFlags_ScrollX;
+}
+/// The confusion matrix (rows A, columns B). Its columns are headed by number ("1" is the
+/// first row's class; the full name in a tooltip), so the counts fit the panel's width; a
+/// matrix still wider than the panel (many classes, long names) scrolls sideways with its
+/// first column (A's class) frozen. Every count's tooltip names both classes.
+void confusionTable(const LabelClasses& classes, const labels::PairAgreement& p) {
+  ImGui::TextDisabled("confusion: rows A, columns B (hover for the classes)");
+  const std::size_t n = p.classes.size();
+  const int cols = int(n) + 1;
+  if (cols > 64) return;  // ImGui's column limit; never reached with label::kMaxRobots + the other classes
+  // Each column as wide as its widest text (fixed-fit sizing).
+  std::vector<std::string> rowNames(n);
+  std::vector<float> widths(n + 1, ImGui::CalcTextSize("A \\ B").x);
+  for (std::size_t c = 0; c < n; ++c) widths[c + 1] = ImGui::CalcTextSize(std::to_string(c + 1).c_str()).x;
+  for (std::size_t r = 0; r < n; ++r) {
+    rowNames[r] = std::to_string(r + 1) + " " + classes.nameOf(p.classes[r]);
+    widths[0] = std::max(widths[0], ImGui::CalcTextSize(rowNames[r].c_str()).x);
+    for (std::size_t c = 0; c < n && c < p.confusion[r].size(); ++c)
+      widths[c + 1] = std::max(widths[c + 1], ImGui::CalcTextSize(std::to_string(p.confusion[r][c]).c_str()).x);
+  }
+  ImVec2 size;
+  const ImGuiTableFlags flags = fittingTable(widths, cols, size, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit);
+  if (!ImGui::BeginTable("confusion", cols, flags, size)) return;
+  if (flags & ImGuiTableFlags_ScrollX) ImGui::TableSetupScrollFreeze(1, 0);
+  ImGui::TableNextRow();
+  ImGui::TableNextColumn();
+  ImGui::TextDisabled("A \\ B");
+  for (std::size_t c = 0; c < n; ++c) {
+    ImGui::TableNextColumn();
+    ImGui::Text("%zu", c + 1);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("B: %s", classes.nameOf(p.classes[c]).c_str());
+  }
+  for (std::size_t r = 0; r < n; ++r) {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(rowNames[r].c_str());
+    for (std::size_t c = 0; c < n && c < p.confusion[r].size(); ++c) {
+      ImGui::TableNextColumn();
+      ImGui::Text("%llu", static_cast<unsigned long long>(p.confusion[r][c]));
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("A: %s, B: %s", classes.nameOf(p.classes[r]).c_str(), classes.nameOf(p.classes[c]).c_str());
+    }
+  }
+  ImGui::EndTable();
+}
 void agreementSection(PanelContext& ctx, LabelingTools& lt) {
   const LabelClasses& classes = ctx.session->classes();
   ImGui::SetNextItemWidth(-70);
@@ -233,7 +290,18 @@ void agreementSection(PanelContext& ctx, LabelingTools& lt) {
               p.points ? 100.0 * double(p.agreed) / double(p.points) : 100.0, a->disputed);
   if (a->handTruth && a->otherTruth)
     ImGui::Text("against the truth: A kappa %.4f, B kappa %.4f", a->handTruth->kappa, a->otherTruth->kappa);
-  if (ImGui::BeginTable("iou", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
+  // Per class IoU and counts; scrolled sideways with the class column frozen when wider than the panel.
+  std::vector<float> widths = {ImGui::CalcTextSize("class").x, ImGui::CalcTextSize("0.000").x, 0, 0};
+  for (const labels::ClassIou& c : p.iou) {
+    widths[0] = std::max(widths[0], ImGui::CalcTextSize(classes.nameOf(c.code).c_str()).x);
+    widths[2] = std::max(widths[2], ImGui::CalcTextSize(std::to_string(c.inA).c_str()).x);
+    widths[3] = std::max(widths[3], ImGui::CalcTextSize(std::to_string(c.inB).c_str()).x);
+  }
+  ImVec2 size;
+  const ImGuiTableFlags flags = fittingTable(widths, int(p.iou.size()) + 1, size,
+                                             ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit);
+  if (ImGui::BeginTable("iou", 4, flags, size)) {
+    if (flags & ImGuiTableFlags_ScrollX) ImGui::TableSetupScrollFreeze(1, 0);
     for (const char* h : {"class", "IoU", "A", "B"}) ImGui::TableSetupColumn(h);
     ImGui::TableHeadersRow();
     for (const labels::ClassIou& c : p.iou) {
@@ -249,26 +317,7 @@ void agreementSection(PanelContext& ctx, LabelingTools& lt) {
     }
     ImGui::EndTable();
   }
-  ImGui::TextDisabled("confusion: rows A, columns B");
-  const int cols = int(p.classes.size()) + 1;
-  if (cols <= 64 && ImGui::BeginTable("confusion", cols, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
-    ImGui::TableNextRow();
-    ImGui::TableNextColumn();
-    for (LabelCode c : p.classes) {
-      ImGui::TableNextColumn();
-      ImGui::TextUnformatted(classes.nameOf(c).c_str());
-    }
-    for (std::size_t r = 0; r < p.classes.size(); ++r) {
-      ImGui::TableNextRow();
-      ImGui::TableNextColumn();
-      ImGui::TextUnformatted(classes.nameOf(p.classes[r]).c_str());
-      for (std::uint64_t n : p.confusion[r]) {
-        ImGui::TableNextColumn();
-        ImGui::Text("%llu", static_cast<unsigned long long>(n));
-      }
-    }
-    ImGui::EndTable();
-  }
+  confusionTable(classes, p);
 }
 void reviewSection(PanelContext& ctx, LabelingTools& lt) {
   if (const labels::LabelReview* r = lt.review()) {
