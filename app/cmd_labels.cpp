@@ -37,6 +37,7 @@ struct LabelsOptions {
   std::string out;
   std::string policy = "majority";
   std::string annotator;
+  double clusterRadius = 0;  // merge --policy review: the review's cluster radius (0: the window's, when opened)
 };
 
 /// What the commands read: the classes, the label layers (and sidecars), the session and
@@ -209,6 +210,11 @@ int runMerge(const LabelsOptions& o) {
     std::fprintf(stderr, "ghostlab labels merge: --policy %s: expected majority, a-wins or review\n", o.policy.c_str());
     return kBadInput;
   }
+  if (o.clusterRadius != 0 && (policy != labels::MergePolicy::Review || !(o.clusterRadius > 0 && o.clusterRadius <= 100))) {
+    std::fprintf(stderr, "ghostlab labels merge: --cluster-radius %g: %s\n", o.clusterRadius,
+                 policy != labels::MergePolicy::Review ? "only --policy review makes clusters" : "expected metres above 0, at most 100");
+    return kBadInput;
+  }
   io::labelFormatOf(o.out);  // refuses another extension before any work
   const LabelInputs in = readInputs(o);
   std::vector<const LabelLayer*> layers;
@@ -231,6 +237,7 @@ int runMerge(const LabelsOptions& o) {
   sc.provenance.created = sc.provenance.saved = now;
   sc.provenance.tool = std::string("ghostlab labels merge --policy ") + labels::toString(policy);
   sc.review = r.review;
+  if (sc.review) sc.review->radius = float(o.clusterRadius);
   io::writeLabelSidecar(o.out, sc, in.classes);
   std::printf("merged %zu label files (%s): %llu points agree, %llu disputed, %llu decided by the policy", o.files.size(),
               labels::toString(policy), static_cast<unsigned long long>(r.agreed),
@@ -258,6 +265,9 @@ const RegisterCommand reg("labels", 45, [](CLI::App& parent) -> std::function<in
   merge->add_option("--session", o->session, "The labels' session (needed for a .pcd output)");
   merge->add_option("--classes", o->classes, "Label class file (default: the built-in classes)");
   merge->add_option("--annotator", o->annotator, "Who merged (default: $USER), recorded in the sidecar");
+  merge->add_option("--cluster-radius", o->clusterRadius,
+                    "--policy review: disputed points closer than this (m) are one cluster, kept in the sidecar "
+                    "(default: the review window's radius when the review is first opened)");
   return [o, agree, merge]() -> int {
     if (agree->parsed()) return runAgree(*o);
     if (merge->parsed()) return runMerge(*o);

@@ -1,5 +1,6 @@
 #include "io/LabelSidecar.h"
 
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
@@ -18,6 +19,8 @@ using json = nlohmann::json;
 namespace {
 constexpr const char* kFormat = "ghostlab-label-sidecar";
 constexpr int kVersion = 1;
+/// A review's cluster radius above this (m) is no radius for a room-sized team's points.
+constexpr double kMaxClusterRadius = 100;
 }  // namespace
 
 fs::path sidecarOf(const fs::path& labelFile) { return fs::path(labelFile.string() + ".json"); }
@@ -63,6 +66,8 @@ std::string formatLabelSidecar(const LabelSidecar& sc, const LabelClasses& class
     }
     j["review"] = {{"sources", r.sources}, {"points", r.points}, {"labels", std::move(labelsJson)},
                    {"settled", r.settled},  {"cluster", r.cluster}};
+    // In micrometres' precision: 0.2, not the float's 0.20000000298...; it reads back as the same float.
+    if (r.radius > 0) j["review"]["cluster_radius"] = std::round(double(r.radius) * 1e6) / 1e6;
   }
   return j.dump(1) + "\n";
 }
@@ -113,6 +118,12 @@ LabelSidecar parseLabelSidecar(std::string_view text, const fs::path& file, cons
     for (std::size_t i = 0; i < settled.size(); ++i)
       st.settled.push_back(std::uint8_t(whole(settled[i], JsonReader::index("review.settled", i), 1)));
     st.cluster = std::uint32_t(r.integer(rv, "review", "cluster", 0, 0xFFFFFFFFll));
+    if (r.has(rv, "cluster_radius")) {  // (absent in a merge's file before its review was opened)
+      const double radius = r.number(rv, "review", "cluster_radius");
+      if (!(radius > 0 && radius <= kMaxClusterRadius))
+        r.fail("review.cluster_radius", "must be a radius above 0 and at most " + std::to_string(int(kMaxClusterRadius)) + " m");
+      st.radius = float(radius);
+    }
     if (!st.consistent()) r.fail("review.points", "must be ascending, each point once");
     sc.review = std::move(st);
   }

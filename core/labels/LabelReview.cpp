@@ -1,6 +1,7 @@
 #include "core/labels/LabelReview.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -9,7 +10,10 @@ namespace ghostlab::labels {
 LabelReview::LabelReview(ReviewState state, const FusedCloud& cloud, float radius) : state_(std::move(state)) {
   if (!state_.consistent()) throw std::invalid_argument("review: the disputed points, labels and settled flags differ in size");
   if (state_.sources.empty()) throw std::invalid_argument("review: no labelers to take labels from");
-  clusters_ = clusterDisputes(cloud, state_.points, radius);
+  if (!(state_.radius > 0)) state_.radius = radius;
+  if (!(state_.radius > 0) || !std::isfinite(state_.radius))
+    throw std::invalid_argument("review: the cluster radius must be above 0 m (it is " + std::to_string(state_.radius) + ")");
+  clusters_ = clusterDisputes(cloud, state_.points, state_.radius);
   settled_ = state_.settledCount();
   go(state_.cluster);
 }

@@ -23,12 +23,16 @@ class LabelReview {
   /// reviewer decides apart.
   static constexpr float kDefaultRadius = 0.05f;
 
-  /// Throws std::invalid_argument for an inconsistent state or points outside the cloud.
+  /// The clusters are made with the state's radius; `radius` is for a state that has none
+  /// (a review started now), and becomes its radius. Throws std::invalid_argument for an
+  /// inconsistent state, points outside the cloud or a radius that is not above 0.
   LabelReview(ReviewState state, const FusedCloud& cloud, float radius = kDefaultRadius);
 
   const ReviewState& state() const { return state_; }
   const std::vector<DisputeCluster>& clusters() const { return clusters_; }
   std::size_t sourceCount() const { return state_.sources.size(); }
+  /// The radius the clusters were made with (m).
+  float radius() const { return state_.radius; }
 
   /// The cluster under review (0 when there is none).
   std::size_t current() const { return current_; }

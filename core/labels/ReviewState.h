@@ -18,6 +18,10 @@ struct ReviewState {
   std::vector<std::vector<LabelCode>> labels;   // labels[s][k]: source s's label at points[k]
   std::vector<std::uint8_t> settled;            // per disputed point: 1 once decided
   std::uint32_t cluster = 0;                    // the cluster the review was at
+  /// The radius (m) the clusters were made with when the review started; 0: none yet (a
+  /// merge's file before its review is opened). Kept so a resumed review makes the same
+  /// clusters, and its `cluster` is the same piece, whatever the window's default is then.
+  float radius = 0;
   bool operator==(const ReviewState&) const = default;
 
   std::size_t settledCount() const { return std::size_t(std::count(settled.begin(), settled.end(), std::uint8_t(1))); }

@@ -80,6 +80,12 @@ TEST_F(LabelsCommand, MergeReviewKeepsTheDisputesInTheSidecar) {
   EXPECT_EQ(sc->review->points, (std::vector<std::uint32_t>{2, 7}));
   EXPECT_EQ(sc->review->labels, (std::vector<std::vector<LabelCode>>{{1, 2}, {2, 1}}));
   EXPECT_NE(r.out.find("2 left to review"), std::string::npos) << r.out;
+  EXPECT_EQ(sc->review->radius, 0.0f);  // none chosen: the review window's, when it is first opened
+
+  const CommandRun rad = run("labels merge " + dir / "a.label" + " " + dir / "b.label" + " -o " + dir / "r.label" +
+                             " --policy review --cluster-radius 0.15");
+  ASSERT_EQ(rad.code, 0) << rad.err;
+  EXPECT_EQ(io::readLabelSidecar(dir / "r.label")->review->radius, 0.15f);
 
   const CommandRun aw = run("labels merge " + dir / "a.label" + " " + dir / "b.label" + " -o " + dir / "aw.label" +
                             " --policy a-wins");
@@ -93,6 +99,13 @@ TEST_F(LabelsCommand, BadInputIsOneLineAndExitCode2) {
                      " --policy b-wins");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("--policy b-wins: expected majority, a-wins or review"), std::string::npos) << r.err;
+  r = run("labels merge " + dir / "a.label" + " " + dir / "b.label" + " -o " + dir / "m.label" + " --cluster-radius 0.1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--cluster-radius 0.1: only --policy review makes clusters"), std::string::npos) << r.err;
+  r = run("labels merge " + dir / "a.label" + " " + dir / "b.label" + " -o " + dir / "m.label" +
+          " --policy review --cluster-radius=-1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--cluster-radius -1: expected metres above 0, at most 100"), std::string::npos) << r.err;
   io::writeLabelValues(dir / "short.label", {1, 1});
   r = run("labels agree " + dir / "a.label" + " " + dir / "short.label");
   EXPECT_EQ(r.code, 2);

@@ -61,10 +61,22 @@ TEST(LabelReview, StepsThroughClustersLargestFirstAndSettlesThemAsLabelEdits) {
   EXPECT_EQ(snap.settled, (std::vector<std::uint8_t>{1, 1, 0, 0}));
   EXPECT_EQ(snap.cluster, 1u);
 
+  EXPECT_EQ(snap.radius, LabelReview::kDefaultRadius);  // started with none: the default became its radius
+
   // A review resumed from the snapshot is at the same cluster with the same progress.
   const LabelReview resumed(snap, kCloud);
   EXPECT_EQ(resumed.current(), 1u);
   EXPECT_EQ(resumed.settledCount(), 2u);
+  // ... even when the default is now another radius: with 3 mm, 1 and 2 (4 cm apart) would be
+  // two clusters and cluster 2 another piece; the snapshot's 5 cm keeps the same two.
+  const LabelReview kept(snap, kCloud, 0.003f);
+  EXPECT_EQ(kept.radius(), LabelReview::kDefaultRadius);
+  ASSERT_EQ(kept.clusters().size(), 2u);
+  EXPECT_EQ(kept.current(), 1u);
+  EXPECT_EQ(kept.pointsOf(1), (std::vector<std::uint32_t>{5, 6}));
+  ReviewState fresh = *m.review;
+  fresh.radius = 0;
+  EXPECT_EQ(LabelReview(fresh, kCloud, 0.003f).clusters().size(), 4u);  // the check that 3 mm does differ
 }
 
 TEST(LabelReview, StepWrapsAndAnAbstainingLabelerLeavesThePointAsItIs) {
@@ -96,6 +108,9 @@ TEST(LabelReview, AnInconsistentStateIsRefused) {
   st.labels = {{S, S}, {G0, G0}};
   st.points = {1, 70};
   EXPECT_THROW(LabelReview(st, kCloud), std::invalid_argument);
+  st.points = {1, 2};
+  EXPECT_NO_THROW(LabelReview(st, kCloud));
+  EXPECT_THROW(LabelReview(st, kCloud, 0.0f), std::invalid_argument);  // no radius in the state, none given
 }
 
 }  // namespace

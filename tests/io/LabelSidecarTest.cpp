@@ -31,7 +31,15 @@ TEST(LabelSidecar, RoundTripsProvenanceAndReview) {
   writeLabelSidecar(d / "m.label", sc);
   EXPECT_EQ(readLabelSidecar(d / "m.label"), sc);
   EXPECT_NE(formatLabelSidecar(sc).find("255"), std::string::npos);
+  EXPECT_EQ(formatLabelSidecar(sc).find("cluster_radius"), std::string::npos);  // none yet: none written
   EXPECT_FALSE(readLabelSidecar(d / "none.label").has_value());
+  // The review's cluster radius, written as 0.2 (not 0.20000000298...), reads back as the same float.
+  sc.review->radius = 0.2f;
+  EXPECT_NE(formatLabelSidecar(sc).find("\"cluster_radius\": 0.2,"), std::string::npos) << formatLabelSidecar(sc);
+  writeLabelSidecar(d / "m.label", sc);
+  ASSERT_TRUE(readLabelSidecar(d / "m.label")->review);
+  EXPECT_EQ(readLabelSidecar(d / "m.label")->review->radius, 0.2f);
+  EXPECT_EQ(readLabelSidecar(d / "m.label"), sc);
 }
 
 TEST(LabelSidecar, TimesAreUtcIso) {
@@ -57,6 +65,12 @@ TEST(LabelSidecar, MalformedSidecarsGetOneLineNamingTheKey) {
             "h.label.json: key 'review.labels[0]' must be an array of 2 ids, one per point");
   EXPECT_EQ(errorOf(head + R"(, "review": {"sources": ["a"], "points": [1], "labels": [[1]], "settled": [2], "cluster": 0}})"),
             "h.label.json: key 'review.settled[0]' is outside 0..1");
+  const std::string review = head + R"(, "review": {"sources": ["a"], "points": [1], "labels": [[1]], "settled": [0], "cluster": 0)";
+  EXPECT_EQ(errorOf(review + "}}").substr(0, 10), "(accepted)");
+  for (const char* bad : {"0", "-0.05", "1000"})
+    EXPECT_EQ(errorOf(review + ", \"cluster_radius\": " + bad + "}}"),
+              "h.label.json: key 'review.cluster_radius' must be a radius above 0 and at most 100 m")
+        << bad;
   EXPECT_NE(errorOf("{").find("h.label.json: not valid JSON"), std::string::npos);
 }
 

@@ -133,6 +133,7 @@ TEST(LabelReviewView, SettlesEveryClusterWithTheKeysStopsResumesAndSavesTheExpec
   const std::size_t settledAtStop = r->settledCount();
   const std::size_t clusterAtStop = r->current();
   EXPECT_EQ(clusterAtStop, 3u);
+  const std::vector<std::uint32_t> pointsAtStop = r->pointsOf(clusterAtStop);
 
   // Stop: save, close the window; the merged file's sidecar keeps the progress.
   press(*v, input::letter('s'), input::kCtrl);
@@ -142,19 +143,29 @@ TEST(LabelReviewView, SettlesEveryClusterWithTheKeysStopsResumesAndSavesTheExpec
     ASSERT_TRUE(sc && sc->review);
     EXPECT_EQ(sc->review->cluster, clusterAtStop);
     EXPECT_EQ(sc->review->settledCount(), settledAtStop);
+    EXPECT_EQ(sc->review->radius, kRadius);
   }
   v.reset();
 
-  // Resume in a new window: the same cluster and progress.
+  // Resume in a new window whose cluster radius is the default 5 cm (a quarter of the
+  // review's): the review keeps the radius it was started with, so the same clusters, the
+  // same cluster and progress.
   v = std::make_unique<Viewer>(*backend, labeltest::options(dir), labeltest::topDown());
   v->open("sim:lap-laser:1");
   lt = v->labeling();
-  lt->reviewRadius() = kRadius;
+  ASSERT_NE(lt->reviewRadius(), kRadius);
   ASSERT_TRUE(lt->openReview(merged));
   r = lt->review();
+  EXPECT_EQ(r->radius(), kRadius);
   EXPECT_EQ(r->clusters().size(), clusters);
   EXPECT_EQ(r->current(), clusterAtStop);
+  EXPECT_EQ(r->pointsOf(r->current()), pointsAtStop);
   EXPECT_EQ(r->settledCount(), settledAtStop);
+  {  // the check that the radius matters here: made with the window's 5 cm, the clusters differ
+    labels::ReviewState without = r->state();
+    without.radius = 0;
+    EXPECT_NE(labels::LabelReview(without, v->session()->cloud(), lt->reviewRadius()).clusters().size(), clusters);
+  }
   // The rest take A, one key a cluster.
   for (std::size_t k = 0; k < clusters && r->settledCount() < r->disputedCount(); ++k) press(*v, input::k1);
   EXPECT_EQ(r->settledCount(), r->disputedCount());

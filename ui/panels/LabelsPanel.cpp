@@ -324,6 +324,10 @@ void reviewSection(PanelContext& ctx, LabelingTools& lt) {
     ImGui::TextWrapped("Reviewing %s", lt.reviewFile().string().c_str());
     ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.3f, 1.0f), "%s", lt.reviewProgress().c_str());
     ImGui::Text("%zu disputed points, %zu settled", r->disputedCount(), r->settledCount());
+    ImGui::TextDisabled("clusters: disputed points within %.3f m", double(r->radius()));
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("the radius this review was started with, kept in its file:\n"
+                        "a resumed review makes the same clusters");
     if (!r->clusters().empty())
       ImGui::TextDisabled("this cluster: %zu points%s", r->clusters()[r->current()].members.size(),
                           r->clusterSettled(r->current()) ? ", settled" : "");

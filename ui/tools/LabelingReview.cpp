@@ -19,13 +19,22 @@ std::int64_t nowSeconds() {
   return std::int64_t(
       std::chrono::duration_cast<std::chrono::seconds>(std::chrono::system_clock::now().time_since_epoch()).count());
 }
+std::string radiusText(float metres) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3f m", double(metres));
+  return b;
+}
 /// Context around a cluster when the camera frames it (m each side).
 constexpr float kFramePadding = 0.25f;
 }  // namespace
 
 bool LabelingTools::startReview(const LabelLayer& merged, labels::ReviewState state, const std::filesystem::path& file,
                                 std::int64_t created) {
+  const float kept = state.radius;
   auto review = std::make_unique<labels::LabelReview>(std::move(state), session_.cloud(), reviewRadius_);
+  if (kept > 0 && kept != reviewRadius_)
+    log_.info("labels: review: clusters within " + radiusText(kept) + ", the radius it was started with (not " +
+              radiusText(reviewRadius_) + ")");
   review_ = std::move(review);
   reviewFile_ = file;
   reviewCreated_ = created;
@@ -35,7 +44,8 @@ bool LabelingTools::startReview(const LabelLayer& merged, labels::ReviewState st
   changes_.colours = true;
   focusCluster();
   log_.info("labels: review of " + file.string() + ": " + std::to_string(review_->clusters().size()) + " clusters, " +
-            std::to_string(review_->disputedCount()) + " disputed points (" + reviewProgress() + ")");
+            std::to_string(review_->disputedCount()) + " disputed points within " + radiusText(review_->radius()) + " (" +
+            reviewProgress() + ")");
   return true;
 }
 

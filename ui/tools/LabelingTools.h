@@ -185,8 +185,9 @@ class LabelingTools {
   std::string& reviewPath() { return reviewPath_; }
   std::string& reviewPathA() { return reviewPathA_; }
   std::string& reviewPathB() { return reviewPathB_; }
-  /// Disputed points closer than this (m) are one cluster: the next review opened uses it
-  /// (5 cm suits a stereo cloud; a laser's sparser points want more).
+  /// Disputed points closer than this (m) are one cluster: the next review started uses it
+  /// (5 cm suits a stereo cloud; a laser's sparser points want more). A review resumed from
+  /// its file keeps the radius it was started with (labels::ReviewState::radius).
   float& reviewRadius() { return reviewRadius_; }
 
   /// Saves the hand labels (atomically), or the review's merged file while a review is
