@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "LabelingTestSupport.h"
+#include "ViewerClicks.h"
 #include "io/LabelExchange.h"
 #include "io/LabelFile.h"
 #include "io/LabelSidecar.h"
@@ -55,6 +56,36 @@ Labelers labelers(const Session& s) {
     else if (c == label::kStatic && p.x() < 0.6f && p.y() < 0.6f) c = label::ghostOf(1);
   }
   return l;
+}
+
+
+/// The ids an item `label` of the Labels tab has (under each tab's id; a collapsing header
+/// pushes none, so the Review section's buttons sit there too).
+std::vector<ImGuiID> idsInTabs(const char* label) { return clicks::buttonIdsInTabs(label); }
+
+/// Scrolls the right panel to its end (the Review section is the Labels tab's last), then
+/// moves the pointer up it at x = its left edge + `dx` until ImGui hovers one of `ids`;
+/// returns the row, or -1.
+float rowOf(Viewer& v, const std::vector<ImGuiID>& ids, float dx = 30) {
+  const ImGuiWindow* right = ImGui::FindWindowByName("##right");
+  if (!right) return -1;
+  const float x = right->Pos.x + dx;
+  v.frame({InputEvent::move(x, right->Pos.y + 0.5f * right->Size.y)}, clicks::kDt);
+  v.frame({InputEvent::scroll(0, -50)}, clicks::kDt);
+  v.frame({}, clicks::kDt);
+  for (float y = right->Pos.y + right->Size.y - 4; y > right->Pos.y; y -= 5) {  // (a row is ~20 px)
+    v.frame({InputEvent::move(x, y)}, clicks::kDt);
+    if (std::find(ids.begin(), ids.end(), GImGui->HoveredId) != ids.end()) return y;
+  }
+  return -1;
+}
+
+/// Clicks the item `label` of the Labels tab: its row found by rowOf at the row's first item
+/// `rowFirst` (the item itself when empty), then the pointer swept along the row to it.
+bool clickInLabelsTab(Viewer& v, const char* label, const char* rowFirst = nullptr) {
+  const float y = rowOf(v, idsInTabs(rowFirst ? rowFirst : label));
+  const ImGuiWindow* right = ImGui::FindWindowByName("##right");
+  return y > 0 && right && clicks::clickHovered(v, *right, idsInTabs(label), y, {0.0f}, 5.0f);
 }
 
 }  // namespace
@@ -195,6 +226,60 @@ TEST(LabelReviewView, AFileWithNoReviewIsRefusedWithTheCommandThatMakesOne) {
   // The review keys do nothing without a review (N is free for other uses then).
   press(v, input::letter('n'));
   EXPECT_EQ(v.labeling()->review(), nullptr);
+}
+
+// The Review section's buttons clicked as a user does (the pointer moved onto each, found by
+// ImGui's own hover test; ViewerClicks.h): "Review A against B" opens a review of the two
+// files named in its fields, "Next >" steps to cluster 2, "Take A (1)" gives that cluster
+// A's labels and moves on to the next unsettled cluster.
+TEST(LabelReviewView, ThePanelsButtonsOpenAReviewStepAndTakeA) {
+  const fs::path dir = labeltest::freshDir("review-click");
+  auto backend = makeBackend("osmesa", 800, 600);
+  AppState st = labeltest::topDown();
+  st.panels.right = true;
+  st.rightTab = RightTab::Labels;
+  Viewer v(*backend, labeltest::options(dir), st);
+  v.open("sim:lap-laser:1");
+  ASSERT_NE(v.session(), nullptr);
+  const Labelers l = labelers(*v.session());
+  io::writeLabelFile(dir / "a.label", l.a);
+  io::writeLabelFile(dir / "b.label", l.b);
+  LabelingTools* lt = v.labeling();
+  // The section's fields, as typed (the typing itself is LabelsBoxFields' subject).
+  lt->reviewPath() = (dir / "merged.label").string();
+  lt->reviewPathA() = (dir / "a.label").string();
+  lt->reviewPathB() = (dir / "b.label").string();
+  lt->reviewRadius() = kRadius;
+  for (int i = 0; i < 3; ++i) v.frame({}, clicks::kDt);
+
+  ASSERT_TRUE(clickInLabelsTab(v, "Review")) << "no Review header in the Labels tab";
+  ASSERT_EQ(lt->review(), nullptr);
+  ASSERT_TRUE(clickInLabelsTab(v, "Review A against B")) << "no 'Review A against B' button";
+  const labels::LabelReview* r = lt->review();
+  ASSERT_NE(r, nullptr) << "the button opened no review";
+  EXPECT_EQ(lt->reviewFile(), dir / "merged.label");
+  EXPECT_EQ(r->state().sources, (std::vector<std::string>{(dir / "a.label").string(), (dir / "b.label").string()}));
+  const std::size_t clusters = r->clusters().size();
+  ASSERT_GE(clusters, 4u);
+  EXPECT_EQ(r->current(), 0u);
+  EXPECT_EQ(r->settledCount(), 0u);
+
+  ASSERT_TRUE(clickInLabelsTab(v, "Next >", "< Previous")) << "no 'Next >' button";
+  EXPECT_EQ(r->current(), 1u);
+  EXPECT_EQ(lt->reviewProgress(), "cluster 2 of " + std::to_string(clusters) + ", 0 % of disputed points settled");
+
+  const std::vector<std::uint32_t> second = r->pointsOf(1);
+  ASSERT_TRUE(clickInLabelsTab(v, "Take A (1)")) << "no 'Take A (1)' button";
+  EXPECT_EQ(r->settledCount(), second.size());
+  EXPECT_TRUE(r->clusterSettled(1));
+  EXPECT_FALSE(r->clusterSettled(0));
+  EXPECT_EQ(r->current(), 2u) << "on to the next unsettled cluster";
+  const LabelLayer& hand = v.session()->handLabels();
+  std::size_t asA = 0;
+  for (std::uint32_t i : second) asA += hand.codes[i] == l.a.codes[i];
+  EXPECT_EQ(asA, second.size());
+  // One undoable edit, named for the button's decision.
+  EXPECT_EQ(lt->labeling().history().undoDescription(), "review: cluster 2 takes A (a.label)");
 }
 
 // Not a check: with GHOSTLAB_REVIEW_SHOTS=DIR, the review mode and the Labels tab's
