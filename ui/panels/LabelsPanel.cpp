@@ -237,7 +237,9 @@ ImGuiTableFlags fittingTable(const std::vector<float>& widths, int rows, ImVec2&
 /// matrix still wider than the panel (many classes, long names) scrolls sideways with its
 /// first column (A's class) frozen. Every count's tooltip names both classes.
 void confusionTable(const LabelClasses& classes, const labels::PairAgreement& p) {
+  ImGui::PushTextWrapPos(0.0f);
   ImGui::TextDisabled("confusion: rows A, columns B (hover for the classes)");
+  ImGui::PopTextWrapPos();
   const std::size_t n = p.classes.size();
   const int cols = int(n) + 1;
   if (cols > 64) return;  // ImGui's column limit; never reached with label::kMaxRobots + the other classes
@@ -282,14 +284,20 @@ void agreementSection(PanelContext& ctx, LabelingTools& lt) {
   ImGui::InputText("##compare", &lt.comparePath());
   ImGui::SameLine();
   if (ImGui::Button("Compare")) lt.compareWith(lt.comparePath());
+  // Wrapped at the panel's edge: the right panel is narrow and these lines are long.
+  ImGui::PushTextWrapPos(0.0f);
   ImGui::TextDisabled("the hand labels (A) against another labeler's .label / .pcd (B)");
   const auto& a = lt.agreement();
-  if (!a) return;
+  if (!a) {
+    ImGui::PopTextWrapPos();
+    return;
+  }
   const labels::PairAgreement& p = a->pair;
   ImGui::Text("Cohen's kappa %.4f, %.2f %% agree, %zu points differ", p.kappa,
               p.points ? 100.0 * double(p.agreed) / double(p.points) : 100.0, a->disputed);
   if (a->handTruth && a->otherTruth)
     ImGui::Text("against the truth: A kappa %.4f, B kappa %.4f", a->handTruth->kappa, a->otherTruth->kappa);
+  ImGui::PopTextWrapPos();
   // Per class IoU and counts; scrolled sideways with the class column frozen when wider than the panel.
   std::vector<float> widths = {ImGui::CalcTextSize("class").x, ImGui::CalcTextSize("0.000").x, 0, 0};
   for (const labels::ClassIou& c : p.iou) {
