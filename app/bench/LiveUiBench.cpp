@@ -5,7 +5,13 @@
 // path: pump, incremental scene refresh, continuous filter) while the viewer renders
 // offscreen at 1280x800. Issue 9's target: ingest >= 1 M points/s while the GUI keeps
 // >= 10 frames/s. Counters: ingest_points_per_s (fused points / wall time from the first
-// cloud sent to the last frame in the view), fps (viewer frames over the same span),
+// cloud sent to the last frame in the view: it includes view_lag_ms, so it is below the
+// feed's rate), feed_points_per_s (the points handed to LiveIngest / the time from the
+// first send to the end of the last: what the stream delivered), feed_late_ms (the most
+// a message went out past its schedule: a starved feeder shows here), feed_send_ms (the
+// feeder's time inside onPose + onCloud, decode included), view_lag_ms (from the last
+// send to the frame that has every point: the reorder window, the 0.1 s intake interval
+// and a frame), fps (viewer frames over the same span),
 // worst_frame_ms (the longest window frame: an intake refresh over the whole cloud),
 // rss_MB (the process's resident size at the end; meaningful for a row run alone).
 // Names start with "ui/": `bench --ui`.
@@ -90,21 +96,38 @@ class IngestSource : public io::FrameSource {
   std::vector<Robot> robots_;
 };
 
-/// Sends every message at `rate` points per second (0: as fast as it goes).
-void produce(io::LiveIngest& in, double rate, Clock::time_point t0, std::atomic<bool>& done) {
+/// What the feeder did: when its last message went out, how far behind its schedule it
+/// fell at worst, and how long its sends (decode into the ingest) took in all.
+struct FeedRecord {
+  Clock::time_point lastSent;        // when the last message had been handed over
+  double worstLateMs = 0;            // a message's send time past its schedule
+  double sendSeconds = 0;            // inside onPose + onCloud, summed
+};
+
+/// Sends every message at `rate` points per second (0: as fast as it goes): message k goes
+/// out when the points before it are due, so the feed's rate is the points handed over by
+/// the end of the last send over that time.
+void produce(io::LiveIngest& in, double rate, Clock::time_point t0, std::atomic<bool>& done, FeedRecord& rec) {
   std::size_t sent = 0;
   io::CloudView view;
   view.pointStep = 20;
   view.fields = {{"x", 0, 7, 1}, {"y", 4, 7, 1}, {"z", 8, 7, 1}, {"rgb", 12, 7, 1}, {"intensity", 16, 7, 1}};
   for (const Message& m : messages()) {
-    if (rate > 0) std::this_thread::sleep_until(t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(double(sent) / rate)));
+    if (rate > 0) {
+      const auto due = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(double(sent) / rate));
+      std::this_thread::sleep_until(due);
+      rec.worstLateMs = std::max(rec.worstLateMs, std::chrono::duration<double, std::milli>(Clock::now() - due).count());
+    }
     view.width = std::uint32_t(m.points);
     view.rowStep = std::uint32_t(20 * m.points);
     view.data = m.bytes.data();
     view.dataSize = m.bytes.size();
-    const double now = seconds(Clock::now());
+    const auto s0 = Clock::now();
+    const double now = seconds(s0);
     in.onPose(m.robot, io::LiveIngest::PoseKind::Odometry, m.odom, now);
     in.onCloud(m.robot, m.stamp, "", view, now);
+    rec.lastSent = Clock::now();
+    rec.sendSeconds += std::chrono::duration<double>(rec.lastSent - s0).count();
     sent += m.points;
   }
   done = true;
@@ -115,7 +138,7 @@ void BM_LiveIntoWindow(benchmark::State& st, double rate, bool moving, const cha
   std::size_t total = 0;
   for (const Message& m : msgs) total += m.points;
   const Session& team = bench::stereoLarge();
-  double ingest = 0, fps = 0, span = 0, runs = 0, worst = 0, rss = 0;
+  double ingest = 0, feed = 0, late = 0, sendMs = 0, lag = 0, fps = 0, span = 0, runs = 0, worst = 0, rss = 0;
   for (auto _ : st) {
     auto backend = ui::makeBackend(backendName, 1280, 800);
     ui::ViewerOptions o;
@@ -140,8 +163,9 @@ void BM_LiveIntoWindow(benchmark::State& st, double rate, bool moving, const cha
     v.simulateMotion(moving);
     backend->present();
     std::atomic<bool> sent{false};
+    FeedRecord rec;
     const auto t0 = Clock::now();
-    std::thread producer(produce, std::ref(in), rate, t0, std::ref(sent));
+    std::thread producer(produce, std::ref(in), rate, t0, std::ref(sent), std::ref(rec));
     const std::uint64_t frame0 = v.frameNumber();
     worst = 0;
     while (v.session()->pointCount() < total && Clock::now() - t0 < std::chrono::seconds(120)) {
@@ -149,11 +173,16 @@ void BM_LiveIntoWindow(benchmark::State& st, double rate, bool moving, const cha
       const auto f0 = Clock::now();
       v.frame({}, 1.0 / 30);
       backend->present();
-      worst = std::max(worst, std::chrono::duration<double, std::milli>(Clock::now() - f0).count());
+      const double ms = std::chrono::duration<double, std::milli>(Clock::now() - f0).count();
+      worst = std::max(worst, ms);
     }
     const auto t1 = Clock::now();
     producer.join();
     span = std::chrono::duration<double>(t1 - t0).count();
+    feed = double(total) / std::chrono::duration<double>(rec.lastSent - t0).count();
+    late = rec.worstLateMs;
+    sendMs = rec.sendSeconds * 1e3;
+    lag = std::chrono::duration<double, std::milli>(t1 - rec.lastSent).count();
     ingest = double(v.session()->pointCount()) / span;
     fps = double(v.frameNumber() - frame0) / span;
     runs = double(v.live().filterRuns());
@@ -161,6 +190,10 @@ void BM_LiveIntoWindow(benchmark::State& st, double rate, bool moving, const cha
   }
   st.counters["points"] = double(total);
   st.counters["ingest_points_per_s"] = ingest;
+  st.counters["feed_points_per_s"] = feed;
+  st.counters["feed_late_ms"] = late;
+  st.counters["feed_send_ms"] = sendMs;
+  st.counters["view_lag_ms"] = lag;
   st.counters["fps"] = fps;
   st.counters["span_s"] = span;
   st.counters["worst_frame_ms"] = worst;

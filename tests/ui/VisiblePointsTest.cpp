@@ -90,5 +90,39 @@ TEST(VisiblePoints, LabelCountsCountEveryClassAndEachRobotsGhosts) {
   EXPECT_EQ(none.ghostsOfRobot, (std::vector<std::size_t>{0, 0}));
 }
 
+// A live intake counts only its new points' labels (countNewLabels): grown in uneven
+// chunks (one past a parallel range, one empty, one a single code) with a robot joining
+// midway, whose ghosts came before it did, the counts equal a full recount after each.
+TEST(VisiblePoints, LabelCountsOfNewPointsEqualAFullRecount) {
+  std::vector<LabelCode> all(300001);
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const std::size_t k = (i * 2654435761u) % 17;
+    all[i] = k < 6 ? label::kStatic : k < 9 ? label::ghostOf(int(k % 3)) : k == 9 ? LabelCode(label::kOtherBase + 1) : label::kUnknown;
+  }
+  const std::size_t ends[] = {1000, 70000, 70000, 70001, 250000, all.size()};
+  std::vector<LabelCode> codes;
+  LabelCounts c = countLabels(codes, 2);
+  for (const std::size_t end : ends) {
+    codes.assign(all.begin(), all.begin() + std::ptrdiff_t(end));
+    const std::size_t robots = end >= 250000 ? 3 : 2;  // robot 2's ghosts were there from the start
+    countNewLabels(c, codes, robots);
+    const LabelCounts full = countLabels(codes, robots);
+    EXPECT_EQ(c.counted, end);
+    EXPECT_EQ(c.unknown, full.unknown) << end;
+    EXPECT_EQ(c.staticPts, full.staticPts) << end;
+    EXPECT_EQ(c.ghosts, full.ghosts) << end;
+    EXPECT_EQ(c.ghostsOfRobot, full.ghostsOfRobot) << end;
+    EXPECT_EQ(c.ofOther, full.ofOther) << end;
+    EXPECT_EQ(c.unknown + c.staticPts + c.ghosts + c.ofOther[1], end);
+  }
+  EXPECT_GT(c.ghostsOfRobot[2], 0u);
+  // A shorter layer than was counted (another session's) is counted afresh.
+  codes.resize(500);
+  countNewLabels(c, codes, 3);
+  EXPECT_EQ(c.counted, 500u);
+  EXPECT_EQ(c.unknown + c.staticPts + c.ghosts + c.ofOther[1], 500u);
+  EXPECT_EQ(c.ghosts, countLabels(codes, 3).ghosts);
+}
+
 }  // namespace
 }  // namespace ghostlab::ui

@@ -647,7 +647,12 @@ void Viewer::afterEditorPanels(double dt) {
                 if (atEnd) mm.player.seek(mm.cut.end());
                 mm.state.time = mm.player.time();
                 if (mm.state.robotShown.size() < mm.session->robots.size()) mm.state.robotShown.resize(mm.session->robots.size(), 1);
-                if (mm.session->hasTruth()) mm.truthCounts = countLabels(mm.session->truth().codes, mm.session->robots.size());
+                // Only the new points' labels are counted: the intake's frame no longer reads
+                // every point's.
+                if (mm.session->hasTruth() && mm.truthCounts)
+                  countNewLabels(*mm.truthCounts, mm.session->truth().codes, mm.session->robots.size());
+                else if (mm.session->hasTruth())
+                  mm.truthCounts = countLabels(mm.session->truth().codes, mm.session->robots.size());
                 // A stream shows what it has as it comes (truth, colours): the first look follows
                 // until the user picks a mode.
                 if (mm.state.colourMode == mm.firstLookMode) {

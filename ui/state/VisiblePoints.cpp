@@ -72,12 +72,14 @@ bool everyPointVisible(const Session& session, const AppState& state, const Time
   return true;
 }
 
-LabelCounts countLabels(const std::vector<LabelCode>& codes, std::size_t robots) {
-  // A histogram of the codes first (on every core: a newly shown 36.8 M-point session's
-  // truth took 37 ms counted class by class on one), then the classes from its 256 bins.
-  using Histogram = std::array<std::size_t, 256>;
-  const Histogram h = tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, codes.size(), std::size_t(1) << 16), Histogram{},
+namespace {
+using Histogram = std::array<std::size_t, 256>;
+
+/// A histogram of codes [from, codes.size()) (on every core: a newly shown 36.8 M-point
+/// session's truth took 37 ms counted class by class on one).
+Histogram histogramOf(const std::vector<LabelCode>& codes, std::size_t from) {
+  return tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(from, codes.size(), std::size_t(1) << 16), Histogram{},
       [&](const tbb::blocked_range<std::size_t>& r, Histogram acc) {
         for (std::size_t i = r.begin(); i != r.end(); ++i) ++acc[codes[i]];
         return acc;
@@ -86,7 +88,12 @@ LabelCounts countLabels(const std::vector<LabelCode>& codes, std::size_t robots)
         for (std::size_t k = 0; k < a.size(); ++k) a[k] += b[k];
         return a;
       });
-  LabelCounts c;
+}
+
+/// The classes from the 256 bins of c.codeCounts.
+void sumClasses(LabelCounts& c, std::size_t robots) {
+  const Histogram& h = c.codeCounts;
+  c.unknown = c.staticPts = c.ghosts = 0;
   c.ghostsOfRobot.assign(robots, 0);
   c.ofOther.assign(std::size_t(label::kMaxOtherClasses), 0);
   for (std::size_t k = 0; k < h.size(); ++k) {
@@ -103,7 +110,26 @@ LabelCounts countLabels(const std::vector<LabelCode>& codes, std::size_t robots)
       c.unknown += h[k];
     }
   }
+}
+}  // namespace
+
+LabelCounts countLabels(const std::vector<LabelCode>& codes, std::size_t robots) {
+  LabelCounts c;
+  c.codeCounts = histogramOf(codes, 0);
+  c.counted = codes.size();
+  sumClasses(c, robots);
   return c;
+}
+
+void countNewLabels(LabelCounts& c, const std::vector<LabelCode>& codes, std::size_t robots) {
+  if (codes.size() < c.counted) {
+    c = countLabels(codes, robots);
+    return;
+  }
+  const Histogram more = histogramOf(codes, c.counted);
+  for (std::size_t k = 0; k < more.size(); ++k) c.codeCounts[k] += more[k];
+  c.counted = codes.size();
+  sumClasses(c, robots);
 }
 
 }  // namespace ghostlab::ui

@@ -2,6 +2,7 @@
 // Which fused points the view draws: those of shown robots and sensors, fused up to the
 // timeline's time, in a shown label class. Whole frames are taken or left at once; labels
 // are only looked at when a class is hidden.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -23,7 +24,14 @@ struct LabelCounts {
   std::size_t unknown = 0, staticPts = 0, ghosts = 0;
   std::vector<std::size_t> ghostsOfRobot;
   std::vector<std::size_t> ofOther;  // the class file's further classes, by code - kOtherBase
+  std::size_t counted = 0;                 // the layer's first `counted` codes are in these counts
+  std::array<std::size_t, 256> codeCounts{};  // of each code, what the classes are summed from
 };
 LabelCounts countLabels(const std::vector<LabelCode>& codes, std::size_t robots);
+/// Counts a layer's codes past c.counted into c (a live intake's new points: the codes
+/// already counted are not read again), for `robots` robots (there may be more than
+/// when c was counted). The same counts as countLabels(codes, robots) of a layer that only
+/// grew since; a layer shorter than c.counted (another layer) is counted afresh.
+void countNewLabels(LabelCounts& c, const std::vector<LabelCode>& codes, std::size_t robots);
 
 }  // namespace ghostlab::ui
