@@ -570,7 +570,7 @@ void Viewer::applyView(const std::string& view) {
       if (m.state.selectedBox) box = *m.state.selectedBox;
       for (auto i : m.state.selectedPoints)
         if (i < m.session->pointCount()) box.extend(m.session->cloud().point(i));
-      if (box.isEmpty()) box = sceneBounds(*m.session).cast<float>();
+      if (box.isEmpty()) box = m.scene->sceneBounds().cast<float>();
       m.scene->focusOn(box);
     } else {
       const ViewSpec spec = parseViewSpec(view);
@@ -627,7 +627,7 @@ void Viewer::afterEditorPanels(double dt) {
                mm.planeFitStarted = false;
                mm.visibleDirty = mm.colourDirty = mm.contextDirty = true;
                mm.bound = Impl::Bound::None;
-               mm.scene->focusOn(sceneBounds(*mm.session).cast<float>());  // the view follows
+               mm.scene->focusOn(mm.scene->sceneBounds().cast<float>());  // the view follows
                mm.state.camera.reset();
              }};
   m.map.afterPanels(mh);

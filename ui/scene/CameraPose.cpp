@@ -149,6 +149,11 @@ CameraPose cameraFor(const Session& s, const ViewSpec& view, double aspect) {
   return framePreset(view.preset, sceneBounds(s), aspect, 30, s.up);
 }
 
+CameraPose cameraFor(const Session& s, const ViewSpec& view, double aspect, const Eigen::AlignedBox3d& bounds) {
+  if (view.preset == ViewPreset::Robot) return robotSensorView(s, view.robot, view.time);
+  return framePreset(view.preset, bounds, aspect, 30, s.up);
+}
+
 CameraPose focusOn(const CameraPose& from, const Eigen::AlignedBox3d& box, double aspect) {
   Eigen::Vector3d dir = from.position - from.focalPoint;
   if (dir.norm() < 1e-12) dir = {-1, -1, 1};

@@ -56,6 +56,8 @@ CameraPose robotSensorView(const Session& s, int robot, double time);
 ViewSpec firstLookView(const Session& s);
 /// Resolves any ViewSpec against the session.
 CameraPose cameraFor(const Session& s, const ViewSpec& view, double aspect);
+/// The same with the session's sceneBounds given (a shown session keeps them: SceneBounds).
+CameraPose cameraFor(const Session& s, const ViewSpec& view, double aspect, const Eigen::AlignedBox3d& bounds);
 /// Keeps the view direction and frames `box` (focus on a selection).
 CameraPose focusOn(const CameraPose& from, const Eigen::AlignedBox3d& box, double aspect);
 

@@ -42,6 +42,7 @@
 
 #include "ui/render/RenderBackend.h"
 #include "ui/scene/CloudBlocks.h"
+#include "ui/scene/SceneBounds.h"
 
 namespace ghostlab::ui {
 namespace {
@@ -154,8 +155,8 @@ vtkSmartPointer<vtkPolyData> sensorMarkerLines(const UpFrame& frame, double size
 }
 
 /// The marker's size: a few percent of the scene, so it is seen and hides nothing.
-double sensorMarkerSize(const Session& s) {
-  return std::clamp(0.03 * sceneBounds(s).sizes().norm(), 0.05, 0.3);
+double sensorMarkerSize(const Eigen::AlignedBox3d& sceneBox) {
+  return std::clamp(0.03 * sceneBox.sizes().norm(), 0.05, 0.3);
 }
 
 /// The sensor pose of robot r's frame at time t: the last frame at or before t (the first
@@ -216,6 +217,8 @@ struct Scene::Impl {
   // The bounds of every point as prepareScene found them, for that many points (until
   // the points move or grow): the drawn set's when it is every point.
   std::optional<std::pair<Eigen::AlignedBox3f, std::size_t>> knownBounds;
+  // The region the presets frame (sceneBounds), kept: a view change reads no point.
+  SceneBounds sceneBox;
 
   // Progressive drawing (setProgressive): `accum` keeps the cloud drawn so far (colour and
   // depth of VTK's render framebuffer, whole surface).
@@ -707,6 +710,7 @@ void Scene::setSession(const Session& session, PreparedScene prepared) {
   m.rgba.swap(prepared.colouring.rgba);  // (the old colours go with `prepared`)
   m.bindPoints();
   m.knownBounds.emplace(prepared.bounds, prepared.points);
+  m.sceneBox.seed(session, prepared.bounds, prepared.points);  // (no point read on the UI thread)
   m.legendData = std::move(prepared.colouring.legend);
   m.applyLegend();
 }
@@ -735,6 +739,7 @@ void Scene::Impl::clearSession(const Session& session) {
   Impl& m = *this;
   m.session = &session;
   m.knownBounds.reset();
+  m.sceneBox.forget();
   m.blocks = std::make_unique<CloudBlocks>(m.renderer);  // the old blocks' GL buffers go with theirs
   m.blocks->setPointSize(m.pointSize);
   m.boundPoints = 0;
@@ -756,6 +761,7 @@ void Scene::refreshPoints() { impl_->bindPoints(); }
 void Scene::pointsMoved() {
   Impl& m = *impl_;
   m.knownBounds.reset();
+  m.sceneBox.forget();
   if (m.boundPoints != m.session->pointCount()) m.bindPoints();
   m.blocks->pointsChanged();
   m.drawnChanged();
@@ -837,7 +843,7 @@ void Scene::showRobotsAt(std::optional<double> time) {
     if (!r.hasBody) {  // a lone sensor: its marker where its frame was taken, no body
       Eigen::Isometry3d at;
       if (!sensorPoseAt(*m.session, r.id, *time, at)) continue;
-      auto marker = linesActor(sensorMarkerLines(upFrame(m.session->up), sensorMarkerSize(*m.session)),
+      auto marker = linesActor(sensorMarkerLines(upFrame(m.session->up), sensorMarkerSize(m.sceneBox.of(*m.session))),
                                palette::vividRobotColour(*m.session, r.id));
       marker->SetUserMatrix(toVtk(at));
       m.robotActors.push_back(marker);
@@ -899,7 +905,7 @@ void Scene::setFloorPlane(std::optional<Eigen::Vector4d> plane) {
   const UpFrame frame = upFrame(m.session->up);
   const Eigen::Vector3d e1 = frame.right(), e2 = frame.forward, u = frame.up;
   if (std::abs(n.dot(u)) < 1e-6) throw std::invalid_argument("scene: the floor plane is vertical (normal . up = 0)");
-  const Eigen::AlignedBox3d box = sceneBounds(*m.session);
+  const Eigen::AlignedBox3d box = m.sceneBox.of(*m.session);
   auto span = [&](const Eigen::Vector3d& e) {
     const double x = box.min().dot(e), y = box.max().dot(e);
     return std::pair(std::min(x, y), std::max(x, y));
@@ -1002,7 +1008,7 @@ ViewRect Scene::viewportIn(int width, int height) const { return impl_->rectIn(w
 
 void Scene::setView(const ViewSpec& view) {
   // Validate now (a bad robot id is the caller's error), apply at render for the aspect.
-  cameraFor(*impl_->session, view, impl_->lastAspect);
+  cameraFor(*impl_->session, view, impl_->lastAspect, impl_->sceneBox.of(*impl_->session));
   impl_->pendingView = view;
 }
 
@@ -1013,8 +1019,11 @@ void Scene::focusOn(const Eigen::AlignedBox3f& box) {
   impl_->setCamera(ui::focusOn(impl_->camera(), box.cast<double>(), impl_->lastAspect));
 }
 
+Eigen::AlignedBox3d Scene::sceneBounds() const { return impl_->sceneBox.of(*impl_->session); }
+std::size_t Scene::boundsPointsRead() const { return impl_->sceneBox.pointsRead(); }
+
 CameraPose Scene::camera() const {
-  if (impl_->pendingView) return cameraFor(*impl_->session, *impl_->pendingView, impl_->lastAspect);
+  if (impl_->pendingView) return cameraFor(*impl_->session, *impl_->pendingView, impl_->lastAspect, impl_->sceneBox.of(*impl_->session));
   return impl_->camera();
 }
 
@@ -1071,7 +1080,7 @@ Eigen::Matrix4d Scene::worldToClip(int width, int height) const {
   Impl& m = *impl_;
   if (m.pendingView) {
     m.lastAspect = m.aspectIn(width, height);
-    m.setCamera(cameraFor(*m.session, *m.pendingView, m.lastAspect));
+    m.setCamera(cameraFor(*m.session, *m.pendingView, m.lastAspect, m.sceneBox.of(*m.session)));
     m.pendingView.reset();
   }
   m.resetClipping();
@@ -1117,7 +1126,7 @@ void Scene::render(RenderBackend& backend) {
   m.applyViewport(w, h);
   m.lastAspect = m.aspectIn(w, h);
   if (m.pendingView) {
-    m.setCamera(cameraFor(*m.session, *m.pendingView, m.lastAspect));
+    m.setCamera(cameraFor(*m.session, *m.pendingView, m.lastAspect, m.sceneBox.of(*m.session)));
     m.pendingView.reset();
   }
   m.resetClipping();

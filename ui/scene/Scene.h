@@ -129,6 +129,11 @@ class Scene {
   void resetCamera();  // the session's first look (firstLookView: iso, or front for a lone camera's cloud)
   void focusOn(const Eigen::AlignedBox3f& box);
   CameraPose camera() const;
+  /// The shown session's sceneBounds, kept with it (ui/scene/SceneBounds): its points are
+  /// read once, then only those a live intake adds (pointsMoved reads them all again).
+  Eigen::AlignedBox3d sceneBounds() const;
+  /// The points read for sceneBounds so far (a test's count).
+  std::size_t boundsPointsRead() const;
   void setCamera(const CameraPose& pose);
   /// Interaction for the GUI: orbit about the focal point (degrees), pan by a fraction of
   /// the view height, dolly towards the focal point (factor > 1 moves closer).
