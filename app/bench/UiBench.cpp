@@ -132,10 +132,16 @@ BENCHMARK_CAPTURE(BM_WindowConverge, egl_x16, "egl", 4)
 // first image. worst_frame_ms is the longest frame from showLoaded() to full detail:
 // the longest the UI thread blocks on opening a session (issue 19: under 100 ms).
 // prepare_ms is the job's time (the UI thread is free meanwhile).
-void BM_WindowShow(benchmark::State& st, const char* backendName, int factor) {
+// With `replacing`, the window shows a copy of the session first (only the window holds
+// it) and goes to full detail; the timed show then replaces it, so that the frame that
+// shows the new session is also the one that lets go of the old one (issue 19: the old
+// session is freed on a thread, not in that frame). free_on_ui_thread_ms is what freeing
+// such a copy costs the thread that frees it (timed apart, on the bench's thread): what
+// that frame paid before.
+void BM_WindowShow(benchmark::State& st, const char* backendName, int factor, bool replacing = false) {
   using Clock = std::chrono::steady_clock;
   auto ms = [](Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); };
-  double show = 0, showWorst = 0, worst = 0, worstAll = 0, converge = 0, frames = 0, prepare = 0;
+  double show = 0, showWorst = 0, worst = 0, worstAll = 0, converge = 0, frames = 0, prepare = 0, freeHere = 0;
   bench::stereoLargeScaledShared(factor);  // simulated once, before the clock
   for (auto _ : st) {
     auto backend = ui::makeBackend(backendName, 1280, 800);
@@ -147,10 +153,20 @@ void BM_WindowShow(benchmark::State& st, const char* backendName, int factor) {
       v.frame({}, 1.0 / 30);
       backend->present();
     }
+    if (replacing) {
+      st.PauseTiming();
+      v.showLoaded(std::make_shared<Session>(*bench::stereoLargeScaledShared(factor)), "sim:lap-stereo-large-copy");
+      for (int guard = 0; guard < 100000 && (!v.session() || v.coarse() || !v.converged()); ++guard) {
+        v.frame({}, 1.0 / 30);
+        backend->present();
+      }
+      st.ResumeTiming();
+    }
+    const Session* const before = v.session();
     const auto t0 = Clock::now();
     v.showLoaded(bench::stereoLargeScaledShared(factor), "sim:lap-stereo-large");
     double shownMs = 0;
-    for (int guard = 0; guard < 100000 && !v.session(); ++guard) {  // until the job's result is shown
+    for (int guard = 0; guard < 100000 && v.session() == before; ++guard) {  // until the job's result is shown
       const auto f0 = Clock::now();
       v.frame({}, 1.0 / 30);
       backend->present();
@@ -173,6 +189,14 @@ void BM_WindowShow(benchmark::State& st, const char* backendName, int factor) {
     worst = std::max(worst, w);
     worstAll = std::max(worstAll, w);
     frames += n;
+    if (replacing) {  // what the replacing frame paid when it freed the old session itself
+      st.PauseTiming();
+      auto copy = std::make_shared<Session>(*bench::stereoLargeScaledShared(factor));
+      const auto f0 = Clock::now();
+      copy.reset();
+      freeHere = std::max(freeHere, ms(f0));
+      st.ResumeTiming();
+    }
   }
   const double r = double(std::max<benchmark::IterationCount>(st.iterations(), 1));
   st.counters["prepare_ms"] = prepare / r;
@@ -182,6 +206,7 @@ void BM_WindowShow(benchmark::State& st, const char* backendName, int factor) {
   st.counters["worst_frame_ms"] = worstAll;
   st.counters["converge_ms"] = converge / r;
   st.counters["frames_to_full"] = frames / r;
+  if (replacing) st.counters["free_on_ui_thread_ms"] = freeHere;  // (the longest; not in the window's frames now)
 }
 BENCHMARK_CAPTURE(BM_WindowShow, osmesa, "osmesa", 1)
     ->Name("ui/window/show/osmesa/lap-stereo-large")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
@@ -191,6 +216,10 @@ BENCHMARK_CAPTURE(BM_WindowShow, osmesa_x16, "osmesa", 4)
     ->Name("ui/window/show/osmesa/lap-stereo-large-x16")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 BENCHMARK_CAPTURE(BM_WindowShow, egl_x16, "egl", 4)
     ->Name("ui/window/show/egl/lap-stereo-large-x16")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK_CAPTURE(BM_WindowShow, osmesa_replacing, "osmesa", 1, true)
+    ->Name("ui/window/show-replacing/osmesa/lap-stereo-large")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK_CAPTURE(BM_WindowShow, osmesa_x16_replacing, "osmesa", 4, true)
+    ->Name("ui/window/show-replacing/osmesa/lap-stereo-large-x16")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 // Resident memory with lap-stereo-large shown, loaded as the window loads it (simulated on
 // a job thread), measured at each stage. The bytes-per-point figures are the whole

@@ -232,12 +232,17 @@ struct Viewer::Impl {
     colourDirty = contextDirty = true;
   }
 
-  // malloc_trim(0) on a thread of its own (see show()); joined before the next and at the end.
+  // malloc_trim(0) on a thread of its own (see show()), after dropping the replaced session
+  // it is given there: freeing a 36.8 M-point session's frames and arrays is the UI
+  // thread's longest frame otherwise. Joined before the next and at the end.
   struct BackgroundTrim {
     std::thread thread;
-    void start() {
+    void start(std::shared_ptr<Session> drop = nullptr) {
       if (thread.joinable()) thread.join();
-      thread = std::thread([] { malloc_trim(0); });
+      thread = std::thread([drop = std::move(drop)]() mutable {
+        drop.reset();  // (the last reference, unless a job still holds one: then the job frees it)
+        malloc_trim(0);
+      });
     }
     BackgroundTrim() = default;
     BackgroundTrim(const BackgroundTrim&) = delete;
@@ -391,7 +396,6 @@ void Viewer::showSession(std::shared_ptr<Session> s, std::string src, LoadedPart
   }
   if (!m.colouredAtShow) m.scene->setSession(*m.session);
   const bool freedASession = old && old->pointCount() > 0;  // (not the placeholder)
-  old.reset();
   m.scene->showLegend(false);
   m.cut = TimelineCut(m.session->frames());
   m.player.setRange(m.cut.start(), m.cut.end());
@@ -463,9 +467,16 @@ void Viewer::showSession(std::shared_ptr<Session> s, std::string src, LoadedPart
   // session was trimmed by its job, before it is shown (LoadedParts::trimAfterLoad); one
   // handed to show(), or one that replaced a session just freed here (its frames' heap
   // chunks), is trimmed on a thread of its own (40-60 ms after a 36.8 M-point load, not the
-  // UI thread's to spend); deterministic runs trim here.
-  if (m.options.synchronousJobs) malloc_trim(0);
-  else if (!prepared || freedASession) m.trim.start();
+  // UI thread's to spend), which frees the replaced session first; deterministic runs
+  // free and trim here.
+  // The replaced session is freed on that thread too, before its trim (the scene and the
+  // tools no longer point into it).
+  if (m.options.synchronousJobs) {
+    old.reset();
+    malloc_trim(0);
+  } else if (!prepared || freedASession) {
+    m.trim.start(std::move(old));
+  }
 }
 
 void Viewer::runFilter(const std::string& name) {
