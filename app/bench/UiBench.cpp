@@ -15,6 +15,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "app/bench/BenchData.h"
 #include "app/bench/ProcessMemory.h"
@@ -69,7 +70,8 @@ BENCHMARK_CAPTURE(BM_WindowFrame, egl_motion_x16, "egl", true, 4)
 
 // The progressive draw at rest: each iteration moves the camera for a frame (the LOD
 // subsample), then draws frames with no input until every point is in. The worst of those
-// frames is the longest the UI thread is blocked; converge_ms is the time to full detail.
+// frames is the longest the UI thread is blocked; converge_ms is the time to full detail;
+// step_median_ms and step_p90_ms spread the frames after the first (the steps).
 void BM_WindowConverge(benchmark::State& st, const char* backendName, int factor) {
   using Clock = std::chrono::steady_clock;
   auto backend = ui::makeBackend(backendName, 1280, 800);
@@ -86,6 +88,7 @@ void BM_WindowConverge(benchmark::State& st, const char* backendName, int factor
   while (v.coarse() || !v.converged()) timed(false);
   double worst = 0, first = 0, converge = 0, composite = 0, moving = 0;
   std::size_t steps = 0, runs = 0;
+  std::vector<double> stepMs;  // every frame of the progressions after their first
   for (auto _ : st) {
     moving += timed(true);
     double total = 0, w = 0;
@@ -95,6 +98,7 @@ void BM_WindowConverge(benchmark::State& st, const char* backendName, int factor
     for (int guard = 0; guard < 5000 && (n == 0 || v.coarse() || !v.converged()); ++guard) {
       const double ms = timed(false);
       if (n == 0) first += ms;
+      else stepMs.push_back(ms);
       total += ms;
       w = std::max(w, ms);
       ++n;
@@ -113,6 +117,11 @@ void BM_WindowConverge(benchmark::State& st, const char* backendName, int factor
   st.counters["composite_ms"] = composite / r;
   st.counters["moving_ms"] = moving / r;
   st.counters["lod_points"] = double(v.lodBudget());
+  // The step frames' spread against the 50 ms step target (ViewerOptions::stepFrameMs).
+  std::sort(stepMs.begin(), stepMs.end());
+  auto at = [&](double q) { return stepMs.empty() ? 0.0 : stepMs[std::size_t(q * double(stepMs.size() - 1))]; };
+  st.counters["step_median_ms"] = at(0.5);
+  st.counters["step_p90_ms"] = at(0.9);
 }
 BENCHMARK_CAPTURE(BM_WindowConverge, osmesa, "osmesa", 1)
     ->Name("ui/window/rest-progressive/osmesa/lap-stereo-large")->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);

@@ -92,6 +92,10 @@ TEST(NextStepPoints, AimsAtTheTargetWithinLimits) {
   EXPECT_EQ(nextStepPoints(100000, 35, 30, 50, 1000), 120000u);
   EXPECT_EQ(nextStepPoints(100000, 20, 30, 50, 1000), 120000u);
   EXPECT_EQ(nextStepPoints(2000, 1000, 30, 50, 1000), 1000u);  // never below the floor
+  // A base of 60 ms, over the target: the 80 ms step's 1250 points a ms give 62 500 for 50 ms
+  // (it grew to 120 000 before), and a 40 ms step grows by a fifth at most.
+  EXPECT_EQ(nextStepPoints(100000, 80, 60, 50, 1000), 62500u);
+  EXPECT_EQ(nextStepPoints(100000, 40, 60, 50, 1000), 120000u);
 }
 
 TEST(LodSwitch, CoarseWhileMovingFullAtRest) {

@@ -60,7 +60,10 @@ std::size_t MotionCostModel::budget(double targetMs, double refilledTargetMs, st
 std::size_t nextStepPoints(std::size_t points, double frameMs, double baseMs, double targetMs, std::size_t minPoints) {
   const double n = double(std::max<std::size_t>(points, 1));
   const double spare = targetMs - baseMs, spent = frameMs - baseMs;
-  const double wanted = spent > 0 && spare > 0 ? n * spare / spent : 1.2 * n;
+  // A base as dear as the target (the model's fixed cost, learnt from other frames, can
+  // exceed it) leaves no spare time to share: the step is sized by the whole frame's
+  // points per ms instead of growing.
+  const double wanted = spare <= 0 ? n * targetMs / std::max(frameMs, 1e-3) : spent > 0 ? n * spare / spent : 1.2 * n;
   return std::max(minPoints, std::size_t(std::clamp(wanted, 0.25 * n, 1.2 * n)));
 }
 

@@ -77,7 +77,9 @@ class MotionCostModel {
 /// `frameMs`, of which `baseMs` is the frame's own cost. Aims at `targetMs` assuming a cost
 /// linear in points, but grows by at most a fifth a step (a step's cost per point rises
 /// with its size on llvmpipe, so a guess far above what was measured overshoots) and
-/// shrinks by at most three quarters; never below `minPoints`.
+/// shrinks by at most three quarters; never below `minPoints`. A base at or above the
+/// target sizes the step by the whole frame's points per ms (it grew a fifth a step before,
+/// however slow the step was).
 std::size_t nextStepPoints(std::size_t points, double frameMs, double baseMs, double targetMs, std::size_t minPoints);
 
 /// A deterministic stratified subsample of `drawn`: the list is cut into `budget` equal
