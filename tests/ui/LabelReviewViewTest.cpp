@@ -250,6 +250,9 @@ TEST(LabelReviewView, ThePanelsButtonsOpenAReviewStepAndTakeA) {
   lt->reviewPathA() = (dir / "a.label").string();
   lt->reviewPathB() = (dir / "b.label").string();
   lt->reviewRadius() = kRadius;
+  // The Agreement section's figures, computed on the hand labels as they are now.
+  ASSERT_TRUE(lt->compareWith(dir / "b.label"));
+  EXPECT_TRUE(lt->agreementCurrent());
   for (int i = 0; i < 3; ++i) v.frame({}, clicks::kDt);
 
   ASSERT_TRUE(clickInLabelsTab(v, "Review")) << "no Review header in the Labels tab";
@@ -280,6 +283,10 @@ TEST(LabelReviewView, ThePanelsButtonsOpenAReviewStepAndTakeA) {
   EXPECT_EQ(asA, second.size());
   // One undoable edit, named for the button's decision.
   EXPECT_EQ(lt->labeling().history().undoDescription(), "review: cluster 2 takes A (a.label)");
+  // The labels changed since the comparison: the Agreement section says its figures are old.
+  EXPECT_FALSE(lt->agreementCurrent());
+  ASSERT_TRUE(lt->compareWith(dir / "b.label"));
+  EXPECT_TRUE(lt->agreementCurrent());
 }
 
 // Not a check: with GHOSTLAB_REVIEW_SHOTS=DIR, the review mode and the Labels tab's

@@ -293,6 +293,8 @@ void agreementSection(PanelContext& ctx, LabelingTools& lt) {
     return;
   }
   const labels::PairAgreement& p = a->pair;
+  if (!lt.agreementCurrent())
+    ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "the hand labels have changed since: Compare again for current figures");
   ImGui::Text("Cohen's kappa %.4f, %.2f %% agree, %zu points differ", p.kappa,
               p.points ? 100.0 * double(p.agreed) / double(p.points) : 100.0, a->disputed);
   if (a->handTruth && a->otherTruth)

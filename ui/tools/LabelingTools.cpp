@@ -391,6 +391,7 @@ bool LabelingTools::compareWith(const std::filesystem::path& file) {
     a.other = file.string();
     a.pair = labels::agreement(hand, other);
     a.disputed = a.pair.points - a.pair.agreed;
+    a.labelsRevision = labeling_->revision();
     if (session_.hasTruth()) {
       a.handTruth = labels::agreement(hand, session_.truth());
       a.otherTruth = labels::agreement(other, session_.truth());

@@ -147,11 +147,15 @@ class LabelingTools {
     labels::PairAgreement pair;                   // the hand labels (A) against it (B)
     std::optional<labels::PairAgreement> handTruth, otherTruth;  // each against the truth
     std::size_t disputed = 0;
+    std::uint64_t labelsRevision = 0;             // the hand labels' revision it was computed on
   };
   /// Compares the hand labels with another labeler's file (read with the session's classes);
   /// false, with the reason logged, when it cannot be read or has another point count.
   bool compareWith(const std::filesystem::path& file);
   const std::optional<Agreement>& agreement() const { return agreement_; }
+  /// False once the hand labels have changed (an edit, an undo, an import) since the
+  /// comparison: the Labels tab then says its figures are out of date.
+  bool agreementCurrent() const { return agreement_ && agreement_->labelsRevision == labeling_->revision(); }
   std::string& comparePath() { return comparePath_; }
   // --- review (ui/tools/LabelingReview.cpp) -------------------------------------------
   /// Opens the review of a merged file (`ghostlab labels merge --policy review`): its labels
