@@ -332,7 +332,9 @@ void agreementSection(PanelContext& ctx, LabelingTools& lt) {
 void reviewSection(PanelContext& ctx, LabelingTools& lt) {
   if (const labels::LabelReview* r = lt.review()) {
     ImGui::TextWrapped("Reviewing %s", lt.reviewFile().string().c_str());
+    ImGui::PushTextWrapPos(0.0f);  // the progress and hint lines are longer than the panel is wide
     ImGui::TextColored(ImVec4(1.0f, 0.85f, 0.3f, 1.0f), "%s", lt.reviewProgress().c_str());
+    ImGui::PopTextWrapPos();
     ImGui::Text("%zu disputed points, %zu settled", r->disputedCount(), r->settledCount());
     ImGui::TextDisabled("clusters: disputed points within %.3f m", double(r->radius()));
     if (ImGui::IsItemHovered())
@@ -356,7 +358,9 @@ void reviewSection(PanelContext& ctx, LabelingTools& lt) {
     const int shown = lt.reviewShown();
     const std::string who = shown < 0 ? std::string("under review") : std::string(1, char('A' + shown));
     if (ImGui::Button(("Showing: " + who + " (T)").c_str())) lt.reviewToggleShown();
+    ImGui::PushTextWrapPos(0.0f);
     ImGui::TextDisabled("another class: its Ctrl key with nothing selected");
+    ImGui::PopTextWrapPos();
     if (ImGui::Button("Save review (Ctrl+S)")) lt.save();
     ImGui::SameLine();
     if (ImGui::Button("Close review")) lt.closeReview();
