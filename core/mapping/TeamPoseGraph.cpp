@@ -54,17 +54,26 @@ Eigen::Matrix2d sqrtInformation2(const Eigen::Matrix2d& info) {
   return llt.matrixU();
 }
 
+/// Where pose b's position lies in pose a's frame (poses as x, y, heading).
+template <typename T>
+void positionInFrameOf(const T* a, const T* b, T out[2]) {
+  using std::cos;
+  using std::sin;
+  const T c = cos(a[2]), s = sin(a[2]);
+  const T dx = b[0] - a[0], dy = b[1] - a[1];
+  out[0] = c * dx + s * dy;
+  out[1] = -s * dx + c * dy;
+}
+
 /// b in a's frame against the measured increment.
 struct BetweenCost {
   Pose2 z;
   Eigen::Matrix3d w;
   template <typename T>
   bool operator()(const T* a, const T* b, T* r) const {
-    using std::cos;
-    using std::sin;
-    const T c = cos(a[2]), s = sin(a[2]);
-    const T dx = b[0] - a[0], dy = b[1] - a[1];
-    const T e[3] = {c * dx + s * dy - T(z.x), -s * dx + c * dy - T(z.y), wrap(b[2] - a[2] - T(z.theta))};
+    T p[2];
+    positionInFrameOf(a, b, p);
+    const T e[3] = {p[0] - T(z.x), p[1] - T(z.y), wrap(b[2] - a[2] - T(z.theta))};
     for (int i = 0; i < 3; ++i) r[i] = T(w(i, 0)) * e[0] + T(w(i, 1)) * e[1] + T(w(i, 2)) * e[2];
     return true;
   }
@@ -88,11 +97,9 @@ struct SightingCost {
   Eigen::Matrix2d w;
   template <typename T>
   bool operator()(const T* a, const T* b, T* r) const {
-    using std::cos;
-    using std::sin;
-    const T c = cos(a[2]), s = sin(a[2]);
-    const T dx = b[0] - a[0], dy = b[1] - a[1];
-    const T e[2] = {c * dx + s * dy - T(z.x()), -s * dx + c * dy - T(z.y())};
+    T p[2];
+    positionInFrameOf(a, b, p);
+    const T e[2] = {p[0] - T(z.x()), p[1] - T(z.y())};
     for (int i = 0; i < 2; ++i) r[i] = T(w(i, 0)) * e[0] + T(w(i, 1)) * e[1];
     return true;
   }
