@@ -216,7 +216,9 @@ TEST(KillAnywhere, GuiKilledMidLabelingRestoresTheLastAutosave) {
     ASSERT_TRUE(fs::is_regular_file(savedLabels)) << "Ctrl+S after " << j << " strokes saved no labels";
     states.push_back(ghostlab::io::readLabelFile(savedLabels, points));
     ASSERT_EQ(temporariesIn(work / "team"), 0);
-    if (j > 1) ASSERT_NE(states[j - 1].codes, states[j - 2].codes) << "stroke " << j << " changed no label";
+    if (j > 1) {  // (braced: gtest's ASSERT_ macros end in an if/else)
+      ASSERT_NE(states[j - 1].codes, states[j - 2].codes) << "stroke " << j << " changed no label";
+    }
   }
 
   // How long the unsaved labeling takes to the end (the kills land in [0, 1.1 T)).
