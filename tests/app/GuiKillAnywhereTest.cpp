@@ -143,6 +143,7 @@ int runToEnd(const std::vector<std::string>& args) {
   const pid_t pid = startGhostlab(args);
   int status = 0;
   ::waitpid(pid, &status, 0);
+  if (WIFSIGNALED(status)) std::fprintf(stderr, "ghostlab ended by signal %d\n", WTERMSIG(status));
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
