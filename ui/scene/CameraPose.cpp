@@ -85,12 +85,15 @@ std::string toString(const ViewSpec& v) {
 
 Eigen::AlignedBox3d sceneBounds(const Session& s) {
   if (s.room) return s.room->bounds().cast<double>();
-  if (!s.cloud().empty()) {
-    Eigen::AlignedBox3d b = s.cloud().bounds().cast<double>();
-    if (b.sizes().minCoeff() < 1e-6) b.extend(b.center() + Eigen::Vector3d::Constant(1e-3));
-    return b;
-  }
-  return Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones());
+  if (s.cloud().empty()) return sceneBoundsOfCloud({}, 0);
+  return sceneBoundsOfCloud(s.cloud().bounds(), s.cloud().size());
+}
+
+Eigen::AlignedBox3d sceneBoundsOfCloud(const Eigen::AlignedBox3f& cloud, std::size_t points) {
+  if (points == 0) return Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones());
+  Eigen::AlignedBox3d b = cloud.cast<double>();
+  if (b.sizes().minCoeff() < 1e-6) b.extend(b.center() + Eigen::Vector3d::Constant(1e-3));
+  return b;
 }
 
 CameraPose framePreset(ViewPreset preset, const Eigen::AlignedBox3d& box, double aspect, double viewAngleDeg,

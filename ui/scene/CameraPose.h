@@ -34,6 +34,9 @@ std::string toString(const ViewSpec& v);
 /// The region presets frame: the room when the session knows it, else the cloud's bounds
 /// (a unit box at the origin for an empty session).
 Eigen::AlignedBox3d sceneBounds(const Session& s);
+/// The same for a session with no room, from its cloud's bounds over `points` points: a
+/// unit box when there are none, a flat or point-like box given 1 mm of depth.
+Eigen::AlignedBox3d sceneBoundsOfCloud(const Eigen::AlignedBox3f& cloud, std::size_t points);
 
 /// Camera that shows all of `box` from the preset's direction relative to the world's up
 /// (core/model/WorldUp: up, forward, right = forward x up). Top looks down -up with

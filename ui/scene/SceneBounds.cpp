@@ -13,10 +13,7 @@ Eigen::AlignedBox3d SceneBounds::of(const Session& s) {
   for (std::size_t i = counted_; i < c.size(); ++i) cloud_.extend(c.point(i));
   pointsRead_ += c.size() - counted_;
   counted_ = c.size();
-  if (c.empty()) return Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones());
-  Eigen::AlignedBox3d b = cloud_.cast<double>();
-  if (b.sizes().minCoeff() < 1e-6) b.extend(b.center() + Eigen::Vector3d::Constant(1e-3));
-  return b;
+  return sceneBoundsOfCloud(cloud_, counted_);
 }
 
 void SceneBounds::seed(const Session& s, const Eigen::AlignedBox3f& cloud, std::size_t points) {
