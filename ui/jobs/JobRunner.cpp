@@ -15,12 +15,12 @@ JobRunner::~JobRunner() {
 std::uint64_t JobRunner::start(std::string title, Work work) {
   auto job = std::make_unique<Job>();
   Job* j = job.get();
-  {
-    std::lock_guard lock(mutex_);
-    j->id = nextId_++;
-    j->title = std::move(title);
-    jobs_.push_back(std::move(job));
-  }
+  // The thread starts under the lock that puts the job in the list: poll(), cancel() and
+  // the destructor, which may run on another thread than this, see the job only with its
+  // thread set (they join it).
+  std::lock_guard lock(mutex_);
+  j->id = nextId_++;
+  j->title = std::move(title);
   j->thread = std::thread([j, work = std::move(work), wake = wake_] {
     const auto t0 = std::chrono::steady_clock::now();
     try {
@@ -39,6 +39,7 @@ std::uint64_t JobRunner::start(std::string title, Work work) {
     j->finished.store(true, std::memory_order_release);
     if (wake) wake();
   });
+  jobs_.push_back(std::move(job));
   return j->id;
 }
 
