@@ -61,15 +61,6 @@ void insertFrame(OccupancyList& list, const Session& s, std::size_t frame, const
   list.insertScan(sensor.translation(), world.data(), f.count);
 }
 
-std::vector<Eigen::Vector2i> cellsAtPose(const std::vector<Eigen::Vector2d>& scan, const Pose2& pose, double r) {
-  const double c = std::cos(pose.theta), sn = std::sin(pose.theta);
-  std::vector<Eigen::Vector2i> out;
-  out.reserve(scan.size());
-  for (const Eigen::Vector2d& q : scan)
-    out.emplace_back(cellIndex(c * q.x() - sn * q.y() + pose.x, r), cellIndex(sn * q.x() + c * q.y() + pose.y, r));
-  return out;
-}
-
 struct Placement {
   Pose2 pose;
   PoseFix fix;

@@ -90,6 +90,15 @@ std::vector<Eigen::Vector2i> crossSectionCells(const OccupancyList& list, const 
   return out;
 }
 
+std::vector<Eigen::Vector2i> cellsAtPose(const std::vector<Eigen::Vector2d>& section, const Pose2& pose, double r) {
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  std::vector<Eigen::Vector2i> out;
+  out.reserve(section.size());
+  for (const Eigen::Vector2d& q : section)
+    out.emplace_back(cellIndex(c * q.x() - s * q.y() + pose.x, r), cellIndex(s * q.x() + c * q.y() + pose.y, r));
+  return out;
+}
+
 std::vector<Eigen::Vector2d> cellCentres(const std::vector<Eigen::Vector2i>& cells, double r) {
   std::vector<Eigen::Vector2d> out;
   out.reserve(cells.size());

@@ -13,6 +13,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/model/Pose2.h"
+
 namespace ghostlab {
 
 struct HeightBand {
@@ -69,6 +71,10 @@ class OccupancyList;
 /// the 2-D cell of each whose centre height lies in the band): distinct cells, sorted,
 /// at the list's resolution.
 std::vector<Eigen::Vector2i> crossSectionCells(const OccupancyList& list, const HeightBand& band);
+
+/// The global cell of each cross-section point (x, y in the robot's frame) with the robot
+/// at `pose`, in the points' order (repeats kept).
+std::vector<Eigen::Vector2i> cellsAtPose(const std::vector<Eigen::Vector2d>& section, const Pose2& pose, double resolution);
 
 /// Centres of global cells.
 std::vector<Eigen::Vector2d> cellCentres(const std::vector<Eigen::Vector2i>& cells, double resolution);

@@ -73,12 +73,9 @@ std::vector<FrameRays> frameRays(const Session& s, const HeightBand& band, float
   return out;
 }
 
+/// The distinct cells (sorted) of a section at a pose.
 Cells scanCells(const std::vector<Eigen::Vector2d>& section, const Pose2& pose, double r) {
-  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
-  Cells out;
-  out.reserve(section.size());
-  for (const Eigen::Vector2d& p : section)
-    out.emplace_back(cellIndex(c * p.x() - s * p.y() + pose.x, r), cellIndex(s * p.x() + c * p.y() + pose.y, r));
+  Cells out = cellsAtPose(section, pose, r);
   std::sort(out.begin(), out.end(), cellLess);
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
