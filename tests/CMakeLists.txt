@@ -42,6 +42,9 @@ file(GLOB APP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.c
 if(APP_TEST_SOURCES AND NOT GHOSTLAB_BUILD_FUZZ)
   ghostlab_test_suite(app_tests SOURCES ${APP_TEST_SOURCES} LIBS ghostlab_io)
   add_dependencies(app_tests ghostlab)  # (and through it ghostlab-main and ghostlab-bench)
+  if(GHOSTLAB_BUILD_BENCH)  # (the sanitizer presets build none)
+    target_compile_definitions(app_tests PRIVATE GHOSTLAB_HAS_BENCH=1)
+  endif()
 endif()
 
 if(GHOSTLAB_WITH_UI)

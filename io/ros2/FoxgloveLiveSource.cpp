@@ -79,8 +79,10 @@ struct FoxgloveLiveSource::Impl {
 
   void onAdvertised(const std::vector<ros2::FoxgloveChannel>& advertised) {
     std::vector<std::pair<std::uint32_t, std::uint32_t>> subscribe;
+    ros2::FoxgloveClient* sender = nullptr;
     {
       std::lock_guard lock(mutex);
+      sender = client.get();  // (set under this lock before any callback can take it)
       for (const ros2::FoxgloveChannel& c : advertised) channels[c.id] = {c.topic, rosDatatype(c.schemaName), c.encoding};
       std::vector<TopicInfo> topics;
       for (const auto& [id, c] : channels) topics.push_back({c.topic, c.datatype});
@@ -107,7 +109,7 @@ struct FoxgloveLiveSource::Impl {
           ingest.awaitLatched(robot >= 0 && std::size_t(robot) < map.robots.size() ? slotFor(std::size_t(robot)) : -1);
       }
     }
-    if (!subscribe.empty()) client->send(ros2::foxgloveSubscribe(subscribe));
+    if (!subscribe.empty()) sender->send(ros2::foxgloveSubscribe(subscribe));
   }
 
   void onUnadvertised(const std::vector<std::uint32_t>& ids) {
@@ -280,6 +282,11 @@ FoxgloveLiveSource::FoxgloveLiveSource(FoxgloveLiveOptions options) : impl_(std:
   co.minBackoff = d.opt.minBackoff;
   co.maxBackoff = d.opt.maxBackoff;
   try {
+    // The client's thread starts connecting inside its constructor: a server that
+    // advertises at once calls onAdvertised, which sends through d.client, before
+    // make_unique has returned. The callbacks take d.mutex, so they wait for it here (TSan
+    // saw the read of a d.client not yet assigned; a fast enough server made it null).
+    std::lock_guard lock(d.mutex);
     d.client = std::make_unique<ros2::FoxgloveClient>(d.opt.url, std::move(ev), co);
   } catch (...) {
     {

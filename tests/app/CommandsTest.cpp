@@ -131,7 +131,14 @@ TEST(EvalCommand, UnknownFilterAndBadParamsAreRefused) {
 // The machine-readable form of `bench`: each row with its seconds (in seconds: a 64-vertex
 // lasso's rasterisation, a row timed in microseconds, is far from a second, whatever the
 // machine) and its counters. Speed itself is not checked here.
+#ifdef GHOSTLAB_HAS_BENCH
+constexpr bool kHasBench = true;
+#else
+constexpr bool kHasBench = false;  // GHOSTLAB_BUILD_BENCH=OFF (the asan and tsan presets)
+#endif
+
 TEST(BenchCommand, JsonCarriesEachRowInSecondsWithItsCounters) {
+  if (!kHasBench) GTEST_SKIP() << "built without the benchmarks (GHOSTLAB_BUILD_BENCH=OFF)";
   ScratchDir dir("bench");
   const auto r = runGhostlab("bench --ui --json --min-time 0.01 --filter '^ui/select_lasso_rasterise'", dir.path);
   ASSERT_EQ(r.code, 0) << r.err;
@@ -147,6 +154,7 @@ TEST(BenchCommand, JsonCarriesEachRowInSecondsWithItsCounters) {
 
 // `bench` hands every argument to ghostlab-bench beside the tool, --help included.
 TEST(BenchCommand, HandsItsArgumentsToTheBenchmarkProgram) {
+  if (!kHasBench) GTEST_SKIP() << "built without the benchmarks (GHOSTLAB_BUILD_BENCH=OFF)";
   ScratchDir dir("bench-help");
   const auto r = runGhostlab("bench --help", dir.path);
   ASSERT_EQ(r.code, 0) << r.err;
@@ -181,8 +189,13 @@ TEST(BenchCommand, WithoutTheBenchmarkProgramBesideItSaysWhatToBuild) {
   std::filesystem::copy_file(kMain, dir.path / "ghostlab-main");
   const auto [code, err] = runProgram("'" + (dir / "ghostlab") + "' bench", dir);
   EXPECT_EQ(code, 2);
-  EXPECT_NE(err.find((dir.path / "ghostlab-bench").string()), std::string::npos) << err;
-  EXPECT_NE(err.find("--target ghostlab_bench"), std::string::npos) << err;
+  if (kHasBench) {
+    EXPECT_NE(err.find((dir.path / "ghostlab-bench").string()), std::string::npos) << err;
+    EXPECT_NE(err.find("--target ghostlab_bench"), std::string::npos) << err;
+  } else {  // a build configured without them says so, and how it was configured
+    EXPECT_NE(err.find("this build has no benchmarks (configured with -DGHOSTLAB_BUILD_BENCH=OFF)"), std::string::npos)
+        << err;
+  }
 }
 
 // The benchmark peers and Google Benchmark are not libraries of the tool itself: together

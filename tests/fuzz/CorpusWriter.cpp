@@ -20,6 +20,7 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include "core/ThreadLimit.h"
 #include "core/filters/Filter.h"
 #include "core/model/Session.h"
 #include "core/sim/TeamSimulator.h"
@@ -276,6 +277,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    // GHOSTLAB_THREADS, as every test program honours it (tests/TestMain.cpp): the TSan
+    // preset's 1 keeps the simulator's TBB loops on this thread.
+    const auto limit = limitThreads(threadLimitFromEnvironment());
     const fs::path out = argv[1];
     const fs::path work = out / ".work";
     fs::remove_all(work);
