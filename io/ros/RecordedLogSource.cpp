@@ -346,13 +346,17 @@ RecordedLogSource::Impl::Decoded RecordedLogSource::Impl::decode(const LogMessag
   FrameData& out = frame.data;
   PoseSource& how = frame.how;
   int robot = -1;
-  d.map.roleOf(m.topic, robot);
+  const TopicRole role = d.map.roleOf(m.topic, robot);
   ++d.stats.clouds;
   const double ts = m.header.stamp;
+  const std::string where = m.topic + " message " + std::to_string(m.index) + " (stamp " + std::to_string(ts) + "): ";
+  // (The sensor topics read are the robots' clouds, but a config may name the tf, team or
+  // description topic as one: a topic has one role.)
+  if (role != TopicRole::Cloud || robot < 0 || std::size_t(robot) >= d.robots.size())
+    d.fail(where + "not a robot's sensor topic (it is " + std::string(role == TopicRole::Ignored ? "mapped to no robot" : "the team's tf, team or description topic") + ")");
   const std::size_t r = std::size_t(robot);
   const Robot& rb = d.robots[r];
   const PoseTrack* motion = d.motionTrack(r);
-  const std::string where = m.topic + " message " + std::to_string(m.index) + " (stamp " + std::to_string(ts) + "): ";
 
   if (m.kind == LogMessageKind::LaserScan) {
     ++d.stats.scans;

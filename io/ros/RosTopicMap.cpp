@@ -121,7 +121,9 @@ std::size_t RosTopicMap::extend(const std::vector<TopicInfo>& topics) {
   std::vector<RobotTopics> fresh;
   for (const TopicInfo& c : clouds) {
     int dummy;
-    if (roleOf(c.topic, dummy) == TopicRole::Cloud) continue;
+    // A topic has one role: one already a robot's cloud, or the tf, team or description
+    // topic that a corrupt log gives a cloud's type, makes no robot.
+    if (roleOf(c.topic, dummy) != TopicRole::Ignored) continue;
     const std::string name = robotNameFor(topicNamespace(c.topic), c.topic);
     if (RobotTopics* r = robotByName(robots, name)) {
       r->clouds.push_back(c.topic);

@@ -133,6 +133,25 @@ TEST(RosTopicMap, FindsRobotsByNamespaceInNaturalOrder) {
   EXPECT_EQ(live.extend(topics), 0u);
 }
 
+// A fuzz finding (mcap): a corrupt log gave the team's /robot_description a cloud's type.
+// Discovery made it a robot's cloud, roleOf still called it the description topic, and the
+// log reader indexed the robots with -1 (a segfault in `ghostlab info`). A topic has one role.
+TEST(RosTopicMap, TheTeamsOwnTopicsNeverBecomeARobotsCloud) {
+  const std::vector<TopicInfo> topics{
+      {"/robot1/points", "sensor_msgs/PointCloud2"},
+      {"/robot_description", "sensor_msgs/PointCloud2"},
+      {"/tf", "sensor_msgs/LaserScan"},
+      {"/tf_static", "sensor_msgs/PointCloud2"},
+  };
+  const RosTopicMap m = RosTopicMap::discover(topics);
+  ASSERT_EQ(m.robots.size(), 1u);
+  EXPECT_EQ(m.robots[0].name, "robot1");
+  EXPECT_EQ(m.robots[0].clouds, std::vector<std::string>{"/robot1/points"});
+  int robot = 0;
+  EXPECT_EQ(m.roleOf("/robot_description", robot), TopicRole::Description);
+  EXPECT_EQ(robot, -1);
+}
+
 TEST(RosTopicMap, ConfigOverridesMappingAndNamesBadKeys) {
   const RosConfig c = parseRosConfig(R"({"robots": [{"name": "alpha", "points": ["/a/c1", "/a/c2"],
       "odom": "/a/odometry", "sensor": "stereo", "body_frame": "alpha_base"}], "reorder_window": 0.5,
