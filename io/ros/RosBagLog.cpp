@@ -54,8 +54,13 @@ class BagCursor : public LogCursor {
     out.logTime = m.getTime().toSec();
     out.index = counts_[out.topic]++;
     try {
+      // In memory a message takes more than on the wire, but boundedly: 4 bytes of a
+      // MultiEchoLaserScan's echo count become a 24-byte vector, 13 of a PointField about 48.
+      const ros1::AllocationBound bound(16 * std::size_t(m.size()) + 4096);
       decode(m, out);
     } catch (const ros::Exception& e) {
+      throw std::runtime_error(path_ + ": " + out.topic + " message " + std::to_string(out.index) + ": " + e.what());
+    } catch (const std::length_error& e) {
       throw std::runtime_error(path_ + ": " + out.topic + " message " + std::to_string(out.index) + ": " + e.what());
     }
     ++it_;

@@ -8,9 +8,33 @@
 // serializers and traits are generic in the allocator, so they are instantiated with
 // RosAllocator, a std::allocator that keeps `rebind`. Wire format, MD5 sums and data types
 // are unchanged: bags and topics interoperate with every other ROS 1 tool.
+//
+// A message read from a file is bounded by its size, not by what its lengths claim: ROS's
+// serializers resize a vector (or a string) to the length its prefix gives before reading
+// what it holds, so one damaged length asked for 558 GB (a fuzz finding, a tf message in a
+// bag). While an AllocationBound lives, RosAllocator refuses any one allocation above it on
+// that thread (std::length_error) before asking the heap.
+#include <cstddef>
+#include <limits>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 namespace ghostlab::io::ros1 {
+inline thread_local std::size_t allocationLimit = std::numeric_limits<std::size_t>::max();  // bytes, one allocation
+
+/// Bounds this thread's RosAllocator allocations to `bytes` each while it lives.
+class AllocationBound {
+ public:
+  explicit AllocationBound(std::size_t bytes) : before_(allocationLimit) { allocationLimit = bytes; }
+  ~AllocationBound() { allocationLimit = before_; }
+  AllocationBound(const AllocationBound&) = delete;
+  AllocationBound& operator=(const AllocationBound&) = delete;
+
+ private:
+  std::size_t before_;
+};
+
 template <class T>
 struct RosAllocator : std::allocator<T> {
   using value_type = T;
@@ -21,6 +45,12 @@ struct RosAllocator : std::allocator<T> {
   struct rebind {
     using other = RosAllocator<U>;
   };
+  T* allocate(std::size_t n) {
+    if (n > allocationLimit / sizeof(T))
+      throw std::length_error("a length in the message claims more than the whole message holds (" +
+                              std::to_string(n) + " elements of " + std::to_string(sizeof(T)) + " bytes)");
+    return std::allocator<T>::allocate(n);
+  }
 };
 template <class T, class U>
 bool operator==(const RosAllocator<T>&, const RosAllocator<U>&) {
