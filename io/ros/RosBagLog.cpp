@@ -58,16 +58,20 @@ class BagCursor : public LogCursor {
       // MultiEchoLaserScan's echo count become a 24-byte vector, 13 of a PointField about 48.
       const ros1::AllocationBound bound(16 * std::size_t(m.size()) + 4096);
       decode(m, out);
-    } catch (const ros::Exception& e) {
-      throw std::runtime_error(path_ + ": " + out.topic + " message " + std::to_string(out.index) + ": " + e.what());
-    } catch (const std::length_error& e) {
-      throw std::runtime_error(path_ + ": " + out.topic + " message " + std::to_string(out.index) + ": " + e.what());
+    } catch (const ros::Exception& e) {  // (ROS's serializer: a message shorter than it says)
+      throw atMessage(out, e);
+    } catch (const std::length_error& e) {  // (RosAllocator: a length longer than the message)
+      throw atMessage(out, e);
     }
     ++it_;
     return true;
   }
 
  private:
+  std::runtime_error atMessage(const LogMessage& out, const std::exception& e) const {
+    return std::runtime_error(path_ + ": " + out.topic + " message " + std::to_string(out.index) + ": " + e.what());
+  }
+
   /// The message as M; rosbag gives none when the record's type or md5sum is not M's (a
   /// damaged connection record: found by fuzzing, tests/fuzz/regressions/ros_bag).
   template <class M>
