@@ -9,6 +9,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
@@ -160,10 +161,13 @@ namespace {
 
 /// Walks a bag's records (u32 header length, header, u32 data length, data) from the
 /// version line to the end, and each header's fields (u32 length, name=value), and the
-/// records inside an uncompressed chunk; refuses any length that claims more than holds it.
-/// rosbag allocates and copies what a record or field claims before checking (found by
-/// fuzzing: a connection header claiming 2.3 GB, a field running past its header;
-/// tests/fuzz/regressions/ros_bag). Reads the headers only, and uncompressed chunks.
+/// records inside an uncompressed chunk; refuses any length that claims more than holds it,
+/// and an index entry that points anywhere but at a record of its chunk (inside an
+/// uncompressed chunk; inside the size a compressed one declares). rosbag allocates and
+/// copies what a record or field claims before checking, and reads a message where its
+/// index says (found by fuzzing: a connection header claiming 2.3 GB, a field running past
+/// its header, an index entry past its chunk's end; tests/fuzz/regressions/ros_bag). Reads
+/// the headers only, the indexes, and uncompressed chunks.
 void checkBagRecords(const std::string& path) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!f) return;  // rosbag's open says why
@@ -174,9 +178,22 @@ void checkBagRecords(const std::string& path) {
   auto refuse = [&](std::uint64_t at, const std::string& what) {
     throw std::runtime_error(path + ": not a readable ROS bag (" + what + ", at byte " + std::to_string(at) + ")");
   };
-  // Records in bytes [begin, end) of `bytes` (a chunk's data) or, with bytes empty, of the file.
-  std::function<void(const std::string&, std::uint64_t, std::uint64_t, std::uint64_t)> walk =
-      [&](const std::string& bytes, std::uint64_t begin, std::uint64_t end, std::uint64_t base) {
+  auto u32Of = [](const std::string& v) {
+    std::uint32_t x = 0;
+    if (v.size() == 4) std::memcpy(&x, v.data(), 4);
+    return x;
+  };
+  // The last chunk: what the index records after it may point into.
+  struct Chunk {
+    bool seen = false, plain = false;  // plain: uncompressed, its records walked
+    std::uint64_t size = 0;            // its uncompressed size, as its header says
+    std::vector<std::uint64_t> starts;  // (plain) where its records begin, in order
+  } chunk;
+  // Records in bytes [begin, end) of `bytes` (a chunk's data) or, with bytes empty, of the
+  // file; `starts` (if given) gets where each begins.
+  std::function<void(const std::string&, std::uint64_t, std::uint64_t, std::uint64_t, std::vector<std::uint64_t>*)> walk =
+      [&](const std::string& bytes, std::uint64_t begin, std::uint64_t end, std::uint64_t base,
+          std::vector<std::uint64_t>* starts) {
         auto read = [&](std::uint64_t at, std::uint64_t n, std::string& out) {
           if (!bytes.empty() || base) {
             out = bytes.substr(std::size_t(at), std::size_t(n));
@@ -189,6 +206,7 @@ void checkBagRecords(const std::string& path) {
         std::uint64_t at = begin;
         std::string buf;
         while (at < end) {
+          if (starts) starts->push_back(at);
           if (end - at < 4) refuse(base + at, "a record cut short");
           read(at, 4, buf);
           std::uint32_t hlen;
@@ -196,7 +214,7 @@ void checkBagRecords(const std::string& path) {
           if (hlen > end - at - 4) refuse(base + at, "a record header of " + std::to_string(hlen) + " bytes, more than is left");
           std::string header;
           read(at + 4, hlen, header);
-          std::string op, compression;
+          std::string op, compression, sizeField, countField;
           for (std::size_t p = 0; p < header.size();) {
             if (header.size() - p < 4) refuse(base + at, "a header field cut short");
             std::uint32_t flen;
@@ -207,6 +225,8 @@ void checkBagRecords(const std::string& path) {
             if (eq == std::string::npos) refuse(base + at, "a header field without '='");
             if (field.compare(0, eq, "op") == 0) op = field.substr(eq + 1);
             if (field.compare(0, eq, "compression") == 0) compression = field.substr(eq + 1);
+            if (field.compare(0, eq, "size") == 0) sizeField = field.substr(eq + 1);
+            if (field.compare(0, eq, "count") == 0) countField = field.substr(eq + 1);
             p += 4 + std::size_t(flen);
           }
           at += 4 + std::uint64_t(hlen);
@@ -215,15 +235,34 @@ void checkBagRecords(const std::string& path) {
           std::uint32_t dlen;
           std::memcpy(&dlen, buf.data(), 4);
           if (dlen > end - at - 4) refuse(base + at, "record data of " + std::to_string(dlen) + " bytes, more than is left");
-          if (op == std::string(1, '\x05') && compression == "none" && bytes.empty() && !base) {
-            std::string chunk;
-            read(at + 4, dlen, chunk);
-            walk(chunk, 0, chunk.size(), at + 4);
+          const bool top = bytes.empty() && !base;
+          if (op == std::string(1, '\x05') && top) {
+            chunk = Chunk{true, compression == "none", u32Of(sizeField), {}};
+            if (chunk.plain) {
+              std::string data;
+              read(at + 4, dlen, data);
+              walk(data, 0, data.size(), at + 4, &chunk.starts);
+            }
+          }
+          if (op == std::string(1, '\x04') && top) {  // index data: (time, offset in the chunk) each
+            const std::uint64_t count = u32Of(countField);
+            if (!chunk.seen) refuse(base + at, "an index before any chunk");
+            if (count * 12 != dlen) refuse(base + at, "an index of " + std::to_string(count) + " entries in " + std::to_string(dlen) + " bytes");
+            std::string data;
+            read(at + 4, dlen, data);
+            for (std::uint64_t k = 0; k < count; ++k) {
+              const std::uint32_t offset = u32Of(data.substr(std::size_t(12 * k + 8), 4));
+              const bool atRecord = chunk.plain ? std::binary_search(chunk.starts.begin(), chunk.starts.end(), offset)
+                                                : std::uint64_t(offset) + 8 <= chunk.size;
+              if (!atRecord)
+                refuse(base + at, "an index entry at byte " + std::to_string(offset) + " of a chunk of " +
+                                      std::to_string(chunk.size) + " bytes, not at one of its records");
+            }
           }
           at += 4 + std::uint64_t(dlen);
         }
       };
-  walk({}, 13, size, 0);
+  walk({}, 13, size, 0, nullptr);
 }
 
 }  // namespace
