@@ -163,7 +163,8 @@ namespace {
 /// version line to the end, and each header's fields (u32 length, name=value), and the
 /// records inside an uncompressed chunk; refuses any length that claims more than holds it,
 /// and an index entry that points anywhere but at a record of its chunk (inside an
-/// uncompressed chunk; inside the size a compressed one declares). rosbag allocates and
+/// uncompressed chunk; inside the size a compressed one declares), and a bag header's index
+/// position or a chunk info's chunk position that is not where such a record begins. rosbag allocates and
 /// copies what a record or field claims before checking, and reads a message where its
 /// index says (found by fuzzing: a connection header claiming 2.3 GB, a field running past
 /// its header, an index entry past its chunk's end; tests/fuzz/regressions/ros_bag). Reads
@@ -183,12 +184,38 @@ void checkBagRecords(const std::string& path) {
     if (v.size() == 4) std::memcpy(&x, v.data(), 4);
     return x;
   };
+  auto u64Of = [](const std::string& v) {
+    std::uint64_t x = 0;
+    if (v.size() == 8) std::memcpy(&x, v.data(), 8);
+    return x;
+  };
+  // Where rosbag's open jumps to: the bag header's index_pos (the connection and chunk info
+  // records, read from there on) and each chunk info's chunk_pos, checked against where the
+  // file's records and chunks begin once all are walked.
+  std::vector<std::uint64_t> recordStarts, chunkStarts;
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> indexPositions, chunkPositions;  // (where it is said, position)
   // The last chunk: what the index records after it may point into.
   struct Chunk {
     bool seen = false, plain = false;  // plain: uncompressed, its records walked
     std::uint64_t size = 0;            // its uncompressed size, as its header says
     std::vector<std::uint64_t> starts;  // (plain) where its records begin, in order
   } chunk;
+  // The fields (u32 length, name=value) of a record header, or of a connection record's
+  // data (the connection header, which rosbag parses the same way).
+  auto forEachField = [&](const std::string& header, std::uint64_t at,
+                          const std::function<void(const std::string&, std::string)>& onField) {
+    for (std::size_t p = 0; p < header.size();) {
+      if (header.size() - p < 4) refuse(at, "a header field cut short");
+      std::uint32_t flen;
+      std::memcpy(&flen, header.data() + p, 4);
+      if (flen > header.size() - p - 4) refuse(at, "a header field of " + std::to_string(flen) + " bytes, longer than its header");
+      const std::string field = header.substr(p + 4, flen);
+      const std::size_t eq = field.find('=');
+      if (eq == std::string::npos) refuse(at, "a header field without '='");
+      onField(field.substr(0, eq), field.substr(eq + 1));
+      p += 4 + std::size_t(flen);
+    }
+  };
   // Records in bytes [begin, end) of `bytes` (a chunk's data) or, with bytes empty, of the
   // file; `starts` (if given) gets where each begins.
   std::function<void(const std::string&, std::uint64_t, std::uint64_t, std::uint64_t, std::vector<std::uint64_t>*)> walk =
@@ -214,21 +241,15 @@ void checkBagRecords(const std::string& path) {
           if (hlen > end - at - 4) refuse(base + at, "a record header of " + std::to_string(hlen) + " bytes, more than is left");
           std::string header;
           read(at + 4, hlen, header);
-          std::string op, compression, sizeField, countField;
-          for (std::size_t p = 0; p < header.size();) {
-            if (header.size() - p < 4) refuse(base + at, "a header field cut short");
-            std::uint32_t flen;
-            std::memcpy(&flen, header.data() + p, 4);
-            if (flen > header.size() - p - 4) refuse(base + at, "a header field of " + std::to_string(flen) + " bytes, longer than its header");
-            const std::string field = header.substr(p + 4, flen);
-            const std::size_t eq = field.find('=');
-            if (eq == std::string::npos) refuse(base + at, "a header field without '='");
-            if (field.compare(0, eq, "op") == 0) op = field.substr(eq + 1);
-            if (field.compare(0, eq, "compression") == 0) compression = field.substr(eq + 1);
-            if (field.compare(0, eq, "size") == 0) sizeField = field.substr(eq + 1);
-            if (field.compare(0, eq, "count") == 0) countField = field.substr(eq + 1);
-            p += 4 + std::size_t(flen);
-          }
+          std::string op, compression, sizeField, countField, indexPosField, chunkPosField;
+          forEachField(header, base + at, [&](const std::string& name, std::string value) {
+            if (name == "op") op = std::move(value);
+            else if (name == "compression") compression = std::move(value);
+            else if (name == "size") sizeField = std::move(value);
+            else if (name == "count") countField = std::move(value);
+            else if (name == "index_pos") indexPosField = std::move(value);
+            else if (name == "chunk_pos") chunkPosField = std::move(value);
+          });
           at += 4 + std::uint64_t(hlen);
           if (end - at < 4) refuse(base + at, "a record without its data length");
           read(at, 4, buf);
@@ -236,6 +257,18 @@ void checkBagRecords(const std::string& path) {
           std::memcpy(&dlen, buf.data(), 4);
           if (dlen > end - at - 4) refuse(base + at, "record data of " + std::to_string(dlen) + " bytes, more than is left");
           const bool top = bytes.empty() && !base;
+          if (op == std::string(1, '\x07')) {  // a connection: its data is a header too
+            std::string data;
+            read(at + 4, dlen, data);
+            forEachField(data, base + at, [](const std::string&, std::string) {});
+          }
+          if (top) {
+            const std::uint64_t start = at - 4 - std::uint64_t(hlen);
+            recordStarts.push_back(start);
+            if (op == std::string(1, '\x05')) chunkStarts.push_back(start);
+            if (op == std::string(1, '\x03')) indexPositions.emplace_back(start, u64Of(indexPosField));
+            if (op == std::string(1, '\x06')) chunkPositions.emplace_back(start, u64Of(chunkPosField));
+          }
           if (op == std::string(1, '\x05') && top) {
             chunk = Chunk{true, compression == "none", u32Of(sizeField), {}};
             if (chunk.plain) {
@@ -263,6 +296,12 @@ void checkBagRecords(const std::string& path) {
         }
       };
   walk({}, 13, size, 0, nullptr);
+  for (const auto& [at, pos] : indexPositions)  // (0: the bag was not closed; rosbag says so)
+    if (pos && !std::binary_search(recordStarts.begin(), recordStarts.end(), pos))
+      refuse(at, "the bag header's index position " + std::to_string(pos) + " is not where a record begins");
+  for (const auto& [at, pos] : chunkPositions)
+    if (!std::binary_search(chunkStarts.begin(), chunkStarts.end(), pos))
+      refuse(at, "a chunk info's chunk position " + std::to_string(pos) + " is not where a chunk begins");
 }
 
 }  // namespace
