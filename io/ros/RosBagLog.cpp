@@ -172,8 +172,17 @@ namespace {
 void checkBagRecords(const std::string& path) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!f) return;  // rosbag's open says why
-  char magic[13];
-  if (std::fread(magic, 1, 13, f.get()) != 13 || std::string(magic, 13) != "#ROSBAG V2.0\n") return;  // (rosbag says)
+  // The version line as rosbag reads it (a line "#ROS<name> V<major>.<minor>", the records
+  // from after it): a bag of another version, or none, is left for rosbag's open to refuse.
+  // (Not only "#ROSBAG V2.0\n": rosbag takes "#ROSBAG V2.0" and anything up to a newline
+  // further on, whose records this walk then skipped; a fuzz finding.)
+  // Like rosbag, the line runs to the first '\n', however far, and is read as a C string.
+  std::string line;
+  for (int c; (c = std::fgetc(f.get())) != EOF && c != '\n';) line += char(c);
+  char name[100];
+  int major = 0, minor = 0;
+  if (std::sscanf(line.c_str(), "#ROS%99s V%d.%d", name, &major, &minor) != 3 || major * 100 + minor != 200) return;
+  const std::uint64_t first = std::uint64_t(std::ftell(f.get()));
   std::fseek(f.get(), 0, SEEK_END);
   const std::uint64_t size = std::uint64_t(std::ftell(f.get()));
   auto refuse = [&](std::uint64_t at, const std::string& what) {
@@ -295,7 +304,7 @@ void checkBagRecords(const std::string& path) {
           at += 4 + std::uint64_t(dlen);
         }
       };
-  walk({}, 13, size, 0, nullptr);
+  walk({}, first, size, 0, nullptr);
   for (const auto& [at, pos] : indexPositions)  // (0: the bag was not closed; rosbag says so)
     if (pos && !std::binary_search(recordStarts.begin(), recordStarts.end(), pos))
       refuse(at, "the bag header's index position " + std::to_string(pos) + " is not where a record begins");
