@@ -159,16 +159,17 @@ struct RosBagLog::Impl {
 
 namespace {
 
-/// Walks a bag's records (u32 header length, header, u32 data length, data) from the
-/// version line to the end, and each header's fields (u32 length, name=value), and the
-/// records inside an uncompressed chunk; refuses any length that claims more than holds it,
-/// and an index entry that points anywhere but at a record of its chunk (inside an
-/// uncompressed chunk; inside the size a compressed one declares), and a bag header's index
-/// position or a chunk info's chunk position that is not where such a record begins. rosbag allocates and
-/// copies what a record or field claims before checking, and reads a message where its
-/// index says (found by fuzzing: a connection header claiming 2.3 GB, a field running past
-/// its header, an index entry past its chunk's end; tests/fuzz/regressions/ros_bag). Reads
-/// the headers only, the indexes, and uncompressed chunks.
+/// Walks a bag's records (u32 header length, header, u32 data length, data) from after the
+/// version line to the end, each header's fields (u32 length, name=value), a connection's
+/// header, and the records inside an uncompressed chunk. Refuses any length that claims
+/// more than holds it, an index entry that points anywhere but at a record of its chunk
+/// (inside an uncompressed chunk; inside the size a compressed one declares), and a bag
+/// header's index position or a chunk info's chunk position where no such record begins.
+/// rosbag allocates and copies what a record or field claims before checking, and reads
+/// where an index or position says (found by fuzzing: a connection header claiming 2.3 GB,
+/// a field running past its header or a connection's, an index entry past its chunk's end,
+/// a damaged version line; tests/fuzz/regressions/ros_bag). Reads the headers only, the
+/// indexes, the connections, and uncompressed chunks.
 void checkBagRecords(const std::string& path) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!f) return;  // rosbag's open says why
