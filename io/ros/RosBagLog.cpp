@@ -243,6 +243,7 @@ void checkBagRecords(const std::string& path) {
         std::uint64_t at = begin;
         std::string buf;
         while (at < end) {
+          const std::uint64_t recordAt = at;
           if (starts) starts->push_back(at);
           if (end - at < 4) refuse(base + at, "a record cut short");
           read(at, 4, buf);
@@ -266,46 +267,46 @@ void checkBagRecords(const std::string& path) {
           std::uint32_t dlen;
           std::memcpy(&dlen, buf.data(), 4);
           if (dlen > end - at - 4) refuse(base + at, "record data of " + std::to_string(dlen) + " bytes, more than is left");
-          const bool top = bytes.empty() && !base;
-          if (op == std::string(1, '\x07')) {  // a connection: its data is a header too
+          // op codes: 0x03 bag header, 0x04 index data, 0x05 chunk, 0x06 chunk info, 0x07 connection.
+          const char code = op.size() == 1 ? op[0] : 0;
+          if (code == '\x07') {  // a connection: its data is a header too
             std::string data;
             read(at + 4, dlen, data);
             forEachField(data, base + at, [](const std::string&, std::string) {});
           }
-          if (top) {
-            const std::uint64_t start = at - 4 - std::uint64_t(hlen);
-            recordStarts.push_back(start);
-            if (op == std::string(1, '\x05')) chunkStarts.push_back(start);
-            if (op == std::string(1, '\x03')) indexPositions.emplace_back(start, u64Of(indexPosField));
-            if (op == std::string(1, '\x06')) chunkPositions.emplace_back(start, u64Of(chunkPosField));
-          }
-          if (op == std::string(1, '\x05') && top) {
-            chunk = Chunk{true, compression == "none", u32Of(sizeField), {}};
-            if (chunk.plain) {
+          if (bytes.empty() && !base) {  // (the file's own records, not a chunk's)
+            if (code == '\x03') indexPositions.emplace_back(recordAt, u64Of(indexPosField));
+            if (code == '\x06') chunkPositions.emplace_back(recordAt, u64Of(chunkPosField));
+            if (code == '\x05') {
+              chunkStarts.push_back(recordAt);
+              chunk = Chunk{true, compression == "none", u32Of(sizeField), {}};
+              if (chunk.plain) {
+                std::string data;
+                read(at + 4, dlen, data);
+                walk(data, 0, data.size(), at + 4, &chunk.starts);
+              }
+            }
+            if (code == '\x04') {  // index data: (time, offset in the chunk) each
+              const std::uint64_t count = u32Of(countField);
+              if (!chunk.seen) refuse(base + at, "an index before any chunk");
+              if (count * 12 != dlen)
+                refuse(base + at, "an index of " + std::to_string(count) + " entries in " + std::to_string(dlen) + " bytes");
               std::string data;
               read(at + 4, dlen, data);
-              walk(data, 0, data.size(), at + 4, &chunk.starts);
-            }
-          }
-          if (op == std::string(1, '\x04') && top) {  // index data: (time, offset in the chunk) each
-            const std::uint64_t count = u32Of(countField);
-            if (!chunk.seen) refuse(base + at, "an index before any chunk");
-            if (count * 12 != dlen) refuse(base + at, "an index of " + std::to_string(count) + " entries in " + std::to_string(dlen) + " bytes");
-            std::string data;
-            read(at + 4, dlen, data);
-            for (std::uint64_t k = 0; k < count; ++k) {
-              const std::uint32_t offset = u32Of(data.substr(std::size_t(12 * k + 8), 4));
-              const bool atRecord = chunk.plain ? std::binary_search(chunk.starts.begin(), chunk.starts.end(), offset)
-                                                : std::uint64_t(offset) + 8 <= chunk.size;
-              if (!atRecord)
-                refuse(base + at, "an index entry at byte " + std::to_string(offset) + " of a chunk of " +
-                                      std::to_string(chunk.size) + " bytes, not at one of its records");
+              for (std::uint64_t k = 0; k < count; ++k) {
+                const std::uint32_t offset = u32Of(data.substr(std::size_t(12 * k + 8), 4));
+                const bool atRecord = chunk.plain ? std::binary_search(chunk.starts.begin(), chunk.starts.end(), offset)
+                                                  : std::uint64_t(offset) + 8 <= chunk.size;
+                if (!atRecord)
+                  refuse(base + at, "an index entry at byte " + std::to_string(offset) + " of a chunk of " +
+                                        std::to_string(chunk.size) + " bytes, not at one of its records");
+              }
             }
           }
           at += 4 + std::uint64_t(dlen);
         }
       };
-  walk({}, first, size, 0, nullptr);
+  walk({}, first, size, 0, &recordStarts);
   for (const auto& [at, pos] : indexPositions)  // (0: the bag was not closed; rosbag says so)
     if (pos && !std::binary_search(recordStarts.begin(), recordStarts.end(), pos))
       refuse(at, "the bag header's index position " + std::to_string(pos) + " is not where a record begins");
