@@ -38,11 +38,15 @@ if(GHOSTLAB_WITH_ROS)
   file(GLOB GHOSTLAB_ROS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_LIST_DIR}/Ros*.cpp)
   list(FILTER GHOSTLAB_ROS_SOURCES INCLUDE REGEX "/Ros(BagLog|BagSource|BagWriter|LiveSource)\\.cpp$")
   target_sources(ghostlab_io PRIVATE ${GHOSTLAB_ROS_SOURCES})
-  target_include_directories(ghostlab_io SYSTEM PRIVATE ${GHOSTLAB_ROSBAG_INCLUDE}
+  # rosbag_storage as one target: ghostlab_io's, and the bag fuzz target's (which keeps one
+  # rosbag::Bag for its whole run, tests/fuzz/targets/RosBagFuzz.cpp).
+  add_library(ghostlab_rosbag_storage INTERFACE)
+  target_include_directories(ghostlab_rosbag_storage SYSTEM INTERFACE ${GHOSTLAB_ROSBAG_INCLUDE}
     ${GHOSTLAB_PLUGINLIB_INCLUDE} ${GHOSTLAB_CLASS_LOADER_INCLUDE} ${GHOSTLAB_RCPPUTILS_INCLUDE}
     ${GHOSTLAB_RCUTILS_INCLUDE} ${GHOSTLAB_AMENT_INDEX_INCLUDE})
-  target_link_libraries(ghostlab_io PRIVATE PkgConfig::GHOSTLAB_ROS1
+  target_link_libraries(ghostlab_rosbag_storage INTERFACE PkgConfig::GHOSTLAB_ROS1
     ${GHOSTLAB_ROSBAG_STORAGE_LIB} ${GHOSTLAB_CONSOLE_BRIDGE_LIB})
+  target_link_libraries(ghostlab_io PRIVATE ghostlab_rosbag_storage)
   # Seen by everything linking ghostlab_io (app commands, tests) to compile ROS-only code.
   target_compile_definitions(ghostlab_io PUBLIC GHOSTLAB_WITH_ROS=1)
 else()

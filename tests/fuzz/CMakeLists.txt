@@ -63,6 +63,9 @@ foreach(entry ${GHOSTLAB_FUZZ_TARGETS})
   if(GHOSTLAB_BUILD_FUZZ)
     add_executable(fuzz_${name} ${source})
     target_link_libraries(fuzz_${name} PRIVATE ghostlab_fuzz_ui)
+    if(name STREQUAL "ros_bag")
+      target_link_libraries(fuzz_${name} PRIVATE ghostlab_rosbag_storage)  # its one kept rosbag::Bag
+    endif()
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dict/${name}.dict)
       set(dict -dict=${CMAKE_CURRENT_SOURCE_DIR}/dict/${name}.dict)
@@ -83,6 +86,9 @@ configure_file(${CMAKE_CURRENT_BINARY_DIR}/FuzzTargets.inc.in ${CMAKE_CURRENT_BI
 add_executable(fuzz_regressions FuzzRegressionTest.cpp ${_regression_sources} ${PROJECT_SOURCE_DIR}/tests/TestMain.cpp)
 target_include_directories(fuzz_regressions PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(fuzz_regressions PRIVATE ghostlab_fuzz_ui GTest::gtest)
+if(GHOSTLAB_WITH_ROS)
+  target_link_libraries(fuzz_regressions PRIVATE ghostlab_rosbag_storage)
+endif()
 target_compile_definitions(fuzz_regressions PRIVATE
   GHOSTLAB_FUZZ_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/regressions"
   GHOSTLAB_FUZZ_CORPUS="${GHOSTLAB_FUZZ_CORPUS}")

@@ -1,5 +1,7 @@
 // ROS 1 bags (records, chunks, connections, indexes, through rosbag_storage) and the
 // messages in them, and last the whole open, as `ghostlab open run.bag` reads it.
+#include <rosbag/bag.h>
+
 #include "io/ros/RecordedLog.h"
 #include "io/ros/RosBagLog.h"
 #include "core/model/Session.h"
@@ -7,6 +9,12 @@
 #include "tests/fuzz/FuzzSupport.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  // One rosbag::Bag kept for the whole run. Every Bag loads rosbag's encryption plugin
+  // library through pluginlib, and the last one destroyed unloads it: without this one,
+  // each input dlopened and dlclosed that library, and the atexit entries its static
+  // initialisers leave behind made libFuzzer run a whole leak check after every input
+  // (7-12 inputs a second then, about 200 now). What an input's reads do is unchanged.
+  static const rosbag::Bag keepsRosbagsPluginLoaded;
   const auto file = ghostlab::fuzz::writeInput("log.bag", data, size);
   ghostlab::fuzz::readOrRefuse([&] {
     ghostlab::io::RosBagLog log(file.string());
