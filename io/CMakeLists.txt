@@ -4,7 +4,7 @@ file(GLOB_RECURSE GHOSTLAB_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_D
 # The ROS 1 transport (bags through rosbag_storage, live topics through roscpp) is built only
 # when ROS 1 is found (io/ros/RosSupport.cmake); the rest of io/ros/ is plain C++ shared with
 # the ROS 2 logs and always built.
-list(FILTER GHOSTLAB_IO_SOURCES EXCLUDE REGEX "/io/ros/Ros(BagLog|BagSource|BagWriter|LiveSource)\\.cpp$")
+list(FILTER GHOSTLAB_IO_SOURCES EXCLUDE REGEX "/io/ros/Ros(BagCheck|BagLog|BagSource|BagWriter|LiveSource)\\.cpp$")
 add_library(ghostlab_io STATIC ${GHOSTLAB_IO_SOURCES})
 target_include_directories(ghostlab_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(ghostlab_io SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})

@@ -2,9 +2,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <cstdio>
-#include <cstring>
-#include <functional>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -14,6 +11,7 @@
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 
+#include "io/ros/RosBagCheck.h"
 #include "io/ros/RosConvert.h"
 
 namespace ghostlab::io {
@@ -157,169 +155,9 @@ struct RosBagLog::Impl {
   std::vector<TopicInfo> topics;
 };
 
-namespace {
-
-/// Walks a bag's records (u32 header length, header, u32 data length, data) from after the
-/// version line to the end, each header's fields (u32 length, name=value), a connection's
-/// header, and the records inside an uncompressed chunk. Refuses any length that claims
-/// more than holds it, an index entry that points anywhere but at a record of its chunk
-/// (inside an uncompressed chunk; inside the size a compressed one declares), and a bag
-/// header's index position or a chunk info's chunk position where no such record begins.
-/// rosbag allocates and copies what a record or field claims before checking, and reads
-/// where an index or position says (found by fuzzing: a connection header claiming 2.3 GB,
-/// a field running past its header or a connection's, an index entry past its chunk's end,
-/// a damaged version line; tests/fuzz/regressions/ros_bag). Reads the headers only, the
-/// indexes, the connections, and uncompressed chunks.
-void checkBagRecords(const std::string& path) {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!f) return;  // rosbag's open says why
-  // The version line as rosbag reads it (a line "#ROS<name> V<major>.<minor>", the records
-  // from after it): a bag of another version, or none, is left for rosbag's open to refuse.
-  // (Not only "#ROSBAG V2.0\n": rosbag takes "#ROSBAG V2.0" and anything up to a newline
-  // further on, whose records this walk then skipped; a fuzz finding.)
-  // Like rosbag, the line runs to the first '\n', however far, and is read as a C string.
-  std::string line;
-  for (int c; (c = std::fgetc(f.get())) != EOF && c != '\n';) line += char(c);
-  char name[100];
-  int major = 0, minor = 0;
-  if (std::sscanf(line.c_str(), "#ROS%99s V%d.%d", name, &major, &minor) != 3 || major * 100 + minor != 200) return;
-  const std::uint64_t first = std::uint64_t(std::ftell(f.get()));
-  std::fseek(f.get(), 0, SEEK_END);
-  const std::uint64_t size = std::uint64_t(std::ftell(f.get()));
-  auto refuse = [&](std::uint64_t at, const std::string& what) {
-    throw std::runtime_error(path + ": not a readable ROS bag (" + what + ", at byte " + std::to_string(at) + ")");
-  };
-  auto u32Of = [](const std::string& v) {
-    std::uint32_t x = 0;
-    if (v.size() == 4) std::memcpy(&x, v.data(), 4);
-    return x;
-  };
-  auto u64Of = [](const std::string& v) {
-    std::uint64_t x = 0;
-    if (v.size() == 8) std::memcpy(&x, v.data(), 8);
-    return x;
-  };
-  // Where rosbag's open jumps to: the bag header's index_pos (the connection and chunk info
-  // records, read from there on) and each chunk info's chunk_pos, checked against where the
-  // file's records and chunks begin once all are walked.
-  std::vector<std::uint64_t> recordStarts, chunkStarts;
-  std::vector<std::pair<std::uint64_t, std::uint64_t>> indexPositions, chunkPositions;  // (where it is said, position)
-  // The last chunk: what the index records after it may point into.
-  struct Chunk {
-    bool seen = false, plain = false;  // plain: uncompressed, its records walked
-    std::uint64_t size = 0;            // its uncompressed size, as its header says
-    std::vector<std::uint64_t> starts;  // (plain) where its records begin, in order
-  } chunk;
-  // The fields (u32 length, name=value) of a record header, or of a connection record's
-  // data (the connection header, which rosbag parses the same way).
-  auto forEachField = [&](const std::string& header, std::uint64_t at,
-                          const std::function<void(const std::string&, std::string)>& onField) {
-    for (std::size_t p = 0; p < header.size();) {
-      if (header.size() - p < 4) refuse(at, "a header field cut short");
-      std::uint32_t flen;
-      std::memcpy(&flen, header.data() + p, 4);
-      if (flen > header.size() - p - 4) refuse(at, "a header field of " + std::to_string(flen) + " bytes, longer than its header");
-      const std::string field = header.substr(p + 4, flen);
-      const std::size_t eq = field.find('=');
-      if (eq == std::string::npos) refuse(at, "a header field without '='");
-      onField(field.substr(0, eq), field.substr(eq + 1));
-      p += 4 + std::size_t(flen);
-    }
-  };
-  // Records in bytes [begin, end) of `bytes` (a chunk's data) or, with bytes empty, of the
-  // file; `starts` (if given) gets where each begins.
-  std::function<void(const std::string&, std::uint64_t, std::uint64_t, std::uint64_t, std::vector<std::uint64_t>*)> walk =
-      [&](const std::string& bytes, std::uint64_t begin, std::uint64_t end, std::uint64_t base,
-          std::vector<std::uint64_t>* starts) {
-        auto read = [&](std::uint64_t at, std::uint64_t n, std::string& out) {
-          if (!bytes.empty() || base) {
-            out = bytes.substr(std::size_t(at), std::size_t(n));
-            return;
-          }
-          out.resize(std::size_t(n));
-          if (std::fseek(f.get(), long(at), SEEK_SET) != 0 || std::fread(out.data(), 1, std::size_t(n), f.get()) != n)
-            refuse(at, "the file ends inside a record");
-        };
-        std::uint64_t at = begin;
-        std::string buf;
-        while (at < end) {
-          const std::uint64_t recordAt = at;
-          if (starts) starts->push_back(at);
-          if (end - at < 4) refuse(base + at, "a record cut short");
-          read(at, 4, buf);
-          std::uint32_t hlen;
-          std::memcpy(&hlen, buf.data(), 4);
-          if (hlen > end - at - 4) refuse(base + at, "a record header of " + std::to_string(hlen) + " bytes, more than is left");
-          std::string header;
-          read(at + 4, hlen, header);
-          std::string op, compression, sizeField, countField, indexPosField, chunkPosField;
-          forEachField(header, base + at, [&](const std::string& name, std::string value) {
-            if (name == "op") op = std::move(value);
-            else if (name == "compression") compression = std::move(value);
-            else if (name == "size") sizeField = std::move(value);
-            else if (name == "count") countField = std::move(value);
-            else if (name == "index_pos") indexPosField = std::move(value);
-            else if (name == "chunk_pos") chunkPosField = std::move(value);
-          });
-          at += 4 + std::uint64_t(hlen);
-          if (end - at < 4) refuse(base + at, "a record without its data length");
-          read(at, 4, buf);
-          std::uint32_t dlen;
-          std::memcpy(&dlen, buf.data(), 4);
-          if (dlen > end - at - 4) refuse(base + at, "record data of " + std::to_string(dlen) + " bytes, more than is left");
-          // op codes: 0x03 bag header, 0x04 index data, 0x05 chunk, 0x06 chunk info, 0x07 connection.
-          const char code = op.size() == 1 ? op[0] : 0;
-          if (code == '\x07') {  // a connection: its data is a header too
-            std::string data;
-            read(at + 4, dlen, data);
-            forEachField(data, base + at, [](const std::string&, std::string) {});
-          }
-          if (bytes.empty() && !base) {  // (the file's own records, not a chunk's)
-            if (code == '\x03') indexPositions.emplace_back(recordAt, u64Of(indexPosField));
-            if (code == '\x06') chunkPositions.emplace_back(recordAt, u64Of(chunkPosField));
-            if (code == '\x05') {
-              chunkStarts.push_back(recordAt);
-              chunk = Chunk{true, compression == "none", u32Of(sizeField), {}};
-              if (chunk.plain) {
-                std::string data;
-                read(at + 4, dlen, data);
-                walk(data, 0, data.size(), at + 4, &chunk.starts);
-              }
-            }
-            if (code == '\x04') {  // index data: (time, offset in the chunk) each
-              const std::uint64_t count = u32Of(countField);
-              if (!chunk.seen) refuse(base + at, "an index before any chunk");
-              if (count * 12 != dlen)
-                refuse(base + at, "an index of " + std::to_string(count) + " entries in " + std::to_string(dlen) + " bytes");
-              std::string data;
-              read(at + 4, dlen, data);
-              for (std::uint64_t k = 0; k < count; ++k) {
-                const std::uint32_t offset = u32Of(data.substr(std::size_t(12 * k + 8), 4));
-                const bool atRecord = chunk.plain ? std::binary_search(chunk.starts.begin(), chunk.starts.end(), offset)
-                                                  : std::uint64_t(offset) + 8 <= chunk.size;
-                if (!atRecord)
-                  refuse(base + at, "an index entry at byte " + std::to_string(offset) + " of a chunk of " +
-                                        std::to_string(chunk.size) + " bytes, not at one of its records");
-              }
-            }
-          }
-          at += 4 + std::uint64_t(dlen);
-        }
-      };
-  walk({}, first, size, 0, &recordStarts);
-  for (const auto& [at, pos] : indexPositions)  // (0: the bag was not closed; rosbag says so)
-    if (pos && !std::binary_search(recordStarts.begin(), recordStarts.end(), pos))
-      refuse(at, "the bag header's index position " + std::to_string(pos) + " is not where a record begins");
-  for (const auto& [at, pos] : chunkPositions)
-    if (!std::binary_search(chunkStarts.begin(), chunkStarts.end(), pos))
-      refuse(at, "a chunk info's chunk position " + std::to_string(pos) + " is not where a chunk begins");
-}
-
-}  // namespace
-
 RosBagLog::RosBagLog(const std::string& path) : impl_(std::make_unique<Impl>()) {
   impl_->path = path;
-  checkBagRecords(path);
+  checkBagRecords(path);  // (rosbag reads what a record claims, unchecked)
   try {
     impl_->bag.open(path, rosbag::bagmode::Read);
   } catch (const rosbag::BagException& e) {

@@ -5,7 +5,7 @@
 # 2. Where the README's test command installed them (tests/node: `npm ci`), the formats'
 #    reference writers add the same team as MCAP in the encodings GhostLab's writer does
 #    not use (lz4, none, unchunked, no summary), and tests/ros/write_team_bag.py (ROS's
-#    rosbag) adds a ROS 1 bag of the team as robots record it.
+#    rosbag) adds ROS 1 bags of the team as robots record them (chunks plain, lz4, bz2).
 set -euo pipefail
 writer=$1 out=$2
 here=$(cd "$(dirname "$0")" && pwd)
@@ -26,6 +26,10 @@ fi
 py=python3
 [ -x /usr/bin/python3 ] && py=/usr/bin/python3  # Debian's, with python3-rosbag (not a pyenv's)
 if [ -d "$out/ros_bag" ] && "$py" -c "import rosbag" 2> /dev/null; then
-  "$py" "$here/../ros/write_team_bag.py" "$session" "$out/ros_bag/ref-robots.bag" --laserscan all --urdf > /dev/null
+  for compression in none lz4 bz2; do  # (as `rosbag record`, `--lz4` and `--bz2` write chunks)
+    name=robots; [ "$compression" = none ] || name=$compression
+    "$py" "$here/../ros/write_team_bag.py" "$session" "$out/ros_bag/ref-$name.bag" --laserscan all --urdf \
+      --compression "$compression" > /dev/null
+  done
 fi
 echo "seed corpora: $(find "$out" -path "$out/.work" -prune -o -type f -print | wc -l) files under $out"

@@ -196,6 +196,8 @@ def main():
     ap.add_argument("--odom-as-tf", action="store_true")
     ap.add_argument("--fov-deg", type=float, default=180.0)
     ap.add_argument("--step-deg", type=float, default=1.0)
+    ap.add_argument("--compression", choices=["none", "lz4", "bz2"], default="none",
+                    help="the chunks' compression, as `rosbag record --lz4` / `--bz2` writes them")
     a = ap.parse_args()
 
     man = json.load(open(os.path.join(a.session, "manifest.json")))
@@ -212,7 +214,7 @@ def main():
         seq[topic] = seq.get(topic, -1) + 1
         return seq[topic]
 
-    with rosbag.Bag(a.out, "w") as bag:
+    with rosbag.Bag(a.out, "w", compression=a.compression) as bag:
         if not a.no_tf_static:
             tf = TFMessage()
             for i, r in enumerate(robots):
