@@ -236,16 +236,18 @@ class BagWalk {
 void checkBagRecords(const std::string& path) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!f) return;  // rosbag's open says why
-  // The version line as rosbag reads it (a line "#ROS<name> V<major>.<minor>", the records
-  // from after it): a bag of another version, or none, is left for rosbag's open to refuse.
-  // (Not only "#ROSBAG V2.0\n": rosbag takes "#ROSBAG V2.0" and anything up to a newline
-  // further on, whose records this walk then skipped; a fuzz finding.)
-  // Like rosbag, the line runs to the first '\n', however far, and is read as a C string.
-  std::string line;
-  for (int c; (c = std::fgetc(f.get())) != EOF && c != '\n';) line += char(c);
+  // The version line "#ROS<name> V<major>.<minor>" exactly as rosbag reads it: a bag of
+  // another version, or none, is left for rosbag's open to refuse. rosbag reads it with
+  // fgets into 1024 bytes (ChunkedFile::getline), so the line runs through the first '\n' or
+  // for 1023 bytes, whichever ends first, is parsed as a C string, and the records begin
+  // where it stops. Two fuzz findings came from walking other records than rosbag then reads:
+  // a damaged newline (this walk skipped a file not beginning "#ROSBAG V2.0\n"), and a newline
+  // more than 1023 bytes on (this walk began after it; rosbag read a 539 MB header first).
+  char line[1024];
+  if (!std::fgets(line, sizeof line, f.get())) return;
   char name[100];
   int major = 0, minor = 0;
-  if (std::sscanf(line.c_str(), "#ROS%99s V%d.%d", name, &major, &minor) != 3 || major * 100 + minor != 200) return;
+  if (std::sscanf(line, "#ROS%99s V%d.%d", name, &major, &minor) != 3 || major * 100 + minor != 200) return;
   const std::uint64_t first = std::uint64_t(std::ftell(f.get()));
   std::fseek(f.get(), 0, SEEK_END);
   const std::uint64_t size = std::uint64_t(std::ftell(f.get()));
