@@ -147,7 +147,8 @@ TEST_P(CompressedBag, AChunkClaimingMoreThanItsDataGivesIsRefused) {
   TempDir dir;
   const std::string bag = writeTeamBag(dir, GetParam());
   std::string b = bytesOf(bag);
-  const Record& chunk = first(recordsOf(b), '\x05');
+  const std::vector<Record> records = recordsOf(b);
+  const Record& chunk = first(records, '\x05');
   // 2 GB of records claimed by a chunk of a few KB: rosbag allocates what the header says.
   const std::uint32_t claim = 0x7fffffff;
   std::memcpy(b.data() + valueAt(chunk, "size"), &claim, 4);
