@@ -123,6 +123,33 @@ const char* typeName(FieldType t) {
   }
 }
 
+/// Refuses an ascii body whose first line PCL would read as one more header line. PCL's
+/// header ends at the first line that is neither empty, a comment, nor one beginning with a
+/// keyword (by prefix: "DATAILED" is a DATA line to it), so header lines after DATA redefine
+/// the fields PCL then reads the body with, where this header was checked without them (a
+/// fuzz finding: "COUNT ... 42949672951" after a DATA line made PCL allocate 64 GB). A binary
+/// body is read here, not by PCL, and may begin with any bytes.
+template <class Fail>
+void checkNoHeaderAfterData(std::istream& in, int lineNo, const Fail& fail) {
+  static const char* const kPclKeywords[] = {"#", "VERSION", "FIELDS", "COLUMNS", "SIZE", "TYPE", "COUNT",
+                                             "WIDTH", "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+  const std::streampos start = in.tellg();
+  std::string line;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    const std::vector<std::string> w = splitWords(line);
+    if (line.empty()) continue;  // (PCL skips only a line with nothing in it)
+    if (!w.empty())
+      for (const char* k : kPclKeywords)
+        if (w[0].rfind(k, 0) == 0)
+          throw fail("line " + std::to_string(lineNo) + " ('" + quoted(w[0]) +
+                     "') after the DATA line is a header line to PCL, which would read the points by it");
+    break;
+  }
+  in.clear();
+  in.seekg(start);
+}
+
 /// Checks the ascii body after the DATA line (file line `lineNo`): at least `points` data
 /// lines, each with one value per field element, each value one its field's type can hold.
 /// A bad value is named by the file's line and column (1-based, as editors count them).
@@ -197,10 +224,10 @@ PcdHeader readPcdHeader(const fs::path& file) {
     offset += line.size() + 1;
     if (offset > kMaxHeaderBytes) throw fail("no DATA line in the first 1 MB (not a PCD file?)");
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    const auto hash = line.find('#');
-    const std::string content = hash == std::string::npos ? line : line.substr(0, hash);
-    std::vector<std::string> w = splitWords(content);
-    if (w.empty()) continue;
+    // A comment is a line whose first word begins with '#', as PCL reads it: a '#' further on
+    // is part of the line (PCL takes "COUNT #0 1" as a COUNT of '#0', not a COUNT of none).
+    std::vector<std::string> w = splitWords(line);
+    if (w.empty() || w[0][0] == '#') continue;
     const std::string key = w[0];
     w.erase(w.begin());
     const std::string where = "header line " + std::to_string(lineNo) + " (" + key + ")";
@@ -322,6 +349,7 @@ PcdHeader readPcdHeader(const fs::path& file) {
                    std::to_string(body - 8));
     }
   } else {
+    checkNoHeaderAfterData(in, lineNo, fail);
     checkAsciiBody(in, h, lineNo, fail);
   }
   return h;

@@ -3,6 +3,7 @@
 #include <pcl/console/print.h>
 #include <pcl/io/ply_io.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <fstream>
 #include <set>
@@ -31,7 +32,11 @@ void checkPlyHeader(const fs::path& file) {
   std::set<std::string> vertexProperties;
   // Each element's count and the fewest bytes one item takes (PCL allocates count x size
   // before reading: a 100 GB claim was found by fuzzing, tests/fuzz/regressions/ply).
-  std::vector<std::pair<std::uint64_t, std::uint64_t>> elements;
+  struct Element {
+    std::string name;
+    std::uint64_t count = 0, bytes = 0;
+  };
+  std::vector<Element> elements;
   auto typeSize = [](const std::string& t) -> std::uint64_t {
     if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
     if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
@@ -54,13 +59,13 @@ void checkPlyHeader(const fs::path& file) {
       if (count.empty() || count.find_first_not_of("0123456789") != std::string::npos || count.size() > 18)
         throw std::runtime_error(name + ": line " + std::to_string(lineNo) + ": element '" + element + "' has count '" +
                                  count + "', not a whole number");
-      elements.push_back({std::stoull(count), 0});
+      elements.push_back({element, std::stoull(count), 0});
     } else if (key == "property" && !elements.empty()) {
       std::string type, prop;
       words >> type;
       const bool list = type == "list";
       if (list) words >> type;  // the count's type: a list takes at least its count
-      elements.back().second += format == "ascii" ? 2 : typeSize(type);
+      elements.back().bytes += format == "ascii" ? 2 : typeSize(type);
       if (list) words >> type;
       words >> prop;
       if (element == "vertex" && !vertexProperties.insert(prop).second)
@@ -72,9 +77,12 @@ void checkPlyHeader(const fs::path& file) {
   std::error_code ec;
   const std::uint64_t size = fs::file_size(file, ec);
   const std::uint64_t body = !ec && headerEnd > 0 && std::uint64_t(headerEnd) <= size ? size - std::uint64_t(headerEnd) : 0;
-  for (const auto& [count, bytes] : elements)
-    if (bytes > 0 && count > body / bytes)
-      throw std::runtime_error(name + ": an element claims " + std::to_string(count) + " items, more than the " +
+  // An item takes at least a byte: an ascii item is at least its line's end, and an element
+  // with no properties, whose binary items take none, would have PCL's parser loop over a
+  // claimed count of 10^17 doing nothing (a hang found by fuzzing, tests/fuzz/regressions/ply).
+  for (const Element& e : elements)
+    if (e.count > body / std::max<std::uint64_t>(e.bytes, 1))
+      throw std::runtime_error(name + ": element '" + e.name + "' claims " + std::to_string(e.count) + " items, more than the " +
                                std::to_string(body) + " bytes after the header can hold");
   for (const char* prefix : {"", "diffuse_"}) {
     const std::string r = std::string(prefix) + "red", g = std::string(prefix) + "green", b = std::string(prefix) + "blue";

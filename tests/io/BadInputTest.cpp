@@ -203,6 +203,31 @@ TEST(BadInput, PcdWithoutXyz) {
   expectMentions(openError(d / "n.pcd"), "no x, y and z");
 }
 
+TEST(BadInput, PcdHeaderLinesAfterTheDataLineAreRefused) {
+  // PCL goes on reading header lines after DATA (any line beginning with a keyword, "DATA"
+  // included): an ascii cloud with a COUNT of 10^9 there made PCL size its points by it
+  // (a fuzz finding: 64 GB, regressions/label_pcd).
+  TempDir d;
+  pcl::PointCloud<pcl::PointXYZ> c;
+  for (int i = 0; i < 10; ++i) c.push_back(pcl::PointXYZ(float(i), 0, 0));
+  pcl::io::savePCDFileASCII((d / "a.pcd").string(), c);
+  std::string bytes = slurp(d / "a.pcd");
+  const std::size_t data = bytes.find("DATA ascii\n");
+  ASSERT_NE(data, std::string::npos);
+  for (const std::string& line : {"COUNT 1 1 1000000000\n", "DATAILED binary\n", "# a comment\n"}) {
+    std::string damaged = bytes;
+    damaged.insert(data + 11, line);
+    spit(d / "b.pcd", damaged);
+    const std::string msg = openError(d / "b.pcd");
+    expectMentions(msg, (d / "b.pcd").string() + ": line 12 ('" + line.substr(0, line.find(' ')) + "') after the DATA line");
+  }
+  // A '#' inside a line is not a comment to PCL: this COUNT is of '#', as PCL reads it.
+  std::string hashed = bytes;
+  hashed.replace(bytes.find("COUNT 1 1 1"), 11, "COUNT 1 1 1 # one each");
+  spit(d / "c.pcd", hashed);
+  expectMentions(openError(d / "c.pcd"), "header lists 3 FIELDS but 6 COUNT values");
+}
+
 TEST(BadInput, TruncatedPly) {
   TempDir d;
   pcl::PointCloud<pcl::PointXYZ> c;
@@ -213,6 +238,24 @@ TEST(BadInput, TruncatedPly) {
   expectMentions(openError(d / "t.ply"), (d / "t.ply").string());
   spit(d / "x.ply", "not a ply\n");
   expectMentions(openError(d / "x.ply"), "not a PLY");
+}
+
+TEST(BadInput, PlyElementWithoutPropertiesClaimingAHugeCountIsRefusedAtOnce) {
+  // PCL's own binary PLY, with an element of no properties and 10^17 items added to its
+  // header: PCL's parser looped over them for minutes (a fuzz hang, regressions/ply).
+  TempDir d;
+  pcl::PointCloud<pcl::PointXYZ> c;
+  for (int i = 0; i < 50; ++i) c.push_back(pcl::PointXYZ(float(i), 0, 0));
+  pcl::PLYWriter w;
+  w.write((d / "t.ply").string(), c, true);
+  std::string bytes = slurp(d / "t.ply");
+  const std::size_t end = bytes.find("end_header\n");
+  ASSERT_NE(end, std::string::npos);
+  bytes.insert(end, "element marker 100000000000000000\n");
+  spit(d / "t.ply", bytes);
+  const std::string msg = openError(d / "t.ply");
+  expectMentions(msg, (d / "t.ply").string());
+  expectMentions(msg, "element 'marker' claims 100000000000000000 items, more than the");
 }
 
 class BadSession : public ::testing::Test {
