@@ -64,6 +64,11 @@ void checkPlyHeader(const fs::path& file) {
       std::string type, prop;
       words >> type;
       const bool list = type == "list";
+      // PCL sizes a vertex list from the first vertex's and asserts (aborting the process) on
+      // a later, longer one (a fuzz finding); a point cloud's vertex properties are scalars.
+      if (list && element == "vertex")
+        throw std::runtime_error(name + ": line " + std::to_string(lineNo) +
+                                 ": the vertex has a list property (a point cloud's vertex properties are single values)");
       if (list) words >> type;  // the count's type: a list takes at least its count
       elements.back().bytes += format == "ascii" ? 2 : typeSize(type);
       if (list) words >> type;
