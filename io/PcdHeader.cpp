@@ -137,8 +137,8 @@ void checkNoHeaderAfterData(std::istream& in, int lineNo, const Fail& fail) {
   std::string line;
   while (std::getline(in, line)) {
     ++lineNo;
-    const std::vector<std::string> w = splitWords(line);
     if (line.empty()) continue;  // (PCL skips only a line with nothing in it)
+    const std::vector<std::string> w = splitWords(line);
     if (!w.empty())
       for (const char* k : kPclKeywords)
         if (w[0].rfind(k, 0) == 0)
