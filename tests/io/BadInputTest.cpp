@@ -53,6 +53,15 @@ fs::path writeCloud(const TempDir& d, const std::string& name, bool compressed) 
   return p;
 }
 
+/// A binary PLY of 50 points, as PCL's own writer writes it.
+fs::path writePly(const TempDir& d, const std::string& name) {
+  pcl::PointCloud<pcl::PointXYZ> c;
+  for (int i = 0; i < 50; ++i) c.push_back(pcl::PointXYZ(float(i), 0, 0));
+  const fs::path p = d / name;
+  pcl::PLYWriter().write(p.string(), c, true);
+  return p;
+}
+
 TEST(BadInput, MissingPath) {
   TempDir d;
   const std::string msg = openError(d / "nowhere");
@@ -230,10 +239,7 @@ TEST(BadInput, PcdHeaderLinesAfterTheDataLineAreRefused) {
 
 TEST(BadInput, TruncatedPly) {
   TempDir d;
-  pcl::PointCloud<pcl::PointXYZ> c;
-  for (int i = 0; i < 50; ++i) c.push_back(pcl::PointXYZ(float(i), 0, 0));
-  pcl::PLYWriter w;
-  w.write((d / "t.ply").string(), c, true);
+  writePly(d, "t.ply");
   truncate(d / "t.ply", 200);
   expectMentions(openError(d / "t.ply"), (d / "t.ply").string());
   spit(d / "x.ply", "not a ply\n");
@@ -244,11 +250,7 @@ TEST(BadInput, PlyElementWithoutPropertiesClaimingAHugeCountIsRefusedAtOnce) {
   // PCL's own binary PLY, with an element of no properties and 10^17 items added to its
   // header: PCL's parser looped over them for minutes (a fuzz hang, regressions/ply).
   TempDir d;
-  pcl::PointCloud<pcl::PointXYZ> c;
-  for (int i = 0; i < 50; ++i) c.push_back(pcl::PointXYZ(float(i), 0, 0));
-  pcl::PLYWriter w;
-  w.write((d / "t.ply").string(), c, true);
-  std::string bytes = slurp(d / "t.ply");
+  std::string bytes = slurp(writePly(d, "t.ply"));
   const std::size_t end = bytes.find("end_header\n");
   ASSERT_NE(end, std::string::npos);
   bytes.insert(end, "element marker 100000000000000000\n");
