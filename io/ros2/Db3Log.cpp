@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <memory>
 #include <stdexcept>
 
 #include <sqlite3.h>
@@ -111,9 +112,7 @@ class Db3Cursor : public LogCursor {
       const unsigned long long n = ZSTD_getFrameContentSize(bytes, size);
       if (n == ZSTD_CONTENTSIZE_ERROR || n == ZSTD_CONTENTSIZE_UNKNOWN || n > (std::uint64_t(1) << 32))
         fail(out, "data is not a zstd frame with its size (compression_mode MESSAGE)");
-      plain_.resize(std::size_t(n));
-      const std::size_t got = ZSTD_decompress(plain_.data(), plain_.size(), bytes, size);
-      if (ZSTD_isError(got) || got != n) fail(out, std::string("zstd: ") + ZSTD_getErrorName(got));
+      if (const std::string why = unzstd(bytes, size, std::size_t(n)); !why.empty()) fail(out, why);
       bytes = plain_.data();
       size = plain_.size();
     }
@@ -126,6 +125,34 @@ class Db3Cursor : public LogCursor {
   }
 
  private:
+  /// Decompresses one zstd frame of `claimed` bytes (its header's content size) into plain_,
+  /// which grows with what the frame really gives: a header claiming gigabytes allocates
+  /// nothing until the data delivers them. "" or what is wrong.
+  std::string unzstd(const std::uint8_t* in, std::size_t size, std::size_t claimed) {
+    if (!dctx_) dctx_.reset(ZSTD_createDCtx());
+    if (!dctx_) return "zstd: out of memory";
+    ZSTD_DCtx_reset(dctx_.get(), ZSTD_reset_session_only);
+    plain_.resize(std::min(claimed, 4 * size + 65536));
+    ZSTD_inBuffer src{in, size, 0};
+    ZSTD_outBuffer dst{plain_.data(), plain_.size(), 0};
+    for (;;) {
+      const std::size_t ret = ZSTD_decompressStream(dctx_.get(), &dst, &src);
+      if (ZSTD_isError(ret)) return std::string("zstd: ") + ZSTD_getErrorName(ret);
+      if (ret == 0) break;  // the frame is complete
+      if (dst.pos < dst.size) {
+        if (src.pos == src.size) return "zstd: the data ends inside its frame";
+        continue;
+      }
+      if (dst.size == claimed) return "zstd: decompresses to more than its frame header's " + std::to_string(claimed) + " bytes";
+      plain_.resize(std::min(claimed, 2 * dst.size));
+      dst.dst = plain_.data();
+      dst.size = plain_.size();
+    }
+    if (dst.pos != claimed)
+      return "zstd: decompresses to " + std::to_string(dst.pos) + " bytes, its frame header says " + std::to_string(claimed);
+    if (src.pos != src.size) return "zstd: bytes after its frame";
+    return {};
+  }
   [[noreturn]] void fail(const LogMessage& m, const std::string& what) const {
     throw std::runtime_error(path_ + ": " + m.topic + " message " + std::to_string(m.index) + " (" + m.datatype +
                              "): " + what);
@@ -137,6 +164,7 @@ class Db3Cursor : public LogCursor {
   std::map<std::int64_t, Db3Log::Topic> topics_;
   std::map<std::string, std::size_t> counts_;
   std::vector<std::uint8_t> plain_;
+  std::unique_ptr<ZSTD_DCtx, decltype(&ZSTD_freeDCtx)> dctx_{nullptr, &ZSTD_freeDCtx};
 };
 
 }  // namespace

@@ -23,7 +23,8 @@ set(GHOSTLAB_FUZZ_TARGETS
   "pointcloud2 PointCloud2Fuzz.cpp"
   "cdr_message CdrMessageFuzz.cpp"
   "mcap McapFuzz.cpp"
-  "foxglove_frame FoxgloveFrameFuzz.cpp")
+  "foxglove_frame FoxgloveFrameFuzz.cpp"
+  "rosbag2 Rosbag2Fuzz.cpp")
 if(GHOSTLAB_WITH_ROS)
   list(APPEND GHOSTLAB_FUZZ_TARGETS "ros_bag RosBagFuzz.cpp")
 endif()
@@ -44,7 +45,9 @@ set_target_properties(ghostlab_fuzz_corpus PROPERTIES OUTPUT_NAME ghostlab-fuzz-
 target_include_directories(ghostlab_fuzz_corpus SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(ghostlab_fuzz_corpus PRIVATE ${PCL_DEFINITIONS}
   GHOSTLAB_SOURCE_ASSETS="${GHOSTLAB_SOURCE_ASSETS}" $<$<BOOL:${GHOSTLAB_WITH_ROS}>:GHOSTLAB_WITH_ROS>)
-target_link_libraries(ghostlab_fuzz_corpus PRIVATE ghostlab_fuzz_ui ${PCL_LIBRARIES})
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GHOSTLAB_FUZZ_ZSTD REQUIRED IMPORTED_TARGET libzstd)  # the rosbag2 seeds' MESSAGE frames
+target_link_libraries(ghostlab_fuzz_corpus PRIVATE ghostlab_fuzz_ui ${PCL_LIBRARIES} PkgConfig::GHOSTLAB_FUZZ_ZSTD)
 
 set(GHOSTLAB_FUZZ_CORPUS ${CMAKE_CURRENT_BINARY_DIR}/corpus)
 set(_regression_sources "")

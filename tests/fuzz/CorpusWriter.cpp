@@ -11,6 +11,7 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 #include <set>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@
 #include <pcl/io/ply_io.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
+#include <zstd.h>
 
 #include "core/ThreadLimit.h"
 #include "core/filters/Filter.h"
@@ -212,7 +214,30 @@ void jsonFiles(const fs::path& out) {
 
 std::string u32(std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); }
 
-/// The MCAP log of the team, and from its messages the CDR and PointCloud2 corpora.
+std::string base64(const std::string& bytes) {
+  static const char* kDigits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    std::uint32_t v = std::uint32_t(std::uint8_t(bytes[i])) << 16;
+    if (i + 1 < bytes.size()) v |= std::uint32_t(std::uint8_t(bytes[i + 1])) << 8;
+    if (i + 2 < bytes.size()) v |= std::uint8_t(bytes[i + 2]);
+    for (std::size_t k = 0; k < 4; ++k) out += i + k <= bytes.size() ? kDigits[(v >> (18 - 6 * k)) & 63] : '=';
+  }
+  return out;
+}
+
+std::string zstdFrame(const std::string& bytes) {
+  std::string out(ZSTD_compressBound(bytes.size()), '\0');
+  const std::size_t n = ZSTD_compress(out.data(), out.size(), bytes.data(), bytes.size(), 3);
+  if (ZSTD_isError(n)) throw std::runtime_error(std::string("zstd: ") + ZSTD_getErrorName(n));
+  out.resize(n);
+  return out;
+}
+
+/// The MCAP log of the team, and from its messages the CDR and PointCloud2 corpora, and
+/// work/team.jsonl: every message a line (topic, type, t, base64 CDR and its zstd frame),
+/// from which make_corpus.sh has tests/ros2/write_rosbag2.py (Python's sqlite3) write the
+/// team as rosbag2 folders.
 void rosFiles(const Session& s, const fs::path& out, const fs::path& work) {
   fs::create_directories(out / "mcap");
   io::writeMcapLog(s, out / "mcap" / "team.mcap");
@@ -223,6 +248,7 @@ void rosFiles(const Session& s, const fs::path& out, const fs::path& work) {
   std::set<std::uint16_t> ids;
   for (const auto& c : reader.channels()) ids.insert(c.id);
   std::set<std::string> seenTopics;
+  std::ofstream jsonl(work / "team.jsonl");
   auto stream = reader.messages(ids, false);
   io::ros2::McapMessage m;
   while (stream->next(m)) {
@@ -231,10 +257,12 @@ void rosFiles(const Session& s, const fs::path& out, const fs::path& work) {
       if (c.id == m.channelId) channel = &c;
     const io::ros2::McapSchema* schema = reader.schemaOf(*channel);
     std::string type = io::rosDatatype(schema->name);
+    const std::string payload(reinterpret_cast<const char*>(m.data), m.size);
+    jsonl << R"({"topic":")" << channel->topic << R"(","type":")" << schema->name << R"(","t":")" << m.logTime
+          << R"(","data":")" << base64(payload) << R"(","zdata":")" << base64(zstdFrame(payload)) << "\"}\n";
     std::size_t k = 0;
     while (k < kTypes.size() && kTypes[k] != type) ++k;
     if (k == kTypes.size() || !seenTopics.insert(channel->topic).second) continue;
-    const std::string payload(reinterpret_cast<const char*>(m.data), m.size);
     std::string stem = channel->topic.substr(1);
     std::replace(stem.begin(), stem.end(), '/', '-');
     put(out / "cdr_message" / stem, std::string(1, char(k)) + payload);
@@ -266,7 +294,6 @@ void rosFiles(const Session& s, const fs::path& out, const fs::path& work) {
   fs::create_directories(out / "ros_bag");
   io::writeRosBag(s, (out / "ros_bag" / "team.bag").string());
 #endif
-  (void)work;
 }
 
 }  // namespace

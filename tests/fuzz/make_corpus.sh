@@ -6,8 +6,12 @@
 #    reference writers add the same team as MCAP in the encodings GhostLab's writer does
 #    not use (lz4, none, unchunked, no summary), and tests/ros/write_team_bag.py (ROS's
 #    rosbag) adds ROS 1 bags of the team as robots record them (chunks plain, lz4, bz2).
+# 3. tests/ros2/write_rosbag2.py (Python's sqlite3, and the zstd command) writes the team's
+#    messages (OUT/.work/team.jsonl, from ghostlab-fuzz-corpus) as rosbag2 folders: one .db3,
+#    split in two, zstd MESSAGE and zstd FILE. Each seed is the folder's metadata.yaml, then
+#    a "\n#storage\n" line before each storage file (the rosbag2 target's input).
 set -euo pipefail
-writer=$1 out=$2
+writer=$1 out=$(realpath -m "$2")  # absolute: the reference writers run from their own folders
 here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$out"
 "$writer" "$out"
@@ -30,6 +34,21 @@ if [ -d "$out/ros_bag" ] && "$py" -c "import rosbag" 2> /dev/null; then
     name=robots; [ "$compression" = none ] || name=$compression
     "$py" "$here/../ros/write_team_bag.py" "$session" "$out/ros_bag/ref-$name.bag" --laserscan all --urdf \
       --compression "$compression" > /dev/null
+  done
+fi
+if [ -f "$out/.work/team.jsonl" ]; then
+  mkdir -p "$out/rosbag2"
+  for variant in "one:" "split:--files 2" "message-zstd:--compress-messages" "file-zstd:--compress-files"; do
+    name=${variant%%:*} flags=${variant#*:} bag="$out/.work/rosbag2-$name/bag"
+    # shellcheck disable=SC2086
+    "$py" "$here/../ros2/write_rosbag2.py" "$out/.work/team.jsonl" "$bag" $flags > /dev/null
+    {
+      cat "$bag/metadata.yaml"
+      for f in $(awk '/^  relative_file_paths:/ { on = 1; next } on && /^    - / { print $2; next } { on = 0 }' "$bag/metadata.yaml"); do
+        printf '\n#storage\n'
+        cat "$bag/$f"
+      done
+    } > "$out/rosbag2/$name"
   done
 fi
 echo "seed corpora: $(find "$out" -path "$out/.work" -prune -o -type f -print | wc -l) files under $out"

@@ -6,6 +6,8 @@
 
 #include <fstream>
 
+#include <sys/resource.h>
+
 #include "io/ros2/Db3Log.h"
 #include "io/ros2/Ros2Log.h"
 #include "io/ros2/Rosbag2Log.h"
@@ -100,6 +102,36 @@ TEST(Rosbag2Errors, ACompressedStorageFileThatIsNotZstd) {
          "  compression_mode: FILE\n  relative_file_paths:\n    - bad_0.db3.zstd\n";
   const std::string e = test::errorOf([&] { io::openRos2Log(d / "bad"); });
   EXPECT_NE(e.find("bad_0.db3.zstd: not zstd data or damaged"), std::string::npos) << e;
+}
+
+TEST(Rosbag2Errors, AZstdMessageClaimingGigabytesIsRefusedWithoutAllocatingThem) {
+  // compression_mode MESSAGE: a PointCloud2 row holding a zstd frame whose header says 3 GB
+  // and whose one block gives 5 bytes. Written with Python's sqlite3 in rosbag2's schema.
+  TempDir d;
+  std::filesystem::create_directories(d / "bag");
+  std::ofstream(d / "write.py") << R"py(import sqlite3, struct, sys
+db = sqlite3.connect(sys.argv[1])
+db.executescript("""CREATE TABLE topics(id INTEGER PRIMARY KEY, name TEXT NOT NULL, type TEXT NOT NULL,
+  serialization_format TEXT NOT NULL, offered_qos_profiles TEXT NOT NULL);
+CREATE TABLE messages(id INTEGER PRIMARY KEY, topic_id INTEGER NOT NULL, timestamp INTEGER NOT NULL, data BLOB NOT NULL);""")
+db.execute("INSERT INTO topics VALUES (1, '/alpha/points', 'sensor_msgs/msg/PointCloud2', 'cdr', '')")
+frame = b'\x28\xb5\x2f\xfd' + bytes([0x80, 0x00]) + struct.pack('<I', 3000000000) + bytes([0x29, 0, 0]) + b'hello'
+db.execute("INSERT INTO messages (topic_id, timestamp, data) VALUES (1, 1000, ?)", (frame,))
+db.commit()
+)py";
+  std::string log;
+  ASSERT_EQ(test::runCommand(test::debianPython() + " " + (d / "write.py").string() + " " + (d / "bag" / "bag_0.db3").string(), &log), 0) << log;
+  std::ofstream(d / "bag" / "metadata.yaml")
+      << "rosbag2_bagfile_information:\n  version: 8\n  storage_identifier: sqlite3\n  compression_format: zstd\n"
+         "  compression_mode: MESSAGE\n  relative_file_paths:\n    - bag_0.db3\n";
+  rusage before{};
+  getrusage(RUSAGE_SELF, &before);
+  const std::string e = test::errorOf([&] { test::readAll(*io::openRos2Log(d / "bag")); });
+  rusage after{};
+  getrusage(RUSAGE_SELF, &after);
+  EXPECT_NE(e.find("bag_0.db3: /alpha/points message 0 (sensor_msgs/PointCloud2): zstd: "), std::string::npos) << e;
+  // The claim was never allocated (the reader used to allocate and zero-fill it: 3 GB).
+  EXPECT_LT(after.ru_maxrss - before.ru_maxrss, 100 * 1024) << "peak resident grew by " << (after.ru_maxrss - before.ru_maxrss) << " KB";
 }
 
 TEST(Rosbag2Mcap, SplitIntoTwoMcapFiles) {
