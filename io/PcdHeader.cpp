@@ -223,10 +223,20 @@ PcdHeader readPcdHeader(const fs::path& file) {
     ++lineNo;
     offset += line.size() + 1;
     if (offset > kMaxHeaderBytes) throw fail("no DATA line in the first 1 MB (not a PCD file?)");
+    const bool empty = line.empty();
     if (!line.empty() && line.back() == '\r') line.pop_back();
     // A comment is a line whose first word begins with '#', as PCL reads it: a '#' further on
     // is part of the line (PCL takes "COUNT #0 1" as a COUNT of '#0', not a COUNT of none).
     std::vector<std::string> w = splitWords(line);
+    // PCL skips only a line with nothing in it: one of white space alone (a lone '\r' too)
+    // ends its header there, with nothing read (a fuzz finding: a first line " " made PCL
+    // read the body by no fields, a SEGV). And it splits words at spaces, tabs and '\r'
+    // only, where a vertical tab or form feed would split them here. Both are refused, so
+    // PCL reads the header this check read.
+    if (w.empty() && !empty)
+      throw fail("header line " + std::to_string(lineNo) + " holds only white space (PCL's reader would end the header there)");
+    if (line.find_first_of("\v\f") != std::string::npos)
+      throw fail("header line " + std::to_string(lineNo) + " has a vertical tab or form feed (PCL's reader does not split words there)");
     if (w.empty() || w[0][0] == '#') continue;
     const std::string key = w[0];
     w.erase(w.begin());

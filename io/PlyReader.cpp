@@ -51,6 +51,11 @@ void checkPlyHeader(const fs::path& file) {
     std::string key;
     words >> key;
     if (key == "end_header") break;
+    // PCL's parser finds the keyword after leading white space but hands the whole line to
+    // its obj_info callback, which asserts (aborting the process) that the line begins with
+    // it (a fuzz finding: "\fobj_info ...").
+    if (key == "obj_info" && line.compare(0, 8, "obj_info") != 0)
+      throw std::runtime_error(name + ": line " + std::to_string(lineNo) + ": white space before 'obj_info'");
     if (key == "format") {
       words >> format;
     } else if (key == "element") {

@@ -237,6 +237,36 @@ TEST(BadInput, PcdHeaderLinesAfterTheDataLineAreRefused) {
   expectMentions(openError(d / "c.pcd"), "header lists 3 FIELDS but 6 COUNT values");
 }
 
+TEST(BadInput, PcdHeaderLinesPclWouldEndTheHeaderOnAreRefused) {
+  // PCL skips only a line with nothing in it: a line of white space alone ends its header
+  // there, and it then read the body by no fields (a fuzz SEGV, regressions/pcd). A vertical
+  // tab or form feed inside a line splits words here but not in PCL.
+  TempDir d;
+  pcl::PointCloud<pcl::PointXYZ> c;
+  for (int i = 0; i < 10; ++i) c.push_back(pcl::PointXYZ(float(i), 0, 0));
+  pcl::io::savePCDFileASCII((d / "a.pcd").string(), c);
+  const std::string bytes = slurp(d / "a.pcd");
+  const std::size_t fields = bytes.find("FIELDS");
+  ASSERT_NE(fields, std::string::npos);
+  const std::pair<std::string, std::string> cases[] = {
+      {" \n", "holds only white space (PCL's reader would end the header there)"},
+      {"\t\n", "holds only white space"},
+      {"\r\n", "holds only white space"},
+      {"\v\n", "holds only white space"},
+      {"# a\vcomment\n", "has a vertical tab or form feed"}};
+  for (const auto& [line, why] : cases) {
+    std::string damaged = bytes;
+    damaged.insert(fields, line);
+    spit(d / "b.pcd", damaged);
+    expectMentions(openError(d / "b.pcd"), (d / "b.pcd").string() + ": header line 3 " + why);
+  }
+  // An empty line is skipped, by PCL and here alike.
+  std::string blank = bytes;
+  blank.insert(fields, "\n");
+  spit(d / "c.pcd", blank);
+  EXPECT_NO_THROW(openPath(d / "c.pcd"));
+}
+
 TEST(BadInput, TruncatedPly) {
   TempDir d;
   writePly(d, "t.ply");
@@ -258,6 +288,21 @@ TEST(BadInput, PlyElementWithoutPropertiesClaimingAHugeCountIsRefusedAtOnce) {
   const std::string msg = openError(d / "t.ply");
   expectMentions(msg, (d / "t.ply").string());
   expectMentions(msg, "element 'marker' claims 100000000000000000 items, more than the");
+}
+
+TEST(BadInput, PlyObjInfoAfterWhiteSpaceIsRefused) {
+  // PCL's parser finds the keyword after the white space, then asserts that the line begins
+  // with it: the process aborted (a fuzz finding, regressions/ply).
+  TempDir d;
+  std::string bytes = slurp(writePly(d, "t.ply"));
+  const std::size_t element = bytes.find("element vertex");
+  ASSERT_NE(element, std::string::npos);
+  bytes.insert(element, " obj_info num_cols 1\n");
+  spit(d / "t.ply", bytes);
+  expectMentions(openError(d / "t.ply"), (d / "t.ply").string() + ": line 4: white space before 'obj_info'");
+  bytes.erase(element, 1);  // "obj_info num_cols 1" as PCL writes it reads
+  spit(d / "u.ply", bytes);
+  EXPECT_NO_THROW(openPath(d / "u.ply"));
 }
 
 class BadSession : public ::testing::Test {
