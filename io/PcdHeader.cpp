@@ -317,8 +317,11 @@ PcdHeader readPcdHeader(const fs::path& file) {
     if (!parseUnsigned(sizes[i], size)) throw fail("SIZE of field '" + names[i] + "' is '" + sizes[i] + "', not a number");
     if (!counts.empty() && (!parseUnsigned(counts[i], count) || count == 0))
       throw fail("COUNT of field '" + names[i] + "' is '" + counts[i] + "', not a positive number");
-    if (count > kMaxRecordBytes || step + std::uint64_t(size) * count > kMaxRecordBytes)
-      throw fail("COUNT of field '" + names[i] + "' is " + counts[i] + ": a point of more than 16 MB");
+    // (A header without COUNT lines has a count of 1 each: the message names the values, not
+    // the COUNT line's words, which a fuzz finding showed absent.)
+    if (count > kMaxRecordBytes || size > kMaxRecordBytes || step + std::uint64_t(size) * count > kMaxRecordBytes)
+      throw fail("field '" + names[i] + "' has SIZE " + sizes[i] + " and COUNT " + std::to_string(count) +
+                 ": a point of more than 16 MB");
     if (types[i].size() != 1) throw fail("TYPE of field '" + names[i] + "' is '" + types[i] + "' (expected F, I or U)");
     bool ok = false;
     const FieldType t = fieldType(types[i][0], size, ok);

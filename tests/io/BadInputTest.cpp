@@ -267,6 +267,22 @@ TEST(BadInput, PcdHeaderLinesPclWouldEndTheHeaderOnAreRefused) {
   EXPECT_NO_THROW(openPath(d / "c.pcd"));
 }
 
+TEST(BadInput, PcdFieldOfMoreThan16MBIsRefusedWithOrWithoutCountLines) {
+  // Without COUNT lines each field counts 1: the message named the COUNT line's words and read
+  // past an empty list (a fuzz finding: undefined behaviour, regressions/kth_scan).
+  TempDir d;
+  pcl::PointCloud<pcl::PointXYZ> c;
+  for (int i = 0; i < 10; ++i) c.push_back(pcl::PointXYZ(float(i), 0, 0));
+  pcl::io::savePCDFileASCII((d / "a.pcd").string(), c);
+  std::string bytes = slurp(d / "a.pcd");
+  bytes.replace(bytes.find("SIZE 4 4 4"), 10, "SIZE 4 42949672954 4");
+  spit(d / "b.pcd", bytes);
+  expectMentions(openError(d / "b.pcd"), "field 'y' has SIZE 42949672954 and COUNT 1: a point of more than 16 MB");
+  bytes.erase(bytes.find("COUNT 1 1 1\n"), 12);
+  spit(d / "c.pcd", bytes);
+  expectMentions(openError(d / "c.pcd"), "field 'y' has SIZE 42949672954 and COUNT 1: a point of more than 16 MB");
+}
+
 TEST(BadInput, TruncatedPly) {
   TempDir d;
   writePly(d, "t.ply");
