@@ -223,7 +223,7 @@ TEST(BadInput, PcdHeaderLinesAfterTheDataLineAreRefused) {
   std::string bytes = slurp(d / "a.pcd");
   const std::size_t data = bytes.find("DATA ascii\n");
   ASSERT_NE(data, std::string::npos);
-  for (const std::string& line : {"COUNT 1 1 1000000000\n", "DATAILED binary\n", "# a comment\n"}) {
+  for (const std::string line : {"COUNT 1 1 1000000000\n", "DATAILED binary\n", "# a comment\n"}) {
     std::string damaged = bytes;
     damaged.insert(data + 11, line);
     spit(d / "b.pcd", damaged);
