@@ -223,15 +223,19 @@ RosConfig parseRosConfig(const std::string& text, const std::string& source) {
         RobotBody body;
         if (!b.contains("size") || !b["size"].is_array() || b["size"].size() != 3)
           throw std::runtime_error(bw + ".size must be [length, width, height] in metres");
+        // Metres, up to a kilometre: no robot is larger, and a size like 1e300 became an
+        // infinite float box.
+        constexpr double kMaxMetres = 1000;
         for (int k = 0; k < 3; ++k) {
-          if (!b["size"][k].is_number() || b["size"][k].get<double>() <= 0)
-            throw std::runtime_error(bw + ".size must hold three positive numbers of metres");
-          body.size[k] = b["size"][k].get<float>();
+          if (!b["size"][k].is_number() || !(b["size"][k].get<double>() > 0 && b["size"][k].get<double>() <= kMaxMetres))
+            throw std::runtime_error(bw + ".size must hold three positive numbers of metres (at most 1000)");
+          body.size[k] = float(b["size"][k].get<double>());
         }
         if (b.contains("wheel_clearance")) {
-          if (!b["wheel_clearance"].is_number() || b["wheel_clearance"].get<double>() < 0)
-            throw std::runtime_error(bw + ".wheel_clearance must be a non-negative number of metres");
-          body.wheelClearance = b["wheel_clearance"].get<float>();
+          const auto& w = b["wheel_clearance"];
+          if (!w.is_number() || !(w.get<double>() >= 0 && w.get<double>() <= kMaxMetres))
+            throw std::runtime_error(bw + ".wheel_clearance must be a non-negative number of metres (at most 1000)");
+          body.wheelClearance = float(w.get<double>());
         }
         body.mastSize = Eigen::Vector3f::Zero();  // the box given is the whole robot
         body.beaconRadius = body.beaconHeight = 0;

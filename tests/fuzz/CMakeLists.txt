@@ -24,7 +24,8 @@ set(GHOSTLAB_FUZZ_TARGETS
   "cdr_message CdrMessageFuzz.cpp"
   "mcap McapFuzz.cpp"
   "foxglove_frame FoxgloveFrameFuzz.cpp"
-  "rosbag2 Rosbag2Fuzz.cpp")
+  "rosbag2 Rosbag2Fuzz.cpp"
+  "ros_config RosConfigFuzz.cpp")
 if(GHOSTLAB_WITH_ROS)
   list(APPEND GHOSTLAB_FUZZ_TARGETS "ros_bag RosBagFuzz.cpp")
 endif()

@@ -187,6 +187,18 @@ void jsonFiles(const fs::path& out) {
     sidecar.review = labels::ReviewState{{"a.label", "b.label"}, {3, 9, 40}, {{1, 2, 0}, {2, 1, 243}}, {1, 0, 0}, 1};
     put(out / "label_sidecar" / "review.label.json", io::formatLabelSidecar(sidecar));
   }
+  // A ROS topic config (`live --config`) with every key it reads, as a user writes one.
+  put(out / "ros_config" / "team.json", R"({
+  "reorder_window": 0.25,
+  "stale_after": 2.0,
+  "robots": [
+    {"name": "alpha", "points": "/alpha/points", "odom": "/alpha/odom", "pose": "/alpha/amcl_pose",
+     "truth": "/alpha/ground_truth", "body_frame": "alpha/base_link", "description": "/alpha/robot_description",
+     "body": {"size": [0.5, 0.4, 0.3], "wheel_clearance": 0.05}, "sensor": "down-laser"},
+    {"name": "bravo", "points": ["/bravo/front/points", "/bravo/rear/points"], "sensor": "stereo"}
+  ]
+}
+)");
   put(out / "label_classes" / "classes.json", slurp(fs::path(GHOSTLAB_SOURCE_ASSETS) / "labels" / "classes.json"));
   ui::AppState state;
   put(out / "ui_state" / "default.json", ui::toJson(state));

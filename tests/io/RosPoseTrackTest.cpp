@@ -180,5 +180,14 @@ TEST(RosTopicMap, ConfigOverridesMappingAndNamesBadKeys) {
             "team.json: robots[0].sensor: unknown sensor kind 'sonar'");
   EXPECT_EQ(errorOf(R"({"stale_after": "soon"})"), "team.json: 'stale_after' must be a non-negative number of seconds");
   EXPECT_NE(errorOf("{nope").find("team.json: not valid JSON"), std::string::npos);
+  // A body's metres go into floats: 1e300 became an infinite box, and no robot is larger
+  // than a kilometre.
+  for (const char* size : {"[0.5, 1e300, 0.3]", "[0.5, 1001, 0.3]", "[0, 1, 1]"})
+    EXPECT_EQ(errorOf(std::string(R"({"robots": [{"name": "a", "points": "/p", "body": {"size": )") + size + "}}]}"),
+              "team.json: robots[0].body.size must hold three positive numbers of metres (at most 1000)")
+        << size;
+  EXPECT_EQ(errorOf(R"({"robots": [{"name": "a", "points": "/p", "body": {"size": [1, 1, 1], "wheel_clearance": -1e300}}]})"),
+            "team.json: robots[0].body.wheel_clearance must be a non-negative number of metres (at most 1000)");
+  EXPECT_EQ(errorOf(R"({"robots": [{"name": "a", "points": "/p", "body": {"size": [1000, 1, 1]}}]})"), "accepted");
 }
 #endif  // GHOSTLAB_WITH_ROS

@@ -275,7 +275,7 @@ TEST(RosRealRobotLog, ABodyFromTheTopicMappingConfigIsTakenAndNamedSo) {
     parseRosConfig(R"({"robots": [{"name": "a", "points": "/a/p", "body": {"size": [0.5, -1, 0.3]}}]})", "bad.json");
     FAIL() << "a negative body size was accepted";
   } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), "bad.json: robots[0].body.size must hold three positive numbers of metres");
+    EXPECT_EQ(std::string(e.what()), "bad.json: robots[0].body.size must hold three positive numbers of metres (at most 1000)");
   }
 }
 #endif  // GHOSTLAB_WITH_ROS
