@@ -1,6 +1,10 @@
 #include "io/ros2/FoxgloveProtocol.h"
 
+#include <cstdint>
 #include <cstring>
+#include <limits>
+#include <type_traits>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -10,11 +14,31 @@ namespace {
 
 using nlohmann::json;
 
+/// Whether `v` is a whole number T holds: nlohmann converts a float like -3.2 or 1e20 to an
+/// integer type unchecked, which is undefined behaviour (a fuzz finding, regressions/foxglove_frame).
+template <class T>
+bool fitsWhole(const json& v) {
+  if (v.is_number_unsigned()) return v.get<std::uint64_t>() <= std::uint64_t(std::numeric_limits<T>::max());
+  if (v.is_number_integer())
+    return v.get<std::int64_t>() >= std::int64_t(std::numeric_limits<T>::min()) &&
+           (v.get<std::int64_t>() < 0 || std::uint64_t(v.get<std::int64_t>()) <= std::uint64_t(std::numeric_limits<T>::max()));
+  return false;
+}
+
 template <class T>
 T field(const json& j, const char* key, const char* op) {
   if (!j.contains(key)) throw FoxgloveProtocolError(std::string(op) + " message without '" + key + "'");
+  const json& v = j.at(key);
+  bool whole = true;
+  if constexpr (std::is_integral_v<T>) {
+    whole = !v.is_number() || fitsWhole<T>(v);  // (not a number: the wrong type, below)
+  } else if constexpr (std::is_same_v<T, std::vector<std::uint32_t>>) {
+    if (v.is_array())
+      for (const json& e : v) whole = whole && (!e.is_number() || fitsWhole<std::uint32_t>(e));
+  }
+  if (!whole) throw FoxgloveProtocolError(std::string(op) + " message: '" + key + "' is not a whole number in range");
   try {
-    return j.at(key).get<T>();
+    return v.get<T>();
   } catch (const json::exception&) {
     throw FoxgloveProtocolError(std::string(op) + " message: '" + key + "' has the wrong type");
   }

@@ -46,6 +46,10 @@ TEST(FoxgloveProtocol, BadTextFramesAreOneLineErrors) {
             "advertise message without 'schemaName'");
   EXPECT_EQ(err(R"({"op":"advertise","channels":[{"id":"one","topic":"/a","encoding":"cdr","schemaName":"x"}]})"),
             "advertise message: 'id' has the wrong type");
+  // A float or an out-of-range number is no channel id (nlohmann converted -3.2 unchecked:
+  // undefined behaviour, a fuzz finding).
+  EXPECT_EQ(err(R"({"op":"unadvertise","channelIds":[-3.2]})"), "unadvertise message: 'channelIds' is not a whole number in range");
+  EXPECT_EQ(err(R"({"op":"unadvertise","channelIds":[4294967296]})"), "unadvertise message: 'channelIds' is not a whole number in range");
 }
 
 TEST(FoxgloveProtocol, BinaryMessageData) {
