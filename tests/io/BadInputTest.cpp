@@ -53,6 +53,15 @@ fs::path writeCloud(const TempDir& d, const std::string& name, bool compressed) 
   return p;
 }
 
+/// An ascii PCD of 10 points, as PCL's own writer writes it.
+fs::path writeAsciiPcd(const TempDir& d, const std::string& name) {
+  pcl::PointCloud<pcl::PointXYZ> c;
+  for (int i = 0; i < 10; ++i) c.push_back(pcl::PointXYZ(float(i), 0, 0));
+  const fs::path p = d / name;
+  pcl::io::savePCDFileASCII(p.string(), c);
+  return p;
+}
+
 /// A binary PLY of 50 points, as PCL's own writer writes it.
 fs::path writePly(const TempDir& d, const std::string& name) {
   pcl::PointCloud<pcl::PointXYZ> c;
@@ -217,9 +226,7 @@ TEST(BadInput, PcdHeaderLinesAfterTheDataLineAreRefused) {
   // included): an ascii cloud with a COUNT of 10^9 there made PCL size its points by it
   // (a fuzz finding: 64 GB, regressions/label_pcd).
   TempDir d;
-  pcl::PointCloud<pcl::PointXYZ> c;
-  for (int i = 0; i < 10; ++i) c.push_back(pcl::PointXYZ(float(i), 0, 0));
-  pcl::io::savePCDFileASCII((d / "a.pcd").string(), c);
+  writeAsciiPcd(d, "a.pcd");
   std::string bytes = slurp(d / "a.pcd");
   const std::size_t data = bytes.find("DATA ascii\n");
   ASSERT_NE(data, std::string::npos);
@@ -242,9 +249,7 @@ TEST(BadInput, PcdHeaderLinesPclWouldEndTheHeaderOnAreRefused) {
   // there, and it then read the body by no fields (a fuzz SEGV, regressions/pcd). A vertical
   // tab or form feed inside a line splits words here but not in PCL.
   TempDir d;
-  pcl::PointCloud<pcl::PointXYZ> c;
-  for (int i = 0; i < 10; ++i) c.push_back(pcl::PointXYZ(float(i), 0, 0));
-  pcl::io::savePCDFileASCII((d / "a.pcd").string(), c);
+  writeAsciiPcd(d, "a.pcd");
   const std::string bytes = slurp(d / "a.pcd");
   const std::size_t fields = bytes.find("FIELDS");
   ASSERT_NE(fields, std::string::npos);
@@ -271,9 +276,7 @@ TEST(BadInput, PcdFieldOfMoreThan16MBIsRefusedWithOrWithoutCountLines) {
   // Without COUNT lines each field counts 1: the message named the COUNT line's words and read
   // past an empty list (a fuzz finding: undefined behaviour, regressions/kth_scan).
   TempDir d;
-  pcl::PointCloud<pcl::PointXYZ> c;
-  for (int i = 0; i < 10; ++i) c.push_back(pcl::PointXYZ(float(i), 0, 0));
-  pcl::io::savePCDFileASCII((d / "a.pcd").string(), c);
+  writeAsciiPcd(d, "a.pcd");
   std::string bytes = slurp(d / "a.pcd");
   bytes.replace(bytes.find("SIZE 4 4 4"), 10, "SIZE 4 42949672954 4");
   spit(d / "b.pcd", bytes);
