@@ -19,6 +19,18 @@ namespace {
 }
 }  // namespace
 
+std::optional<std::int64_t> wholeNumberIn(const nlohmann::json& v, std::int64_t lo, std::int64_t hi) {
+  if (v.is_number_unsigned()) {  // (a non-negative integer: nlohmann keeps it as uint64)
+    const std::uint64_t u = v.get<std::uint64_t>();
+    if (hi < 0 || u > std::uint64_t(hi) || (lo > 0 && u < std::uint64_t(lo))) return std::nullopt;
+    return std::int64_t(u);
+  }
+  if (!v.is_number_integer()) return std::nullopt;
+  const std::int64_t i = v.get<std::int64_t>();
+  if (i < lo || i > hi) return std::nullopt;
+  return i;
+}
+
 JsonReader::json JsonReader::parseFile() const {
   std::ifstream in(file_);
   if (!in) throw std::runtime_error(file_.string() + ": no such file or not readable");
@@ -73,10 +85,9 @@ std::int64_t JsonReader::integer(const json& obj, const std::string& path, const
                                  std::int64_t max) const {
   const json& v = member(obj, path, key);
   if (!v.is_number_integer()) fail(join(path, key), "must be a whole number (found " + typeName(v) + ")");
-  const std::int64_t i = v.is_number_unsigned() ? std::int64_t(v.get<std::uint64_t>()) : v.get<std::int64_t>();
-  if (i < min || i > max)
-    fail(join(path, key), "is " + std::to_string(i) + ", outside " + std::to_string(min) + ".." + std::to_string(max));
-  return i;
+  const auto i = wholeNumberIn(v, min, max);
+  if (!i) fail(join(path, key), "is " + v.dump() + ", outside " + std::to_string(min) + ".." + std::to_string(max));
+  return *i;
 }
 
 std::string JsonReader::string(const json& obj, const std::string& path, const char* key) const {

@@ -27,9 +27,9 @@ Rgb8 colourOf(const json& v, const std::string& who) {
     throw std::invalid_argument(who + ": colour must be [r, g, b] (found " + v.dump() + ")");
   std::uint8_t c[3];
   for (std::size_t i = 0; i < 3; ++i) {
-    if (!v[i].is_number_integer() || v[i].get<std::int64_t>() < 0 || v[i].get<std::int64_t>() > 255)
-      throw std::invalid_argument(who + ": colour must be [r, g, b] of 0..255 (found " + v.dump() + ")");
-    c[i] = std::uint8_t(v[i].get<std::int64_t>());
+    const auto value = wholeNumberIn(v[i], 0, 255);
+    if (!value) throw std::invalid_argument(who + ": colour must be [r, g, b] of 0..255 (found " + v.dump() + ")");
+    c[i] = std::uint8_t(*value);
   }
   return {c[0], c[1], c[2]};
 }
@@ -47,10 +47,11 @@ LabelClassDef classOf(const json& e, std::size_t index) {
   }
   if (!e.contains("id")) throw std::invalid_argument(who + " has no id");
   const json& id = e["id"];
-  if (!id.is_number_integer() || id.get<std::int64_t>() < 0 || id.get<std::int64_t>() > std::int64_t(LabelClasses::kMaxId))
+  const auto idValue = wholeNumberIn(id, 0, std::int64_t(LabelClasses::kMaxId));
+  if (!idValue)
     throw std::invalid_argument(who + ": id must be a whole number 0.." + std::to_string(LabelClasses::kMaxId) +
                                 " (found " + id.dump() + ")");
-  c.id = std::uint32_t(id.get<std::int64_t>());
+  c.id = std::uint32_t(*idValue);
   if (e.contains("colour") && !e["colour"].is_null()) {
     if (e["colour"] == "robot") {
       if (c.role != ClassRole::Ghost) throw std::invalid_argument(who + ": only the ghost class takes its robot's colour");

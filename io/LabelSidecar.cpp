@@ -95,9 +95,9 @@ LabelSidecar parseLabelSidecar(std::string_view text, const fs::path& file, cons
     }
     auto whole = [&r](const json& v, const std::string& at, std::int64_t max) -> std::int64_t {
       if (!v.is_number_integer()) r.fail(at, "must be a whole number");
-      const std::int64_t i = v.is_number_unsigned() ? std::int64_t(v.get<std::uint64_t>() & 0x7FFFFFFFFFFFFFFFull) : v.get<std::int64_t>();
-      if (i < 0 || i > max) r.fail(at, "is outside 0.." + std::to_string(max));
-      return i;
+      const auto i = wholeNumberIn(v, 0, max);
+      if (!i) r.fail(at, "is outside 0.." + std::to_string(max));
+      return *i;
     };
     const json& points = r.array(rv, "review", "points");
     for (std::size_t i = 0; i < points.size(); ++i)

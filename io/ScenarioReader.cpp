@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -10,6 +11,7 @@
 
 #include "core/sim/ScenarioFamily.h"
 #include "io/AssetPaths.h"
+#include "io/JsonReader.h"
 
 namespace ghostlab::io {
 
@@ -57,7 +59,9 @@ class ObjectReader {
   void integer(const std::string& k, int& out) {
     if (!has(k)) return;
     if (!at(k).is_number_integer()) failKey(k, "expected an integer");
-    out = at(k).get<int>();
+    const auto i = wholeNumberIn(at(k), std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
+    if (!i) failKey(k, "expected an integer, found " + at(k).dump() + ", outside the range of an int");
+    out = int(*i);
   }
   void boolean(const std::string& k, bool& out) {
     if (!has(k)) return;
@@ -86,9 +90,9 @@ class ObjectReader {
     if (!a.is_array() || a.size() != 3) bad();
     int c[3];
     for (int i = 0; i < 3; ++i) {
-      if (!a[std::size_t(i)].is_number_integer()) bad();
-      c[i] = a[std::size_t(i)].get<int>();
-      if (c[i] < 0 || c[i] > 255) bad();
+      const auto v = wholeNumberIn(a[std::size_t(i)], 0, 255);
+      if (!v) bad();
+      c[i] = int(*v);
     }
     out = {std::uint8_t(c[0]), std::uint8_t(c[1]), std::uint8_t(c[2])};
   }

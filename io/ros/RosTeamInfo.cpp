@@ -1,8 +1,11 @@
 #include "io/ros/RosTeamInfo.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
+
+#include "io/JsonReader.h"
 
 namespace ghostlab::io {
 
@@ -10,10 +13,32 @@ namespace {
 using nlohmann::json;
 
 json vec3(const Eigen::Vector3f& v) { return json::array({v.x(), v.y(), v.z()}); }
-Eigen::Vector3f toVec3(const json& j) { return {j.at(0).get<float>(), j.at(1).get<float>(), j.at(2).get<float>()}; }
 json rgb(const Rgb8& c) { return json::array({c.r, c.g, c.b}); }
-Rgb8 toRgb(const json& j) {
-  return {j.at(0).get<std::uint8_t>(), j.at(1).get<std::uint8_t>(), j.at(2).get<std::uint8_t>()};
+
+// A length or a coordinate of the description, in metres. The bound keeps it a finite float
+// (nlohmann's get<float> of 1e300 is out of a float's range) and is far beyond any room.
+constexpr double kMaxMetres = 1e6;
+float metres(const json& v, const std::string& what) {
+  if (!v.is_number() || !(std::abs(v.get<double>()) <= kMaxMetres))
+    throw std::runtime_error(what + " must be a number of metres of at most 1e6 (found " + v.dump() + ")");
+  return float(v.get<double>());
+}
+float metresOr(const json& obj, const char* key, float fallback) {
+  return obj.contains(key) ? metres(obj[key], std::string("'") + key + "'") : fallback;
+}
+Eigen::Vector3f toVec3(const json& j, const std::string& what) {
+  if (!j.is_array() || j.size() != 3) throw std::runtime_error(what + " must be [x, y, z] (found " + j.dump() + ")");
+  return {metres(j[0], what), metres(j[1], what), metres(j[2], what)};
+}
+// get<std::uint8_t> of -3.2 is undefined behaviour and of 300 wraps to 44: each channel must be
+// a whole number 0..255.
+Rgb8 toRgb(const json& j, const std::string& what) {
+  const auto channel = [&](std::size_t i) {
+    const auto c = j.is_array() && j.size() == 3 ? wholeNumberIn(j[i], 0, 255) : std::nullopt;
+    if (!c) throw std::runtime_error(what + " must be [r, g, b] of 0..255 (found " + j.dump() + ")");
+    return std::uint8_t(*c);
+  };
+  return {channel(0), channel(1), channel(2)};
 }
 }  // namespace
 
@@ -65,29 +90,31 @@ TeamInfo decodeTeamInfo(const std::string& text, const std::string& source) {
       robot.name = r.at("name").get<std::string>();
       const std::string sensor = r.value("sensor", "unknown");
       if (!parseSensorKind(sensor, robot.sensor)) throw std::runtime_error("unknown sensor '" + sensor + "'");
-      if (r.contains("display_colour")) robot.displayColour = toRgb(r["display_colour"]);
+      const std::string at = "robot '" + robot.name + "'";
+      if (r.contains("display_colour")) robot.displayColour = toRgb(r["display_colour"], at + " display_colour");
       if (r.contains("body")) {
         const json& b = r["body"];
-        robot.body.size = toVec3(b.at("size"));
-        robot.body.wheelClearance = b.value("wheel_clearance", 0.0f);
-        robot.body.mastSize = toVec3(b.at("mast_size"));
-        robot.body.beaconRadius = b.value("beacon_radius", robot.body.beaconRadius);
-        robot.body.beaconHeight = b.value("beacon_height", robot.body.beaconHeight);
+        robot.body.size = toVec3(b.at("size"), at + " body size");
+        robot.body.wheelClearance = metresOr(b, "wheel_clearance", 0.0f);
+        robot.body.mastSize = toVec3(b.at("mast_size"), at + " body mast_size");
+        robot.body.beaconRadius = metresOr(b, "beacon_radius", robot.body.beaconRadius);
+        robot.body.beaconHeight = metresOr(b, "beacon_height", robot.body.beaconHeight);
         const json& cs = b.at("colours");
         for (std::size_t k = 0; k < robot.body.colours.size() && k < cs.size(); ++k)
-          robot.body.colours[k] = toRgb(cs[k]);
+          robot.body.colours[k] = toRgb(cs[k], at + " body colour");
       }
       info.namespaces.push_back(r.at("namespace").get<std::string>());
       info.robots.push_back(robot);
     }
     if (j.contains("room")) {
       Room room;
-      room.size = toVec3(j["room"].at("size"));
+      room.size = toVec3(j["room"].at("size"), "room size");
       for (const json& o : j["room"].value("obstacles", json::array())) {
         Obstacle ob;
         ob.name = o.value("name", "");
-        ob.box = Eigen::AlignedBox3f(toVec3(o.at("min")), toVec3(o.at("max")));
-        if (o.contains("colour")) ob.colour = toRgb(o["colour"]);
+        const std::string at = "obstacle '" + ob.name + "'";
+        ob.box = Eigen::AlignedBox3f(toVec3(o.at("min"), at + " min"), toVec3(o.at("max"), at + " max"));
+        if (o.contains("colour")) ob.colour = toRgb(o["colour"], at + " colour");
         room.obstacles.push_back(ob);
       }
       info.room = room;

@@ -8,21 +8,20 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/JsonReader.h"
+
 namespace ghostlab::io::ros2 {
 
 namespace {
 
 using nlohmann::json;
 
-/// Whether `v` is a whole number T holds: nlohmann converts a float like -3.2 or 1e20 to an
-/// integer type unchecked, which is undefined behaviour (a fuzz finding, regressions/foxglove_frame).
+/// Whether `v` is a whole number T holds (nlohmann converts a float like -3.2 or 1e20 to an
+/// integer type unchecked: undefined behaviour, a fuzz finding, regressions/foxglove_frame).
 template <class T>
 bool fitsWhole(const json& v) {
-  if (v.is_number_unsigned()) return v.get<std::uint64_t>() <= std::uint64_t(std::numeric_limits<T>::max());
-  if (v.is_number_integer())
-    return v.get<std::int64_t>() >= std::int64_t(std::numeric_limits<T>::min()) &&
-           (v.get<std::int64_t>() < 0 || std::uint64_t(v.get<std::int64_t>()) <= std::uint64_t(std::numeric_limits<T>::max()));
-  return false;
+  static_assert(sizeof(T) < sizeof(std::int64_t), "T's range must fit in int64");
+  return wholeNumberIn(v, std::numeric_limits<T>::min(), std::numeric_limits<T>::max()).has_value();
 }
 
 template <class T>

@@ -74,6 +74,9 @@ TEST(FilterParams, BadFilesNameTheKey) {
   EXPECT_NE(unknown.find("frequncy"), std::string::npos);
   const std::string range = errorOf(R"({"filter": "frequency", "resolution": -1})");
   EXPECT_NE(range.find("key 'resolution' is -1, outside (0, 100]"), std::string::npos) << range;
+  // 2^64 - 1 is named as written (it was once read as int64 -1).
+  const std::string huge = errorOf(R"({"filter": "visibility", "min_count": 18446744073709551615})");
+  EXPECT_NE(huge.find("key 'min_count' is 18446744073709551615, outside 1..1073741824"), std::string::npos) << huge;
   const std::string type = errorOf(R"({"filter": "frequency", "k": "big"})");
   EXPECT_NE(type.find("key 'k' must be a number"), std::string::npos) << type;
   const std::string typo = errorOf(R"({"filter": "direction", "half_angle": 5})");

@@ -65,6 +65,9 @@ TEST(LabelSidecar, MalformedSidecarsGetOneLineNamingTheKey) {
             "h.label.json: key 'review.labels[0]' must be an array of 2 ids, one per point");
   EXPECT_EQ(errorOf(head + R"(, "review": {"sources": ["a"], "points": [1], "labels": [[1]], "settled": [2], "cluster": 0}})"),
             "h.label.json: key 'review.settled[0]' is outside 0..1");
+  // 2^63 + 5 is no point 5 (it was once masked to 63 bits and read as point 5).
+  EXPECT_EQ(errorOf(head + R"(, "review": {"sources": ["a"], "points": [9223372036854775813], "labels": [[1]], "settled": [0], "cluster": 0}})"),
+            "h.label.json: key 'review.points[0]' is outside 0..4294967295");
   const std::string review = head + R"(, "review": {"sources": ["a"], "points": [1], "labels": [[1]], "settled": [0], "cluster": 0)";
   EXPECT_EQ(errorOf(review + "}}").substr(0, 10), "(accepted)");
   for (const char* bad : {"0", "-0.05", "1000"})

@@ -193,6 +193,14 @@ TEST(ScenarioReader, MalformedFilesNameTheFileAndTheKey) {
   EXPECT_NE(errorOf(R"({"robots": [{"sensor": {"kind": "up-laser"}, "body": {"colours": {"front": [300, 0, 0]}}}]})")
                 .find("key 'robots[0].body.colours.front'"),
             std::string::npos);
+  // Integers wider than an int, or than a colour channel, are refused: they were once cut to
+  // their low bits (2^32 + 1 scans read as 1 scan, a red of 2^32 as 0).
+  EXPECT_NE(errorOf(R"({"robots": [{"sensor": {"kind": "up-laser"}}], "track": {"scans": 4294967297}})")
+                .find("team.json: key 'track.scans': expected an integer, found 4294967297, outside the range of an int"),
+            std::string::npos);
+  EXPECT_NE(errorOf(R"({"robots": [{"sensor": {"kind": "up-laser"}, "body": {"colours": {"front": [4294967296, 0, 0]}}}]})")
+                .find("key 'robots[0].body.colours.front': expected [r, g, b] with integers 0 to 255"),
+            std::string::npos);
   EXPECT_NE(errorOf(R"({"robots": [{"sensor": {"kind": "up-laser"}}], "track": {"kind": "waypoints"}})")
                 .find("team.json: robots[0].waypoints"),
             std::string::npos);

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/AtomicFile.h"
+#include "io/JsonReader.h"
 
 namespace ghostlab::ui {
 
@@ -73,15 +74,14 @@ InputRecording parseRecording(const std::string& text, const std::string& source
       fail(std::string("not JSON: ") + e.what());
     }
     if (!j.is_object()) fail("expected a JSON object");
-    // A whole number in [lo, hi] (nlohmann's get<int> of 1e121 or of 2^40 is undefined
-    // behaviour, found by fuzzing: tests/fuzz/regressions/input_recording).
+    // A whole number in [lo, hi] (io::wholeNumberIn: nlohmann's get<int> of 1e121 or of 2^40 is
+    // undefined behaviour, found by fuzzing: tests/fuzz/regressions/input_recording).
     auto whole = [&](const char* key, long long lo, long long hi) -> long long {
       const json& v = j.at(key);
       if (!v.is_number_integer()) fail(std::string("\"") + key + "\" must be a whole number");
-      const bool inRange = v.is_number_unsigned() ? v.get<unsigned long long>() <= static_cast<unsigned long long>(hi)
-                                                  : v.get<long long>() >= lo && v.get<long long>() <= hi;
-      if (!inRange) fail(std::string("\"") + key + "\" out of range " + std::to_string(lo) + ".." + std::to_string(hi));
-      return v.get<long long>();
+      const auto i = io::wholeNumberIn(v, lo, hi);
+      if (!i) fail(std::string("\"") + key + "\" out of range " + std::to_string(lo) + ".." + std::to_string(hi));
+      return *i;
     };
     auto wholeOr = [&](const char* key, long long fallback, long long lo, long long hi) {
       return j.contains(key) ? whole(key, lo, hi) : fallback;
