@@ -1,12 +1,15 @@
 #pragma once
 // Typed access to the members of a parsed JSON document (a manifest) that names the file
 // and the key path in every error: "<file>: key 'frames[3].stamp' is missing".
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 namespace ghostlab::io {
@@ -17,6 +20,28 @@ namespace ghostlab::io {
 /// behaviour for a float and a silent wrap for a wider integer (fuzz findings:
 /// tests/fuzz/regressions/input_recording, foxglove_frame).
 std::optional<std::int64_t> wholeNumberIn(const nlohmann::json& v, std::int64_t lo, std::int64_t hi);
+
+/// Whether nlohmann's get<T>() of `v` keeps every number it converts: for an integer T, each is
+/// a whole number T holds (as wholeNumberIn); for float, each is within a float's range (1e300 is
+/// not); for a std::vector, each element fits. A value of the wrong type passes, because get<T>
+/// throws its own type error for it.
+template <class T>
+bool numbersFit(const nlohmann::json& v) {
+  if constexpr (requires { typename T::value_type; typename T::allocator_type; } && !std::is_same_v<T, std::string> &&
+                !std::is_same_v<T, nlohmann::json>) {
+    if (v.is_array())
+      for (const nlohmann::json& e : v)
+        if (!numbersFit<typename T::value_type>(e)) return false;
+    return true;
+  } else if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
+    static_assert(std::is_signed_v<T> || sizeof(T) < sizeof(std::int64_t), "T's range must fit in int64");
+    return !v.is_number() || wholeNumberIn(v, std::numeric_limits<T>::min(), std::numeric_limits<T>::max()).has_value();
+  } else if constexpr (std::is_same_v<T, float>) {
+    return !v.is_number() || std::abs(v.get<double>()) <= double(std::numeric_limits<float>::max());
+  } else {
+    return true;
+  }
+}
 
 class JsonReader {
  public:

@@ -16,26 +16,13 @@ namespace {
 
 using nlohmann::json;
 
-/// Whether `v` is a whole number T holds (nlohmann converts a float like -3.2 or 1e20 to an
-/// integer type unchecked: undefined behaviour, a fuzz finding, regressions/foxglove_frame).
-template <class T>
-bool fitsWhole(const json& v) {
-  static_assert(sizeof(T) < sizeof(std::int64_t), "T's range must fit in int64");
-  return wholeNumberIn(v, std::numeric_limits<T>::min(), std::numeric_limits<T>::max()).has_value();
-}
-
 template <class T>
 T field(const json& j, const char* key, const char* op) {
   if (!j.contains(key)) throw FoxgloveProtocolError(std::string(op) + " message without '" + key + "'");
   const json& v = j.at(key);
-  bool whole = true;
-  if constexpr (std::is_integral_v<T>) {
-    whole = !v.is_number() || fitsWhole<T>(v);  // (not a number: the wrong type, below)
-  } else if constexpr (std::is_same_v<T, std::vector<std::uint32_t>>) {
-    if (v.is_array())
-      for (const json& e : v) whole = whole && (!e.is_number() || fitsWhole<std::uint32_t>(e));
-  }
-  if (!whole) throw FoxgloveProtocolError(std::string(op) + " message: '" + key + "' is not a whole number in range");
+  // nlohmann converts a float like -3.2 or 1e20 to an integer type unchecked: undefined
+  // behaviour (a fuzz finding, regressions/foxglove_frame).
+  if (!numbersFit<T>(v)) throw FoxgloveProtocolError(std::string(op) + " message: '" + key + "' is not a whole number in range");
   try {
     return v.get<T>();
   } catch (const json::exception&) {

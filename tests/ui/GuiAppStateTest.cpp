@@ -85,4 +85,11 @@ TEST(GuiAppState, ErrorsNameTheFileAndTheKey) {
             "ui.json: selection: key \"box\": needs 6 numbers: xmin ymin zmin xmax ymax zmax");
   EXPECT_NE(message("{"), "no error");
   EXPECT_EQ(message(R"({"point_size":"big"})").rfind("ui.json: key \"point_size\": bad value", 0), 0u);
+  // Numbers nlohmann would convert unchecked (-3.2 to a point index: undefined behaviour; 2^40:
+  // wrapped; 1e300 to a float: out of its range).
+  for (const char* bad : {R"({"selection":{"points":[4,-3.2]}})", R"({"selection":{"points":[1099511627776]}})"})
+    EXPECT_EQ(message(bad), "ui.json: selection: key \"points\": bad value: a number that is not whole or is out of range") << bad;
+  EXPECT_EQ(message(R"({"selection":{"box":[0,0,0,1e300,1,1]}})"),
+            "ui.json: selection: key \"box\": bad value: a number that is not whole or is out of range");
+  EXPECT_EQ(message(R"({"selection":{"points":[4, 7]}})"), "no error");
 }

@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/JsonReader.h"
+
 namespace ghostlab::ui {
 
 using nlohmann::json;
@@ -65,6 +67,9 @@ class Reader {
   void get(const char* key, T& out) {
     seen_.insert(key);
     if (!j_.contains(key)) return;
+    // get<T> converts numbers unchecked: a selected point of -3.2 was undefined behaviour,
+    // one of 2^40 wrapped (found by reading; tests/fuzz/regressions/ui_state).
+    if (!io::numbersFit<T>(j_.at(key))) fail(key, "bad value: a number that is not whole or is out of range");
     try {
       out = j_.at(key).get<T>();
     } catch (const json::exception& e) {
