@@ -34,9 +34,6 @@
 namespace ghostlab::app {
 
 namespace {
-constexpr const char* kDemoSource = "sim:lap-laser";
-constexpr const char* kHeadlessSnapshot = "ghostlab-demo.png";
-
 struct GuiOptions {
   std::string path;
   int frames = 0;
@@ -59,6 +56,9 @@ bool parseSize(const std::string& s, int& w, int& h) {
 }
 
 #if GHOSTLAB_WITH_UI
+constexpr const char* kDemoSource = "sim:lap-laser";
+constexpr const char* kHeadlessSnapshot = "ghostlab-demo.png";
+
 /// The label classes of --classes (the built-in set when none is given); a bad file is
 /// refused with its one-line message (exit code 2).
 LabelClasses classesOf(const GuiOptions& o) {

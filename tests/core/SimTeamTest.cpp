@@ -12,8 +12,6 @@ using namespace ghostlab::sim;
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
-
 /// Robot A stops at (1, 2) then (1.5, 2), robot B at (3, 2) then (3.5, 2), both facing +x,
 /// in an empty room. A's level laser (0.2 m ahead of its centre, `height` up) looks at B's
 /// back from 1.55 m: B's back face (x = 2.75, |y| <= 0.25, 0.05 <= z <= 0.35) subtends
