@@ -15,10 +15,11 @@
 namespace ghostlab::io {
 
 /// The whole number `v` holds, when it is one in [lo, hi]; nothing for a float (-3.2), a value
-/// outside (2^40 for an int, 2^64 - 1 for an int64) or not a number. Every reader of integers in
-/// outside JSON goes through it: nlohmann's get<int> converts such values unchecked, undefined
-/// behaviour for a float and a silent wrap for a wider integer (fuzz findings:
-/// tests/fuzz/regressions/input_recording, foxglove_frame).
+/// outside (2^40 for an int, 2^64 - 1 for an int64) or not a number. The JSON readers' integer
+/// fields go through it (a session manifest's colours, read as whole doubles, are the exception):
+/// nlohmann's get<int> converts such values unchecked, undefined behaviour for a float and a
+/// silent wrap for a wider integer (fuzz findings: tests/fuzz/regressions/input_recording,
+/// foxglove_frame).
 std::optional<std::int64_t> wholeNumberIn(const nlohmann::json& v, std::int64_t lo, std::int64_t hi);
 
 /// Whether nlohmann's get<T>() of `v` keeps every number it converts: for an integer T, each is
