@@ -71,22 +71,20 @@ TEST(RosTeamInfo, RoundTripsTheTeamAndTheRoom) {
 // (1e300: out of a float's range); each now gets one line naming the source and the field.
 TEST(RosTeamInfo, ColoursAndLengthsOutOfRangeAreOneLineErrors) {
   EXPECT_EQ(errorOf(encodeTeamInfo(twoRobots())), "(accepted)");
-  EXPECT_EQ(errorOf(encodedWith("[200,100,50]", "[300,100,50]")),
-            "log.mcap: bad /ghostlab/session team description: robot 'alpha' body colour must be [r, g, b] of "
-            "0..255 (found [300,100,50])");
-  EXPECT_EQ(errorOf(encodedWith("[10,20,30]", "[-3.2,20,30]")),
-            "log.mcap: bad /ghostlab/session team description: obstacle 'crate' colour must be [r, g, b] of 0..255 "
-            "(found [-3.2,20,30])");
-  EXPECT_EQ(errorOf(encodedWith("[10,20,30]", "[10,20]")),
-            "log.mcap: bad /ghostlab/session team description: obstacle 'crate' colour must be [r, g, b] of 0..255 "
-            "(found [10,20])");
-  EXPECT_EQ(errorOf(encodedWith("[12.0,8.0,3.0]", "[1e300,8.0,3.0]")),
-            "log.mcap: bad /ghostlab/session team description: room size must be a number of metres of at most 1e6 "
-            "(found 1e+300)");
-  const std::string clearance = errorOf(encodedWith("\"wheel_clearance\":", "\"wheel_clearance\":-1e39,\"x\":"));
-  EXPECT_EQ(clearance,
-            "log.mcap: bad /ghostlab/session team description: 'wheel_clearance' must be a number of metres of at "
-            "most 1e6 (found -1e+39)");
+  const std::string head = "log.mcap: bad /ghostlab/session team description: ";
+  const struct {
+    const char* from;
+    const char* to;
+    const char* error;
+  } cases[] = {
+      {"[200,100,50]", "[300,100,50]", "robot 'alpha' body colour must be [r, g, b] of 0..255 (found [300,100,50])"},
+      {"[10,20,30]", "[-3.2,20,30]", "obstacle 'crate' colour must be [r, g, b] of 0..255 (found [-3.2,20,30])"},
+      {"[10,20,30]", "[10,20]", "obstacle 'crate' colour must be [r, g, b] of 0..255 (found [10,20])"},
+      {"[12.0,8.0,3.0]", "[1e300,8.0,3.0]", "room size must be a number of metres of at most 1e6 (found 1e+300)"},
+      {"\"wheel_clearance\":", "\"wheel_clearance\":-1e39,\"x\":",
+       "'wheel_clearance' must be a number of metres of at most 1e6 (found -1e+39)"},
+  };
+  for (const auto& c : cases) EXPECT_EQ(errorOf(encodedWith(c.from, c.to)), head + c.error) << c.to;
   EXPECT_NE(errorOf(encodedWith("\"size\":[", "\"size\":[\"big\",")).find("robot 'alpha' body size must be [x, y, z]"),
             std::string::npos);
 }
