@@ -40,9 +40,11 @@ if(GHOSTLAB_BUILD_FUZZ)
     message(FATAL_ERROR "GHOSTLAB_BUILD_FUZZ needs clang (libFuzzer): configure with "
       "-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang, or use `cmake --preset fuzz`")
   endif()
-  # Every library is instrumented for coverage; only the fuzz targets link libFuzzer's main.
-  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
+# The code a fuzz target reaches (core, io and the targets themselves) is instrumented for
+# libFuzzer's coverage; only the fuzz targets link libFuzzer's main. The suites and the app
+# need no coverage, and go without its compile time.
+set(GHOSTLAB_FUZZ_COVERAGE $<$<BOOL:${GHOSTLAB_BUILD_FUZZ}>:-fsanitize=fuzzer-no-link>)
 
 add_compile_options(-Wall -Wextra)
 # GCC 12 reports a false -Wrestrict inside libstdc++'s char_traits for string concatenation

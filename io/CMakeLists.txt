@@ -6,6 +6,7 @@ file(GLOB_RECURSE GHOSTLAB_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_D
 # the ROS 2 logs and always built.
 list(FILTER GHOSTLAB_IO_SOURCES EXCLUDE REGEX "/io/ros/Ros(BagCheck|BagLog|BagSource|BagWriter|LiveSource)\\.cpp$")
 add_library(ghostlab_io STATIC ${GHOSTLAB_IO_SOURCES})
+target_compile_options(ghostlab_io PRIVATE ${GHOSTLAB_FUZZ_COVERAGE})
 target_include_directories(ghostlab_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(ghostlab_io SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(ghostlab_io PRIVATE ${PCL_DEFINITIONS}

@@ -4,11 +4,18 @@ include(GoogleTest)
 
 set(GHOSTLAB_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR})
 
+# Code that only tests (the suites, the fuzz replays, the corpus writer) is compiled at -O1
+# in a Release build: what it tests is the libraries and the app, which stay at -O3, and
+# g++ 12 compiles a test file at -O1 in about half the time (Ros2Db3Test.cpp: 13.8 s
+# against 25.7 s). CI builds on 2 cores.
+set(GHOSTLAB_TEST_CODE_OPTIONS $<$<CONFIG:Release>:-O1>)
+
 function(ghostlab_test_suite name)
   cmake_parse_arguments(S "" "" "SOURCES;LIBS" ${ARGN})
   # TestMain.cpp in place of gtest_main: it honours GHOSTLAB_THREADS (core/ThreadLimit.h).
   add_executable(${name} ${S_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/TestMain.cpp)
   target_link_libraries(${name} PRIVATE ${S_LIBS} GTest::gtest GTest::gmock)
+  target_compile_options(${name} PRIVATE ${GHOSTLAB_TEST_CODE_OPTIONS})
   target_compile_definitions(${name} PRIVATE
     GHOSTLAB_TEST_DATA="${GHOSTLAB_TEST_DATA}"
     GHOSTLAB_BINARY="$<TARGET_FILE:ghostlab>")

@@ -38,11 +38,13 @@ set(GHOSTLAB_FUZZ_UI_SOURCES
   ${PROJECT_SOURCE_DIR}/ui/app/InputRecording.cpp)
 add_library(ghostlab_fuzz_ui STATIC ${GHOSTLAB_FUZZ_UI_SOURCES})
 target_include_directories(ghostlab_fuzz_ui PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(ghostlab_fuzz_ui PRIVATE ${GHOSTLAB_FUZZ_COVERAGE} ${GHOSTLAB_TEST_CODE_OPTIONS})
 target_link_libraries(ghostlab_fuzz_ui PUBLIC ghostlab_io)
 
 find_package(PCL 1.13 REQUIRED COMPONENTS common io)
 add_executable(ghostlab_fuzz_corpus CorpusWriter.cpp)
 set_target_properties(ghostlab_fuzz_corpus PROPERTIES OUTPUT_NAME ghostlab-fuzz-corpus)
+target_compile_options(ghostlab_fuzz_corpus PRIVATE ${GHOSTLAB_TEST_CODE_OPTIONS})
 target_include_directories(ghostlab_fuzz_corpus SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(ghostlab_fuzz_corpus PRIVATE ${PCL_DEFINITIONS}
   GHOSTLAB_SOURCE_ASSETS="${GHOSTLAB_SOURCE_ASSETS}" $<$<BOOL:${GHOSTLAB_WITH_ROS}>:GHOSTLAB_WITH_ROS>)
@@ -67,6 +69,7 @@ foreach(entry ${GHOSTLAB_FUZZ_TARGETS})
   if(GHOSTLAB_BUILD_FUZZ)
     add_executable(fuzz_${name} ${source})
     target_link_libraries(fuzz_${name} PRIVATE ghostlab_fuzz_ui)
+    target_compile_options(fuzz_${name} PRIVATE ${GHOSTLAB_FUZZ_COVERAGE})
     if(name STREQUAL "ros_bag")
       target_link_libraries(fuzz_${name} PRIVATE ghostlab_rosbag_storage)  # its one kept rosbag::Bag
     endif()
@@ -89,6 +92,7 @@ configure_file(${CMAKE_CURRENT_BINARY_DIR}/FuzzTargets.inc.in ${CMAKE_CURRENT_BI
 
 add_executable(fuzz_regressions FuzzRegressionTest.cpp ${_regression_sources} ${PROJECT_SOURCE_DIR}/tests/TestMain.cpp)
 target_include_directories(fuzz_regressions PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_compile_options(fuzz_regressions PRIVATE ${GHOSTLAB_TEST_CODE_OPTIONS})
 target_link_libraries(fuzz_regressions PRIVATE ghostlab_fuzz_ui GTest::gtest)
 if(GHOSTLAB_WITH_ROS)
   target_link_libraries(fuzz_regressions PRIVATE ghostlab_rosbag_storage)
