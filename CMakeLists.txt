@@ -67,7 +67,11 @@ add_subdirectory(io)
 if(GHOSTLAB_WITH_UI)
   add_subdirectory(ui)
 endif()
-add_subdirectory(app)
+# The fuzz preset builds no app: it is the fuzz targets and the core and io suites under
+# ASan + UBSan (tests/fuzz/README.md); the asan preset builds the whole project under ASan.
+if(NOT GHOSTLAB_BUILD_FUZZ)
+  add_subdirectory(app)
+endif()
 
 if(GHOSTLAB_BUILD_TESTS)
   enable_testing()

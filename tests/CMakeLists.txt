@@ -10,15 +10,48 @@ set(GHOSTLAB_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR})
 # against 25.7 s). CI builds on 2 cores.
 set(GHOSTLAB_TEST_CODE_OPTIONS $<$<CONFIG:Release>:-O1>)
 
+# The app the cases that run `ghostlab` start: none in the fuzz preset (GHOSTLAB_REQUIRE_APP).
+if(TARGET ghostlab)
+  set(_ghostlab_binary "$<TARGET_FILE:ghostlab>")
+else()
+  set(_ghostlab_binary "")
+endif()
+
+# Test files compiled alone, not in a unity batch: each has a file-local helper or constant
+# of the same name as another file's (kDeg, errorOf, slurp, topDown, testOptions, ...). A new
+# file that fails to compile only in its batch, with a redefinition, goes here too, or
+# gives its helper a name of its own.
+set(GHOSTLAB_OWN_UNIT_TESTS
+  core/LabelMergeTest.cpp core/LabelReviewTest.cpp core/SelectToolTest.cpp core/SelectVisibilityTest.cpp
+  core/SightingTest.cpp core/SimSensorTest.cpp core/TeamPoseGraphTest.cpp
+  io/AutosaveTest.cpp io/BadInputTest.cpp io/LabelExchangeTest.cpp io/LabelSidecarTest.cpp
+  io/RosLiveJoinTest.cpp io/RosRealRobotLogTest.cpp io/RosTeamInfoTest.cpp io/RunReportTest.cpp
+  io/ScenarioReaderTest.cpp
+  ui/FileBrowserTest.cpp ui/FiltersFormTest.cpp ui/GuiViewerTest.cpp ui/LabelReviewViewTest.cpp
+  ui/LabelingFilesTest.cpp ui/LabelingViewTest.cpp ui/LabelsBoxFieldsTest.cpp ui/ProgressiveSceneTest.cpp
+  ui/ReplayInteractionTest.cpp ui/SidePanelWidthTest.cpp
+  app/KillAnywhereTest.cpp)
+list(TRANSFORM GHOSTLAB_OWN_UNIT_TESTS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+set_source_files_properties(${GHOSTLAB_OWN_UNIT_TESTS} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+
 function(ghostlab_test_suite name)
   cmake_parse_arguments(S "" "" "SOURCES;LIBS" ${ARGN})
   # TestMain.cpp in place of gtest_main: it honours GHOSTLAB_THREADS (core/ThreadLimit.h).
   add_executable(${name} ${S_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/TestMain.cpp)
   target_link_libraries(${name} PRIVATE ${S_LIBS} GTest::gtest GTest::gmock)
   target_compile_options(${name} PRIVATE ${GHOSTLAB_TEST_CODE_OPTIONS})
+  # A unity build: 8 files to a translation unit, so gtest's, Eigen's and nlohmann's headers
+  # are parsed once for the 8 (a test file spends half its compile time on headers). The
+  # files in GHOSTLAB_OWN_UNIT_TESTS, whose file-local helpers share a name with another
+  # file's, are compiled alone.
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  # g++ takes a file #included into a batch for a header, and warns that a test's fixture
+  # "has a base whose type uses the anonymous namespace" (-Wsubobject-linkage): true of a
+  # header, not of a test file.
+  target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-subobject-linkage>)
   target_compile_definitions(${name} PRIVATE
     GHOSTLAB_TEST_DATA="${GHOSTLAB_TEST_DATA}"
-    GHOSTLAB_BINARY="$<TARGET_FILE:ghostlab>")
+    GHOSTLAB_BINARY="${_ghostlab_binary}")
   # Each case is labelled with its suite's name (ctest -L io_tests; the fuzz preset runs core and io).
   # Under TSan the cases are listed when ctest runs, with the preset's TSAN_OPTIONS (the
   # suppressions for libraries we do not build), not by the build without them.

@@ -12,13 +12,11 @@
 
 #include "core/model/Labels.h"
 #include "core/model/PointBuffer.h"
+#include "io/PointTable.h"
 
 namespace ghostlab::io {
 
-/// sensor_msgs/PointField datatypes.
-enum class FieldType : std::uint8_t {
-  Int8 = 1, UInt8 = 2, Int16 = 3, UInt16 = 4, Int32 = 5, UInt32 = 6, Float32 = 7, Float64 = 8
-};
+// sensor_msgs/PointField's datatypes are numbered as PCL's: FieldType (io/PointTable.h).
 /// Size in bytes of one element, 0 for an unknown code.
 std::size_t fieldTypeSize(std::uint8_t datatype);
 

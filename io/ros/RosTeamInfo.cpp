@@ -59,11 +59,16 @@ std::string encodeTeamInfo(const TeamInfo& info) {
     b["beacon_height"] = r.body.beaconHeight;
     b["colours"] = json::array();
     for (const Rgb8& c : r.body.colours) b["colours"].push_back(rgb(c));
-    j["robots"].push_back({{"name", r.name},
-                           {"namespace", info.namespaces.at(i)},
-                           {"sensor", toString(r.sensor)},
-                           {"display_colour", rgb(r.displayColour)},
-                           {"body", b}});
+    // Where the box sits from the robot's pose: a robot whose pose is its sensor's (the KTH
+    // layout) has its body off that pose. Left out when zero, as in a session's manifest.
+    if (!r.body.centre.isZero()) b["centre"] = json::array({r.body.centre.x(), r.body.centre.y()});
+    json robot = {{"name", r.name},
+                  {"namespace", info.namespaces.at(i)},
+                  {"sensor", toString(r.sensor)},
+                  {"display_colour", rgb(r.displayColour)},
+                  {"body", b}};
+    if (!r.hasBody) robot["has_body"] = false;  // a lone sensor (a PCD, a folder of scans): no box to draw or filter
+    j["robots"].push_back(robot);
   }
   if (info.room) {
     json room;
@@ -99,9 +104,20 @@ TeamInfo decodeTeamInfo(const std::string& text, const std::string& source) {
         robot.body.mastSize = toVec3(b.at("mast_size"), at + " body mast_size");
         robot.body.beaconRadius = metresOr(b, "beacon_radius", robot.body.beaconRadius);
         robot.body.beaconHeight = metresOr(b, "beacon_height", robot.body.beaconHeight);
+        if (b.contains("centre")) {
+          const json& c = b["centre"];
+          if (!c.is_array() || c.size() != 2)
+            throw std::runtime_error(at + " body centre must be [x, y] (found " + c.dump() + ")");
+          robot.body.centre = {metres(c[0], at + " body centre"), metres(c[1], at + " body centre")};
+        }
         const json& cs = b.at("colours");
         for (std::size_t k = 0; k < robot.body.colours.size() && k < cs.size(); ++k)
           robot.body.colours[k] = toRgb(cs[k], at + " body colour");
+      }
+      if (r.contains("has_body")) {
+        if (!r["has_body"].is_boolean())
+          throw std::runtime_error(at + " has_body must be true or false (found " + r["has_body"].dump() + ")");
+        robot.hasBody = r["has_body"].get<bool>();
       }
       info.namespaces.push_back(r.at("namespace").get<std::string>());
       info.robots.push_back(robot);

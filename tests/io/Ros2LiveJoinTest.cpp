@@ -47,6 +47,7 @@ std::vector<std::string> words(const std::string& s) {
 
 void joinAtEveryOffsetAndSpeed(const std::string& teamArgs, const std::string& sensorTopicLeaf) {
   GHOSTLAB_REQUIRE_NODE_MODULES();
+  GHOSTLAB_REQUIRE_APP();
   TempDir dir;
   sim::ScenarioSpec spec = loadScenario("lap-laser");
   spec.maxFramesPerRobot = 30;

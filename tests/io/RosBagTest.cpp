@@ -38,6 +38,7 @@ Session teamSession() {
     rb.displayColour = {std::uint8_t(200 + r), 10, 30};
     rb.body.colours[1] = {4, 5, 6};
     rb.body.wheelClearance = 0.05f * float(r);
+    if (r == 1) rb.body.centre = {-0.3f, 0.05f};  // its pose is its sensor's, the body behind
     rb.mount.translation() = Eigen::Vector3d(0.1, 0.02 * r, 0.45);
     rb.mount.linear() = Eigen::AngleAxisd(-0.3 - 0.1 * r, Eigen::Vector3d::UnitY()).toRotationMatrix();
     s.robots.push_back(rb);
@@ -171,6 +172,8 @@ TEST(RosBag, ExportThenImportGivesTheSameSession) {
     EXPECT_EQ(b.robots[r].displayColour, a.robots[r].displayColour);
     EXPECT_EQ(b.robots[r].body.colours, a.robots[r].body.colours);
     EXPECT_FLOAT_EQ(b.robots[r].body.wheelClearance, a.robots[r].body.wheelClearance);
+    EXPECT_EQ(b.robots[r].body.centre, a.robots[r].body.centre);
+    EXPECT_EQ(b.robots[r].hasBody, a.robots[r].hasBody);
     EXPECT_TRUE(b.robots[r].mount.isApprox(a.robots[r].mount, 1e-12));
   }
   ASSERT_TRUE(b.room.has_value());

@@ -25,6 +25,7 @@ using ghostlab::test::ChildProcess;
 using ghostlab::test::TempDir;
 
 TEST(RosLiveFilterCommand, RecordedMaskEqualsOneRunOnTheRecordedSession) {
+  GHOSTLAB_REQUIRE_APP();
   if (!test::toolExists("rosmaster") || !test::toolExists("rosbag")) GTEST_SKIP() << "rosmaster/rosbag not installed";
   TempDir dir;
   sim::ScenarioSpec spec = io::loadScenario("lap-laser");

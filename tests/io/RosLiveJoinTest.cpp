@@ -33,6 +33,7 @@ struct JoinCase {
 };
 
 void joinAtEveryOffsetAndRate(const std::string& bagArgs, const std::string& sensorTopicLeaf) {
+  GHOSTLAB_REQUIRE_APP();
   if (!test::toolExists("rosmaster") || !test::toolExists("rosbag") || !test::pythonHasRosbag())
     GTEST_SKIP() << "rosmaster/rosbag not installed";
   TempDir dir;

@@ -20,6 +20,8 @@ TeamInfo twoRobots() {
     r.displayColour = teamColour(i);
     r.body.wheelClearance = 0.07f;
     r.body.colours = {Rgb8{255, 0, 0}, Rgb8{0, 255, 0}, Rgb8{0, 0, 255}, Rgb8{9, 9, 9}, Rgb8{200, 100, 50}};
+    if (i == 0) r.body.centre = {-0.25f, 0.125f};  // a pose at the sensor, the body behind it (the KTH layout)
+    if (i == 1) r.hasBody = false;                 // a lone sensor
     info.robots.push_back(r);
     info.namespaces.push_back("/" + r.name);
   }
@@ -59,6 +61,10 @@ TEST(RosTeamInfo, RoundTripsTheTeamAndTheRoom) {
   EXPECT_EQ(back.robots[1].displayColour, teamColour(1));
   EXPECT_EQ(back.robots[0].body.colours[4], (Rgb8{200, 100, 50}));
   EXPECT_FLOAT_EQ(back.robots[0].body.wheelClearance, 0.07f);
+  EXPECT_EQ(back.robots[0].body.centre, Eigen::Vector2f(-0.25f, 0.125f));
+  EXPECT_EQ(back.robots[1].body.centre, Eigen::Vector2f::Zero());
+  EXPECT_TRUE(back.robots[0].hasBody);
+  EXPECT_FALSE(back.robots[1].hasBody);
   ASSERT_TRUE(back.room.has_value());
   EXPECT_EQ(back.room->size, Eigen::Vector3f(12, 8, 3));
   ASSERT_EQ(back.room->obstacles.size(), 1u);
@@ -68,8 +74,9 @@ TEST(RosTeamInfo, RoundTripsTheTeamAndTheRoom) {
 
 // A bag or a stream from elsewhere can carry any JSON on /ghostlab/session. Colours were read
 // with nlohmann's get<uint8_t> (-3.2: undefined behaviour; 300: 44) and lengths with get<float>
-// (1e300: out of a float's range); each now gets one line naming the source and the field.
-TEST(RosTeamInfo, ColoursAndLengthsOutOfRangeAreOneLineErrors) {
+// (1e300: out of a float's range); each now gets one line naming the source and the field, as
+// does a body centre or a has_body of the wrong shape.
+TEST(RosTeamInfo, BadColoursLengthsAndFlagsAreOneLineErrors) {
   EXPECT_EQ(errorOf(encodeTeamInfo(twoRobots())), "(accepted)");
   const std::string head = "log.mcap: bad /ghostlab/session team description: ";
   const struct {
@@ -83,6 +90,9 @@ TEST(RosTeamInfo, ColoursAndLengthsOutOfRangeAreOneLineErrors) {
       {"[12.0,8.0,3.0]", "[1e300,8.0,3.0]", "room size must be a number of metres of at most 1e6 (found 1e+300)"},
       {"\"wheel_clearance\":", "\"wheel_clearance\":-1e39,\"x\":",
        "'wheel_clearance' must be a number of metres of at most 1e6 (found -1e+39)"},
+      {"[-0.25,0.125]", "[-0.25]", "robot 'alpha' body centre must be [x, y] (found [-0.25])"},
+      {"[-0.25,0.125]", "[-0.25,1e7]", "robot 'alpha' body centre must be a number of metres of at most 1e6 (found 10000000.0)"},
+      {"\"has_body\":false", "\"has_body\":0", "robot 'bravo' has_body must be true or false (found 0)"},
   };
   for (const auto& c : cases) EXPECT_EQ(errorOf(encodedWith(c.from, c.to)), head + c.error) << c.to;
   EXPECT_NE(errorOf(encodedWith("\"size\":[", "\"size\":[\"big\",")).find("robot 'alpha' body size must be [x, y, z]"),

@@ -105,6 +105,8 @@ inline void expectSameSession(const Session& a, const Session& b) {
     EXPECT_EQ(x.body.wheelClearance, y.body.wheelClearance) << w;
     EXPECT_EQ(x.body.beaconRadius, y.body.beaconRadius) << w;
     EXPECT_EQ(x.body.beaconHeight, y.body.beaconHeight) << w;
+    expectSameMatrix(x.body.centre, y.body.centre, w + " body centre");
+    EXPECT_EQ(x.hasBody, y.hasBody) << w;
     expectSameMatrix(x.mount.matrix(), y.mount.matrix(), w + " mount");
   }
   ASSERT_EQ(a.room.has_value(), b.room.has_value());

@@ -16,7 +16,9 @@ using test::TempDir;
 
 TEST(SessionRoundTrip, WriteThenReadIsBitForBit) {
   TempDir d;
-  const Session s = test::handBuiltSession();
+  Session s = test::handBuiltSession();
+  s.robots[0].body.centre = {-0.3f, 0.05f};  // a body off the robot's pose (the KTH layout's robots)
+  s.robots[1].hasBody = false;               // a lone sensor
   ASSERT_EQ(s.frames().size(), 6u);
   ASSERT_EQ(s.pointCount(), 5u + 6u + 8u + 9u + 11u + 12u);
   writeSession(s, d / "session");
