@@ -42,8 +42,8 @@ if(GHOSTLAB_BUILD_FUZZ)
   endif()
 endif()
 # The code a fuzz target reaches (core, io and the targets themselves) is instrumented for
-# libFuzzer's coverage; only the fuzz targets link libFuzzer's main. The suites and the app
-# need no coverage, and go without its compile time.
+# libFuzzer's coverage; only the fuzz targets link libFuzzer's main. The suites and the
+# replays need none, and go without its compile time.
 set(GHOSTLAB_FUZZ_COVERAGE $<$<BOOL:${GHOSTLAB_BUILD_FUZZ}>:-fsanitize=fuzzer-no-link>)
 
 add_compile_options(-Wall -Wextra)
