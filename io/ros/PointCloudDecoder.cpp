@@ -6,15 +6,7 @@
 
 namespace ghostlab::io {
 
-std::size_t fieldTypeSize(std::uint8_t t) {
-  switch (t) {
-    case 1: case 2: return 1;
-    case 3: case 4: return 2;
-    case 5: case 6: case 7: return 4;
-    case 8: return 8;
-    default: return 0;
-  }
-}
+std::size_t fieldTypeSize(std::uint8_t t) { return sizeOf(FieldType(t)); }  // 0 for a code it does not name
 
 const char* toString(CloudFault f) {
   switch (f) {
