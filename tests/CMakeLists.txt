@@ -17,22 +17,9 @@ else()
   set(_ghostlab_binary "")
 endif()
 
-# Test files compiled alone, not in a unity batch: each has a file-local helper or constant
-# of the same name as another file's (kDeg, errorOf, slurp, topDown, testOptions, ...). A new
-# file that fails to compile only in its batch, with a redefinition, goes here too, or
-# gives its helper a name of its own.
-set(GHOSTLAB_OWN_UNIT_TESTS
-  core/LabelMergeTest.cpp core/LabelReviewTest.cpp core/SelectToolTest.cpp core/SelectVisibilityTest.cpp
-  core/SightingTest.cpp core/SimSensorTest.cpp core/TeamPoseGraphTest.cpp
-  io/AutosaveTest.cpp io/BadInputTest.cpp io/LabelExchangeTest.cpp io/LabelSidecarTest.cpp
-  io/RosLiveJoinTest.cpp io/RosRealRobotLogTest.cpp io/RosTeamInfoTest.cpp io/RunReportTest.cpp
-  io/ScenarioReaderTest.cpp
-  ui/FileBrowserTest.cpp ui/FiltersFormTest.cpp ui/GuiViewerTest.cpp ui/LabelReviewViewTest.cpp
-  ui/LabelingFilesTest.cpp ui/LabelingViewTest.cpp ui/LabelsBoxFieldsTest.cpp ui/ProgressiveSceneTest.cpp
-  ui/ReplayInteractionTest.cpp ui/SidePanelWidthTest.cpp
-  app/KillAnywhereTest.cpp)
-list(TRANSFORM GHOSTLAB_OWN_UNIT_TESTS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
-set_source_files_properties(${GHOSTLAB_OWN_UNIT_TESTS} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+# Every test file is compiled in a unity batch of 8. A new file that fails to compile only in
+# its batch (a redefinition, an ambiguous name) puts its helpers and using-directives in a
+# namespace named for the file, as io/AutosaveTest.cpp does.
 
 function(ghostlab_test_suite name)
   cmake_parse_arguments(S "" "" "SOURCES;LIBS" ${ARGN})
@@ -41,9 +28,7 @@ function(ghostlab_test_suite name)
   target_link_libraries(${name} PRIVATE ${S_LIBS} GTest::gtest GTest::gmock)
   target_compile_options(${name} PRIVATE ${GHOSTLAB_TEST_CODE_OPTIONS})
   # A unity build: 8 files to a translation unit, so gtest's, Eigen's and nlohmann's headers
-  # are parsed once for the 8 (a test file spends half its compile time on headers). The
-  # files in GHOSTLAB_OWN_UNIT_TESTS, whose file-local helpers share a name with another
-  # file's, are compiled alone.
+  # are parsed once for the 8 (a test file spends half its compile time on headers).
   set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   # g++ takes a file #included into a batch for a header, and warns that a test's fixture
   # "has a base whose type uses the anonymous namespace" (-Wsubobject-linkage): true of a

@@ -32,6 +32,9 @@
 #include "io/SessionWriter.h"
 #include "tests/app/CommandRun.h"
 
+// A namespace of its own: this file shares a unity batch with other tests (tests/CMakeLists.txt).
+namespace kill_anywhere_test {
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -280,3 +283,5 @@ INSTANTIATE_TEST_SUITE_P(Writes, FullOrReadOnlyDisk,
                          [](const ::testing::TestParamInfo<RefusedWrite>& info) { return std::string(info.param.format); });
 
 }  // namespace
+
+}  // namespace kill_anywhere_test

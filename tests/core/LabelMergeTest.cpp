@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 namespace ghostlab::labels {
-namespace {
+namespace label_merge_test {
 
 constexpr LabelCode U = label::kUnknown, S = label::kStatic, G0 = label::ghostOf(0), G1 = label::ghostOf(1);
 
@@ -65,5 +65,5 @@ TEST(LabelMerge, BadInputIsRefused) {
   EXPECT_FALSE(parseMergePolicy("b-wins", p));
 }
 
-}  // namespace
+}  // namespace label_merge_test
 }  // namespace ghostlab::labels

@@ -6,7 +6,7 @@
 #include "core/labels/LabelMerge.h"
 
 namespace ghostlab::labels {
-namespace {
+namespace label_review_test {
 
 constexpr LabelCode U = label::kUnknown, S = label::kStatic, G0 = label::ghostOf(0), G1 = label::ghostOf(1);
 
@@ -113,5 +113,5 @@ TEST(LabelReview, AnInconsistentStateIsRefused) {
   EXPECT_THROW(LabelReview(st, kCloud, 0.0f), std::invalid_argument);  // no radius in the state, none given
 }
 
-}  // namespace
+}  // namespace label_review_test
 }  // namespace ghostlab::labels

@@ -8,6 +8,9 @@
 #include "core/select/ScreenIndex.h"
 #include "core/select/SelectionTool.h"
 
+// A namespace of its own: this file shares a unity batch with other tests (tests/CMakeLists.txt).
+namespace select_tool_test {
+
 using namespace ghostlab;
 using namespace ghostlab::select;
 
@@ -169,3 +172,5 @@ TEST(SelectTool, ScreenIndexMarksWhatTheFullProjectionSelects) {
     }
   }
 }
+
+}  // namespace select_tool_test

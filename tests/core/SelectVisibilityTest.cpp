@@ -7,6 +7,9 @@
 #include "core/select/DepthBuffer.h"
 #include "core/select/ScreenSelection.h"
 
+// A namespace of its own: this file shares a unity batch with other tests (tests/CMakeLists.txt).
+namespace select_visibility_test {
+
 using namespace ghostlab::select;
 
 namespace {
@@ -120,3 +123,5 @@ TEST(SelectVisibility, BoxSelectsAlignedAndRotated) {
   EXPECT_TRUE(turned.contains({0.75f, 0.35f, 0.45f}));
   EXPECT_FALSE(turned.contains({0.35f, 0.75f, 0.45f}));
 }
+
+}  // namespace select_visibility_test

@@ -8,6 +8,9 @@
 #include "core/mapping/PoseLocus.h"
 #include "core/mapping/Sighting.h"
 
+// A namespace of its own: this file shares a unity batch with other tests (tests/CMakeLists.txt).
+namespace sighting_test {
+
 using namespace ghostlab;
 
 namespace {
@@ -114,3 +117,5 @@ TEST(MutualDetection, PairsOnlySightingsThatAgreeInTimeAndRange) {
   // Looser checks admit the other two.
   EXPECT_EQ(findMutualDetections(s, {10.0, 1.0}).size(), 3u);
 }
+
+}  // namespace sighting_test

@@ -9,6 +9,9 @@
 #include "core/sim/StereoCamera.h"
 #include "core/sim/TeamSimulator.h"
 
+// A namespace of its own: this file shares a unity batch with other tests (tests/CMakeLists.txt).
+namespace sim_sensor_test {
+
 using namespace ghostlab;
 using namespace ghostlab::sim;
 
@@ -191,3 +194,5 @@ TEST(SimSensor, MirrorScanHitsCeilingAndWallWhereTheGeometrySays) {
   EXPECT_NEAR(ahead.x(), 4.0 - 2.15, 1e-5);
   EXPECT_NEAR(ahead.z(), 0.0, 1e-5);
 }
+
+}  // namespace sim_sensor_test

@@ -7,6 +7,9 @@
 
 #include "core/mapping/TeamPoseGraph.h"
 
+// A namespace of its own: this file shares a unity batch with other tests (tests/CMakeLists.txt).
+namespace team_pose_graph_test {
+
 using namespace ghostlab;
 
 namespace {
@@ -160,3 +163,5 @@ TEST(TeamPoseGraph, ConstraintOutOfRangeIsAnError) {
   t.graph.constraints.push_back(c);
   EXPECT_THROW(solve(t.graph), std::invalid_argument);
 }
+
+}  // namespace team_pose_graph_test

@@ -53,6 +53,10 @@ pkg_check_modules(GHOSTLAB_FUZZ_ZSTD REQUIRED IMPORTED_TARGET libzstd)  # the ro
 target_link_libraries(ghostlab_fuzz_corpus PRIVATE ghostlab_fuzz_ui ${PCL_LIBRARIES} PkgConfig::GHOSTLAB_FUZZ_ZSTD)
 
 set(GHOSTLAB_FUZZ_CORPUS ${CMAKE_CURRENT_BINARY_DIR}/corpus)
+# The CI smoke's budget per target. 10 s runs each target on its whole seed corpus and then
+# some 10^4 to 10^5 mutations of it: enough to catch a reader broken on the seeds or near them.
+# A long run, to find new bugs, is tests/fuzz/README.md's hour.
+set(GHOSTLAB_FUZZ_SMOKE_SECONDS 10 CACHE STRING "Seconds of fuzzing per target in the fuzz-smoke tests")
 set(_regression_sources "")
 set(_target_list "")
 foreach(entry ${GHOSTLAB_FUZZ_TARGETS})
@@ -79,11 +83,12 @@ foreach(entry ${GHOSTLAB_FUZZ_TARGETS})
     else()
       set(dict "")
     endif()
-    # The smoke: 20 s of fuzzing from the seed corpus (and the kept regressions), into a
-    # scratch corpus so the seeds stay as written. Any finding fails the test.
+    # The smoke: GHOSTLAB_FUZZ_SMOKE_SECONDS of fuzzing from the seed corpus (and the kept
+    # regressions), into a scratch corpus so the seeds stay as written. Any finding fails the test.
     add_test(NAME fuzz-smoke/${name}
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh $<TARGET_FILE:fuzz_${name}>
-        ${GHOSTLAB_FUZZ_CORPUS}/${name} ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name} 20 ${dict})
+        ${GHOSTLAB_FUZZ_CORPUS}/${name} ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}
+        ${GHOSTLAB_FUZZ_SMOKE_SECONDS} ${dict})
     set_tests_properties(fuzz-smoke/${name} PROPERTIES FIXTURES_REQUIRED fuzz-corpus TIMEOUT 300 LABELS fuzz)
   endif()
 endforeach()

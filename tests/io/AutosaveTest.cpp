@@ -14,6 +14,9 @@
 #include "io/LabelFile.h"
 #include "tests/io/TempDir.h"
 
+// A namespace of its own: this file shares a unity batch with other tests (tests/CMakeLists.txt).
+namespace autosave_test {
+
 using namespace ghostlab;
 using namespace ghostlab::io;
 using namespace std::chrono_literals;
@@ -172,3 +175,5 @@ TEST(Autosave, OpeningAgainRemovesTheTemporaryOfAKilledAutosave) {
   EXPECT_EQ(readLabelFile(recovery, 3).codes, layer({4, 4, 4}).codes);
   EXPECT_EQ(removeStrayTemporaries(recovery), 0u);
 }
+
+}  // namespace autosave_test

@@ -14,7 +14,7 @@
 #include "io/SessionWriter.h"
 
 namespace ghostlab::io {
-namespace {
+namespace bad_input_test {
 
 namespace fs = std::filesystem;
 using test::TempDir;
@@ -418,5 +418,5 @@ TEST_F(BadSession, LabelFileOfWrongCount) {
   expectMentions(msg, "labels for a session of");
 }
 
-}  // namespace
+}  // namespace bad_input_test
 }  // namespace ghostlab::io

@@ -9,6 +9,9 @@
 #include "io/PcdWriter.h"
 #include "tests/io/TempDir.h"
 
+// A namespace of its own: this file shares a unity batch with other tests (tests/CMakeLists.txt).
+namespace label_exchange_test {
+
 using namespace ghostlab;
 using namespace ghostlab::io;
 
@@ -135,3 +138,5 @@ TEST(LabelExchange, PcdLabelFieldTypesAndBadValues) {
   EXPECT_NE(messageOf([&] { importLabels(dir / "labels.txt", 2); }).find("labels.txt: unknown label file type"),
             std::string::npos);
 }
+
+}  // namespace label_exchange_test

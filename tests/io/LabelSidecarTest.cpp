@@ -8,7 +8,7 @@
 #include "TempDir.h"
 
 namespace ghostlab::io {
-namespace {
+namespace label_sidecar_test {
 
 std::string errorOf(const std::string& text) {
   try {
@@ -77,5 +77,5 @@ TEST(LabelSidecar, MalformedSidecarsGetOneLineNamingTheKey) {
   EXPECT_NE(errorOf("{").find("h.label.json: not valid JSON"), std::string::npos);
 }
 
-}  // namespace
+}  // namespace label_sidecar_test
 }  // namespace ghostlab::io

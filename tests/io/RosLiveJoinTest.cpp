@@ -21,6 +21,9 @@
 #include "tests/io/TempDir.h"
 #include "tests/ros/RosTestTools.h"
 
+// A namespace of its own: this file shares a unity batch with other tests (tests/CMakeLists.txt).
+namespace ros_live_join_test {
+
 using namespace ghostlab;
 using namespace ghostlab::io;
 using ghostlab::test::ChildProcess;
@@ -99,3 +102,5 @@ TEST(RosLiveJoin, CloudRobotsOnOdometryJoinedAtAnyOffsetMatchTheLogReadOffline) 
   joinAtEveryOffsetAndRate("--no-amcl", "points");
 }
 #endif  // GHOSTLAB_WITH_ROS
+
+}  // namespace ros_live_join_test

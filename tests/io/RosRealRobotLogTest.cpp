@@ -18,6 +18,9 @@
 #include "tests/io/TempDir.h"
 #include "tests/ros/RosTestTools.h"
 
+// A namespace of its own: this file shares a unity batch with other tests (tests/CMakeLists.txt).
+namespace ros_real_robot_log_test {
+
 using namespace ghostlab;
 using namespace ghostlab::io;
 using ghostlab::test::TempDir;
@@ -279,3 +282,5 @@ TEST(RosRealRobotLog, ABodyFromTheTopicMappingConfigIsTakenAndNamedSo) {
   }
 }
 #endif  // GHOSTLAB_WITH_ROS
+
+}  // namespace ros_real_robot_log_test

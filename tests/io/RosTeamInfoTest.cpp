@@ -6,7 +6,7 @@
 #include <string>
 
 namespace ghostlab::io {
-namespace {
+namespace ros_team_info_test {
 
 TeamInfo twoRobots() {
   TeamInfo info;
@@ -99,5 +99,5 @@ TEST(RosTeamInfo, BadColoursLengthsAndFlagsAreOneLineErrors) {
             std::string::npos);
 }
 
-}  // namespace
+}  // namespace ros_team_info_test
 }  // namespace ghostlab::io

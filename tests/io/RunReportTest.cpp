@@ -9,6 +9,9 @@
 #include "io/RunReport.h"
 #include "TempDir.h"
 
+// A namespace of its own: this file shares a unity batch with other tests (tests/CMakeLists.txt).
+namespace run_report_test {
+
 using namespace ghostlab;
 
 namespace {
@@ -156,3 +159,5 @@ TEST(RunReport, WritesTheFormatTheExtensionAsksFor) {
     EXPECT_NE(std::string(e.what()).find("runs.txt"), std::string::npos) << e.what();
   }
 }
+
+}  // namespace run_report_test

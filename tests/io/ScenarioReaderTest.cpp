@@ -11,6 +11,9 @@
 #include "core/sim/TeamSimulator.h"
 #include "io/ScenarioReader.h"
 
+// A namespace of its own: this file shares a unity batch with other tests (tests/CMakeLists.txt).
+namespace scenario_reader_test {
+
 using namespace ghostlab;
 
 namespace {
@@ -211,3 +214,5 @@ TEST(ScenarioReader, MalformedFilesNameTheFileAndTheKey) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/team.json: cannot open"), std::string::npos);
   }
 }
+
+}  // namespace scenario_reader_test

@@ -15,6 +15,9 @@
 #include "ui/app/Viewer.h"
 #include "ui/render/RenderBackend.h"
 
+// A namespace of its own: this file shares a unity batch with other tests (tests/CMakeLists.txt).
+namespace file_browser_test {
+
 using namespace ghostlab;
 using namespace ghostlab::ui;
 namespace fs = std::filesystem;
@@ -82,3 +85,5 @@ TEST(FileBrowser, ATypedPlainFolderIsEnteredAndTheBrowserStaysOpen) {
 }
 
 }  // namespace
+
+}  // namespace file_browser_test

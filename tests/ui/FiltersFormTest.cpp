@@ -25,6 +25,9 @@
 #include "ui/app/Viewer.h"
 #include "ui/render/RenderBackend.h"
 
+// A namespace of its own: this file shares a unity batch with other tests (tests/CMakeLists.txt).
+namespace filters_form_test {
+
 using namespace ghostlab;
 using namespace ghostlab::ui;
 
@@ -343,3 +346,5 @@ TEST(FiltersForm, LoadingABadFileLeavesTheFormAsItWasAndNamesTheKey) {
   EXPECT_EQ(rig.b.scheduler().started(), started + 1);
   EXPECT_EQ(rig.shown.back(), BodyFilter(BodyParams{1.5f, 0.02f, BodyParams{}.floorGap}).run(*rig.session));
 }
+
+}  // namespace filters_form_test

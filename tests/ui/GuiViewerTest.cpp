@@ -21,6 +21,9 @@
 #include "ui/render/RenderBackend.h"
 #include "ui/tools/LabelingTools.h"
 
+// A namespace of its own: this file shares a unity batch with other tests (tests/CMakeLists.txt).
+namespace gui_viewer_test {
+
 using namespace ghostlab;
 using namespace ghostlab::ui;
 
@@ -433,3 +436,5 @@ TEST(GuiViewer, AFinishedJobWakesTheWindow) {
   v.waitForJobs();
   EXPECT_GE(wakes.load(), 1);
 }
+
+}  // namespace gui_viewer_test

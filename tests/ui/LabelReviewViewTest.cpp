@@ -19,6 +19,9 @@
 #include "ui/render/RenderBackend.h"
 #include "ui/tools/LabelingTools.h"
 
+// A namespace of its own: this file shares a unity batch with other tests (tests/CMakeLists.txt).
+namespace label_review_view_test {
+
 using namespace ghostlab;
 using namespace ghostlab::ui;
 namespace fs = std::filesystem;
@@ -352,3 +355,5 @@ TEST(LabelReviewView, ScreenshotsForAPersonToLookAt) {
   v.state().panels.help = true;
   shot("p21-help.png");
 }
+
+}  // namespace label_review_view_test

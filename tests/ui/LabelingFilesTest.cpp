@@ -15,6 +15,9 @@
 #include "ui/render/RenderBackend.h"
 #include "ui/tools/LabelingTools.h"
 
+// A namespace of its own: this file shares a unity batch with other tests (tests/CMakeLists.txt).
+namespace labeling_files_test {
+
 using namespace ghostlab;
 using namespace ghostlab::ui;
 namespace fs = std::filesystem;
@@ -270,3 +273,5 @@ TEST(LabelingFiles, TheExchangePathIsEachSessionsOwn) {
   EXPECT_TRUE(fs::is_regular_file(v.labeling()->exchangePath()));
   EXPECT_FALSE(fs::exists(dir / "a.labels.label"));
 }
+
+}  // namespace labeling_files_test

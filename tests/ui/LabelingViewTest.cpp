@@ -16,6 +16,9 @@
 #include "ui/render/RenderBackend.h"
 #include "ui/tools/LabelingTools.h"
 
+// A namespace of its own: this file shares a unity batch with other tests (tests/CMakeLists.txt).
+namespace labeling_view_test {
+
 using namespace ghostlab;
 using namespace ghostlab::ui;
 
@@ -225,3 +228,5 @@ TEST(LabelingView, AGrowingCloudKeepsTheToolsWorking) {
   EXPECT_EQ(std::count(session->handLabels().codes.begin(), session->handLabels().codes.end(), label::kUnknown),
             std::ptrdiff_t(before + 10));
 }
+
+}  // namespace labeling_view_test

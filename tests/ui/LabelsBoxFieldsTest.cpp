@@ -14,6 +14,9 @@
 #include "ui/render/RenderBackend.h"
 #include "ui/tools/LabelingTools.h"
 
+// A namespace of its own: this file shares a unity batch with other tests (tests/CMakeLists.txt).
+namespace labels_box_fields_test {
+
 using namespace ghostlab;
 using namespace ghostlab::ui;
 using clicks::kDt;
@@ -91,3 +94,5 @@ TEST(LabelsBoxFields, AnEditedFieldStaysAndSelectsWhatItSays) {
 }
 
 }  // namespace
+
+}  // namespace labels_box_fields_test

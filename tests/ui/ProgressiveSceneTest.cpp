@@ -18,7 +18,7 @@
 #include "ui/scene/Scene.h"
 
 namespace ghostlab::ui {
-namespace {
+namespace progressive_scene_test {
 
 using snapshot::differingPixels;
 
@@ -163,5 +163,5 @@ TEST_P(ProgressiveSceneTest, TheBufferMadeWhileASessionLoadsChangesNoFrame) {
 INSTANTIATE_TEST_SUITE_P(Offscreen, ProgressiveSceneTest, ::testing::Values("osmesa", "egl"),
                          [](const auto& info) { return std::string(info.param); });
 
-}  // namespace
+}  // namespace progressive_scene_test
 }  // namespace ghostlab::ui

@@ -14,6 +14,9 @@
 #include "ui/render/PngFile.h"
 #include "ui/render/RenderBackend.h"
 
+// A namespace of its own: this file shares a unity batch with other tests (tests/CMakeLists.txt).
+namespace replay_interaction_test {
+
 using namespace ghostlab;
 using namespace ghostlab::ui;
 
@@ -94,3 +97,5 @@ TEST(ReplayInteraction, SameRecordingSameImageAndTheDragShows) {
     writePng(std::filesystem::path(dir) / "replay-no-drag.png", c);
   }
 }
+
+}  // namespace replay_interaction_test

@@ -13,6 +13,9 @@
 #include "ui/panels/WindowLayout.h"
 #include "ui/render/RenderBackend.h"
 
+// A namespace of its own: this file shares a unity batch with other tests (tests/CMakeLists.txt).
+namespace side_panel_width_test {
+
 using namespace ghostlab;
 using namespace ghostlab::ui;
 
@@ -147,3 +150,5 @@ TEST(SidePanelEdge, TheToolStripWrapsInsideANarrowView) {
 }
 
 }  // namespace
+
+}  // namespace side_panel_width_test
