@@ -45,6 +45,13 @@ endif()
 # libFuzzer's coverage; only the fuzz targets link libFuzzer's main. The suites and the
 # replays need none, and go without its compile time.
 set(GHOSTLAB_FUZZ_COVERAGE $<$<BOOL:${GHOSTLAB_BUILD_FUZZ}>:-fsanitize=fuzzer-no-link>)
+# A Release build compiles the libraries (core, io, ui) at CMake's -O3 and the app's own files
+# (ghostlab-main: one file of option parsing and reporting per subcommand, calling into the
+# libraries) at -O2, which g++ compiles in about three quarters of the time (cmd_eval.cpp:
+# 19.5 s against 26.0 s). io and ui stay at -O3: with them at -O2, `ghostlab bench`'s
+# ros2-import row read 75 to 76 ms in three runs against 45 to 74 ms at -O3 (a noisy shared
+# machine, so not settled), and importing a log is what a user waits on.
+set(GHOSTLAB_O2_IN_RELEASE $<$<CONFIG:Release>:-O2>)
 
 add_compile_options(-Wall -Wextra)
 # GCC 12 reports a false -Wrestrict inside libstdc++'s char_traits for string concatenation
