@@ -53,9 +53,10 @@ pkg_check_modules(GHOSTLAB_FUZZ_ZSTD REQUIRED IMPORTED_TARGET libzstd)  # the ro
 target_link_libraries(ghostlab_fuzz_corpus PRIVATE ghostlab_fuzz_ui ${PCL_LIBRARIES} PkgConfig::GHOSTLAB_FUZZ_ZSTD)
 
 set(GHOSTLAB_FUZZ_CORPUS ${CMAKE_CURRENT_BINARY_DIR}/corpus)
-# The CI smoke's budget per target. 10 s runs each target on its whole seed corpus and then
-# some 10^4 to 10^5 mutations of it: enough to catch a reader broken on the seeds or near them.
-# A long run, to find new bugs, is tests/fuzz/README.md's hour.
+# The CI smoke's budget per target. In 10 s under ASan each target reads its seeds and kept
+# findings (1 to 15 seeds, 0 to 9 findings) and then about 2,000 mutations of them (the bag
+# and MCAP targets) to 200,000 (CDR): enough to catch a reader broken on its seeds or near
+# them. A long run, to find new bugs, is tests/fuzz/README.md's hour.
 set(GHOSTLAB_FUZZ_SMOKE_SECONDS 10 CACHE STRING "Seconds of fuzzing per target in the fuzz-smoke tests")
 set(_regression_sources "")
 set(_target_list "")
