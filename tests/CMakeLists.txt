@@ -5,8 +5,8 @@ include(GoogleTest)
 set(GHOSTLAB_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR})
 
 # Code that only tests (the suites, the fuzz replays, the corpus writer) is compiled at -O1
-# in a Release build: what it tests is the libraries and the app, which stay at -O3, and
-# g++ 12 compiles a test file at -O1 in about half the time (Ros2Db3Test.cpp: 13.8 s
+# in a Release build: what it tests is the libraries and the app, which keep their own flags
+# (-O3, and -O2 for the app's files: the top CMakeLists.txt), and g++ 12 compiles a test file at -O1 in about half the time (Ros2Db3Test.cpp: 13.8 s
 # against 25.7 s). CI builds on 2 cores.
 set(GHOSTLAB_TEST_CODE_OPTIONS $<$<CONFIG:Release>:-O1>)
 

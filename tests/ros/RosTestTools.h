@@ -23,7 +23,7 @@
 /// Skips a case that runs the `ghostlab` binary in a build that has none: the fuzz preset
 /// builds the core and io suites under ASan without the app (the asan preset builds the app
 /// under ASan too, and the normal build runs these cases).
-#define GHOSTLAB_REQUIRE_APP()                      \
+#define GHOSTLAB_REQUIRE_APP()                           \
   if (std::string(GHOSTLAB_BINARY).empty()) GTEST_SKIP() \
       << "this build has no ghostlab: the fuzz preset builds none (the normal build and the asan preset run this case)"
 
